@@ -1,0 +1,331 @@
+//! The safe model trait that every FMU implements.
+
+use crate::vars::{Store, Table};
+
+/// Static facts about a model that go into `modelDescription.xml`.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    /// `modelName`.
+    pub model_name: &'static str,
+    /// `modelIdentifier`: the name of the shared library (`binaries/linux64/<id>.so`).
+    pub model_identifier: &'static str,
+    /// One-paragraph description.
+    pub description: &'static str,
+    /// Model version.
+    pub version: &'static str,
+    /// Author.
+    pub author: &'static str,
+    /// File name of the parameter file in `resources/` (TOML), or None.
+    pub parameter_file: Option<&'static str>,
+    /// DefaultExperiment start time.
+    pub start_time: f64,
+    /// DefaultExperiment stop time.
+    pub stop_time: f64,
+    /// DefaultExperiment step size (the master's communication step).
+    pub step_size: f64,
+    /// DefaultExperiment tolerance.
+    pub tolerance: f64,
+}
+
+/// All variable values of an instance, one vector per store, indexed by value reference.
+///
+/// The export layer does every range and causality check before a value lands here; a model
+/// reads its parameters and inputs from it and writes its outputs into it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Values {
+    /// Real values by value reference.
+    pub real: Vec<f64>,
+    /// Integer and Enumeration values by value reference.
+    pub integer: Vec<i32>,
+    /// Boolean values by value reference.
+    pub boolean: Vec<bool>,
+    /// String values by value reference.
+    pub string: Vec<String>,
+}
+
+impl Values {
+    /// Values holding every start value of the table (zero / false / empty elsewhere).
+    pub fn from_table(t: &Table) -> Self {
+        use crate::vars::StartValue as S;
+        let mut v = Values {
+            real: vec![0.0; t.count(Store::Real)],
+            integer: vec![0; t.count(Store::Integer)],
+            boolean: vec![false; t.count(Store::Boolean)],
+            string: vec![String::new(); t.count(Store::String)],
+        };
+        for var in &t.vars {
+            let i = var.vr as usize;
+            match &var.decl.start {
+                Some(S::Real(x)) => v.real[i] = *x,
+                Some(S::Integer(x)) => v.integer[i] = *x,
+                Some(S::Boolean(x)) => v.boolean[i] = *x,
+                Some(S::String(x)) => v.string[i] = x.clone(),
+                None => {}
+            }
+        }
+        v
+    }
+}
+
+/// Why a step failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The step could not be completed; the master may retry from a saved state
+    /// (`fmi2Discard`, state StepFailed).
+    Discard(String),
+    /// The model cannot go on (`fmi2Error`).
+    Error(String),
+}
+
+/// Log categories declared in `modelDescription.xml`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    /// Model events: a limit reached, a joint broken, a safety stop.
+    Events,
+    /// Warnings.
+    Warning,
+    /// Errors.
+    Error,
+    /// Fatal errors.
+    Fatal,
+    /// Every FMI call, for debugging.
+    Calls,
+}
+
+impl Category {
+    /// All categories with their XML names and descriptions.
+    pub const ALL: [(Category, &'static str, &'static str); 5] = [
+        (
+            Category::Events,
+            "logEvents",
+            "Model events: limits reached, joints broken, safety stops",
+        ),
+        (
+            Category::Warning,
+            "logStatusWarning",
+            "Calls that return fmi2Warning",
+        ),
+        (
+            Category::Error,
+            "logStatusError",
+            "Calls that return fmi2Error or fmi2Discard",
+        ),
+        (Category::Fatal, "logStatusFatal", "Calls that return fmi2Fatal"),
+        (Category::Calls, "logAll", "Every FMI function call"),
+    ];
+
+    /// The XML name.
+    pub fn name(self) -> &'static str {
+        Category::ALL
+            .iter()
+            .find(|(c, _, _)| *c == self)
+            .map(|x| x.1)
+            .unwrap_or("logAll")
+    }
+}
+
+/// What a model may do during a call: log.
+pub trait Ctx {
+    /// Sends a message in the given category (filtered by the master's SetDebugLogging).
+    fn log(&mut self, category: Category, message: &str);
+    /// Shorthand for a `logEvents` message.
+    fn event(&mut self, message: &str) {
+        self.log(Category::Events, message)
+    }
+    /// Shorthand for a `logStatusWarning` message.
+    fn warn(&mut self, message: &str) {
+        self.log(Category::Warning, message)
+    }
+}
+
+/// A context that collects messages, for tests and in-process runs.
+#[derive(Debug, Default)]
+pub struct CollectCtx {
+    /// Messages received.
+    pub messages: Vec<(Category, String)>,
+}
+
+impl Ctx for CollectCtx {
+    fn log(&mut self, category: Category, message: &str) {
+        self.messages.push((category, message.to_string()));
+    }
+}
+
+/// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
+///
+/// The export layer owns the [`Values`] and does all the FMI bookkeeping (state machine,
+/// argument checks, range checks, logging, FMU state); the model only computes.
+///
+/// Life cycle: [`Model::declare`] once per process; at `fmi2Instantiate` the parameter file is
+/// applied to the start values and [`Model::new`] builds the model; `fmi2ExitInitializationMode`
+/// calls [`Model::initialize`]; every `fmi2DoStep` calls [`Model::do_step`]; `fmi2Reset`
+/// rebuilds the instance as after instantiation.
+pub trait Model: Clone + Send + Sized + 'static {
+    /// Static facts for the XML.
+    const INFO: ModelInfo;
+    /// The contents of the default parameter file (shipped as
+    /// `resources/<INFO.parameter_file>`; the start values of the parameters come from it).
+    const PARAMETERS: &'static str = "";
+    /// HTML fragment with the model's equations, for `documentation/index.html`.
+    const EQUATIONS_HTML: &'static str = "";
+
+    /// Declares every variable.
+    fn declare(t: &mut Table);
+
+    /// Builds the model after instantiation; `v` holds the start values with the parameter
+    /// file applied. An error makes `fmi2Instantiate` return NULL with the message logged.
+    fn new(v: &Values) -> Result<Self, String>;
+
+    /// Initializes from the parameters and start values in `v` and writes every output into
+    /// `v`. Called at `fmi2ExitInitializationMode`, and in initialization mode before a get
+    /// when values were set since the last call, so it must be repeatable.
+    fn initialize(&mut self, v: &mut Values, ctx: &mut dyn Ctx) -> Result<(), String>;
+
+    /// Advances from `t` to `t + h`, reading inputs and tunable parameters from `v` and
+    /// writing outputs to `v`.
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &mut dyn Ctx)
+        -> Result<(), StepError>;
+
+    /// Writes the model's internal state (everything not in [`Values`]) for FMU state
+    /// serialization.
+    fn save(&self, w: &mut StateWriter);
+
+    /// Restores what [`Model::save`] wrote. `self` is a fresh model built by [`Model::new`]
+    /// from the restored values; on error nothing of the instance changes.
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String>;
+}
+
+/// Little-endian, pointer-free writer for model state.
+#[derive(Debug, Default)]
+pub struct StateWriter {
+    /// The bytes written so far.
+    pub buf: Vec<u8>,
+}
+
+impl StateWriter {
+    /// Writes a u64.
+    pub fn u64(&mut self, x: u64) {
+        self.buf.extend_from_slice(&x.to_le_bytes());
+    }
+    /// Writes an f64 (bit pattern).
+    pub fn f64(&mut self, x: f64) {
+        self.u64(x.to_bits());
+    }
+    /// Writes a bool.
+    pub fn bool(&mut self, x: bool) {
+        self.buf.push(x as u8);
+    }
+    /// Writes a length-prefixed slice of f64.
+    pub fn f64s(&mut self, xs: &[f64]) {
+        self.u64(xs.len() as u64);
+        for &x in xs {
+            self.f64(x);
+        }
+    }
+    /// Writes a length-prefixed slice of bools.
+    pub fn bools(&mut self, xs: &[bool]) {
+        self.u64(xs.len() as u64);
+        for &x in xs {
+            self.bool(x);
+        }
+    }
+    /// Writes a length-prefixed UTF-8 string.
+    pub fn str(&mut self, s: &str) {
+        self.u64(s.len() as u64);
+        self.buf.extend_from_slice(s.as_bytes());
+    }
+}
+
+/// Reader for what [`StateWriter`] wrote; every read checks the length.
+#[derive(Debug)]
+pub struct StateReader<'a> {
+    buf: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> StateReader<'a> {
+    /// Reads from `buf`.
+    pub fn new(buf: &'a [u8]) -> Self {
+        StateReader { buf, pos: 0 }
+    }
+    /// Bytes not yet read.
+    pub fn remaining(&self) -> usize {
+        self.buf.len() - self.pos
+    }
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        if self.remaining() < n {
+            return Err(format!(
+                "state truncated: needed {n} bytes at offset {}, {} left",
+                self.pos,
+                self.remaining()
+            ));
+        }
+        let s = &self.buf[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+    /// Reads a u64.
+    pub fn u64(&mut self) -> Result<u64, String> {
+        let b = self.take(8)?;
+        let mut a = [0u8; 8];
+        a.copy_from_slice(b);
+        Ok(u64::from_le_bytes(a))
+    }
+    /// Reads an f64.
+    pub fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+    /// Reads a bool (only 0 or 1 accepted).
+    pub fn bool(&mut self) -> Result<bool, String> {
+        match self.take(1)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!("state corrupt: boolean byte {b} at offset {}", self.pos - 1)),
+        }
+    }
+    fn len(&mut self, elem: usize) -> Result<usize, String> {
+        let n = self.u64()?;
+        if n > (self.remaining() / elem.max(1)) as u64 {
+            return Err(format!("state corrupt: length {n} exceeds the data left"));
+        }
+        Ok(n as usize)
+    }
+    /// Reads a length-prefixed f64 slice into `out`, which must have exactly that length.
+    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let n = self.len(8)?;
+        if n != out.len() {
+            return Err(format!("state corrupt: {n} reals where {} expected", out.len()));
+        }
+        for x in out.iter_mut() {
+            *x = self.f64()?;
+        }
+        Ok(())
+    }
+    /// Reads a length-prefixed f64 vector.
+    pub fn f64s(&mut self) -> Result<Vec<f64>, String> {
+        let n = self.len(8)?;
+        (0..n).map(|_| self.f64()).collect()
+    }
+    /// Reads a length-prefixed bool slice into `out`, which must have exactly that length.
+    pub fn bools_into(&mut self, out: &mut [bool]) -> Result<(), String> {
+        let n = self.len(1)?;
+        if n != out.len() {
+            return Err(format!("state corrupt: {n} booleans where {} expected", out.len()));
+        }
+        for x in out.iter_mut() {
+            *x = self.bool()?;
+        }
+        Ok(())
+    }
+    /// Reads a length-prefixed bool vector.
+    pub fn bools(&mut self) -> Result<Vec<bool>, String> {
+        let n = self.len(1)?;
+        (0..n).map(|_| self.bool()).collect()
+    }
+    /// Reads a length-prefixed UTF-8 string.
+    pub fn str(&mut self) -> Result<String, String> {
+        let n = self.len(1)?;
+        let b = self.take(n)?;
+        String::from_utf8(b.to_vec()).map_err(|_| "state corrupt: invalid UTF-8".to_string())
+    }
+}

@@ -1,0 +1,672 @@
+//! The variable table: every model declares each variable exactly once here.
+//!
+//! Value references are assigned by the table, densely and per base type (Real,
+//! Integer/Enumeration, Boolean, String), in declaration order, starting at 0. A model
+//! keeps the base references the builder returns (`let q = t.real_array(...)`) and
+//! addresses its values in [`Values`](crate::Values) as `v.real[q + i]`.
+//!
+//! Arrays follow FMI's structured naming convention: `q[1]`..`q[n]`, and matrices
+//! `origin[i,k]` stored row-major (`vr = base + (i-1)*m + (k-1)`).
+
+use std::fmt;
+
+/// FMI 2.0 causality of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Causality {
+    /// Set by the master before initialization (or while stepping, if tunable).
+    Parameter,
+    /// Computed by the model from parameters during initialization.
+    CalculatedParameter,
+    /// Set by the master at every communication point.
+    Input,
+    /// Computed by the model, read by the master.
+    Output,
+    /// Internal variable, readable for inspection.
+    Local,
+}
+
+impl Causality {
+    /// The XML spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+/// FMI 2.0 variability of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Variability {
+    /// Never changes.
+    Constant,
+    /// Fixed after initialization.
+    Fixed,
+    /// May be changed by the master between steps (parameters only).
+    Tunable,
+    /// Changes only at communication points / events.
+    Discrete,
+    /// May change continuously in time.
+    Continuous,
+}
+
+impl Variability {
+    /// The XML spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Initial {
+    /// The start value is used as given.
+    Exact,
+    /// The start value is a guess the model may change during initialization.
+    Approx,
+    /// Computed during initialization; no start value.
+    Calculated,
+}
+
+impl Initial {
+    /// The XML spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// Base type of a variable (Enumeration shares the Integer value store and references).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum VarType {
+    /// `fmi2Real` (f64).
+    Real,
+    /// `fmi2Integer` (i32).
+    Integer,
+    /// `fmi2Boolean`.
+    Boolean,
+    /// `fmi2String`.
+    String,
+    /// An Enumeration of the named type (declared with [`Table::enumeration_type`]).
+    Enumeration(String),
+}
+
+impl VarType {
+    /// Which value store (and value-reference space) the type uses.
+    pub fn store(&self) -> Store {
+        match self {
+            VarType::Real => Store::Real,
+            VarType::Integer | VarType::Enumeration(_) => Store::Integer,
+            VarType::Boolean => Store::Boolean,
+            VarType::String => Store::String,
+        }
+    }
+}
+
+/// One of the four value stores / value-reference spaces of FMI 2.0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Store {
+    /// Real values.
+    Real,
+    /// Integer and Enumeration values.
+    Integer,
+    /// Boolean values.
+    Boolean,
+    /// String values.
+    String,
+}
+
+impl Store {
+    /// The name used in `fmi2Get<Name>`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Store::Real => "Real",
+            Store::Integer => "Integer",
+            Store::Boolean => "Boolean",
+            Store::String => "String",
+        }
+    }
+}
+
+/// A start value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StartValue {
+    /// Real start.
+    Real(f64),
+    /// Integer or Enumeration start.
+    Integer(i32),
+    /// Boolean start.
+    Boolean(bool),
+    /// String start.
+    String(String),
+}
+
+impl fmt::Display for StartValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StartValue::Real(x) => write!(f, "{}", fmt_real(*x)),
+            StartValue::Integer(i) => write!(f, "{i}"),
+            StartValue::Boolean(b) => write!(f, "{b}"),
+            StartValue::String(s) => write!(f, "{s}"),
+        }
+    }
+}
+
+/// Formats a real so that it parses back to the same f64 (Rust's shortest round-trip form).
+pub fn fmt_real(x: f64) -> String {
+    if x.is_finite() && x == x.trunc() && x.abs() < 1e15 {
+        format!("{x:.1}")
+    } else {
+        format!("{x:e}").replace("e", "E")
+    }
+}
+
+/// What an output depends on, for `ModelStructure/Outputs`.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub enum Dependencies {
+    /// Computed inside `do_step` only: no direct feed-through (`dependencies=""`).
+    #[default]
+    None,
+    /// Depends on all inputs directly (attribute omitted).
+    All,
+}
+
+/// How a variable is declared: everything but its name and value reference.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Decl {
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial` (None: the FMI default for the causality/variability pair).
+    pub initial: Option<Initial>,
+    /// Start value (None for calculated variables; filled in from the parameter file for
+    /// parameters that are declared without one).
+    pub start: Option<StartValue>,
+    /// Name of a declared type (`Angle`, `Torque`, ...), see [`crate::units`].
+    pub declared_type: Option<&'static str>,
+    /// Unit (must be in [`crate::units::UNITS`]).
+    pub unit: Option<&'static str>,
+    /// Display unit (must be a display unit of `unit`).
+    pub display_unit: Option<&'static str>,
+    /// Lower bound (Real, Integer).
+    pub min: Option<f64>,
+    /// Upper bound (Real, Integer).
+    pub max: Option<f64>,
+    /// Human-readable description (required: every variable is described).
+    pub description: String,
+    /// For outputs: dependencies in `ModelStructure`.
+    pub dependencies: Dependencies,
+}
+
+impl Decl {
+    fn new(causality: Causality, variability: Variability) -> Self {
+        Decl {
+            causality,
+            variability,
+            initial: None,
+            start: None,
+            declared_type: None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: String::new(),
+            dependencies: Dependencies::None,
+        }
+    }
+    /// A fixed parameter; its start value comes from the model's parameter file unless
+    /// given with [`Decl::start`].
+    pub fn parameter() -> Self {
+        let mut d = Decl::new(Causality::Parameter, Variability::Fixed);
+        d.initial = Some(Initial::Exact);
+        d
+    }
+    /// A tunable parameter (may change between steps).
+    pub fn tunable() -> Self {
+        let mut d = Decl::parameter();
+        d.variability = Variability::Tunable;
+        d
+    }
+    /// A continuous input with the given start value.
+    pub fn input(start: f64) -> Self {
+        let mut d = Decl::new(Causality::Input, Variability::Continuous);
+        d.start = Some(StartValue::Real(start));
+        d
+    }
+    /// A discrete input (Integer/Boolean/String inputs must be discrete); set the start with
+    /// [`Decl::start`].
+    pub fn discrete_input() -> Self {
+        Decl::new(Causality::Input, Variability::Discrete)
+    }
+    /// A continuous output, computed by the model (`initial="calculated"`).
+    pub fn output() -> Self {
+        Decl::new(Causality::Output, Variability::Continuous)
+    }
+    /// A discrete output (Integer/Boolean outputs must be discrete).
+    pub fn discrete_output() -> Self {
+        Decl::new(Causality::Output, Variability::Discrete)
+    }
+    /// A local variable computed by the model.
+    pub fn local() -> Self {
+        Decl::new(Causality::Local, Variability::Continuous)
+    }
+    /// A constant with the given start value.
+    pub fn constant(start: StartValue) -> Self {
+        let mut d = Decl::new(Causality::Output, Variability::Constant);
+        d.initial = Some(Initial::Exact);
+        d.start = Some(start);
+        d
+    }
+    /// Sets the start value.
+    pub fn start(mut self, v: impl Into<StartValue>) -> Self {
+        self.start = Some(v.into());
+        self
+    }
+    /// Sets the unit.
+    pub fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+    /// Sets the display unit.
+    pub fn display(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+    /// Sets the declared type and takes its unit and display unit.
+    pub fn typ(mut self, name: &'static str) -> Self {
+        self.declared_type = Some(name);
+        if let Some(t) = crate::units::type_def(name) {
+            self.unit = Some(t.unit);
+            self.display_unit = t.display_unit;
+        }
+        self
+    }
+    /// Sets `[min, max]`.
+    pub fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+    /// Sets only the lower bound.
+    pub fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+    /// Sets only the upper bound.
+    pub fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+    /// Sets the description.
+    pub fn desc(mut self, d: impl Into<String>) -> Self {
+        self.description = d.into();
+        self
+    }
+    /// Sets the variability.
+    pub fn variability(mut self, v: Variability) -> Self {
+        self.variability = v;
+        self
+    }
+    /// Sets `initial`.
+    pub fn initial(mut self, i: Initial) -> Self {
+        self.initial = Some(i);
+        self
+    }
+    /// Marks an output as directly depending on all inputs.
+    pub fn feedthrough(mut self) -> Self {
+        self.dependencies = Dependencies::All;
+        self
+    }
+}
+
+impl From<f64> for StartValue {
+    fn from(x: f64) -> Self {
+        StartValue::Real(x)
+    }
+}
+impl From<i32> for StartValue {
+    fn from(x: i32) -> Self {
+        StartValue::Integer(x)
+    }
+}
+impl From<bool> for StartValue {
+    fn from(x: bool) -> Self {
+        StartValue::Boolean(x)
+    }
+}
+impl From<&str> for StartValue {
+    fn from(x: &str) -> Self {
+        StartValue::String(x.to_string())
+    }
+}
+
+/// A declared variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    /// Structured name, e.g. `q[3]`.
+    pub name: String,
+    /// Base type.
+    pub vtype: VarType,
+    /// Value reference (dense per store).
+    pub vr: u32,
+    /// Everything else.
+    pub decl: Decl,
+}
+
+impl Variable {
+    /// The effective `initial` (explicit or FMI's default for the causality/variability).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        if let Some(i) = self.decl.initial {
+            return Some(i);
+        }
+        match (self.decl.causality, self.decl.variability) {
+            (Causality::Input, _) => None,
+            (_, Variability::Constant) => Some(Initial::Exact),
+            (Causality::Parameter, _) => Some(Initial::Exact),
+            (Causality::CalculatedParameter, _) | (Causality::Output, _) => {
+                Some(Initial::Calculated)
+            }
+            (Causality::Local, _) => Some(Initial::Calculated),
+        }
+    }
+
+    /// A short human-readable range, e.g. `[0, 1.5]`.
+    pub fn range_text(&self) -> String {
+        let lo = self.decl.min.map(fmt_num).unwrap_or_else(|| "-inf".into());
+        let hi = self.decl.max.map(fmt_num).unwrap_or_else(|| "inf".into());
+        format!("[{lo}, {hi}]")
+    }
+}
+
+/// Formats a number briefly for messages and docs.
+pub fn fmt_num(x: f64) -> String {
+    format!("{x}")
+}
+
+/// A declared Enumeration type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumType {
+    /// Type name.
+    pub name: String,
+    /// Items: (name, value, description), values 1, 2, ... by default.
+    pub items: Vec<(String, i32, String)>,
+}
+
+/// The table of all variables of a model.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Table {
+    /// Variables in declaration order (this is also the XML order; `index` = position + 1).
+    pub vars: Vec<Variable>,
+    /// Declared Enumeration types.
+    pub enums: Vec<EnumType>,
+    counts: [u32; 4],
+}
+
+fn store_index(s: Store) -> usize {
+    match s {
+        Store::Real => 0,
+        Store::Integer => 1,
+        Store::Boolean => 2,
+        Store::String => 3,
+    }
+}
+
+impl Table {
+    /// An empty table.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of value references in a store.
+    pub fn count(&self, s: Store) -> usize {
+        self.counts[store_index(s)] as usize
+    }
+
+    /// Declares one variable; returns its value reference.
+    pub fn add(&mut self, name: impl Into<String>, vtype: VarType, decl: Decl) -> u32 {
+        let s = store_index(vtype.store());
+        let vr = self.counts[s];
+        self.counts[s] += 1;
+        self.vars.push(Variable {
+            name: name.into(),
+            vtype,
+            vr,
+            decl,
+        });
+        vr
+    }
+
+    /// Declares a Real variable.
+    pub fn real(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+        self.add(name, VarType::Real, decl)
+    }
+    /// Declares an Integer variable.
+    pub fn integer(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+        self.add(name, VarType::Integer, decl)
+    }
+    /// Declares a Boolean variable.
+    pub fn boolean(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+        self.add(name, VarType::Boolean, decl)
+    }
+    /// Declares a String variable.
+    pub fn string(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+        self.add(name, VarType::String, decl)
+    }
+    /// Declares an Enumeration type with items named in order (values 1, 2, ...).
+    pub fn enumeration_type(&mut self, name: &str, items: &[(&str, &str)]) {
+        self.enums.push(EnumType {
+            name: name.to_string(),
+            items: items
+                .iter()
+                .enumerate()
+                .map(|(i, (n, d))| (n.to_string(), i as i32 + 1, d.to_string()))
+                .collect(),
+        });
+    }
+    /// Declares an Enumeration variable of a declared enumeration type.
+    pub fn enumeration(&mut self, name: impl Into<String>, type_name: &str, decl: Decl) -> u32 {
+        self.add(name, VarType::Enumeration(type_name.to_string()), decl)
+    }
+
+    /// Declares `name[1]..name[n]` (Real); `f(i)` gives the declaration of element `i`
+    /// (1-based). Returns the value reference of element 1; element i is `base + i - 1`.
+    pub fn real_array(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
+        self.array(name, n, VarType::Real, f)
+    }
+    /// As [`Table::real_array`] for Booleans.
+    pub fn boolean_array(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
+        self.array(name, n, VarType::Boolean, f)
+    }
+    /// As [`Table::real_array`] for Integers.
+    pub fn integer_array(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
+        self.array(name, n, VarType::Integer, f)
+    }
+
+    fn array(&mut self, name: &str, n: usize, t: VarType, f: impl Fn(usize) -> Decl) -> u32 {
+        let base = self.counts[store_index(t.store())];
+        for i in 1..=n {
+            self.add(format!("{name}[{i}]"), t.clone(), f(i));
+        }
+        base
+    }
+
+    /// Declares `name[i,k]` for i in 1..=n, k in 1..=m (Real), row-major: element (i, k)
+    /// has value reference `base + (i-1)*m + (k-1)`.
+    pub fn real_matrix(
+        &mut self,
+        name: &str,
+        n: usize,
+        m: usize,
+        f: impl Fn(usize, usize) -> Decl,
+    ) -> u32 {
+        let base = self.counts[0];
+        for i in 1..=n {
+            for k in 1..=m {
+                self.add(format!("{name}[{i},{k}]"), VarType::Real, f(i, k));
+            }
+        }
+        base
+    }
+
+    /// Finds a variable by name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.vars.iter().find(|v| v.name == name)
+    }
+
+    /// Index (into `vars`) of every variable, per store and value reference.
+    pub fn index_by_vr(&self) -> [Vec<usize>; 4] {
+        let mut idx: [Vec<usize>; 4] = Default::default();
+        for (s, v) in idx.iter_mut().enumerate() {
+            v.resize(self.counts[s] as usize, usize::MAX);
+        }
+        for (i, var) in self.vars.iter().enumerate() {
+            idx[store_index(var.vtype.store())][var.vr as usize] = i;
+        }
+        idx
+    }
+
+    /// Checks the table for consistency: unique names, known units, types and display
+    /// units, start values of the right type inside their range, a description for every
+    /// variable, and causality/variability/initial combinations FMI 2.0 allows.
+    pub fn validate(&self) -> Result<(), String> {
+        let mut names = std::collections::HashSet::new();
+        for v in &self.vars {
+            let n = &v.name;
+            if !names.insert(n.as_str()) {
+                return Err(format!("variable {n}: declared twice"));
+            }
+            if v.decl.description.trim().is_empty() {
+                return Err(format!("variable {n}: no description"));
+            }
+            if let Some(u) = v.decl.unit {
+                let Some(unit) = crate::units::unit(u) else {
+                    return Err(format!("variable {n}: unknown unit {u}"));
+                };
+                if let Some(d) = v.decl.display_unit {
+                    if !unit.display.iter().any(|x| x.name == d) {
+                        return Err(format!("variable {n}: unit {u} has no display unit {d}"));
+                    }
+                }
+            } else if v.decl.display_unit.is_some() {
+                return Err(format!("variable {n}: display unit without unit"));
+            }
+            if let Some(t) = v.decl.declared_type {
+                if crate::units::type_def(t).is_none() {
+                    return Err(format!("variable {n}: unknown declared type {t}"));
+                }
+            }
+            if let VarType::Enumeration(t) = &v.vtype {
+                if !self.enums.iter().any(|e| &e.name == t) {
+                    return Err(format!("variable {n}: unknown enumeration type {t}"));
+                }
+            }
+            if v.vtype.store() != Store::Real && v.decl.variability == Variability::Continuous {
+                return Err(format!("variable {n}: only Real variables can be continuous"));
+            }
+            if let (Some(lo), Some(hi)) = (v.decl.min, v.decl.max) {
+                if lo > hi || lo.is_nan() || hi.is_nan() {
+                    return Err(format!("variable {n}: min {lo} > max {hi}"));
+                }
+            }
+            let init = v.effective_initial();
+            let needs_start = v.decl.causality == Causality::Input
+                || matches!(init, Some(Initial::Exact) | Some(Initial::Approx));
+            match (&v.decl.start, needs_start) {
+                (None, true) => return Err(format!("variable {n}: needs a start value")),
+                (Some(_), false) => {
+                    return Err(format!("variable {n}: calculated variable has a start value"))
+                }
+                _ => {}
+            }
+            if let Some(s) = &v.decl.start {
+                let ok = matches!(
+                    (s, v.vtype.store()),
+                    (StartValue::Real(_), Store::Real)
+                        | (StartValue::Integer(_), Store::Integer)
+                        | (StartValue::Boolean(_), Store::Boolean)
+                        | (StartValue::String(_), Store::String)
+                );
+                if !ok {
+                    return Err(format!("variable {n}: start value {s} has the wrong type"));
+                }
+                let x = match s {
+                    StartValue::Real(x) => Some(*x),
+                    StartValue::Integer(i) => Some(*i as f64),
+                    _ => None,
+                };
+                if let Some(x) = x {
+                    if !x.is_finite() {
+                        return Err(format!("variable {n}: start value {x} is not finite"));
+                    }
+                    if v.decl.min.is_some_and(|lo| x < lo) || v.decl.max.is_some_and(|hi| x > hi) {
+                        return Err(format!(
+                            "variable {n}: start value {x} outside {}",
+                            v.range_text()
+                        ));
+                    }
+                }
+            }
+            if v.decl.causality == Causality::Parameter
+                && !matches!(v.decl.variability, Variability::Fixed | Variability::Tunable)
+            {
+                return Err(format!("variable {n}: a parameter must be fixed or tunable"));
+            }
+            if v.decl.variability == Variability::Tunable
+                && v.decl.causality != Causality::Parameter
+            {
+                return Err(format!("variable {n}: only parameters can be tunable"));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn references_are_dense_per_store() {
+        let mut t = Table::new();
+        let a = t.real("a", Decl::input(0.0).desc("a"));
+        let b = t.boolean("b", Decl::discrete_input().start(true).desc("b"));
+        let q = t.real_array("q", 3, |_| Decl::output().desc("q"));
+        let o = t.real_matrix("o", 2, 3, |_, _| Decl::output().desc("o"));
+        assert_eq!((a, b, q, o), (0, 0, 1, 4));
+        assert_eq!(t.vars[5].name, "o[1,1]");
+        assert_eq!(t.by_name("o[2,3]").unwrap().vr, o + 5);
+        assert_eq!(t.count(Store::Real), 10);
+        t.validate().unwrap();
+    }
+
+    #[test]
+    fn validation_names_the_variable() {
+        let mut t = Table::new();
+        t.real("x", Decl::input(5.0).range(0.0, 1.0).desc("x"));
+        let e = t.validate().unwrap_err();
+        assert!(e.contains("variable x") && e.contains("outside"), "{e}");
+        let mut t = Table::new();
+        t.real("y", Decl::output());
+        assert!(t.validate().unwrap_err().contains("no description"));
+    }
+
+    #[test]
+    fn reals_round_trip_in_text() {
+        for x in [0.1, 1.0, -2.5e-300, 1e20, 57.29577951308232, -0.0] {
+            assert_eq!(fmt_real(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
+        }
+    }
+}
