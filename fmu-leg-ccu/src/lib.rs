@@ -1,0 +1,434 @@
+//! `LegCCU.fmu`: the central control unit (CCU) of the STAMAS leg device.
+//!
+//! The CCU turns the exercise level chosen by the astronaut into the commanded compression
+//! force of the elastic band (SEBS) and stops the device when the leg is in danger:
+//!
+//! ```text
+//! F_cmd = 0                       if level = 0 or the safety stop is latched
+//!       = level_force[level]      otherwise (level = 1, 2, 3)
+//! ```
+//!
+//! The safety stop latches (and logs a `logEvents` message naming the joint) when, with
+//! `safety_enabled`, any joint reports `limit_active[i]` (with `stop_on_limit`), `broken[i]`
+//! (with `stop_on_break`) or `|tau_device[i]| > torque_threshold[i]`. It is released when the
+//! exercise level is set back to 0.
+//!
+//! The CCU has no continuous state: outputs after `doStep(t, h)` are computed from the inputs
+//! held during the step (the usual one-step delay of a co-simulation).
+//!
+//! ```
+//! use fmi2::{CollectCtx, Model, Table, Values};
+//! use leg_ccu::LegCcu;
+//! let mut t = Table::new();
+//! LegCcu::declare(&mut t);
+//! let mut v = Values::from_table(&t);
+//! fmi2::params::apply(&t, &mut v, LegCcu::PARAMETERS, "leg_ccu.toml").unwrap();
+//! let mut ccu = LegCcu::new(&v).unwrap();
+//! let mut ctx = CollectCtx::default();
+//! ccu.initialize(&mut v, &mut ctx).unwrap();
+//! let level = t.by_name("exercise_level").unwrap().vr as usize;
+//! let cmd = t.by_name("band_force_command").unwrap().vr as usize;
+//! v.integer[level] = 2;
+//! ccu.do_step(&mut v, 0.0, 0.01, &mut ctx).unwrap();
+//! assert_eq!(v.real[cmd], 50.0);
+//! ```
+#![deny(missing_docs)]
+#![deny(unsafe_code)]
+
+use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
+
+/// Number of leg joints monitored.
+pub const N: usize = 8;
+
+/// Why the safety stop latched (the `stop_reason` output).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    /// No stop.
+    None = 0,
+    /// A joint reached its range-of-motion limit.
+    Limit = 1,
+    /// A joint broke.
+    Break = 2,
+    /// A device torque exceeded its threshold.
+    Torque = 3,
+}
+
+impl StopReason {
+    fn from_code(c: i32) -> Option<Self> {
+        match c {
+            0 => Some(StopReason::None),
+            1 => Some(StopReason::Limit),
+            2 => Some(StopReason::Break),
+            3 => Some(StopReason::Torque),
+            _ => None,
+        }
+    }
+}
+
+/// Value references of every variable (bases of arrays), in declaration order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Vrs {
+    /// `level_force[1..3]` (Real).
+    pub level_force: usize,
+    /// `torque_threshold[1..8]` (Real).
+    pub torque_threshold: usize,
+    /// `tau_device[1..8]` input (Real).
+    pub tau_device: usize,
+    /// `band_force_command` output (Real).
+    pub band_force_command: usize,
+    /// `exercise_level` input (Integer).
+    pub exercise_level: usize,
+    /// `stop_reason` output (Integer).
+    pub stop_reason: usize,
+    /// `stop_joint` output (Integer).
+    pub stop_joint: usize,
+    /// `safety_enabled` (Boolean).
+    pub safety_enabled: usize,
+    /// `stop_on_limit` (Boolean).
+    pub stop_on_limit: usize,
+    /// `stop_on_break` (Boolean).
+    pub stop_on_break: usize,
+    /// `limit_active[1..8]` input (Boolean).
+    pub limit_active: usize,
+    /// `broken[1..8]` input (Boolean).
+    pub broken: usize,
+    /// `safety_stop` output (Boolean).
+    pub safety_stop: usize,
+}
+
+/// Declares every variable and returns their value references.
+pub fn layout(t: &mut Table) -> Vrs {
+    let level_force = t.real_array("level_force", 3, |k| {
+        Decl::tunable()
+            .typ("Force")
+            .range(0.0, 500.0)
+            .desc(format!("Commanded band force at exercise level {k}"))
+    }) as usize;
+    let torque_threshold = t.real_array("torque_threshold", N, |i| {
+        Decl::tunable()
+            .typ("Torque")
+            .range(0.0, 1000.0)
+            .desc(format!(
+                "Safety stop when |tau_device[{i}]| exceeds this torque (joint {i})"
+            ))
+    }) as usize;
+    let tau_device = t.real_array("tau_device", N, |i| {
+        Decl::input(0.0)
+            .typ("Torque")
+            .range(-1e5, 1e5)
+            .desc(format!("Device torque at joint {i}, from the leg"))
+    }) as usize;
+    let band_force_command = t.real(
+        "band_force_command",
+        Decl::output()
+            .typ("Force")
+            .desc("Commanded compression force of the elastic band (SEBS)"),
+    ) as usize;
+    let exercise_level = t.integer(
+        "exercise_level",
+        Decl::discrete_input()
+            .start(0)
+            .range(0.0, 3.0)
+            .desc("Exercise level: 0 off, 1..3 (0 also releases a latched safety stop)"),
+    ) as usize;
+    let stop_reason = t.integer(
+        "stop_reason",
+        Decl::discrete_output()
+            .desc("Why the safety stop latched: 0 none, 1 limit, 2 break, 3 torque"),
+    ) as usize;
+    let stop_joint = t.integer(
+        "stop_joint",
+        Decl::discrete_output().desc("Joint (1..8) that caused the safety stop, 0 if none"),
+    ) as usize;
+    let safety_enabled = t.boolean(
+        "safety_enabled",
+        Decl::tunable().desc("Enables the safety stop"),
+    ) as usize;
+    let stop_on_limit = t.boolean(
+        "stop_on_limit",
+        Decl::tunable().desc("Stop when a joint reports its range-of-motion limit"),
+    ) as usize;
+    let stop_on_break = t.boolean(
+        "stop_on_break",
+        Decl::tunable().desc("Stop when a joint reports broken"),
+    ) as usize;
+    let limit_active = t.boolean_array("limit_active", N, |i| {
+        Decl::discrete_input()
+            .start(false)
+            .desc(format!("Joint {i} is at its range-of-motion limit (from the leg)"))
+    }) as usize;
+    let broken = t.boolean_array("broken", N, |i| {
+        Decl::discrete_input()
+            .start(false)
+            .desc(format!("Joint {i} is broken (from the leg)"))
+    }) as usize;
+    let safety_stop = t.boolean(
+        "safety_stop",
+        Decl::discrete_output().desc("The safety stop is latched: the band force command is 0"),
+    ) as usize;
+    Vrs {
+        level_force,
+        torque_threshold,
+        tau_device,
+        band_force_command,
+        exercise_level,
+        stop_reason,
+        stop_joint,
+        safety_enabled,
+        stop_on_limit,
+        stop_on_break,
+        limit_active,
+        broken,
+        safety_stop,
+    }
+}
+
+/// The CCU's internal state: the latched safety stop.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegCcu {
+    vr: Vrs,
+    reason: StopReason,
+    joint: i32,
+}
+
+impl LegCcu {
+    /// Checks the inputs and latches the safety stop if needed; logs when it latches.
+    fn supervise(&mut self, v: &Values, ctx: &mut dyn Ctx) {
+        let r = &self.vr;
+        if v.integer[r.exercise_level] == 0 {
+            self.reason = StopReason::None;
+            self.joint = 0;
+            return;
+        }
+        if self.reason != StopReason::None || !v.boolean[r.safety_enabled] {
+            return;
+        }
+        for i in 0..N {
+            let (reason, what) = if v.boolean[r.stop_on_break] && v.boolean[r.broken + i] {
+                (StopReason::Break, "is broken".to_string())
+            } else if v.boolean[r.stop_on_limit] && v.boolean[r.limit_active + i] {
+                (StopReason::Limit, "is at its range-of-motion limit".to_string())
+            } else if v.real[r.tau_device + i].abs() > v.real[r.torque_threshold + i] {
+                (
+                    StopReason::Torque,
+                    format!(
+                        "device torque {:.3} N.m exceeds the threshold {:.3} N.m",
+                        v.real[r.tau_device + i],
+                        v.real[r.torque_threshold + i]
+                    ),
+                )
+            } else {
+                continue;
+            };
+            self.reason = reason;
+            self.joint = i as i32 + 1;
+            ctx.event(&format!(
+                "safety stop: joint {} {what}; band force command set to 0 until the exercise level is 0",
+                i + 1
+            ));
+            return;
+        }
+    }
+
+    fn outputs(&self, v: &mut Values) {
+        let r = &self.vr;
+        let level = v.integer[r.exercise_level];
+        let cmd = if self.reason != StopReason::None || !(1..=3).contains(&level) {
+            0.0
+        } else {
+            v.real[r.level_force + level as usize - 1]
+        };
+        v.real[r.band_force_command] = cmd;
+        v.integer[r.stop_reason] = self.reason as i32;
+        v.integer[r.stop_joint] = self.joint;
+        v.boolean[r.safety_stop] = self.reason != StopReason::None;
+    }
+}
+
+impl Model for LegCcu {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "LegCCU",
+        model_identifier: "LegCCU",
+        description: "Central control unit of the STAMAS leg device: exercise level to \
+            commanded elastic-band force, with a latched safety stop on joint limits, broken \
+            joints and device torques over a threshold",
+        version: env!("CARGO_PKG_VERSION"),
+        author: "stamas-fmu developers",
+        parameter_file: Some("leg_ccu.toml"),
+        start_time: 0.0,
+        stop_time: 10.0,
+        step_size: 0.001,
+        tolerance: 1e-6,
+    };
+    const PARAMETERS: &'static str = include_str!("../resources/leg_ccu.toml");
+    const EQUATIONS_HTML: &'static str = "<p>band_force_command = 0 if exercise_level = 0 or \
+        the safety stop is latched, otherwise level_force[exercise_level].</p>\
+        <p>The safety stop latches when safety_enabled and, for some joint i, \
+        (stop_on_break and broken[i]) or (stop_on_limit and limit_active[i]) or \
+        |tau_device[i]| &gt; torque_threshold[i]; it is released when exercise_level = 0. \
+        Outputs after a step are computed from the inputs held during the step.</p>";
+
+    fn declare(t: &mut Table) {
+        layout(t);
+    }
+
+    fn new(_v: &Values) -> Result<Self, String> {
+        let mut t = Table::new();
+        Ok(LegCcu {
+            vr: layout(&mut t),
+            reason: StopReason::None,
+            joint: 0,
+        })
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &mut dyn Ctx) -> Result<(), String> {
+        self.reason = StopReason::None;
+        self.joint = 0;
+        self.outputs(v);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        _t: f64,
+        _h: f64,
+        ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError> {
+        self.supervise(v, ctx);
+        self.outputs(v);
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.u64(self.reason as u64);
+        w.u64(self.joint as u64);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let code = r.u64()?;
+        let reason = i32::try_from(code)
+            .ok()
+            .and_then(StopReason::from_code)
+            .ok_or_else(|| format!("state corrupt: stop reason {code} (allowed 0..3)"))?;
+        let joint = r.u64()?;
+        if joint > N as u64 {
+            return Err(format!("state corrupt: stop joint {joint} (allowed 0..{N})"));
+        }
+        self.reason = reason;
+        self.joint = joint as i32;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::CollectCtx;
+
+    fn setup() -> (Table, Values, LegCcu, CollectCtx) {
+        let mut t = Table::new();
+        LegCcu::declare(&mut t);
+        let mut v = Values::from_table(&t);
+        fmi2::params::apply(&t, &mut v, LegCcu::PARAMETERS, "leg_ccu.toml").unwrap();
+        let mut m = LegCcu::new(&v).unwrap();
+        let mut ctx = CollectCtx::default();
+        m.initialize(&mut v, &mut ctx).unwrap();
+        (t, v, m, ctx)
+    }
+
+    #[test]
+    fn levels_map_to_the_parameter_forces() {
+        let (_t, mut v, mut m, mut ctx) = setup();
+        let r = m.vr;
+        for (level, f) in [(0, 0.0), (1, 40.0), (2, 50.0), (3, 60.0), (0, 0.0)] {
+            v.integer[r.exercise_level] = level;
+            m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+            assert_eq!(v.real[r.band_force_command], f, "level {level}");
+        }
+        v.real[r.level_force + 2] = 80.0;
+        v.integer[r.exercise_level] = 3;
+        m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+        assert_eq!(v.real[r.band_force_command], 80.0);
+        assert!(ctx.messages.is_empty());
+    }
+
+    #[test]
+    fn safety_stop_latches_names_the_joint_and_releases_at_level_zero() {
+        for case in 0..3 {
+            let (_t, mut v, mut m, mut ctx) = setup();
+            let r = m.vr;
+            v.integer[r.exercise_level] = 2;
+            m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+            assert_eq!(v.real[r.band_force_command], 50.0);
+            let (want, text) = match case {
+                0 => {
+                    v.boolean[r.limit_active + 3] = true;
+                    (StopReason::Limit, "joint 4 is at its range-of-motion limit")
+                }
+                1 => {
+                    v.boolean[r.broken + 3] = true;
+                    (StopReason::Break, "joint 4 is broken")
+                }
+                _ => {
+                    v.real[r.tau_device + 3] = -60.0;
+                    (StopReason::Torque, "joint 4 device torque -60.000 N.m exceeds")
+                }
+            };
+            m.do_step(&mut v, 0.001, 0.001, &mut ctx).unwrap();
+            assert_eq!(v.real[r.band_force_command], 0.0);
+            assert!(v.boolean[r.safety_stop]);
+            assert_eq!(v.integer[r.stop_reason], want as i32);
+            assert_eq!(v.integer[r.stop_joint], 4);
+            assert_eq!(ctx.messages.len(), 1);
+            assert!(ctx.messages[0].1.contains(text), "{:?}", ctx.messages);
+            // Latched: the cause going away does not release it ...
+            v.boolean[r.limit_active + 3] = false;
+            v.boolean[r.broken + 3] = false;
+            v.real[r.tau_device + 3] = 0.0;
+            m.do_step(&mut v, 0.002, 0.001, &mut ctx).unwrap();
+            assert_eq!(v.real[r.band_force_command], 0.0);
+            // ... level 0 does.
+            v.integer[r.exercise_level] = 0;
+            m.do_step(&mut v, 0.003, 0.001, &mut ctx).unwrap();
+            assert!(!v.boolean[r.safety_stop]);
+            v.integer[r.exercise_level] = 2;
+            m.do_step(&mut v, 0.004, 0.001, &mut ctx).unwrap();
+            assert_eq!(v.real[r.band_force_command], 50.0);
+            assert_eq!(ctx.messages.len(), 1);
+        }
+    }
+
+    #[test]
+    fn disabled_safety_never_stops() {
+        let (_t, mut v, mut m, mut ctx) = setup();
+        let r = m.vr;
+        v.boolean[r.safety_enabled] = false;
+        v.integer[r.exercise_level] = 1;
+        v.boolean[r.broken] = true;
+        v.real[r.tau_device] = 1e4;
+        m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+        assert_eq!(v.real[r.band_force_command], 40.0);
+        assert!(ctx.messages.is_empty());
+    }
+
+    #[test]
+    fn state_round_trips_and_corrupt_state_is_refused() {
+        let (_t, mut v, mut m, mut ctx) = setup();
+        let r = m.vr;
+        v.integer[r.exercise_level] = 1;
+        v.boolean[r.broken + 7] = true;
+        m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+        let mut w = StateWriter::default();
+        m.save(&mut w);
+        let mut fresh = LegCcu::new(&v).unwrap();
+        fresh.load(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!(fresh, m);
+        let mut bad = w.buf.clone();
+        bad[0] = 9;
+        let e = fresh.load(&mut StateReader::new(&bad)).unwrap_err();
+        assert!(e.contains("stop reason 9"), "{e}");
+        assert!(fresh.load(&mut StateReader::new(&w.buf[..5])).is_err());
+        assert_eq!(fresh, m);
+    }
+}
