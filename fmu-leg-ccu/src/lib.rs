@@ -153,9 +153,9 @@ pub fn layout(t: &mut Table) -> Vrs {
         Decl::tunable().desc("Stop when a joint reports broken"),
     ) as usize;
     let limit_active = t.boolean_array("limit_active", N, |i| {
-        Decl::discrete_input()
-            .start(false)
-            .desc(format!("Joint {i} is at its range-of-motion limit (from the leg)"))
+        Decl::discrete_input().start(false).desc(format!(
+            "Joint {i} is at its range-of-motion limit (from the leg)"
+        ))
     }) as usize;
     let broken = t.boolean_array("broken", N, |i| {
         Decl::discrete_input()
@@ -207,7 +207,10 @@ impl LegCcu {
             let (reason, what) = if v.boolean[r.stop_on_break] && v.boolean[r.broken + i] {
                 (StopReason::Break, "is broken".to_string())
             } else if v.boolean[r.stop_on_limit] && v.boolean[r.limit_active + i] {
-                (StopReason::Limit, "is at its range-of-motion limit".to_string())
+                (
+                    StopReason::Limit,
+                    "is at its range-of-motion limit".to_string(),
+                )
             } else if v.real[r.tau_device + i].abs() > v.real[r.torque_threshold + i] {
                 (
                     StopReason::Torque,
@@ -313,7 +316,9 @@ impl Model for LegCcu {
             .ok_or_else(|| format!("state corrupt: stop reason {code} (allowed 0..3)"))?;
         let joint = r.u64()?;
         if joint > N as u64 {
-            return Err(format!("state corrupt: stop joint {joint} (allowed 0..{N})"));
+            return Err(format!(
+                "state corrupt: stop joint {joint} (allowed 0..{N})"
+            ));
         }
         self.reason = reason;
         self.joint = joint as i32;
@@ -372,7 +377,10 @@ mod tests {
                 }
                 _ => {
                     v.real[r.tau_device + 3] = -60.0;
-                    (StopReason::Torque, "joint 4 device torque -60.000 N.m exceeds")
+                    (
+                        StopReason::Torque,
+                        "joint 4 device torque -60.000 N.m exceeds",
+                    )
                 }
             };
             m.do_step(&mut v, 0.001, 0.001, &mut ctx).unwrap();

@@ -1,0 +1,551 @@
+//! `Astronaut.fmu`: the astronaut's intent for the STAMAS leg.
+//!
+//! Two modes (parameter `mode`):
+//!
+//! 1. **Walking.** A gait pattern for hip flexion, knee flexion and ankle dorsiflexion, each a
+//!    Fourier series fitted to Winter's gait data (coefficients in the parameter file),
+//!    ```text
+//!    theta(phi) = a0 + sum_k [a_k cos(2 pi k phi) + b_k sin(2 pi k phi)],  phi = t / period
+//!    ```
+//!    mapped onto leg joints with a sign (`hip_joint`, `hip_sign`, ...), blended in from
+//!    `hold_pose` over `ramp_time` with `s(t) = 3 x^2 - 2 x^3`, `x = min(t / ramp_time, 1)`:
+//!    ```text
+//!    q_ref = hold + s(t) (sign theta(t) - hold),  qd_ref = s'(t) (sign theta - hold) + s sign theta'
+//!    ```
+//!    Joints the gait does not drive track `hold_pose`. The human torque is PD control,
+//!    saturated: `tau_human = clamp(kp (q_ref - q) + kd (qd_ref - qd), -tau_max, tau_max)`.
+//! 2. **Constant torques**: `tau_human = tau_constant` (tunable).
+//!
+//! Outputs after `doStep(t, h)` use the reference at `t + h` and the leg's `q`, `qd` held
+//! during the step (the one-step delay of the co-simulation).
+//!
+//! ```
+//! use fmi2::{CollectCtx, Model, Table, Values};
+//! use astronaut::Astronaut;
+//! let mut t = Table::new();
+//! Astronaut::declare(&mut t);
+//! let mut v = Values::from_table(&t);
+//! fmi2::params::apply(&t, &mut v, Astronaut::PARAMETERS, "astronaut.toml").unwrap();
+//! let mut a = Astronaut::new(&v).unwrap();
+//! a.initialize(&mut v, &mut CollectCtx::default()).unwrap();
+//! // Gait reference of the knee after the ramp, at heel strike (phi = 0): 21.78 - 7.51 - 13.16
+//! // + 0.11 - 1.07 = 0.15 deg of flexion, i.e. q[4] = -0.15 deg.
+//! let q_ref = astronaut::reference(&v, a.vrs(), 10.0 * 0.987);
+//! assert!((q_ref.0[3].to_degrees() + 0.15).abs() < 1e-9);
+//! ```
+#![deny(missing_docs)]
+#![deny(unsafe_code)]
+
+use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
+use std::f64::consts::PI;
+
+/// Number of leg joints.
+pub const N: usize = 8;
+/// Number of Fourier coefficients of the hip and knee series.
+pub const HIP_KNEE_TERMS: usize = 9;
+/// Number of Fourier coefficients of the ankle series.
+pub const ANKLE_TERMS: usize = 13;
+
+/// Value references (bases of arrays) of every variable.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Vrs {
+    /// `period` (Real).
+    pub period: usize,
+    /// `hip_flexion_fourier[1..9]`.
+    pub hip_fourier: usize,
+    /// `knee_flexion_fourier[1..9]`.
+    pub knee_fourier: usize,
+    /// `ankle_dorsiflexion_fourier[1..13]`.
+    pub ankle_fourier: usize,
+    /// `hip_sign`, `knee_sign`, `ankle_sign` (consecutive).
+    pub signs: usize,
+    /// `ramp_time`.
+    pub ramp_time: usize,
+    /// `hold_pose[1..8]`.
+    pub hold_pose: usize,
+    /// `kp[1..8]`.
+    pub kp: usize,
+    /// `kd[1..8]`.
+    pub kd: usize,
+    /// `tau_max[1..8]`.
+    pub tau_max: usize,
+    /// `tau_constant[1..8]`.
+    pub tau_constant: usize,
+    /// `q[1..8]` input.
+    pub q: usize,
+    /// `qd[1..8]` input.
+    pub qd: usize,
+    /// `tau_human[1..8]` output.
+    pub tau_human: usize,
+    /// `q_ref[1..8]` output.
+    pub q_ref: usize,
+    /// `qd_ref[1..8]` output.
+    pub qd_ref: usize,
+    /// `mode` (Integer).
+    pub mode: usize,
+    /// `hip_joint`, `knee_joint`, `ankle_joint` (Integer, consecutive).
+    pub joints: usize,
+}
+
+/// Declares every variable and returns their value references.
+pub fn layout(t: &mut Table) -> Vrs {
+    let period = t.real(
+        "period",
+        Decl::tunable()
+            .typ("Time")
+            .range(0.1, 100.0)
+            .desc("Gait period"),
+    ) as usize;
+    let fourier_decl = |what: &'static str| {
+        move |k: usize| {
+            Decl::parameter().range(-180.0, 180.0).desc(format!(
+                "Fourier coefficient {k} (deg) of the {what}, order a0, a1, b1, a2, b2, ..."
+            ))
+        }
+    };
+    let hip_fourier = t.real_array(
+        "hip_flexion_fourier",
+        HIP_KNEE_TERMS,
+        fourier_decl("hip flexion gait angle"),
+    ) as usize;
+    let knee_fourier = t.real_array(
+        "knee_flexion_fourier",
+        HIP_KNEE_TERMS,
+        fourier_decl("knee flexion gait angle"),
+    ) as usize;
+    let ankle_fourier = t.real_array(
+        "ankle_dorsiflexion_fourier",
+        ANKLE_TERMS,
+        fourier_decl("ankle dorsiflexion gait angle"),
+    ) as usize;
+    let signs = t.real(
+        "hip_sign",
+        Decl::parameter()
+            .range(-1.0, 1.0)
+            .desc("Sign from gait-lab hip flexion to the leg joint angle (+1 or -1)"),
+    ) as usize;
+    t.real(
+        "knee_sign",
+        Decl::parameter()
+            .range(-1.0, 1.0)
+            .desc("Sign from gait-lab knee flexion to the leg joint angle (+1 or -1)"),
+    );
+    t.real(
+        "ankle_sign",
+        Decl::parameter()
+            .range(-1.0, 1.0)
+            .desc("Sign from gait-lab ankle dorsiflexion to the leg joint angle (+1 or -1)"),
+    );
+    let ramp_time = t.real(
+        "ramp_time",
+        Decl::parameter()
+            .typ("Time")
+            .range(0.0, 1000.0)
+            .desc("Time over which the reference blends from hold_pose into the gait"),
+    ) as usize;
+    let hold_pose = t.real_array("hold_pose", N, |i| {
+        Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+            "Angle held by joint {i} when the gait does not drive it"
+        ))
+    }) as usize;
+    let kp = t.real_array("kp", N, |i| {
+        Decl::tunable()
+            .typ("RotationalStiffness")
+            .range(0.0, 1e5)
+            .desc(format!(
+                "Proportional gain of the human's PD control of joint {i}"
+            ))
+    }) as usize;
+    let kd = t.real_array("kd", N, |i| {
+        Decl::tunable()
+            .typ("RotationalDamping")
+            .range(0.0, 1e4)
+            .desc(format!(
+                "Derivative gain of the human's PD control of joint {i}"
+            ))
+    }) as usize;
+    let tau_max = t.real_array("tau_max", N, |i| {
+        Decl::tunable()
+            .typ("Torque")
+            .range(0.0, 1e4)
+            .desc(format!("Saturation of the human's PD torque at joint {i}"))
+    }) as usize;
+    let tau_constant = t.real_array("tau_constant", N, |i| {
+        Decl::tunable()
+            .typ("Torque")
+            .range(-1e4, 1e4)
+            .desc(format!("Human torque at joint {i} in constant-torque mode"))
+    }) as usize;
+    let q = t.real_array("q", N, |i| {
+        Decl::input(0.0)
+            .typ("Angle")
+            .range(-2.0 * PI, 2.0 * PI)
+            .desc(format!("Leg joint angle {i} (from the leg)"))
+    }) as usize;
+    let qd = t.real_array("qd", N, |i| {
+        Decl::input(0.0)
+            .typ("AngularVelocity")
+            .range(-1e4, 1e4)
+            .desc(format!("Leg joint velocity {i} (from the leg)"))
+    }) as usize;
+    let tau_human = t.real_array("tau_human", N, |i| {
+        Decl::output()
+            .typ("Torque")
+            .desc(format!("Human joint torque at joint {i} (to the leg)"))
+    }) as usize;
+    let q_ref = t.real_array("q_ref", N, |i| {
+        Decl::output()
+            .typ("Angle")
+            .desc(format!("Reference angle of joint {i} (walking mode)"))
+    }) as usize;
+    let qd_ref = t.real_array("qd_ref", N, |i| {
+        Decl::output()
+            .typ("AngularVelocity")
+            .desc(format!("Reference velocity of joint {i} (walking mode)"))
+    }) as usize;
+    let mode = t.integer(
+        "mode",
+        Decl::tunable()
+            .range(1.0, 2.0)
+            .desc("1 walking (PD tracking of the gait), 2 constant joint torques"),
+    ) as usize;
+    let joints = t.integer(
+        "hip_joint",
+        Decl::parameter()
+            .range(1.0, N as f64)
+            .desc("Leg joint (1..8) driven by the hip flexion gait angle"),
+    ) as usize;
+    t.integer(
+        "knee_joint",
+        Decl::parameter()
+            .range(1.0, N as f64)
+            .desc("Leg joint (1..8) driven by the knee flexion gait angle"),
+    );
+    t.integer(
+        "ankle_joint",
+        Decl::parameter()
+            .range(1.0, N as f64)
+            .desc("Leg joint (1..8) driven by the ankle dorsiflexion gait angle"),
+    );
+    Vrs {
+        period,
+        hip_fourier,
+        knee_fourier,
+        ankle_fourier,
+        signs,
+        ramp_time,
+        hold_pose,
+        kp,
+        kd,
+        tau_max,
+        tau_constant,
+        q,
+        qd,
+        tau_human,
+        q_ref,
+        qd_ref,
+        mode,
+        joints,
+    }
+}
+
+/// Value and time derivative (per second, for `phi = t / period`) of a Fourier series in
+/// degrees, returned in radians and rad/s.
+///
+/// ```
+/// // theta = 1 + 2 cos(2 pi phi): at phi = 0 -> 3 deg, slope 0.
+/// let (x, xd) = astronaut::fourier(&[1.0, 2.0, 0.0], 0.0, 1.0);
+/// assert!((x - 3f64.to_radians()).abs() < 1e-15 && xd.abs() < 1e-15);
+/// ```
+pub fn fourier(c: &[f64], t: f64, period: f64) -> (f64, f64) {
+    let w = 2.0 * PI / period;
+    let mut x = c.first().copied().unwrap_or(0.0);
+    let mut xd = 0.0;
+    for (k, ab) in c[1.min(c.len())..].chunks(2).enumerate() {
+        let kw = (k + 1) as f64 * w;
+        let (s, co) = (kw * t).sin_cos();
+        let a = ab[0];
+        let b = ab.get(1).copied().unwrap_or(0.0);
+        x += a * co + b * s;
+        xd += kw * (-a * s + b * co);
+    }
+    (x.to_radians(), xd.to_radians())
+}
+
+/// Walking reference `(q_ref, qd_ref)` of all joints at time `t` (see the crate docs).
+pub fn reference(v: &Values, r: &Vrs, t: f64) -> ([f64; N], [f64; N]) {
+    let re = &v.real;
+    let mut q = [0.0; N];
+    let mut qd = [0.0; N];
+    q.copy_from_slice(&re[r.hold_pose..r.hold_pose + N]);
+    let ramp = re[r.ramp_time];
+    let (s, sd) = if ramp <= 0.0 || t >= ramp {
+        (1.0, 0.0)
+    } else {
+        let x = (t / ramp).max(0.0);
+        (
+            3.0 * x * x - 2.0 * x * x * x,
+            (6.0 * x - 6.0 * x * x) / ramp,
+        )
+    };
+    let period = re[r.period];
+    let series: [(usize, usize); 3] = [
+        (r.hip_fourier, HIP_KNEE_TERMS),
+        (r.knee_fourier, HIP_KNEE_TERMS),
+        (r.ankle_fourier, ANKLE_TERMS),
+    ];
+    for (k, (base, n)) in series.into_iter().enumerate() {
+        let j = (v.integer[r.joints + k] - 1) as usize;
+        let sign = re[r.signs + k];
+        let (g, gd) = fourier(&re[base..base + n], t, period);
+        let hold = q[j];
+        q[j] = hold + s * (sign * g - hold);
+        qd[j] = sd * (sign * g - hold) + s * sign * gd;
+    }
+    (q, qd)
+}
+
+/// The astronaut (no continuous state; it remembers the time of its outputs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Astronaut {
+    vr: Vrs,
+    time: f64,
+}
+
+impl Astronaut {
+    /// The value references.
+    pub fn vrs(&self) -> &Vrs {
+        &self.vr
+    }
+
+    fn check(&self, v: &Values) -> Result<(), String> {
+        let j = &v.integer[self.vr.joints..self.vr.joints + 3];
+        if j[0] == j[1] || j[0] == j[2] || j[1] == j[2] {
+            return Err(format!(
+                "hip_joint, knee_joint, ankle_joint must be three different joints, got {}, {}, {}",
+                j[0], j[1], j[2]
+            ));
+        }
+        for (k, name) in ["hip_sign", "knee_sign", "ankle_sign"].iter().enumerate() {
+            let s = v.real[self.vr.signs + k];
+            if s != 1.0 && s != -1.0 {
+                return Err(format!("{name} must be +1 or -1, got {s}"));
+            }
+        }
+        Ok(())
+    }
+
+    fn outputs(&self, v: &mut Values, t: f64) {
+        let r = self.vr;
+        let (q_ref, qd_ref) = reference(v, &r, t);
+        for i in 0..N {
+            v.real[r.q_ref + i] = q_ref[i];
+            v.real[r.qd_ref + i] = qd_ref[i];
+            let tau = if v.integer[r.mode] == 2 {
+                v.real[r.tau_constant + i]
+            } else {
+                let pd = v.real[r.kp + i] * (q_ref[i] - v.real[r.q + i])
+                    + v.real[r.kd + i] * (qd_ref[i] - v.real[r.qd + i]);
+                let m = v.real[r.tau_max + i];
+                pd.clamp(-m, m)
+            };
+            v.real[r.tau_human + i] = tau;
+        }
+    }
+}
+
+impl Model for Astronaut {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "Astronaut",
+        model_identifier: "Astronaut",
+        description: "The astronaut's intent for the STAMAS leg: a walking pattern (Fourier fit \
+            to Winter's gait data) tracked by PD control, or constant joint torques",
+        version: env!("CARGO_PKG_VERSION"),
+        author: "stamas-fmu developers",
+        parameter_file: Some("astronaut.toml"),
+        start_time: 0.0,
+        stop_time: 10.0,
+        step_size: 0.001,
+        tolerance: 1e-6,
+    };
+    const PARAMETERS: &'static str = include_str!("../resources/astronaut.toml");
+    const EQUATIONS_HTML: &'static str = "<p>Walking (mode 1): theta(phi) = a0 + sum_k [a_k \
+        cos(2 pi k phi) + b_k sin(2 pi k phi)], phi = t / period, for hip flexion, knee flexion \
+        and ankle dorsiflexion (degrees); q_ref = hold + s(t) (sign theta - hold) with \
+        s = 3x<sup>2</sup> - 2x<sup>3</sup>, x = min(t / ramp_time, 1); joints the gait does not \
+        drive track hold_pose; tau_human = clamp(kp (q_ref - q) + kd (qd_ref - qd), -tau_max, \
+        tau_max).</p><p>Constant torques (mode 2): tau_human = tau_constant.</p><p>Outputs after \
+        doStep(t, h) use the reference at t + h and the inputs held during the step.</p>";
+
+    fn declare(t: &mut Table) {
+        layout(t);
+    }
+
+    fn new(v: &Values) -> Result<Self, String> {
+        let mut t = Table::new();
+        let a = Astronaut {
+            vr: layout(&mut t),
+            time: 0.0,
+        };
+        a.check(v)?;
+        Ok(a)
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &mut dyn Ctx) -> Result<(), String> {
+        self.check(v)?;
+        self.time = 0.0;
+        self.outputs(v, 0.0);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        _ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError> {
+        self.time = t + h;
+        self.outputs(v, self.time);
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.f64(self.time);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let t = r.f64()?;
+        if !t.is_finite() {
+            return Err(format!("state corrupt: time {t} is not finite"));
+        }
+        self.time = t;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::CollectCtx;
+
+    fn setup() -> (Table, Values, Astronaut) {
+        let mut t = Table::new();
+        Astronaut::declare(&mut t);
+        let mut v = Values::from_table(&t);
+        fmi2::params::apply(&t, &mut v, Astronaut::PARAMETERS, "astronaut.toml").unwrap();
+        let mut a = Astronaut::new(&v).unwrap();
+        a.initialize(&mut v, &mut CollectCtx::default()).unwrap();
+        (t, v, a)
+    }
+
+    #[test]
+    fn gait_has_the_fitted_range_of_motion() {
+        // Winter's normal gait: knee flexion about 0..65 deg, hip about -15..+25 deg.
+        let (_t, v, a) = setup();
+        let r = a.vr;
+        let (mut kmin, mut kmax, mut hmin, mut hmax) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for k in 0..1000 {
+            let t = 2.0 + k as f64 * 0.987 / 1000.0;
+            let (q, _) = reference(&v, &r, t);
+            let knee = -q[3].to_degrees();
+            let hip = q[2].to_degrees();
+            kmin = kmin.min(knee);
+            kmax = kmax.max(knee);
+            hmin = hmin.min(hip);
+            hmax = hmax.max(hip);
+        }
+        assert!(
+            (-5.0..5.0).contains(&kmin) && (55.0..75.0).contains(&kmax),
+            "{kmin} {kmax}"
+        );
+        assert!(
+            (-20.0..-5.0).contains(&hmin) && (15.0..35.0).contains(&hmax),
+            "{hmin} {hmax}"
+        );
+    }
+
+    #[test]
+    fn reference_velocity_is_the_derivative_of_the_reference() {
+        let (_t, v, a) = setup();
+        let r = a.vr;
+        for t in [0.1, 0.5, 0.99, 1.7, 3.3] {
+            let e = 1e-6;
+            let (qp, _) = reference(&v, &r, t + e);
+            let (qm, _) = reference(&v, &r, t - e);
+            let (_, qd) = reference(&v, &r, t);
+            for i in 0..N {
+                let fd = (qp[i] - qm[i]) / (2.0 * e);
+                assert!(
+                    (fd - qd[i]).abs() < 1e-6 * (1.0 + qd[i].abs()),
+                    "t {t} joint {i}"
+                );
+            }
+        }
+        // Before any ramp: the hold pose, at rest.
+        let (q0, qd0) = reference(&v, &r, 0.0);
+        assert_eq!(q0[6], -18f64.to_radians());
+        assert!(q0.iter().zip(&v.real[r.hold_pose..]).all(|(a, b)| a == b));
+        assert!(qd0.iter().all(|x| *x == 0.0));
+    }
+
+    #[test]
+    fn pd_torque_pushes_toward_the_reference_and_saturates() {
+        let (_t, mut v, mut a) = setup();
+        let r = a.vr;
+        let mut ctx = CollectCtx::default();
+        a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
+        let (q_ref, _) = reference(&v, &r, 5.001);
+        assert_eq!(v.real[r.q_ref..r.q_ref + N], q_ref);
+        // knee lagging behind its reference by 0.01 rad -> restoring torque kp * 0.01.
+        v.real[r.q + 3] = q_ref[3] - 0.01;
+        v.real[r.qd + 3] = v.real[r.qd_ref + 3];
+        a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
+        assert!((v.real[r.tau_human + 3] - 300.0 * 0.01).abs() < 1e-9);
+        v.real[r.q + 3] = q_ref[3] - 10.0;
+        a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
+        assert_eq!(v.real[r.tau_human + 3], 100.0);
+    }
+
+    #[test]
+    fn constant_mode_outputs_the_constant_torques() {
+        let (_t, mut v, mut a) = setup();
+        let r = a.vr;
+        v.integer[r.mode] = 2;
+        v.real[r.q + 2] = 1.0;
+        a.do_step(&mut v, 0.0, 0.01, &mut CollectCtx::default())
+            .unwrap();
+        assert_eq!(
+            v.real[r.tau_human..r.tau_human + N],
+            [0., 0., 50., 0., 0., 0., 0., 0.]
+        );
+    }
+
+    #[test]
+    fn bad_joint_mapping_and_signs_are_refused_by_name() {
+        let (_t, mut v, _a) = setup();
+        let r = Astronaut::new(&v).unwrap().vr;
+        v.integer[r.joints + 1] = 3;
+        let e = Astronaut::new(&v).unwrap_err();
+        assert!(e.contains("hip_joint, knee_joint, ankle_joint"), "{e}");
+        v.integer[r.joints + 1] = 4;
+        v.real[r.signs + 2] = 0.5;
+        let e = Astronaut::new(&v).unwrap_err();
+        assert!(e.contains("ankle_sign must be +1 or -1, got 0.5"), "{e}");
+    }
+
+    #[test]
+    fn state_round_trips() {
+        let (_t, mut v, mut a) = setup();
+        a.do_step(&mut v, 1.0, 0.25, &mut CollectCtx::default())
+            .unwrap();
+        let mut w = StateWriter::default();
+        a.save(&mut w);
+        let mut b = Astronaut::new(&v).unwrap();
+        b.load(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!(a, b);
+        let nan = f64::NAN.to_bits().to_le_bytes();
+        assert!(b.load(&mut StateReader::new(&nan)).is_err());
+        assert_eq!(a, b);
+    }
+}
