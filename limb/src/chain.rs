@@ -445,7 +445,8 @@ impl<const N: usize> Chain<N> {
             let com = post_r * li.com + post_p;
             let ic = post_r * li.inertia * post_r.transpose();
             let m = li.mass;
-            let inertia_o = ic + m * (Matrix3::identity() * com.norm_squared() - com * com.transpose());
+            let inertia_o =
+                ic + m * (Matrix3::identity() * com.norm_squared() - com * com.transpose());
             let inertia_o = 0.5 * (inertia_o + inertia_o.transpose());
             bodies[i] = Body {
                 parent,
@@ -496,9 +497,13 @@ impl<const N: usize> Chain<N> {
 
     /// Parent of joint `i`: `Some(None)` for the base, `None` when `i` is out of range.
     pub fn parent(&self, i: usize) -> Option<Option<usize>> {
-        self.bodies
-            .get(i)
-            .map(|b| if b.parent == NO_PARENT { None } else { Some(b.parent) })
+        self.bodies.get(i).map(|b| {
+            if b.parent == NO_PARENT {
+                None
+            } else {
+                Some(b.parent)
+            }
+        })
     }
 
     /// Limits of joint `i`.
@@ -600,7 +605,12 @@ fn validate(i: usize, s: &JointSpec) -> Result<(), ChainError> {
     let asym = (li.inertia - li.inertia.transpose()).amax();
     let scale = li.inertia.amax().max(f64::MIN_POSITIVE);
     if asym > 1e-12 * scale {
-        return Err(err(i, s, "inertia", ChainErrorKind::InertiaNotSymmetric(asym)));
+        return Err(err(
+            i,
+            s,
+            "inertia",
+            ChainErrorKind::InertiaNotSymmetric(asym),
+        ));
     }
     let eig = li.inertia.symmetric_eigenvalues();
     let mut p = [eig[0], eig[1], eig[2]];

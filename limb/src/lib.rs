@@ -44,7 +44,6 @@
 pub mod actuators;
 pub mod chain;
 pub mod dynamics;
-pub mod hand;
 pub mod integrators;
 pub mod joint_models;
 pub mod kinematics;
@@ -63,11 +62,11 @@ pub use integrators::{
     rk4_step, Dopri5, Dopri5Options, Dopri5Outcome, EventHit, IntegrateError, OdeSystem, MAX_EVENTS,
 };
 pub use joint_models::{
-    damping_from_ratio, wall_damping_critical, wall_damping_discrete, JointWall, SpringDamper,
-    WallOutput,
+    damping_from_ratio, wall_damping_critical, wall_damping_discrete, JointWall, ParamError,
+    SpringDamper, WallOutput,
 };
 pub use kinematics::{
     forward_kinematics, link_jacobian, point_force_to_joint_torques, point_jacobian,
-    point_jacobian_into, point_velocity, wrench_to_joint_torques, Pose,
+    point_jacobian_into, point_position, point_velocity, wrench_to_joint_torques, Pose,
 };
 pub use workspace::Workspace;

@@ -102,4 +102,16 @@ impl<const N: usize> Workspace<N> {
     pub fn mass_matrix(&self) -> &SMatrix<f64, N, N> {
         &self.mass_matrix
     }
+
+    /// Rotation of link frame `i` in the base frame (columns = link axes), after
+    /// [`crate::forward_kinematics`].
+    pub fn link_rotation(&self, i: usize) -> Option<Matrix3<f64>> {
+        (i < N).then(|| self.link_rot[i])
+    }
+
+    /// Base coordinates of a point given in link frame `i` (`R_i p + o_i`), after
+    /// [`crate::forward_kinematics`]; `None` if `i >= N`.
+    pub fn point_position(&self, i: usize, point_in_link: &Vector3<f64>) -> Option<Vector3<f64>> {
+        (i < N).then(|| self.link_rot[i] * point_in_link + self.link_pos[i])
+    }
 }

@@ -1,0 +1,381 @@
+//! Rigid-body dynamics of a chain: the equation of motion (1) of the paper,
+//!
+//! ```text
+//! tau + tau_ext = M(q) qdd + C(q, qd) qd + g(q)
+//! ```
+//!
+//! * [`rnea`]: recursive Newton–Euler inverse dynamics `tau = M qdd + C qd + g` (Craig ch. 6;
+//!   Luh, Walker, Paul 1980), outward pass in joint frames
+//!   `w_i = R^T w_p + qd_i z`, `dw_i = R^T dw_p + qdd_i z + (R^T w_p) x qd_i z`,
+//!   `a_i = R^T (a_p + dw_p x p_i + w_p x (w_p x p_i))` with `a_base = -gravity`,
+//!   `f_i = m_i a_i + dw_i x h_i + w_i x (w_i x h_i)`,
+//!   `n_i = I_i dw_i + w_i x I_i w_i + h_i x a_i` (`h = m c`, `I` about the joint origin),
+//!   inward pass `tau_i = n_i . z`, `f_p += R f_i`, `n_p += R n_i + p_i x R f_i`;
+//! * [`crba`]: composite rigid body algorithm for `M(q)` (Walker & Orin 1982; Featherstone,
+//!   *Rigid Body Dynamics Algorithms*, 2008, ch. 6);
+//! * [`forward_dynamics`]: `qdd = M^-1 (tau - C qd - g)` by CRBA and a Cholesky factorisation;
+//! * [`coriolis_matrix`]: a `C(q, qd)` with `C qd` the velocity-product torques and
+//!   `Mdot - 2 C` skew-symmetric:
+//!   `C = sum_k J_k^T (I_k Jdot_k + v_k x* I_k J_k)` in spatial (Plücker) base coordinates,
+//!   with `J_k` the spatial Jacobian of body `k`, `Jdot_k` columns `v_j x S_j`;
+//! * [`kinetic_energy`] `T = 1/2 qd^T M qd`, summed link by link as
+//!   `1/2 m v.v + v.(w x h) + 1/2 w.I w`, and [`potential_energy`] `V = -sum m_i g . c_i`.
+//!
+//! `gravity` is the gravitational acceleration in base coordinates (e.g. `(0, 0, -9.81)`
+//! m/s², zero in microgravity). All functions are allocation-free.
+use crate::chain::{skew, Chain, NO_PARENT};
+use crate::kinematics::{forward_kinematics, rot_mul_z};
+use crate::workspace::Workspace;
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+
+#[inline(always)]
+fn z_cross(s: f64, v: &Vector3<f64>) -> Vector3<f64> {
+    // (0, 0, s) x v
+    Vector3::new(-s * v.y, s * v.x, 0.0)
+}
+
+/// Inverse dynamics by the recursive Newton–Euler algorithm:
+/// `tau = M(q) qdd + C(q, qd) qd + g(q)` for the given `gravity` (base coordinates).
+///
+/// ```
+/// use limb::{leg, rnea, Workspace};
+/// use nalgebra::{SVector, Vector3};
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let z = SVector::<f64, 8>::zeros();
+/// // In microgravity a leg at rest needs no torque:
+/// assert_eq!(rnea(&chain, &mut ws, &z, &z, &z, &Vector3::zeros()).norm(), 0.0);
+/// ```
+pub fn rnea<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    qdd: &SVector<f64, N>,
+    gravity: &Vector3<f64>,
+) -> SVector<f64, N> {
+    let a0 = -gravity;
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        let r = rot_mul_z(&b.rot_tree, q[i] + b.offset);
+        ws.rot_rel[i] = r;
+        let p = b.pos_tree;
+        let (wp, dwp, ap) = if b.parent == NO_PARENT {
+            (Vector3::zeros(), Vector3::zeros(), a0)
+        } else {
+            let k = b.parent;
+            (ws.omega[k], ws.domega[k], ws.dvel[k])
+        };
+        let rt = r.transpose();
+        let wr = rt * wp;
+        let w = Vector3::new(wr.x, wr.y, wr.z + qd[i]);
+        let dw = rt * dwp + Vector3::new(0.0, 0.0, qdd[i]) - z_cross(qd[i], &wr);
+        let a = rt * (ap + dwp.cross(&p) + wp.cross(&wp.cross(&p)));
+        let h = b.h;
+        let f = b.mass * a + dw.cross(&h) + w.cross(&w.cross(&h));
+        let n = b.inertia_o * dw + w.cross(&(b.inertia_o * w)) + h.cross(&a);
+        ws.omega[i] = w;
+        ws.domega[i] = dw;
+        ws.dvel[i] = a;
+        ws.f_lin[i] = f;
+        ws.f_ang[i] = n;
+    }
+    let mut tau = SVector::<f64, N>::zeros();
+    for i in (0..N).rev() {
+        let n = ws.f_ang[i];
+        tau[i] = n.z;
+        let k = chain.bodies[i].parent;
+        if k != NO_PARENT {
+            let r = ws.rot_rel[i];
+            let fr = r * ws.f_lin[i];
+            let nr = r * n + chain.bodies[i].pos_tree.cross(&fr);
+            ws.f_lin[k] += fr;
+            ws.f_ang[k] += nr;
+        }
+    }
+    tau
+}
+
+/// Velocity-product and gravity torques `C(q, qd) qd + g(q)` (RNEA with `qdd = 0`).
+pub fn nonlinear_effects<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    gravity: &Vector3<f64>,
+) -> SVector<f64, N> {
+    rnea(chain, ws, q, qd, &SVector::zeros(), gravity)
+}
+
+/// Gravity torques `g(q)` (RNEA with `qd = qdd = 0`).
+pub fn gravity_torques<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    gravity: &Vector3<f64>,
+) -> SVector<f64, N> {
+    let z = SVector::zeros();
+    rnea(chain, ws, q, &z, &z, gravity)
+}
+
+/// Joint-space mass matrix `M(q)` by the composite rigid body algorithm; also stored in the
+/// workspace ([`Workspace::mass_matrix`]).
+///
+/// Composite inertias `(m, h, I)` (mass, first moment, inertia about the joint origin) are
+/// accumulated inward; moving a composite from frame `i` to its parent by `(R, p)` gives
+/// `h' = R h + m p`, `I' = R I R^T + m(|p|² 1 - p p^T) + 2 (Rh . p) 1 - Rh p^T - p (Rh)^T`.
+/// Then `M_ii = z . I_i z` and the spatial force `(I_i z, z x h_i)` carried inward to each
+/// ancestor `j` gives `M_ij = M_ji`.
+///
+/// ```
+/// use limb::{leg, crba, Workspace};
+/// use nalgebra::SVector;
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let m = crba(&chain, &mut ws, &SVector::zeros());
+/// assert!(m.cholesky().is_some()); // positive-definite
+/// ```
+pub fn crba<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+) -> SMatrix<f64, N, N> {
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        ws.rot_rel[i] = rot_mul_z(&b.rot_tree, q[i] + b.offset);
+        ws.ic_m[i] = b.mass;
+        ws.ic_h[i] = b.h;
+        ws.ic_i[i] = b.inertia_o;
+    }
+    for i in (0..N).rev() {
+        let k = chain.bodies[i].parent;
+        if k != NO_PARENT {
+            let r = ws.rot_rel[i];
+            let p = chain.bodies[i].pos_tree;
+            let m = ws.ic_m[i];
+            let hr = r * ws.ic_h[i];
+            let ir = r * ws.ic_i[i] * r.transpose();
+            let hp = hr.dot(&p);
+            let pp = p.norm_squared();
+            let outer = m * (p * p.transpose()) + hr * p.transpose() + p * hr.transpose();
+            let ip = ir + Matrix3::from_diagonal_element(m * pp + 2.0 * hp) - outer;
+            ws.ic_m[k] += m;
+            ws.ic_h[k] += hr + m * p;
+            ws.ic_i[k] += ip;
+        }
+    }
+    let mm = &mut ws.mass_matrix;
+    // Entries of joints on different branches stay zero.
+    mm.fill(0.0);
+    for i in 0..N {
+        let mut n = ws.ic_i[i].column(2).into_owned();
+        let h = ws.ic_h[i];
+        let mut f = Vector3::new(-h.y, h.x, 0.0);
+        mm[(i, i)] = n.z;
+        let mut j = i;
+        loop {
+            let k = chain.bodies[j].parent;
+            if k == NO_PARENT {
+                break;
+            }
+            let r = ws.rot_rel[j];
+            let fr = r * f;
+            n = r * n + chain.bodies[j].pos_tree.cross(&fr);
+            f = fr;
+            j = k;
+            mm[(i, j)] = n.z;
+            mm[(j, i)] = n.z;
+        }
+    }
+    ws.mass_matrix
+}
+
+/// In-place Cholesky factorisation `M = L L^T` (lower triangle of `l` written); `false` if `M`
+/// is not (numerically) positive-definite.
+fn cholesky_into<const N: usize>(m: &SMatrix<f64, N, N>, l: &mut SMatrix<f64, N, N>) -> bool {
+    for j in 0..N {
+        let mut d = m[(j, j)];
+        for k in 0..j {
+            d -= l[(j, k)] * l[(j, k)];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return false;
+        }
+        let ljj = d.sqrt();
+        l[(j, j)] = ljj;
+        for i in (j + 1)..N {
+            let mut s = m[(i, j)];
+            for k in 0..j {
+                s -= l[(i, k)] * l[(j, k)];
+            }
+            l[(i, j)] = s / ljj;
+        }
+    }
+    true
+}
+
+fn cholesky_solve<const N: usize>(l: &SMatrix<f64, N, N>, b: &mut SVector<f64, N>) {
+    for i in 0..N {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[(i, k)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+    for i in (0..N).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..N {
+            s -= l[(k, i)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+}
+
+/// Forward dynamics `qdd = M(q)^-1 (tau - C(q, qd) qd - g(q))` by RNEA, CRBA and Cholesky.
+///
+/// Returns `None` if the mass matrix is not positive-definite or a result is not finite.
+/// Leaves `M` in [`Workspace::mass_matrix`].
+pub fn forward_dynamics<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    tau: &SVector<f64, N>,
+    gravity: &Vector3<f64>,
+) -> Option<SVector<f64, N>> {
+    let nle = nonlinear_effects(chain, ws, q, qd, gravity);
+    let mut rhs = tau - nle;
+    crba(chain, ws, q);
+    let m = ws.mass_matrix;
+    if !cholesky_into(&m, &mut ws.chol) {
+        return None;
+    }
+    cholesky_solve(&ws.chol, &mut rhs);
+    rhs.iter().all(|x| x.is_finite()).then_some(rhs)
+}
+
+/// Kinetic energy `T = 1/2 qd^T M(q) qd` (J), summed over the links.
+pub fn kinetic_energy<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+) -> f64 {
+    let mut t = 0.0;
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        let r = rot_mul_z(&b.rot_tree, q[i] + b.offset);
+        let (wp, vp) = if b.parent == NO_PARENT {
+            (Vector3::zeros(), Vector3::zeros())
+        } else {
+            (ws.omega[b.parent], ws.vel[b.parent])
+        };
+        let rt = r.transpose();
+        let wr = rt * wp;
+        let w = Vector3::new(wr.x, wr.y, wr.z + qd[i]);
+        let v = rt * (vp + wp.cross(&b.pos_tree));
+        ws.omega[i] = w;
+        ws.vel[i] = v;
+        t += 0.5 * b.mass * v.norm_squared()
+            + v.dot(&w.cross(&b.h))
+            + 0.5 * w.dot(&(b.inertia_o * w));
+    }
+    t
+}
+
+/// Potential energy `V = -sum_i m_i gravity . c_i` (J) of the links in the gravity field,
+/// zero at the base origin. Runs [`forward_kinematics`] (so `ws` holds the poses of `q`).
+pub fn potential_energy<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    gravity: &Vector3<f64>,
+) -> f64 {
+    forward_kinematics(chain, ws, q);
+    let mut v = 0.0;
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        let c = ws.joint_rot[i] * b.com + ws.joint_pos[i];
+        v -= b.mass * gravity.dot(&c);
+    }
+    v
+}
+
+#[inline(always)]
+fn motion_cross(v: &Vector6<f64>, s: &Vector6<f64>) -> Vector6<f64> {
+    let w = v.fixed_rows::<3>(0);
+    let u = v.fixed_rows::<3>(3);
+    let a = s.fixed_rows::<3>(0);
+    let b = s.fixed_rows::<3>(3);
+    let top = w.cross(&a);
+    let bot = u.cross(&a) + w.cross(&b);
+    Vector6::new(top.x, top.y, top.z, bot.x, bot.y, bot.z)
+}
+
+#[inline(always)]
+fn force_cross(v: &Vector6<f64>, f: &Vector6<f64>) -> Vector6<f64> {
+    let w = v.fixed_rows::<3>(0);
+    let u = v.fixed_rows::<3>(3);
+    let n = f.fixed_rows::<3>(0);
+    let l = f.fixed_rows::<3>(3);
+    let top = w.cross(&n) + u.cross(&l);
+    let bot = w.cross(&l);
+    Vector6::new(top.x, top.y, top.z, bot.x, bot.y, bot.z)
+}
+
+/// Matrix `C(q, qd)` of centrifugal and Coriolis terms, with `C qd` equal to the
+/// velocity-product torques of [`rnea`] and `Mdot - 2C` skew-symmetric (see the module docs
+/// for the formula). Runs [`forward_kinematics`]. Cost `O(N · depth²)`; meant for analysis
+/// and tests, not the inner loop.
+pub fn coriolis_matrix<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+) -> SMatrix<f64, N, N> {
+    forward_kinematics(chain, ws, q);
+    // Spatial (angular; linear at base origin) joint axes and body velocities, base frame.
+    let mut s = [Vector6::<f64>::zeros(); N];
+    let mut v = [Vector6::<f64>::zeros(); N];
+    for j in 0..N {
+        let z = ws.joint_rot[j].column(2).into_owned();
+        let oz = ws.joint_pos[j].cross(&z);
+        s[j] = Vector6::new(z.x, z.y, z.z, oz.x, oz.y, oz.z);
+        let p = chain.bodies[j].parent;
+        v[j] = if p == NO_PARENT {
+            s[j] * qd[j]
+        } else {
+            v[p] + s[j] * qd[j]
+        };
+    }
+    let mut c = SMatrix::<f64, N, N>::zeros();
+    for k in 0..N {
+        let b = &chain.bodies[k];
+        let r = ws.joint_rot[k];
+        let ic = b.inertia_o
+            - b.mass * (Matrix3::identity() * b.com.norm_squared() - b.com * b.com.transpose());
+        let cw = r * b.com + ws.joint_pos[k];
+        let io = r * ic * r.transpose()
+            + b.mass * (Matrix3::identity() * cw.norm_squared() - cw * cw.transpose());
+        let mc = skew(&(b.mass * cw));
+        let inertia = |m: &Vector6<f64>| -> Vector6<f64> {
+            let w = m.fixed_rows::<3>(0).into_owned();
+            let u = m.fixed_rows::<3>(3).into_owned();
+            let n = io * w + mc * u;
+            let f = b.mass * u - mc * w;
+            Vector6::new(n.x, n.y, n.z, f.x, f.y, f.z)
+        };
+        let mut j = k;
+        while j != NO_PARENT {
+            let sdot = motion_cross(&v[j], &s[j]);
+            let fj = inertia(&sdot) + force_cross(&v[k], &inertia(&s[j]));
+            let mut i = k;
+            while i != NO_PARENT {
+                c[(i, j)] += s[i].dot(&fj);
+                i = chain.bodies[i].parent;
+            }
+            j = chain.bodies[j].parent;
+        }
+    }
+    c
+}

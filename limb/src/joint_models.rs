@@ -1,0 +1,355 @@
+//! Passive joint models: the spring-damper that holds a joint near its relaxed angle, and the
+//! one-sided, breakable joint-limit wall (section II-A of the paper).
+//!
+//! # Spring-damper
+//!
+//! `tau = -k (q - q_rest) - d qd`, with the damping usually given as a fraction `zeta` of the
+//! critical damping of the joint alone: `d = zeta * 2 sqrt(k M_ii)` ([`damping_from_ratio`];
+//! the paper uses `zeta = 0.06`, "6 % of the critical damping").
+//!
+//! # Joint-limit wall
+//!
+//! Beyond a limit the wall acts as a spring-damper on the penetration, and not at all inside
+//! the range of motion (unilateral):
+//!
+//! ```text
+//! q > upper:  tau = -K (q - upper) - B qd
+//! q < lower:  tau =  K (lower - q) - B qd
+//! otherwise:  tau = 0
+//! ```
+//!
+//! The torque is *not* clipped to push only: with clipping a critically damped wall still
+//! rebounds (restitution `exp(-pi zeta / sqrt(1 - zeta²))` tends to 0.135 as the clipped wall
+//! lets go early), without it a critically damped wall lets the joint creep back to the limit
+//! without crossing it. Damping for no overshoot with effective inertia `m`:
+//!
+//! * continuous time (adaptive integration with event location): critical damping
+//!   `B = 2 sqrt(K m)` ([`wall_damping_critical`]);
+//! * discrete time, sample time `T`, torque held over the step (a real-time loop): the fastest
+//!   decay without overshoot is a double real pole at `z = 1 - omega_n T`,
+//!   `omega_n = sqrt(K / m)`, which gives `B* = 2 sqrt(K m) - K T / 2`
+//!   (`zeta* = 1 - omega_n T / 4`, [`wall_damping_discrete`]). This formula was derived for
+//!   this project and checked by simulation (see the tests); the paper's reference [10]
+//!   (Hulin et al.) could not be consulted to confirm it.
+//!
+//! When the magnitude of the wall torque exceeds the joint's maximum torque the wall breaks:
+//! from then on it exerts no torque, and [`JointWall::update`] reports the break once.
+use crate::chain::JointLimits;
+use core::fmt;
+
+/// A model parameter outside its allowed range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    /// Name of the parameter (e.g. `"stiffness"`).
+    pub field: &'static str,
+    /// The value given.
+    pub value: f64,
+    /// The allowed range, in words (e.g. `"> 0 and finite"`).
+    pub allowed: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} = {} is out of range: must be {}",
+            self.field, self.value, self.allowed
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+pub(crate) fn check(
+    field: &'static str,
+    value: f64,
+    allowed: &'static str,
+    ok: bool,
+) -> Result<f64, ParamError> {
+    if ok && !value.is_nan() {
+        Ok(value)
+    } else {
+        Err(ParamError {
+            field,
+            value,
+            allowed,
+        })
+    }
+}
+
+pub(crate) fn positive(field: &'static str, v: f64) -> Result<f64, ParamError> {
+    check(field, v, "> 0 and finite", v > 0.0 && v.is_finite())
+}
+
+pub(crate) fn non_negative(field: &'static str, v: f64) -> Result<f64, ParamError> {
+    check(field, v, ">= 0 and finite", v >= 0.0 && v.is_finite())
+}
+
+/// Damping from a fraction of critical damping: `d = zeta * 2 sqrt(k m)`.
+///
+/// `zeta >= 0`, `stiffness >= 0`, `inertia > 0` (the joint's diagonal mass-matrix entry
+/// `M_ii`, kg·m²), all finite.
+///
+/// ```
+/// let d = limb::damping_from_ratio(0.06, 15.0, 0.5).unwrap();
+/// assert!((d - 0.06 * 2.0 * (15.0_f64 * 0.5).sqrt()).abs() < 1e-15);
+/// assert!(limb::damping_from_ratio(-0.1, 15.0, 0.5).is_err());
+/// ```
+pub fn damping_from_ratio(zeta: f64, stiffness: f64, inertia: f64) -> Result<f64, ParamError> {
+    non_negative("zeta", zeta)?;
+    non_negative("stiffness", stiffness)?;
+    positive("inertia", inertia)?;
+    Ok(zeta * 2.0 * (stiffness * inertia).sqrt())
+}
+
+/// Critical damping of a wall of stiffness `K` against an effective inertia `m`:
+/// `B = 2 sqrt(K m)` (no rebound in continuous time).
+pub fn wall_damping_critical(stiffness: f64, inertia: f64) -> Result<f64, ParamError> {
+    positive("stiffness", stiffness)?;
+    positive("inertia", inertia)?;
+    Ok(2.0 * (stiffness * inertia).sqrt())
+}
+
+/// Discrete-time optimal wall damping for sample time `T` (torque held over the step):
+/// `B* = 2 sqrt(K m) - K T / 2`, the fastest decay without overshoot (double real pole at
+/// `z = 1 - omega_n T`).
+///
+/// Needs `omega_n T < 4` (`omega_n = sqrt(K/m)`), else `B*` would not be positive and no
+/// damping gives an overshoot-free sampled wall: that case is an error naming
+/// `sample_time`.
+///
+/// ```
+/// let b = limb::wall_damping_discrete(1000.0, 0.1, 1e-3).unwrap();
+/// assert!((b - (2.0 * (100.0_f64).sqrt() - 0.5)).abs() < 1e-12);
+/// assert!(limb::wall_damping_discrete(1e6, 0.01, 0.01).is_err());
+/// ```
+pub fn wall_damping_discrete(
+    stiffness: f64,
+    inertia: f64,
+    sample_time: f64,
+) -> Result<f64, ParamError> {
+    positive("stiffness", stiffness)?;
+    positive("inertia", inertia)?;
+    positive("sample_time", sample_time)?;
+    let wn = (stiffness / inertia).sqrt();
+    check(
+        "sample_time",
+        sample_time,
+        "< 4 / sqrt(stiffness / inertia)",
+        wn * sample_time < 4.0,
+    )?;
+    Ok(2.0 * (stiffness * inertia).sqrt() - stiffness * sample_time / 2.0)
+}
+
+/// Passive spring-damper about a rest angle: `tau = -k (q - q_rest) - d qd`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpringDamper {
+    /// Stiffness k (N·m/rad), >= 0.
+    pub stiffness: f64,
+    /// Damping d (N·m·s/rad), >= 0.
+    pub damping: f64,
+    /// Rest angle (rad).
+    pub rest_angle: f64,
+}
+
+impl SpringDamper {
+    /// Checked constructor: `stiffness >= 0`, `damping >= 0`, `rest_angle` finite.
+    pub fn new(stiffness: f64, damping: f64, rest_angle: f64) -> Result<Self, ParamError> {
+        non_negative("stiffness", stiffness)?;
+        non_negative("damping", damping)?;
+        check("rest_angle", rest_angle, "finite", rest_angle.is_finite())?;
+        Ok(SpringDamper {
+            stiffness,
+            damping,
+            rest_angle,
+        })
+    }
+
+    /// Damping as a fraction `zeta` of the critical damping `2 sqrt(k M_ii)`.
+    ///
+    /// ```
+    /// let s = limb::SpringDamper::with_damping_ratio(15.0, 0.06, 0.4, 0.0).unwrap();
+    /// assert!((s.torque(0.1, 0.0) + 1.5).abs() < 1e-15);
+    /// ```
+    pub fn with_damping_ratio(
+        stiffness: f64,
+        zeta: f64,
+        inertia: f64,
+        rest_angle: f64,
+    ) -> Result<Self, ParamError> {
+        let d = damping_from_ratio(zeta, stiffness, inertia)?;
+        SpringDamper::new(stiffness, d, rest_angle)
+    }
+
+    /// Torque `-k (q - q_rest) - d qd` (N·m).
+    #[inline]
+    pub fn torque(&self, q: f64, qd: f64) -> f64 {
+        -self.stiffness * (q - self.rest_angle) - self.damping * qd
+    }
+
+    /// Potential energy of the spring `1/2 k (q - q_rest)²` (J).
+    pub fn energy(&self, q: f64) -> f64 {
+        0.5 * self.stiffness * (q - self.rest_angle).powi(2)
+    }
+}
+
+/// Result of one [`JointWall::update`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallOutput {
+    /// Wall torque on the joint (N·m); zero inside the range and once broken.
+    pub torque: f64,
+    /// `true` while the joint is beyond a limit (and the wall not broken).
+    pub in_contact: bool,
+    /// `true` exactly on the update in which the wall broke.
+    pub broke: bool,
+}
+
+/// One-sided spring-damper walls at both ends of a joint's range, breakable (module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointWall {
+    /// Lower limit (rad).
+    pub lower: f64,
+    /// Upper limit (rad).
+    pub upper: f64,
+    /// Wall stiffness K (N·m/rad).
+    pub stiffness: f64,
+    /// Wall damping B (N·m·s/rad).
+    pub damping: f64,
+    /// Break threshold (N·m): the wall breaks when `|tau| > break_torque`; `+inf` never.
+    pub break_torque: f64,
+    broken: bool,
+}
+
+impl JointWall {
+    /// Checked constructor: `lower <= upper` (either may be infinite), `stiffness > 0`,
+    /// `damping >= 0`, `break_torque > 0` (may be `+inf`).
+    pub fn new(
+        lower: f64,
+        upper: f64,
+        stiffness: f64,
+        damping: f64,
+        break_torque: f64,
+    ) -> Result<Self, ParamError> {
+        check("lower", lower, "not NaN", !lower.is_nan())?;
+        check("upper", upper, ">= lower", upper >= lower)?;
+        positive("stiffness", stiffness)?;
+        non_negative("damping", damping)?;
+        check("break_torque", break_torque, "> 0", break_torque > 0.0)?;
+        Ok(JointWall {
+            lower,
+            upper,
+            stiffness,
+            damping,
+            break_torque,
+            broken: false,
+        })
+    }
+
+    /// A wall at a joint's limits, breaking at the joint's `max_torque`.
+    pub fn from_limits(
+        limits: &JointLimits,
+        stiffness: f64,
+        damping: f64,
+    ) -> Result<Self, ParamError> {
+        JointWall::new(
+            limits.lower,
+            limits.upper,
+            stiffness,
+            damping,
+            limits.max_torque,
+        )
+    }
+
+    /// Penetration beyond the limits (rad): `q - upper` above, `q - lower` (negative) below,
+    /// zero inside.
+    #[inline]
+    pub fn penetration(&self, q: f64) -> f64 {
+        if q > self.upper {
+            q - self.upper
+        } else if q < self.lower {
+            q - self.lower
+        } else {
+            0.0
+        }
+    }
+
+    /// Signed distance to the nearer limit, `min(q - lower, upper - q)`: positive inside the
+    /// range, zero at contact, negative beyond. Use it as an integrator event function
+    /// ([`crate::OdeSystem::events`]) so that contact is located exactly.
+    #[inline]
+    pub fn contact_function(&self, q: f64) -> f64 {
+        (q - self.lower).min(self.upper - q)
+    }
+
+    /// Wall torque at `(q, qd)` without changing state (zero once broken, and not checking
+    /// the threshold): the pure function to use inside an ODE right-hand side.
+    #[inline]
+    pub fn torque(&self, q: f64, qd: f64) -> f64 {
+        if self.broken {
+            return 0.0;
+        }
+        let x = self.penetration(q);
+        if x == 0.0 {
+            0.0
+        } else {
+            -self.stiffness * x - self.damping * qd
+        }
+    }
+
+    /// Margin to breaking, `break_torque - |torque(q, qd)|`: crosses zero when the wall breaks
+    /// (an event function for the adaptive integrator).
+    #[inline]
+    pub fn break_function(&self, q: f64, qd: f64) -> f64 {
+        self.break_torque - self.torque(q, qd).abs()
+    }
+
+    /// Evaluates the wall at `(q, qd)` and breaks it if `|tau| > break_torque` (then the torque
+    /// returned is zero and `broke` is `true`, once).
+    ///
+    /// ```
+    /// let mut w = limb::JointWall::new(-1.0, 1.0, 100.0, 0.0, 5.0).unwrap();
+    /// let held = w.update(1.04, 0.0); // 4 N·m: holds
+    /// assert!((held.torque + 4.0).abs() < 1e-9 && held.in_contact && !held.broke);
+    /// let out = w.update(1.06, 0.0); // 6 N·m > 5 N·m: breaks
+    /// assert!(out.broke && out.torque == 0.0 && w.is_broken());
+    /// assert!(!w.update(1.06, 0.0).broke); // reported once
+    /// ```
+    pub fn update(&mut self, q: f64, qd: f64) -> WallOutput {
+        if self.broken {
+            return WallOutput {
+                torque: 0.0,
+                in_contact: false,
+                broke: false,
+            };
+        }
+        let tau = self.torque(q, qd);
+        if tau.abs() > self.break_torque {
+            self.broken = true;
+            return WallOutput {
+                torque: 0.0,
+                in_contact: false,
+                broke: true,
+            };
+        }
+        WallOutput {
+            torque: tau,
+            in_contact: self.penetration(q) != 0.0,
+            broke: false,
+        }
+    }
+
+    /// `true` once the wall has broken.
+    pub fn is_broken(&self) -> bool {
+        self.broken
+    }
+
+    /// Restores a broken wall (e.g. on a model reset).
+    pub fn repair(&mut self) {
+        self.broken = false;
+    }
+
+    /// Sets the broken flag (e.g. when restoring a saved state).
+    pub fn set_broken(&mut self, broken: bool) {
+        self.broken = broken;
+    }
+}

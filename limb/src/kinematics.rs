@@ -1,0 +1,297 @@
+//! Forward kinematics, geometric Jacobians and the mapping of Cartesian forces and wrenches
+//! onto joint torques (section III-B of the paper).
+//!
+//! # Formulas
+//!
+//! With `R_i`, `o_i` the rotation and origin of joint frame `i` in the base frame and
+//! `z_i = R_i e_z` its axis, the forward pass is
+//!
+//! ```text
+//! R_i = R_p(i) * Rtree_i * RotZ(q_i + offset_i),     o_i = o_p(i) + R_p(i) * ptree_i
+//! ```
+//!
+//! The geometric Jacobian of a point `p` (base coordinates) fixed on link `k` has, for every
+//! joint `j` that moves link `k` (`j` = `k` or an ancestor), the column
+//!
+//! ```text
+//! J_j = [ z_j x (p - o_j) ;  z_j ]        (rows: linear velocity, angular velocity)
+//! ```
+//!
+//! and zero columns elsewhere. A force `f` applied at `p` (both in base coordinates) is first
+//! carried to the link frame by the adjoint (wrench `(n, f)` about the link origin `o_k` with
+//! `n = (p - o_k) x f`), then mapped by the transposed Jacobian of the link frame; both steps
+//! together give, for each supporting joint `j`,
+//!
+//! ```text
+//! tau_j = z_j . ((p - o_j) x f + m)
+//! ```
+//!
+//! (`m` a pure torque, zero for a point force), i.e. `tau = J_p^T [f; m]`, which is also the
+//! virtual-work identity `tau . dq = f . dp + m . dphi`.
+use crate::chain::Chain;
+use crate::workspace::Workspace;
+use nalgebra::{
+    Isometry3, Matrix3, Matrix4, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion, Vector3,
+};
+
+/// A rigid transform as rotation matrix and translation (frame -> base).
+///
+/// ```
+/// use limb::Pose;
+/// use nalgebra::{Matrix3, Vector3};
+/// let p = Pose { rotation: Matrix3::identity(), translation: Vector3::new(1.0, 2.0, 3.0) };
+/// assert_eq!(p.transform_point(&Vector3::new(1.0, 0.0, 0.0)), Vector3::new(2.0, 2.0, 3.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Rotation matrix: columns are the frame's axes in base coordinates.
+    pub rotation: Matrix3<f64>,
+    /// Origin of the frame in base coordinates (m).
+    pub translation: Vector3<f64>,
+}
+
+impl Pose {
+    /// The identity pose.
+    pub fn identity() -> Self {
+        Pose {
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+        }
+    }
+
+    /// Base coordinates of a point given in this frame: `R p + t`.
+    pub fn transform_point(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.rotation * p + self.translation
+    }
+
+    /// Base coordinates of a direction given in this frame: `R v`.
+    pub fn transform_vector(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        self.rotation * v
+    }
+
+    /// The 4x4 homogeneous matrix `[R t; 0 1]`.
+    pub fn to_homogeneous(&self) -> Matrix4<f64> {
+        let mut m = Matrix4::identity();
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.rotation);
+        m.fixed_view_mut::<3, 1>(0, 3).copy_from(&self.translation);
+        m
+    }
+
+    /// As an nalgebra isometry (the rotation is re-orthonormalised into a quaternion).
+    pub fn to_isometry(&self) -> Isometry3<f64> {
+        let rot = Rotation3::from_matrix_unchecked(self.rotation);
+        Isometry3::from_parts(
+            Translation3::from(self.translation),
+            UnitQuaternion::from_rotation_matrix(&rot),
+        )
+    }
+}
+
+/// `R * RotZ(theta)` computed column-wise.
+#[inline(always)]
+pub(crate) fn rot_mul_z(r: &Matrix3<f64>, theta: f64) -> Matrix3<f64> {
+    let (s, c) = theta.sin_cos();
+    let c0 = r.column(0);
+    let c1 = r.column(1);
+    let a = c0 * c + c1 * s;
+    let b = c1 * c - c0 * s;
+    Matrix3::from_columns(&[a, b, r.column(2).into_owned()])
+}
+
+/// Computes the pose of every joint frame and link frame for joint angles `q` and stores them
+/// in `ws` (read back with [`Workspace::link_pose`], [`Workspace::joint_pose`],
+/// [`Workspace::point_position`], ...). Allocation-free.
+///
+/// ```
+/// use limb::{leg, forward_kinematics, Workspace};
+/// use nalgebra::SVector;
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// forward_kinematics(&chain, &mut ws, &SVector::zeros());
+/// let ankle = ws.link_pose(4).unwrap().translation;
+/// assert!((ankle.norm() - (0.393 + 0.363)).abs() < 1e-12); // straight leg
+/// ```
+pub fn forward_kinematics<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+) {
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        let rel = rot_mul_z(&b.rot_tree, q[i] + b.offset);
+        ws.rot_rel[i] = rel;
+        let (r, o) = if b.parent == crate::chain::NO_PARENT {
+            (rel, b.pos_tree)
+        } else {
+            let pr = ws.joint_rot[b.parent];
+            (pr * rel, ws.joint_pos[b.parent] + pr * b.pos_tree)
+        };
+        ws.joint_rot[i] = r;
+        ws.joint_pos[i] = o;
+        if b.link_identity {
+            ws.link_rot[i] = r;
+            ws.link_pos[i] = o;
+        } else {
+            ws.link_rot[i] = r * b.link_rot;
+            ws.link_pos[i] = o + r * b.link_pos;
+        }
+    }
+}
+
+/// Base coordinates of a point given in link frame `link` (after [`forward_kinematics`]);
+/// `None` if `link >= N`.
+pub fn point_position<const N: usize>(
+    ws: &Workspace<N>,
+    link: usize,
+    point_in_link: &Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    ws.point_position(link, point_in_link)
+}
+
+/// Writes the 6xN geometric Jacobian (rows: linear velocity of the point, angular velocity of
+/// the link, base frame) of the point `point_in_link` (link-frame coordinates) fixed on link
+/// `link` into `jac`, using the poses of the last [`forward_kinematics`] call.
+///
+/// Returns `None` (and leaves `jac` unchanged) if `link >= N`.
+pub fn point_jacobian_into<const N: usize>(
+    chain: &Chain<N>,
+    ws: &Workspace<N>,
+    link: usize,
+    point_in_link: &Vector3<f64>,
+    jac: &mut SMatrix<f64, 6, N>,
+) -> Option<()> {
+    let p = ws.point_position(link, point_in_link)?;
+    jac.fill(0.0);
+    let mut j = link;
+    while j != crate::chain::NO_PARENT {
+        let z = ws.joint_rot[j].column(2).into_owned();
+        let lin = z.cross(&(p - ws.joint_pos[j]));
+        jac.fixed_view_mut::<3, 1>(0, j).copy_from(&lin);
+        jac.fixed_view_mut::<3, 1>(3, j).copy_from(&z);
+        j = chain.bodies[j].parent;
+    }
+    Some(())
+}
+
+/// The 6xN geometric Jacobian of a point fixed on link `link` (see [`point_jacobian_into`]).
+///
+/// ```
+/// use limb::{leg, forward_kinematics, point_jacobian, Workspace};
+/// use nalgebra::{SVector, Vector3};
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// forward_kinematics(&chain, &mut ws, &SVector::zeros());
+/// let j = point_jacobian(&chain, &ws, 3, &Vector3::zeros()).unwrap(); // the knee
+/// assert!(j.column(3).norm() - 1.0 < 1e-12); // the knee joint only turns the knee frame
+/// assert_eq!(j.fixed_view::<3, 1>(0, 3).norm(), 0.0); // ... about its own origin
+/// ```
+pub fn point_jacobian<const N: usize>(
+    chain: &Chain<N>,
+    ws: &Workspace<N>,
+    link: usize,
+    point_in_link: &Vector3<f64>,
+) -> Option<SMatrix<f64, 6, N>> {
+    let mut j = SMatrix::<f64, 6, N>::zeros();
+    point_jacobian_into(chain, ws, link, point_in_link, &mut j)?;
+    Some(j)
+}
+
+/// The 6xN geometric Jacobian of the origin of link frame `link`.
+pub fn link_jacobian<const N: usize>(
+    chain: &Chain<N>,
+    ws: &Workspace<N>,
+    link: usize,
+) -> Option<SMatrix<f64, 6, N>> {
+    point_jacobian(chain, ws, link, &Vector3::zeros())
+}
+
+/// Velocity `[v; omega]` (base frame) of a point fixed on link `link`, `J(q) qd`, using the
+/// poses of the last [`forward_kinematics`] call.
+pub fn point_velocity<const N: usize>(
+    chain: &Chain<N>,
+    ws: &Workspace<N>,
+    link: usize,
+    point_in_link: &Vector3<f64>,
+    qd: &SVector<f64, N>,
+) -> Option<SVector<f64, 6>> {
+    let p = ws.point_position(link, point_in_link)?;
+    let mut v = Vector3::zeros();
+    let mut w = Vector3::zeros();
+    let mut j = link;
+    while j != crate::chain::NO_PARENT {
+        let z = ws.joint_rot[j].column(2).into_owned() * qd[j];
+        w += z;
+        v += z.cross(&(p - ws.joint_pos[j]));
+        j = chain.bodies[j].parent;
+    }
+    Some(SVector::<f64, 6>::new(v.x, v.y, v.z, w.x, w.y, w.z))
+}
+
+/// Adds to `tau` the joint torques of a wrench: force `force_in_base` acting at the point
+/// `point_in_link` (link-frame coordinates) of link `link`, plus a pure torque
+/// `torque_in_base`; both vectors in base coordinates.
+///
+/// `tau += J_p^T [f; m]`, computed joint by joint as `tau_j += z_j . ((p - o_j) x f + m)`
+/// (see the module docs). Uses the poses of the last [`forward_kinematics`] call. Returns
+/// `None` (and leaves `tau` unchanged) if `link >= N`.
+pub fn wrench_to_joint_torques<const N: usize>(
+    chain: &Chain<N>,
+    ws: &Workspace<N>,
+    link: usize,
+    point_in_link: &Vector3<f64>,
+    force_in_base: &Vector3<f64>,
+    torque_in_base: &Vector3<f64>,
+    tau: &mut SVector<f64, N>,
+) -> Option<()> {
+    let p = ws.point_position(link, point_in_link)?;
+    let mut j = link;
+    while j != crate::chain::NO_PARENT {
+        let z = ws.joint_rot[j].column(2);
+        let n = (p - ws.joint_pos[j]).cross(force_in_base) + torque_in_base;
+        tau[j] += z.dot(&n);
+        j = chain.bodies[j].parent;
+    }
+    Some(())
+}
+
+/// Adds to `tau` the joint torques caused by a force `force_in_base` (base coordinates)
+/// acting at the point `point_in_link` (link-frame coordinates) of link `link`:
+/// `tau += J_p^T f` (the adjoint-then-Jacobian-transpose mapping of section III-B).
+///
+/// Accumulates, so several bearing or tendon forces can be summed into one vector. Uses the
+/// poses of the last [`forward_kinematics`] call. Returns `None` (and leaves `tau` unchanged)
+/// if `link >= N`.
+///
+/// ```
+/// use limb::{leg, forward_kinematics, point_force_to_joint_torques, Workspace};
+/// use nalgebra::{SVector, Vector3};
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let q = SVector::<f64, 8>::zeros();
+/// forward_kinematics(&chain, &mut ws, &q);
+/// // 10 N at the ankle, perpendicular to the straight leg and to the knee axis:
+/// let knee_axis = ws.joint_axis(3).unwrap();
+/// let along_leg = ws.link_pose(4).unwrap().translation.normalize();
+/// let f = 10.0 * knee_axis.cross(&along_leg);
+/// let mut tau = SVector::<f64, 8>::zeros();
+/// point_force_to_joint_torques(&chain, &ws, 4, &nalgebra::Vector3::zeros(), &f, &mut tau);
+/// assert!((tau[3] - 10.0 * 0.363).abs() < 1e-12); // lever arm knee -> ankle
+/// ```
+pub fn point_force_to_joint_torques<const N: usize>(
+    chain: &Chain<N>,
+    ws: &Workspace<N>,
+    link: usize,
+    point_in_link: &Vector3<f64>,
+    force_in_base: &Vector3<f64>,
+    tau: &mut SVector<f64, N>,
+) -> Option<()> {
+    wrench_to_joint_torques(
+        chain,
+        ws,
+        link,
+        point_in_link,
+        force_in_base,
+        &Vector3::zeros(),
+        tau,
+    )
+}

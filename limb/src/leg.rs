@@ -1,0 +1,174 @@
+//! The 8-joint leg of the paper: Table I (kinematics) and Table II (mass properties).
+//!
+//! # Kinematics (Table I)
+//!
+//! Table I's columns `alpha, a, theta, d` are Craig's *modified* DH parameters
+//! (`alpha_{i-1}, a_{i-1}, theta_i, d_i`; Craig is the paper's reference [5]):
+//!
+//! | joint | name                  | alpha (deg) | a (m)  | theta (deg) | d (m) |
+//! |-------|-----------------------|-------------|--------|-------------|-------|
+//! | 1     | `hip_adduction`       | 0           | 0      | 0           | 0     |
+//! | 2     | `hip_rotation`        | 90          | 0      | 90          | 0     |
+//! | 3     | `hip_flexion`         | 90          | 0      | 90          | 0     |
+//! | 4     | `knee_flexion`        | 0           | 0.393  | 0           | 0     |
+//! | 5     | `ankle_adduction`     | -90         | 0.363  | 0           | 0     |
+//! | 6     | `ankle_flexion`       | 90          | 0      | -90         | 0     |
+//! | 7     | `ankle_rotation`      | -90         | 0      | 0           | 0     |
+//! | 8     | `toe_flexion`         | 90          | -0.15  | 0           | 0     |
+//!
+//! Read this way, at `q = 0` the leg is straight: the hip axes 1-3 meet at the base origin,
+//! the knee is 0.393 m from the hip along `x_3`, the ankle axes 5-7 meet 0.363 m further on,
+//! and the toe joint is 0.15 m from the ankle along the foot. Axes 3, 4, 6, 8 (hip flexion,
+//! knee, ankle flexion, toes) are parallel and axes 2 and 7 lie along the leg (the rotations),
+//! matching "the hip flexion/extension is the third DoF" (section IV-A). The tests check all
+//! of this. The joint names are our reading of that structure.
+//!
+//! # Mass properties (Table II)
+//!
+//! | link | segment | mass (kg) | centre of gravity (link frame, m) | inertia diag (link frame, kg·m²) |
+//! |------|---------|-----------|-----------------------------------|----------------------------------|
+//! | 3    | thigh   | 10.340    | (0.1815, 0, 0)                    | (0.04646, 0.16898, 0.17809)      |
+//! | 4    | shank   | 4.040     | (0.1675, 0, 0)                    | (0.00720, 0.06181, 0.06271)      |
+//! | 7    | foot    | 1.010     | (-0.070, 0, 0)                    | (0.00087, 0.00471, 0.00488)      |
+//!
+//! The table's inertia unit "kg·m^-2" is read as kg·m², and its row "Hip" as the thigh.
+//! Axis mapping (the smallest moment is about the segment's long axis): for the thigh and the
+//! shank the long axis is the link's `x` (pointing from the proximal joint to the distal one),
+//! so the table's (X, Y, Z) map to the link's (y, z, x); for the foot the long axis is the
+//! table's X and the link's `x` (the foot points along `-x_7`, towards the toe joint), so
+//! (X, Y, Z) map to (x, y, z). Centres of gravity are the table's distances from the
+//! proximal joint along the segment.
+//!
+//! Links 1, 2, 5, 6 (between concurrent axes) and 8 (toes) carry no segment in Table II; a
+//! chain needs positive masses, so each gets [`VIRTUAL_LINK_MASS`] as a solid sphere of
+//! radius [`VIRTUAL_LINK_RADIUS`] at its joint origin (a placeholder, 0.05 kg in total,
+//! 0.3 % of the leg's 15.39 kg).
+//!
+//! # Ranges of motion (Table II)
+//!
+//! Signs (our reading, consistent with the paper's steady state `[0, 0, 47, -38, 0, -27, 0,
+//! 0]` deg under a hip-flexion torque): hip flexion is `+q_3`, knee flexion `-q_4`, ankle
+//! flexion `+q_6` (so the steady state's -27° is an extension within the 35° range); ab/adduction and rotation split as adduction/internal = `+`. Table II
+//! gives no toe range: ±30° is a placeholder. The paper's relaxed pose
+//! ([`RELAXED_POSE_DEG`], section IV-A) puts joint 7 (ankle rotation) at -18°, outside Table
+//! II's ±10° rotation range; the paper does not resolve this, we keep Table II's range (a
+//! model that uses -18° as a spring rest angle will rest against the wall). Maximum torques (break thresholds) are
+//! placeholders except the knee: 199.8 N·m is the mean maximal voluntary knee extension
+//! torque of men (PMC10823066); hip 200 N·m and ankle 150 N·m, toes 30 N·m are placeholders.
+use crate::chain::{Chain, ChainError, DhRow, JointLimits, JointSpec, LinkInertia};
+use nalgebra::{Matrix3, Vector3};
+
+/// Number of joints of the leg.
+pub const JOINTS: usize = 8;
+
+/// Joint names, in chain order.
+pub const JOINT_NAMES: [&str; JOINTS] = [
+    "hip_adduction",
+    "hip_rotation",
+    "hip_flexion",
+    "knee_flexion",
+    "ankle_adduction",
+    "ankle_flexion",
+    "ankle_rotation",
+    "toe_flexion",
+];
+
+/// Table I rows `(alpha deg, a m, theta deg, d m)`, modified DH.
+pub const TABLE_I: [[f64; 4]; JOINTS] = [
+    [0.0, 0.0, 0.0, 0.0],
+    [90.0, 0.0, 90.0, 0.0],
+    [90.0, 0.0, 90.0, 0.0],
+    [0.0, 0.393, 0.0, 0.0],
+    [-90.0, 0.363, 0.0, 0.0],
+    [90.0, 0.0, -90.0, 0.0],
+    [-90.0, 0.0, 0.0, 0.0],
+    [90.0, -0.15, 0.0, 0.0],
+];
+
+/// Mass of each placeholder link (kg), see the module docs.
+pub const VIRTUAL_LINK_MASS: f64 = 0.01;
+/// Radius of the placeholder spheres (m).
+pub const VIRTUAL_LINK_RADIUS: f64 = 0.02;
+
+/// Joint stiffnesses of section IV-A (N·m/rad) for joints 1-7, as printed; the paper lists
+/// seven values for eight joints.
+pub const PAPER_STIFFNESS: [f64; 7] = [15.0, 15.0, 15.0, 9.5, 11.0, 15.0, 15.0];
+
+/// Damping of section IV-A as a fraction of critical damping.
+pub const PAPER_DAMPING_RATIO: f64 = 0.06;
+
+/// Relaxed pose of section IV-A (deg).
+pub const RELAXED_POSE_DEG: [f64; JOINTS] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -18.0, 0.0];
+
+/// Ranges of motion `(lower, upper)` in degrees, see the module docs.
+pub const RANGE_DEG: [(f64, f64); JOINTS] = [
+    (-30.0, 45.0),  // hip abduction 30 / adduction 45
+    (-45.0, 35.0),  // hip rotation 45 / 35
+    (-20.0, 120.0), // hip extension 20 / flexion 120
+    (-140.0, 2.0),  // knee flexion 140 / extension 2
+    (-10.0, 15.0),  // ankle abduction 10 / adduction 15
+    (-35.0, 20.0),  // ankle extension 35 / flexion 20
+    (-10.0, 10.0),  // ankle rotation
+    (-30.0, 30.0),  // toes (placeholder)
+];
+
+/// Maximum joint torques (N·m): break thresholds of the joint walls (module docs).
+pub const MAX_TORQUE: [f64; JOINTS] = [200.0, 200.0, 200.0, 199.8, 150.0, 150.0, 150.0, 30.0];
+
+/// Mass properties of the three segments of Table II, in their DH link frames
+/// (thigh on link 3, shank on link 4, foot on link 7), with the axis mapping of the module
+/// docs; the other links get [`virtual_link`].
+pub fn table_ii_inertia(link: usize) -> LinkInertia {
+    match link {
+        2 => LinkInertia::new(
+            10.340,
+            Vector3::new(0.1815, 0.0, 0.0),
+            Matrix3::from_diagonal(&Vector3::new(0.04646, 0.16898, 0.17809)),
+        ),
+        3 => LinkInertia::new(
+            4.040,
+            Vector3::new(0.1675, 0.0, 0.0),
+            Matrix3::from_diagonal(&Vector3::new(0.00720, 0.06181, 0.06271)),
+        ),
+        6 => LinkInertia::new(
+            1.010,
+            Vector3::new(-0.070, 0.0, 0.0),
+            Matrix3::from_diagonal(&Vector3::new(0.00087, 0.00471, 0.00488)),
+        ),
+        _ => virtual_link(),
+    }
+}
+
+/// The placeholder link: [`VIRTUAL_LINK_MASS`] as a sphere of [`VIRTUAL_LINK_RADIUS`] at the
+/// joint origin.
+pub fn virtual_link() -> LinkInertia {
+    LinkInertia::sphere(VIRTUAL_LINK_MASS, Vector3::zeros(), VIRTUAL_LINK_RADIUS)
+}
+
+/// The joint specs of the Table I / Table II leg (what [`table_i_leg`] builds from).
+pub fn table_i_specs() -> [JointSpec; JOINTS] {
+    core::array::from_fn(|i| {
+        let r = TABLE_I[i];
+        let (lo, hi) = RANGE_DEG[i];
+        JointSpec::modified_dh(
+            JOINT_NAMES[i],
+            i.checked_sub(1),
+            DhRow::from_degrees(r[0], r[1], r[2], r[3]),
+            table_ii_inertia(i),
+        )
+        .with_limits(
+            JointLimits::new(lo.to_radians(), hi.to_radians()).with_max_torque(MAX_TORQUE[i]),
+        )
+    })
+}
+
+/// The leg of Table I (modified DH) with the masses of Table II (module docs).
+///
+/// ```
+/// let leg = limb::leg::table_i_leg().unwrap();
+/// assert_eq!(leg.name(3), Some("knee_flexion"));
+/// assert!((leg.total_mass() - (10.34 + 4.04 + 1.01 + 5.0 * 0.01)).abs() < 1e-12);
+/// ```
+pub fn table_i_leg() -> Result<Chain<JOINTS>, ChainError> {
+    Chain::new(&table_i_specs())
+}

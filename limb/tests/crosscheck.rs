@@ -1,0 +1,238 @@
+//! Internal consistency checks of the kinematics and dynamics, as Pinocchio's own unit tests
+//! do them, on the Table I leg and on a 22-joint five-finger tree.
+mod common;
+use common::{hand_tree, Rng};
+use limb::*;
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+const G: Vector3<f64> = Vector3::new(0.0, 0.0, -9.81);
+const CONFIGS: usize = 100;
+
+fn vee_of_rdot(
+    r_plus: &Matrix3<f64>,
+    r_minus: &Matrix3<f64>,
+    r: &Matrix3<f64>,
+    h: f64,
+) -> Vector3<f64> {
+    let w = (r_plus - r_minus) / (2.0 * h) * r.transpose();
+    Vector3::new(
+        w[(2, 1)] - w[(1, 2)],
+        w[(0, 2)] - w[(2, 0)],
+        w[(1, 0)] - w[(0, 1)],
+    ) * 0.5
+}
+
+fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
+    let mut rng = Rng(seed);
+    let mut ws = Workspace::<N>::new();
+    let z = SVector::<f64, N>::zeros();
+    let mut worst = [0.0f64; 8];
+    for _ in 0..CONFIGS {
+        let q = rng.vector::<N>(-3.0, 3.0);
+        let qd = rng.vector::<N>(-2.0, 2.0);
+        let qdd = rng.vector::<N>(-5.0, 5.0);
+        // CRBA column i = RNEA(q, 0, e_i) - RNEA(q, 0, 0).
+        let m = crba(chain, &mut ws, &q);
+        let r0 = rnea(chain, &mut ws, &q, &z, &z, &G);
+        for i in 0..N {
+            let mut e = z;
+            e[i] = 1.0;
+            let col = rnea(chain, &mut ws, &q, &z, &e, &G) - r0;
+            let d = (col - m.column(i)).amax();
+            worst[0] = worst[0].max(d);
+            assert!(d < 1e-12, "CRBA column {i} differs from RNEA by {d:e}");
+        }
+        // Symmetric, positive-definite.
+        assert!((m - m.transpose()).amax() < 1e-15 * m.amax().max(1.0));
+        assert!(m.cholesky().is_some(), "M not positive-definite at {q:?}");
+        // Forward dynamics inverts RNEA.
+        let tau = rnea(chain, &mut ws, &q, &qd, &qdd, &G);
+        let back = forward_dynamics(chain, &mut ws, &q, &qd, &tau, &G).unwrap();
+        let d = (back - qdd).amax();
+        worst[1] = worst[1].max(d);
+        assert!(d < 1e-10, "forward dynamics returned qdd off by {d:e}");
+        // Split of RNEA into M qdd + C qd + g.
+        let g = gravity_torques(chain, &mut ws, &q, &G);
+        let c = coriolis_matrix(chain, &mut ws, &q, &qd);
+        let d = (m * qdd + c * qd + g - tau).amax();
+        worst[2] = worst[2].max(d);
+        assert!(
+            d < 1e-10 * (1.0 + tau.amax()),
+            "M qdd + C qd + g != RNEA by {d:e}"
+        );
+        let nle = nonlinear_effects(chain, &mut ws, &q, &qd, &G);
+        assert!((nle - c * qd - g).amax() < 1e-10 * (1.0 + nle.amax()));
+        // Mdot - 2C skew-symmetric (Mdot by central difference along qd).
+        let h = 1e-6;
+        let mp = crba(chain, &mut ws, &(q + qd * h));
+        let mm = crba(chain, &mut ws, &(q - qd * h));
+        let mdot = (mp - mm) / (2.0 * h);
+        let n = mdot - 2.0 * c;
+        let d = (n + n.transpose()).amax();
+        worst[3] = worst[3].max(d);
+        assert!(d < 1e-7 * (1.0 + mdot.amax()), "Mdot - 2C not skew: {d:e}");
+        // Kinetic energy = 1/2 qd' M qd; potential energy gradient = gravity torques.
+        let t = kinetic_energy(chain, &mut ws, &q, &qd);
+        let t_m = 0.5 * qd.dot(&(m * qd));
+        assert!(
+            (t - t_m).abs() < 1e-12 * (1.0 + t_m),
+            "T {t} vs 1/2 qd'Mqd {t_m}"
+        );
+        for i in 0..N {
+            let mut e = z;
+            e[i] = h;
+            let dv = (potential_energy(chain, &mut ws, &(q + e), &G)
+                - potential_energy(chain, &mut ws, &(q - e), &G))
+                / (2.0 * h);
+            assert!((dv - g[i]).abs() < 1e-7, "dV/dq_{i} {dv} vs g {}", g[i]);
+        }
+        // Jacobians vs central differences of the forward kinematics.
+        forward_kinematics(chain, &mut ws, &q);
+        let points: [Vector3<f64>; 2] = [Vector3::zeros(), rng.vec3(-0.2, 0.2)];
+        for link in 0..N {
+            for p in &points {
+                forward_kinematics(chain, &mut ws, &q);
+                let jac = point_jacobian(chain, &ws, link, p).unwrap();
+                let mut jl = SMatrix::<f64, 6, N>::zeros();
+                point_jacobian_into(chain, &ws, link, p, &mut jl).unwrap();
+                assert_eq!(jac, jl);
+                let r = ws.link_rotation(link).unwrap();
+                // Velocity = J qd.
+                let v = point_velocity(chain, &ws, link, p, &qd).unwrap();
+                assert!((v - jac * qd).amax() < 1e-12);
+                for j in 0..N {
+                    let mut e = z;
+                    e[j] = h;
+                    forward_kinematics(chain, &mut ws, &(q + e));
+                    let (pp, rp) = (
+                        ws.point_position(link, p).unwrap(),
+                        ws.link_rotation(link).unwrap(),
+                    );
+                    forward_kinematics(chain, &mut ws, &(q - e));
+                    let (pm, rm) = (
+                        ws.point_position(link, p).unwrap(),
+                        ws.link_rotation(link).unwrap(),
+                    );
+                    let dp = (pp - pm) / (2.0 * h);
+                    let w = vee_of_rdot(&rp, &rm, &r, h);
+                    let col = jac.column(j);
+                    let d = (dp - col.fixed_rows::<3>(0))
+                        .amax()
+                        .max((w - col.fixed_rows::<3>(3)).amax());
+                    worst[4] = worst[4].max(d);
+                    assert!(d < 1e-7, "Jacobian link {link} column {j} off FD by {d:e}");
+                }
+            }
+        }
+        // J^T f equals the virtual work of f (and of a pure torque m).
+        forward_kinematics(chain, &mut ws, &q);
+        for link in 0..N {
+            let p = rng.vec3(-0.1, 0.1);
+            let f = rng.vec3(-10.0, 10.0);
+            let mt = rng.vec3(-1.0, 1.0);
+            let dq = rng.vector::<N>(-1.0, 1.0);
+            let mut tau_f = z;
+            point_force_to_joint_torques(chain, &ws, link, &p, &f, &mut tau_f).unwrap();
+            let mut tau_w = z;
+            wrench_to_joint_torques(chain, &ws, link, &p, &f, &mt, &mut tau_w).unwrap();
+            // Accumulates: adding twice doubles.
+            let mut tau_2 = tau_f;
+            point_force_to_joint_torques(chain, &ws, link, &p, &f, &mut tau_2).unwrap();
+            assert!((tau_2 - 2.0 * tau_f).amax() < 1e-12);
+            forward_kinematics(chain, &mut ws, &(q + dq * h));
+            let (pp, rp) = (
+                ws.point_position(link, &p).unwrap(),
+                ws.link_rotation(link).unwrap(),
+            );
+            forward_kinematics(chain, &mut ws, &(q - dq * h));
+            let (pm, rm) = (
+                ws.point_position(link, &p).unwrap(),
+                ws.link_rotation(link).unwrap(),
+            );
+            forward_kinematics(chain, &mut ws, &q);
+            let r = ws.link_rotation(link).unwrap();
+            let work_f = f.dot(&((pp - pm) / (2.0 * h)));
+            let work_m = mt.dot(&vee_of_rdot(&rp, &rm, &r, h));
+            let d = (tau_f.dot(&dq) - work_f).abs();
+            worst[5] = worst[5].max(d);
+            assert!(
+                d < 1e-6,
+                "J^T f . dq {} vs virtual work {work_f}",
+                tau_f.dot(&dq)
+            );
+            assert!((tau_w.dot(&dq) - work_f - work_m).abs() < 1e-6);
+            // And the adjoint form: link-frame wrench through the link Jacobian transpose.
+            let jl = link_jacobian(chain, &ws, link).unwrap();
+            let o = ws.link_pose(link).unwrap().translation;
+            let pw = ws.point_position(link, &p).unwrap();
+            let n = (pw - o).cross(&f) + mt;
+            let wrench = SVector::<f64, 6>::new(f.x, f.y, f.z, n.x, n.y, n.z);
+            assert!((jl.transpose() * wrench - tau_w).amax() < 1e-12);
+        }
+    }
+    eprintln!(
+        "worst: crba {:e}, fd {:e}, split {:e}, skew {:e}, jac {:e}, work {:e}",
+        worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]
+    );
+}
+
+#[test]
+fn leg_cross_checks() {
+    all_checks(&leg::table_i_leg().unwrap(), 1);
+}
+
+#[test]
+fn hand_tree_cross_checks() {
+    all_checks(&hand_tree(), 2);
+}
+
+#[test]
+fn out_of_range_link_is_none() {
+    let chain = leg::table_i_leg().unwrap();
+    let mut ws = Workspace::<8>::new();
+    forward_kinematics(&chain, &mut ws, &SVector::zeros());
+    let mut tau = SVector::<f64, 8>::zeros();
+    assert!(point_jacobian(&chain, &ws, 8, &Vector3::zeros()).is_none());
+    assert!(point_force_to_joint_torques(
+        &chain,
+        &ws,
+        8,
+        &Vector3::zeros(),
+        &Vector3::x(),
+        &mut tau
+    )
+    .is_none());
+    assert!(ws.link_pose(8).is_none());
+    assert_eq!(tau, SVector::<f64, 8>::zeros());
+}
+
+#[test]
+fn hand_tree_branches_are_independent() {
+    let chain = hand_tree();
+    let mut ws = Workspace::<22>::new();
+    let m = crba(&chain, &mut ws, &SVector::from_element(0.3));
+    // Thumb (0..5) and index (5..9) share no joint: their block of M is zero.
+    for i in 0..5 {
+        for j in 5..9 {
+            assert_eq!(m[(i, j)], 0.0);
+        }
+    }
+    // A force on the index tip moves only index joints.
+    forward_kinematics(&chain, &mut ws, &SVector::from_element(0.3));
+    let mut tau = SVector::<f64, 22>::zeros();
+    point_force_to_joint_torques(
+        &chain,
+        &ws,
+        8,
+        &Vector3::new(0.02, 0.0, 0.0),
+        &Vector3::new(1.0, 2.0, 3.0),
+        &mut tau,
+    )
+    .unwrap();
+    for i in 0..22 {
+        if !(5..9).contains(&i) {
+            assert_eq!(tau[i], 0.0);
+        }
+    }
+    assert!(tau.fixed_rows::<4>(5).norm() > 0.0);
+}
