@@ -376,10 +376,10 @@ mod tests {
                     (StopReason::Break, "joint 4 is broken")
                 }
                 _ => {
-                    v.real[r.tau_device + 3] = -60.0;
+                    v.real[r.tau_device + 3] = -120.0;
                     (
                         StopReason::Torque,
-                        "joint 4 device torque -60.000 N.m exceeds",
+                        "joint 4 device torque -120.000 N.m exceeds",
                     )
                 }
             };
