@@ -14,7 +14,8 @@
 //!    ```
 //!    Joints the gait does not drive track `hold_pose`. The human torque is PD control,
 //!    saturated: `tau_human = clamp(kp (q_ref - q) + kd (qd_ref - qd), -tau_max, tau_max)`.
-//! 2. **Constant torques**: `tau_human = tau_constant` (tunable).
+//! 2. **Constant torques**: `tau_human = s(t) tau_constant` (tunable), ramped in with the same
+//!    `s(t)` so that a large torque does not hit the leg as a step.
 //!
 //! Outputs after `doStep(t, h)` use the reference at `t + h` and the leg's `q`, `qd` held
 //! during the step (the one-step delay of the co-simulation).
@@ -272,22 +273,32 @@ pub fn fourier(c: &[f64], t: f64, period: f64) -> (f64, f64) {
     (x.to_radians(), xd.to_radians())
 }
 
+/// The smooth ramp `s(t) = 3 x^2 - 2 x^3`, `x = clamp(t / ramp_time, 0, 1)`, and its rate.
+///
+/// ```
+/// assert_eq!(astronaut::ramp(2.0, 1.0), (0.5, 0.75));
+/// assert_eq!(astronaut::ramp(2.0, 3.0), (1.0, 0.0));
+/// assert_eq!(astronaut::ramp(0.0, 0.0), (1.0, 0.0));
+/// ```
+pub fn ramp(ramp_time: f64, t: f64) -> (f64, f64) {
+    if ramp_time <= 0.0 || t >= ramp_time {
+        (1.0, 0.0)
+    } else {
+        let x = (t / ramp_time).max(0.0);
+        (
+            3.0 * x * x - 2.0 * x * x * x,
+            (6.0 * x - 6.0 * x * x) / ramp_time,
+        )
+    }
+}
+
 /// Walking reference `(q_ref, qd_ref)` of all joints at time `t` (see the crate docs).
 pub fn reference(v: &Values, r: &Vrs, t: f64) -> ([f64; N], [f64; N]) {
     let re = &v.real;
     let mut q = [0.0; N];
     let mut qd = [0.0; N];
     q.copy_from_slice(&re[r.hold_pose..r.hold_pose + N]);
-    let ramp = re[r.ramp_time];
-    let (s, sd) = if ramp <= 0.0 || t >= ramp {
-        (1.0, 0.0)
-    } else {
-        let x = (t / ramp).max(0.0);
-        (
-            3.0 * x * x - 2.0 * x * x * x,
-            (6.0 * x - 6.0 * x * x) / ramp,
-        )
-    };
+    let (s, sd) = ramp(re[r.ramp_time], t);
     let period = re[r.period];
     let series: [(usize, usize); 3] = [
         (r.hip_fourier, HIP_KNEE_TERMS),
@@ -342,7 +353,7 @@ impl Astronaut {
             v.real[r.q_ref + i] = q_ref[i];
             v.real[r.qd_ref + i] = qd_ref[i];
             let tau = if v.integer[r.mode] == 2 {
-                v.real[r.tau_constant + i]
+                ramp(v.real[r.ramp_time], t).0 * v.real[r.tau_constant + i]
             } else {
                 let pd = v.real[r.kp + i] * (q_ref[i] - v.real[r.q + i])
                     + v.real[r.kd + i] * (qd_ref[i] - v.real[r.qd + i]);
@@ -374,7 +385,7 @@ impl Model for Astronaut {
         and ankle dorsiflexion (degrees); q_ref = hold + s(t) (sign theta - hold) with \
         s = 3x<sup>2</sup> - 2x<sup>3</sup>, x = min(t / ramp_time, 1); joints the gait does not \
         drive track hold_pose; tau_human = clamp(kp (q_ref - q) + kd (qd_ref - qd), -tau_max, \
-        tau_max).</p><p>Constant torques (mode 2): tau_human = tau_constant.</p><p>Outputs after \
+        tau_max).</p><p>Constant torques (mode 2): tau_human = s(t) tau_constant.</p><p>Outputs after \
         doStep(t, h) use the reference at t + h and the inputs held during the step.</p>";
 
     fn declare(t: &mut Table) {
@@ -501,7 +512,7 @@ mod tests {
         v.real[r.q + 3] = q_ref[3] - 0.01;
         v.real[r.qd + 3] = v.real[r.qd_ref + 3];
         a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
-        assert!((v.real[r.tau_human + 3] - 300.0 * 0.01).abs() < 1e-9);
+        assert!((v.real[r.tau_human + 3] - 200.0 * 0.01).abs() < 1e-9);
         v.real[r.q + 3] = q_ref[3] - 10.0;
         a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
         assert_eq!(v.real[r.tau_human + 3], 100.0);
@@ -513,7 +524,10 @@ mod tests {
         let r = a.vr;
         v.integer[r.mode] = 2;
         v.real[r.q + 2] = 1.0;
-        a.do_step(&mut v, 0.0, 0.01, &mut CollectCtx::default())
+        a.do_step(&mut v, 0.0, 0.5, &mut CollectCtx::default())
+            .unwrap();
+        assert_eq!(v.real[r.tau_human + 2], 25.0);
+        a.do_step(&mut v, 0.5, 0.5, &mut CollectCtx::default())
             .unwrap();
         assert_eq!(
             v.real[r.tau_human..r.tau_human + N],
