@@ -3,18 +3,380 @@
 //! A model implements the safe [`Model`] trait: it declares its variables once in a
 //! [`Table`] and computes; this crate derives everything else from that table:
 //! the C entry points (one macro, [`export_fmi2!`]), `modelDescription.xml`
-//! ([`xml::model_description`]), and the documentation page ([`doc::documentation`]).
+//! ([`xml::model_description`]) and the documentation page ([`doc::documentation`]).
 //!
-//! This is the project's only crate with `unsafe` code: every raw pointer a master hands
-//! in is checked and turned into a slice in one place ([`ffi`]).
+//! Layers, from the C ABI inwards:
+//! - [`export_fmi2!`] emits every `fmi2*` function as a one-line call into [`ffi`];
+//! - [`ffi`] checks the component and every pointer, builds slices, catches panics;
+//! - [`instance::Instance`] implements the FMI semantics in safe Rust: the state machine of
+//!   [`state`], argument and range checks, initialization, stepping, FMU states;
+//! - the [`Model`] computes.
+//!
+//! This is the project's only crate with `unsafe` code, all of it in [`ffi`].
 #![deny(missing_docs)]
 
+pub mod doc;
+pub mod ffi;
+pub mod instance;
 pub mod model;
 pub mod params;
+pub mod state;
+pub mod testing;
 pub mod units;
+pub mod uri;
 pub mod vars;
+pub mod xml;
 
+pub use instance::{Instance, Logger, Meta, NullSink, Sink, Status, VecSink};
 pub use model::{
     Category, CollectCtx, Ctx, Model, ModelInfo, StateReader, StateWriter, StepError, Values,
 };
 pub use vars::{Causality, Decl, Initial, StartValue, Store, Table, VarType, Variability};
+
+/// Emits every FMI 2.0 Co-Simulation entry point for a model type, plus a test that the
+/// checked-in `modelDescription/` files match the code.
+///
+/// Use once per FMU crate (crate-type `cdylib`), at the crate root:
+/// `fmi2::export_fmi2!(MyModel);`. Each emitted function is one call into [`ffi`]; the
+/// function signatures are checked at compile time against the FMI 2.0 headers' function
+/// types (`fmi2DoStepTYPE`, ...).
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        #[allow(unsafe_code, non_snake_case, missing_docs, clippy::missing_safety_doc)]
+        mod __fmi2_exports {
+            use super::*;
+            use $crate::ffi::{self as f, *};
+            type M = $model;
+            static META: f::MetaCell = f::MetaCell::new();
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
+                f::get_types_platform()
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const ::std::os::raw::c_char {
+                f::get_version()
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::set_debug_logging::<M>(c, on, n, cats) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                kind: fmi2Type,
+                guid: fmi2String,
+                resources: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe {
+                    f::instantiate::<M>(
+                        &META, name, kind, guid, resources, functions, visible, logging_on,
+                    )
+                }
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                f::free_instance::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
+                f::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                f::enter_initialization_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                f::exit_initialization_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                f::terminate::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                f::reset::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_real::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_integer::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_boolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_string::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::set_real::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::set_integer::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::set_boolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::set_string::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+                f::set_fmu_state::<M>(c, s)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::free_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::serialized_size::<M>(c, s, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::serialize::<M>(c, s, bytes, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::deserialize::<M>(c, bytes, size, s) }
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _unknown: *const fmi2ValueReference,
+                _n_unknown: usize,
+                _known: *const fmi2ValueReference,
+                _n_known: usize,
+                _dv_known: *const fmi2Real,
+                _dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_directional_derivative::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _value: *const fmi2Real,
+            ) -> fmi2Status {
+                f::set_real_input_derivatives::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _value: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_real_output_derivatives::<M>(c)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_set_prior: fmi2Boolean,
+            ) -> fmi2Status {
+                f::do_step::<M>(c, t, h, no_set_prior)
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                f::cancel_step::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_real_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_integer_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_boolean_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                // SAFETY: forwarded unchanged; `ffi` checks every pointer.
+                unsafe { f::get_string_status::<M>(c, k, v) }
+            }
+
+            // The signatures must be those of the FMI 2.0 headers.
+            const _: f::sys::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+            const _: f::sys::fmi2GetVersionTYPE = Some(fmi2GetVersion);
+            const _: f::sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+            const _: f::sys::fmi2InstantiateTYPE = Some(fmi2Instantiate);
+            const _: f::sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+            const _: f::sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+            const _: f::sys::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+            const _: f::sys::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+            const _: f::sys::fmi2TerminateTYPE = Some(fmi2Terminate);
+            const _: f::sys::fmi2ResetTYPE = Some(fmi2Reset);
+            const _: f::sys::fmi2GetRealTYPE = Some(fmi2GetReal);
+            const _: f::sys::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+            const _: f::sys::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+            const _: f::sys::fmi2GetStringTYPE = Some(fmi2GetString);
+            const _: f::sys::fmi2SetRealTYPE = Some(fmi2SetReal);
+            const _: f::sys::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+            const _: f::sys::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+            const _: f::sys::fmi2SetStringTYPE = Some(fmi2SetString);
+            const _: f::sys::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+            const _: f::sys::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+            const _: f::sys::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+            const _: f::sys::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+            const _: f::sys::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+            const _: f::sys::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+            const _: f::sys::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+            const _: f::sys::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+            const _: f::sys::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+            const _: f::sys::fmi2DoStepTYPE = Some(fmi2DoStep);
+            const _: f::sys::fmi2CancelStepTYPE = Some(fmi2CancelStep);
+            const _: f::sys::fmi2GetStatusTYPE = Some(fmi2GetStatus);
+            const _: f::sys::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+            const _: f::sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+            const _: f::sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+            const _: f::sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+
+            #[cfg(test)]
+            #[test]
+            fn model_description_matches_the_checked_in_files() {
+                $crate::testing::check_model_description::<M>(env!("CARGO_MANIFEST_DIR"));
+            }
+        }
+    };
+}

@@ -110,7 +110,11 @@ impl Category {
             "logStatusError",
             "Calls that return fmi2Error or fmi2Discard",
         ),
-        (Category::Fatal, "logStatusFatal", "Calls that return fmi2Fatal"),
+        (
+            Category::Fatal,
+            "logStatusFatal",
+            "Calls that return fmi2Fatal",
+        ),
         (Category::Calls, "logAll", "Every FMI function call"),
     ];
 
@@ -183,8 +187,13 @@ pub trait Model: Clone + Send + Sized + 'static {
 
     /// Advances from `t` to `t + h`, reading inputs and tunable parameters from `v` and
     /// writing outputs to `v`.
-    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &mut dyn Ctx)
-        -> Result<(), StepError>;
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError>;
 
     /// Writes the model's internal state (everything not in [`Values`]) for FMU state
     /// serialization.
@@ -210,6 +219,10 @@ impl StateWriter {
     /// Writes an f64 (bit pattern).
     pub fn f64(&mut self, x: f64) {
         self.u64(x.to_bits());
+    }
+    /// Writes a byte.
+    pub fn byte(&mut self, x: u8) {
+        self.buf.push(x);
     }
     /// Writes a bool.
     pub fn bool(&mut self, x: bool) {
@@ -275,12 +288,19 @@ impl<'a> StateReader<'a> {
     pub fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))
     }
+    /// Reads a byte.
+    pub fn byte(&mut self) -> Result<u8, String> {
+        Ok(self.take(1)?[0])
+    }
     /// Reads a bool (only 0 or 1 accepted).
     pub fn bool(&mut self) -> Result<bool, String> {
         match self.take(1)?[0] {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(format!("state corrupt: boolean byte {b} at offset {}", self.pos - 1)),
+            b => Err(format!(
+                "state corrupt: boolean byte {b} at offset {}",
+                self.pos - 1
+            )),
         }
     }
     fn len(&mut self, elem: usize) -> Result<usize, String> {
@@ -294,7 +314,10 @@ impl<'a> StateReader<'a> {
     pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
         let n = self.len(8)?;
         if n != out.len() {
-            return Err(format!("state corrupt: {n} reals where {} expected", out.len()));
+            return Err(format!(
+                "state corrupt: {n} reals where {} expected",
+                out.len()
+            ));
         }
         for x in out.iter_mut() {
             *x = self.f64()?;
@@ -310,7 +333,10 @@ impl<'a> StateReader<'a> {
     pub fn bools_into(&mut self, out: &mut [bool]) -> Result<(), String> {
         let n = self.len(1)?;
         if n != out.len() {
-            return Err(format!("state corrupt: {n} booleans where {} expected", out.len()));
+            return Err(format!(
+                "state corrupt: {n} booleans where {} expected",
+                out.len()
+            ));
         }
         for x in out.iter_mut() {
             *x = self.bool()?;

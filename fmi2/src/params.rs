@@ -17,9 +17,9 @@ use toml::Value;
 
 /// Applies a parameter file's text to `values`. On error `values` is unchanged.
 pub fn apply(table: &Table, values: &mut Values, text: &str, file: &str) -> Result<(), String> {
-    let doc: toml::Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| format!("{file}: not valid TOML: {}", one_line(&e.to_string())))?;
+    let doc: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        format!("{file}: not valid TOML: {}", one_line(&e.to_string()))
+    })?;
     let mut out = values.clone();
     apply_table(table, &mut out, &doc, "", file)?;
     *values = out;
@@ -85,7 +85,13 @@ fn apply_table(
     Ok(())
 }
 
-fn set_one(table: &Table, out: &mut Values, name: &str, x: &Value, file: &str) -> Result<(), String> {
+fn set_one(
+    table: &Table,
+    out: &mut Values,
+    name: &str,
+    x: &Value,
+    file: &str,
+) -> Result<(), String> {
     let Some(var) = table.by_name(name) else {
         return Err(format!("{file}: {name}: no such parameter"));
     };
@@ -99,7 +105,9 @@ fn set_one(table: &Table, out: &mut Values, name: &str, x: &Value, file: &str) -
             return Err(format!("{file}: {name}: {v} is not a finite number"));
         }
         if var.decl.min.is_some_and(|lo| v < lo) || var.decl.max.is_some_and(|hi| v > hi) {
-            return Err(format!("{file}: {name}: {v} is outside the allowed range {range}"));
+            return Err(format!(
+                "{file}: {name}: {v} is outside the allowed range {range}"
+            ));
         }
         Ok(())
     };
@@ -153,7 +161,8 @@ mod tests {
     fn applies_scalars_arrays_matrices_and_tables() {
         let t = table();
         let mut v = Values::from_table(&t);
-        let text = "k = 2\ns = [1, 2.5, 3]\no = [[1, 2], [3, 4]]\non = true\n[band]\nrest_length = 0.4\n";
+        let text =
+            "k = 2\ns = [1, 2.5, 3]\no = [[1, 2], [3, 4]]\non = true\n[band]\nrest_length = 0.4\n";
         apply(&t, &mut v, text, "p.toml").unwrap();
         assert_eq!(v.real[..9], [2.0, 1.0, 2.5, 3.0, 1.0, 2.0, 3.0, 4.0, 0.4]);
         assert!(v.boolean[0]);
@@ -164,11 +173,17 @@ mod tests {
         let t = table();
         let v0 = Values::from_table(&t);
         for (text, expect) in [
-            ("k = 11", "p.toml: k: 11 is outside the allowed range [0, 10]"),
+            (
+                "k = 11",
+                "p.toml: k: 11 is outside the allowed range [0, 10]",
+            ),
             ("s = [1, 2]", "p.toml: s: 2 values given, 3 expected"),
             ("kk = 1", "p.toml: kk: no such parameter"),
             ("y = 1", "p.toml: y: is not a parameter"),
-            ("on = 1", "p.toml: on: expected a Boolean value, got integer"),
+            (
+                "on = 1",
+                "p.toml: on: expected a Boolean value, got integer",
+            ),
             ("k = nan", "p.toml: k: NaN is not a finite number"),
             ("k = [", "p.toml: not valid TOML"),
             ("s = [1, 2, 3]\nk = -1", "p.toml: k: -1 is outside"),

@@ -574,7 +574,9 @@ impl Table {
                 }
             }
             if v.vtype.store() != Store::Real && v.decl.variability == Variability::Continuous {
-                return Err(format!("variable {n}: only Real variables can be continuous"));
+                return Err(format!(
+                    "variable {n}: only Real variables can be continuous"
+                ));
             }
             if let (Some(lo), Some(hi)) = (v.decl.min, v.decl.max) {
                 if lo > hi || lo.is_nan() || hi.is_nan() {
@@ -587,7 +589,9 @@ impl Table {
             match (&v.decl.start, needs_start) {
                 (None, true) => return Err(format!("variable {n}: needs a start value")),
                 (Some(_), false) => {
-                    return Err(format!("variable {n}: calculated variable has a start value"))
+                    return Err(format!(
+                        "variable {n}: calculated variable has a start value"
+                    ))
                 }
                 _ => {}
             }
@@ -620,9 +624,14 @@ impl Table {
                 }
             }
             if v.decl.causality == Causality::Parameter
-                && !matches!(v.decl.variability, Variability::Fixed | Variability::Tunable)
+                && !matches!(
+                    v.decl.variability,
+                    Variability::Fixed | Variability::Tunable
+                )
             {
-                return Err(format!("variable {n}: a parameter must be fixed or tunable"));
+                return Err(format!(
+                    "variable {n}: a parameter must be fixed or tunable"
+                ));
             }
             if v.decl.variability == Variability::Tunable
                 && v.decl.causality != Causality::Parameter

@@ -27,8 +27,6 @@ mod vr {
     pub const BRAKE: usize = 0;
     /// Boolean store.
     pub const MOVING: usize = 1;
-    /// String store.
-    pub const LABEL: usize = 0;
 }
 
 /// The oscillator's internal state.
@@ -75,24 +73,61 @@ impl Model for Oscillator {
         <code>substeps</code> equal substeps per communication step.</p>";
 
     fn declare(t: &mut Table) {
-        t.real("mass", Decl::parameter().typ("Mass").range(1e-6, 1e6).desc("Mass m"));
+        t.real(
+            "mass",
+            Decl::parameter()
+                .typ("Mass")
+                .range(1e-6, 1e6)
+                .desc("Mass m"),
+        );
         t.real(
             "stiffness",
-            Decl::tunable().unit("N/m").range(0.0, 1e9).desc("Spring stiffness k"),
+            Decl::tunable()
+                .unit("N/m")
+                .range(0.0, 1e9)
+                .desc("Spring stiffness k"),
         );
         t.real(
             "damping",
-            Decl::tunable().unit("N.s/m").range(0.0, 1e6).desc("Damping coefficient d"),
+            Decl::tunable()
+                .unit("N.s/m")
+                .range(0.0, 1e6)
+                .desc("Damping coefficient d"),
         );
-        t.real("x_start", Decl::parameter().typ("Position").range(-1e3, 1e3).desc("Initial position"));
-        t.real("v_start", Decl::parameter().unit("m/s").range(-1e3, 1e3).desc("Initial velocity"));
-        t.real("force", Decl::input(0.0).typ("Force").range(-1e6, 1e6).desc("External force F"));
+        t.real(
+            "x_start",
+            Decl::parameter()
+                .typ("Position")
+                .range(-1e3, 1e3)
+                .desc("Initial position"),
+        );
+        t.real(
+            "v_start",
+            Decl::parameter()
+                .unit("m/s")
+                .range(-1e3, 1e3)
+                .desc("Initial velocity"),
+        );
+        t.real(
+            "force",
+            Decl::input(0.0)
+                .typ("Force")
+                .range(-1e6, 1e6)
+                .desc("External force F"),
+        );
         t.real("x", Decl::output().typ("Position").desc("Position"));
         t.real("v", Decl::output().unit("m/s").desc("Velocity"));
-        t.real("energy", Decl::output().typ("Energy").desc("Kinetic plus spring energy"));
+        t.real(
+            "energy",
+            Decl::output()
+                .typ("Energy")
+                .desc("Kinetic plus spring energy"),
+        );
         t.integer(
             "substeps",
-            Decl::parameter().range(1.0, 1000.0).desc("RK4 substeps per communication step"),
+            Decl::parameter()
+                .range(1.0, 1000.0)
+                .desc("RK4 substeps per communication step"),
         );
         t.integer(
             "steps",
@@ -100,10 +135,15 @@ impl Model for Oscillator {
         );
         t.boolean(
             "brake",
-            Decl::discrete_input().start(false).desc("Multiplies the damping by 10 while true"),
+            Decl::discrete_input()
+                .start(false)
+                .desc("Multiplies the damping by 10 while true"),
         );
         t.boolean("moving", Decl::discrete_output().desc("|v| > 1e-6 m/s"));
-        t.string("label", Decl::parameter().desc("A free-form label (exercises fmi2String)"));
+        t.string(
+            "label",
+            Decl::parameter().desc("A free-form label (exercises fmi2String)"),
+        );
     }
 
     fn new(_v: &Values) -> Result<Self, String> {
@@ -118,20 +158,38 @@ impl Model for Oscillator {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &mut Values, _t: f64, h: f64, _ctx: &mut dyn Ctx) -> Result<(), StepError> {
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        _t: f64,
+        h: f64,
+        _ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError> {
         let n = v.integer[vr::SUBSTEPS].max(1);
         let dt = h / n as f64;
         for _ in 0..n {
             let (x, xd) = (self.x, self.v);
             let k1 = (xd, Self::accel(v, x, xd));
-            let k2 = (xd + 0.5 * dt * k1.1, Self::accel(v, x + 0.5 * dt * k1.0, xd + 0.5 * dt * k1.1));
-            let k3 = (xd + 0.5 * dt * k2.1, Self::accel(v, x + 0.5 * dt * k2.0, xd + 0.5 * dt * k2.1));
-            let k4 = (xd + dt * k3.1, Self::accel(v, x + dt * k3.0, xd + dt * k3.1));
+            let k2 = (
+                xd + 0.5 * dt * k1.1,
+                Self::accel(v, x + 0.5 * dt * k1.0, xd + 0.5 * dt * k1.1),
+            );
+            let k3 = (
+                xd + 0.5 * dt * k2.1,
+                Self::accel(v, x + 0.5 * dt * k2.0, xd + 0.5 * dt * k2.1),
+            );
+            let k4 = (
+                xd + dt * k3.1,
+                Self::accel(v, x + dt * k3.0, xd + dt * k3.1),
+            );
             self.x += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
             self.v += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
         }
         if !(self.x.is_finite() && self.v.is_finite()) {
-            return Err(StepError::Error(format!("state diverged at x = {}, v = {}", self.x, self.v)));
+            return Err(StepError::Error(format!(
+                "state diverged at x = {}, v = {}",
+                self.x, self.v
+            )));
         }
         self.steps = self.steps.saturating_add(1);
         self.outputs(v);
@@ -147,7 +205,8 @@ impl Model for Oscillator {
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
         self.x = r.f64()?;
         self.v = r.f64()?;
-        self.steps = i32::try_from(r.u64()?).map_err(|_| "state corrupt: step count".to_string())?;
+        self.steps =
+            i32::try_from(r.u64()?).map_err(|_| "state corrupt: step count".to_string())?;
         Ok(())
     }
 }

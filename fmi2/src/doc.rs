@@ -1,0 +1,259 @@
+//! `documentation/index.html`: the variables table, the model's equations and a plot of a
+//! default run, all derived from the model itself.
+
+use crate::instance::{Instance, Logger, Meta, NullSink};
+use crate::model::Model;
+use crate::vars::{Causality, StartValue, Store, VarType};
+use crate::xml::escape;
+use std::fmt::Write;
+
+/// How many Real outputs the default-run plot shows at most (the first ones declared).
+pub const PLOT_MAX_CURVES: usize = 8;
+
+/// Sample times and named series of a default run.
+pub type DefaultRun = (Vec<f64>, Vec<(String, Vec<f64>)>);
+
+/// Runs the model's default experiment in-process and returns the time points and the values
+/// of the first [`PLOT_MAX_CURVES`] Real outputs (name, samples).
+pub fn default_run<M: Model>(meta: &'static Meta) -> Result<DefaultRun, String> {
+    let info = M::INFO;
+    let logger = Logger::new(Box::new(NullSink), false);
+    let mut inst = Instance::<M>::new(meta, "documentation", logger, None).map_err(|e| e.1)?;
+    let err = |s| format!("default run failed with status {s:?}");
+    inst.setup_experiment(Some(info.tolerance), info.start_time, Some(info.stop_time))
+        .map_err(err)?;
+    inst.enter_initialization_mode().map_err(err)?;
+    inst.exit_initialization_mode().map_err(err)?;
+    let outputs: Vec<&crate::vars::Variable> = meta
+        .table
+        .vars
+        .iter()
+        .filter(|v| v.decl.causality == Causality::Output && v.vtype == VarType::Real)
+        .take(PLOT_MAX_CURVES)
+        .collect();
+    let vrs: Vec<u32> = outputs.iter().map(|v| v.vr).collect();
+    let mut times = Vec::new();
+    let mut series: Vec<Vec<f64>> = vec![Vec::new(); vrs.len()];
+    let mut buf = vec![0.0; vrs.len()];
+    let n = ((info.stop_time - info.start_time) / info.step_size).round() as usize;
+    for k in 0..=n {
+        inst.get_real(&vrs, &mut buf).map_err(err)?;
+        times.push(inst.time());
+        for (s, &x) in series.iter_mut().zip(&buf) {
+            s.push(x);
+        }
+        if k < n {
+            let t = inst.time();
+            let h = (info.start_time + (k + 1) as f64 * info.step_size) - t;
+            inst.do_step(t, h, true).map_err(err)?;
+        }
+    }
+    Ok((
+        times,
+        outputs.iter().map(|v| v.name.clone()).zip(series).collect(),
+    ))
+}
+
+fn svg_plot(times: &[f64], series: &[(String, Vec<f64>)]) -> String {
+    const W: f64 = 720.0;
+    const H: f64 = 320.0;
+    const L: f64 = 60.0;
+    const R: f64 = 180.0;
+    const T: f64 = 16.0;
+    const B: f64 = 36.0;
+    const COLOURS: [&str; 8] = [
+        "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf",
+    ];
+    let (t0, t1) = (
+        times.first().copied().unwrap_or(0.0),
+        times.last().copied().unwrap_or(1.0),
+    );
+    let all = series.iter().flat_map(|s| s.1.iter().copied());
+    let (mut lo, mut hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
+    if !(lo.is_finite() && hi.is_finite()) {
+        (lo, hi) = (0.0, 1.0);
+    }
+    if hi - lo < 1e-12 {
+        lo -= 0.5;
+        hi += 0.5;
+    }
+    let sx = |t: f64| L + (t - t0) / (t1 - t0).max(1e-300) * (W - L - R);
+    let sy = |y: f64| T + (hi - y) / (hi - lo) * (H - T - B);
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="11">"#
+    );
+    let _ = write!(
+        s,
+        r##"<rect x="{L}" y="{T}" width="{}" height="{}" fill="none" stroke="#888"/>"##,
+        W - L - R,
+        H - T - B
+    );
+    for k in 0..=4 {
+        let y = lo + (hi - lo) * k as f64 / 4.0;
+        let _ = write!(
+            s,
+            r#"<text x="{}" y="{:.1}" text-anchor="end">{}</text>"#,
+            L - 4.0,
+            sy(y) + 4.0,
+            short(y)
+        );
+        let t = t0 + (t1 - t0) * k as f64 / 4.0;
+        let _ = write!(
+            s,
+            r#"<text x="{:.1}" y="{}" text-anchor="middle">{}</text>"#,
+            sx(t),
+            H - B + 14.0,
+            short(t)
+        );
+    }
+    let _ = write!(
+        s,
+        r#"<text x="{:.1}" y="{}" text-anchor="middle">time (s)</text>"#,
+        (L + W - R) / 2.0,
+        H - 6.0
+    );
+    // At most ~600 points per curve keeps the page small.
+    let stride = (times.len() / 600).max(1);
+    for (i, (name, ys)) in series.iter().enumerate() {
+        let c = COLOURS[i % COLOURS.len()];
+        let pts: Vec<String> = times
+            .iter()
+            .zip(ys)
+            .step_by(stride)
+            .map(|(&t, &y)| format!("{:.1},{:.1}", sx(t), sy(y)))
+            .collect();
+        let _ = write!(
+            s,
+            r#"<polyline fill="none" stroke="{c}" stroke-width="1.5" points="{}"/>"#,
+            pts.join(" ")
+        );
+        let ly = T + 14.0 * (i as f64 + 1.0);
+        let _ = write!(
+            s,
+            r#"<line x1="{}" y1="{ly}" x2="{}" y2="{ly}" stroke="{c}" stroke-width="2"/><text x="{}" y="{}">{}</text>"#,
+            W - R + 10.0,
+            W - R + 30.0,
+            W - R + 34.0,
+            ly + 4.0,
+            escape(name)
+        );
+    }
+    s.push_str("</svg>");
+    s
+}
+
+fn short(x: f64) -> String {
+    let s = format!("{x:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// The whole documentation page.
+pub fn documentation<M: Model>(meta: &'static Meta) -> Result<String, String> {
+    let info = M::INFO;
+    let e = escape;
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em}}\
+         table{{border-collapse:collapse;font-size:90%}}td,th{{border:1px solid #ccc;padding:2px 6px;\
+         text-align:left;vertical-align:top}}th{{background:#eee}}code{{font-size:95%}}</style>\n\
+         </head>\n<body>\n<h1>{}</h1>\n<p>{}</p>\n",
+        e(info.model_name),
+        e(info.model_name),
+        e(info.description)
+    );
+    let _ = writeln!(
+        h,
+        "<p>FMI 2.0 Co-Simulation, model identifier <code>{}</code>, version {}, GUID <code>{}</code>. \
+         Default experiment: {} s to {} s, communication step {} s.</p>",
+        e(info.model_identifier),
+        e(info.version),
+        e(&meta.guid),
+        info.start_time,
+        info.stop_time,
+        info.step_size
+    );
+    if let Some(file) = info.parameter_file {
+        let _ = writeln!(
+            h,
+            "<p>Parameter defaults are read from <code>resources/{}</code> at instantiation; \
+             edit that file in an unpacked FMU, or set the parameters from the master.</p>",
+            e(file)
+        );
+    }
+    if !M::EQUATIONS_HTML.is_empty() {
+        let _ = write!(h, "<h2>Model</h2>\n{}\n", M::EQUATIONS_HTML);
+    }
+    h.push_str("<h2>Default run</h2>\n");
+    match default_run::<M>(meta) {
+        Ok((t, s)) => {
+            h.push_str(&svg_plot(&t, &s));
+            h.push('\n');
+        }
+        Err(err) => {
+            let _ = writeln!(h, "<p>The default run failed: {}</p>", e(&err));
+        }
+    }
+    h.push_str(
+        "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>causality</th>\
+         <th>variability</th><th>type</th><th>unit</th><th>start</th><th>range</th>\
+         <th>description</th></tr>\n",
+    );
+    for v in &meta.table.vars {
+        let d = &v.decl;
+        let ty = match &v.vtype {
+            VarType::Enumeration(t) => format!("Enumeration {t}"),
+            t => t.store().name().to_string(),
+        };
+        let unit = d
+            .unit
+            .or_else(|| {
+                d.declared_type
+                    .and_then(crate::units::type_def)
+                    .map(|t| t.unit)
+            })
+            .unwrap_or("");
+        let start = match &d.start {
+            Some(StartValue::String(s)) => format!("\"{s}\""),
+            Some(s) => s.to_string(),
+            None => String::new(),
+        };
+        let range = if d.min.is_some() || d.max.is_some() {
+            v.range_text()
+        } else {
+            String::new()
+        };
+        let store = match v.vtype.store() {
+            Store::Real => "R",
+            Store::Integer => "I",
+            Store::Boolean => "B",
+            Store::String => "S",
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code></td><td>{store}{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            e(&v.name),
+            v.vr,
+            d.causality.as_str(),
+            d.variability.as_str(),
+            e(&ty),
+            e(unit),
+            e(&start),
+            e(&range),
+            e(&d.description)
+        );
+    }
+    h.push_str("</table>\n</body>\n</html>\n");
+    Ok(h)
+}

@@ -1,0 +1,966 @@
+//! The C side: every `fmi2*` entry point's body, generic over the model.
+//!
+//! [`crate::export_fmi2!`] emits the `#[no_mangle] extern "C"` functions; each one only calls
+//! the function of the same name here. This module is the one place where raw pointers from
+//! the master become Rust references and slices, always in the same order:
+//!
+//! 1. the component must be non-NULL and one this library created and has not freed (a
+//!    registry of live instances, so that a stale or foreign pointer is refused, not
+//!    dereferenced);
+//! 2. the instance must not be inside another call (FMI forbids concurrent calls on one
+//!    instance; a busy flag turns a violation into `fmi2Error` instead of a data race);
+//! 3. every array pointer with a count > 0 must be non-NULL; only then is the slice built;
+//! 4. the body runs under `catch_unwind`: a panic becomes `fmi2Fatal` with its message logged.
+
+use crate::instance::{Instance, Logger, Meta, Sink, Status};
+use crate::model::Model;
+use crate::state::Func;
+use fmi_sys::fmi2 as c;
+/// The FMI 2.0 C types and function types (from the standard headers, by `fmi-sys`).
+pub use fmi_sys::fmi2 as sys;
+use std::any::TypeId;
+use std::cell::{Cell, RefCell, UnsafeCell};
+use std::collections::HashMap;
+use std::ffi::{CStr, CString};
+use std::os::raw::{c_char, c_int, c_void};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Mutex, Once, OnceLock};
+
+pub use c::{
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
+    fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
+};
+
+/// The per-model data the macro keeps in a `static` (built once, read-only afterwards).
+pub type MetaCell = OnceLock<Result<Meta, String>>;
+
+fn status(s: Status) -> fmi2Status {
+    match s {
+        Status::Ok => c::fmi2Status_fmi2OK,
+        Status::Warning => c::fmi2Status_fmi2Warning,
+        Status::Discard => c::fmi2Status_fmi2Discard,
+        Status::Error => c::fmi2Status_fmi2Error,
+        Status::Fatal => c::fmi2Status_fmi2Fatal,
+    }
+}
+
+const ERROR: fmi2Status = c::fmi2Status_fmi2Error;
+
+/// The master's logger callback as a [`Sink`].
+struct CallbackSink {
+    logger: unsafe extern "C" fn(
+        c::fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        ...
+    ),
+    /// `componentEnvironment`, kept as an address (it is only passed back to the master).
+    env: usize,
+    name: CString,
+}
+
+fn c_string(s: &str) -> CString {
+    // Interior NULs cannot travel through C strings: drop them.
+    CString::new(s.replace('\0', "")).unwrap_or_default()
+}
+
+impl Sink for CallbackSink {
+    fn send(&self, s: Status, category: &str, message: &str) {
+        // Masters pass the message to printf-style formatting: a lone `%` must be `%%`.
+        let msg = c_string(&message.replace('%', "%%"));
+        let cat = c_string(category);
+        // SAFETY: the callback pointer came from the master's fmi2CallbackFunctions (checked
+        // non-NULL at instantiation) and the standard requires it to stay valid for the
+        // instance's lifetime; all string arguments are valid NUL-terminated strings that
+        // outlive the call, and the variadic part is empty, as `msg` contains no unescaped `%`.
+        unsafe {
+            (self.logger)(
+                self.env as *mut c_void,
+                self.name.as_ptr(),
+                status(s),
+                cat.as_ptr(),
+                msg.as_ptr(),
+            )
+        }
+    }
+}
+
+/// An instance as the master holds it.
+struct Slot<M: Model> {
+    busy: AtomicBool,
+    inst: UnsafeCell<Instance<M>>,
+    /// Keeps the strings of the last `fmi2GetString` alive, as the standard requires.
+    strings: UnsafeCell<Vec<CString>>,
+}
+
+/// Addresses of the live instances of this library, with their model type.
+fn registry() -> &'static Mutex<HashMap<usize, TypeId>> {
+    static LIVE: OnceLock<Mutex<HashMap<usize, TypeId>>> = OnceLock::new();
+    LIVE.get_or_init(|| Mutex::new(HashMap::new()))
+}
+
+fn is_live<M: Model>(p: usize) -> bool {
+    let live = registry().lock().unwrap_or_else(|e| e.into_inner());
+    live.get(&p) == Some(&TypeId::of::<M>())
+}
+
+thread_local! {
+    static IN_FMU: Cell<bool> = const { Cell::new(false) };
+    static PANIC_AT: RefCell<String> = const { RefCell::new(String::new()) };
+}
+
+/// Installs (once) a panic hook that keeps panics inside FMU calls off stderr: their message
+/// goes to the master's logger instead. Panics elsewhere in the process go to the previous hook.
+fn install_panic_hook() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_FMU.with(Cell::get) {
+                let at = info
+                    .location()
+                    .map(|l| format!("{}:{}", l.file(), l.line()))
+                    .unwrap_or_default();
+                PANIC_AT.with(|p| *p.borrow_mut() = at);
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    let msg = if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(no message)".to_string()
+    };
+    let at = PANIC_AT.with(|p| std::mem::take(&mut *p.borrow_mut()));
+    if at.is_empty() {
+        format!("internal error (panic): {msg}")
+    } else {
+        format!("internal error (panic at {at}): {msg}")
+    }
+}
+
+/// Runs `body` with the instance behind `comp`, after steps 1, 2 and 4 of the module docs.
+fn with<M: Model>(
+    comp: fmi2Component,
+    f: Func,
+    body: impl FnOnce(&mut Instance<M>, &mut Vec<CString>) -> Result<Status, Status>,
+) -> fmi2Status {
+    if comp.is_null() || !is_live::<M>(comp as usize) {
+        return ERROR;
+    }
+    // SAFETY: `comp` is in the registry, so it is a `Box<Slot<M>>` leaked by `instantiate`
+    // and not yet freed (free removes it from the registry before dropping it).
+    let slot = unsafe { &*(comp as *const Slot<M>) };
+    if slot.busy.swap(true, Ordering::Acquire) {
+        return ERROR;
+    }
+    IN_FMU.with(|x| x.set(true));
+    // SAFETY: the busy flag gives this call exclusive access to the cell's contents.
+    let (inst, strings) = unsafe { (&mut *slot.inst.get(), &mut *slot.strings.get()) };
+    let r = catch_unwind(AssertUnwindSafe(|| body(inst, strings)));
+    IN_FMU.with(|x| x.set(false));
+    let s = match r {
+        Ok(Ok(s)) | Ok(Err(s)) => s,
+        Err(payload) => {
+            let msg = panic_message(payload.as_ref());
+            // Logging itself must not unwind out of here either.
+            catch_unwind(AssertUnwindSafe(|| inst.fatal(f, &msg))).unwrap_or(Status::Fatal)
+        }
+    };
+    slot.busy.store(false, Ordering::Release);
+    status(s)
+}
+
+/// Checks an array argument and builds the slice: `Ok(&[])` for n = 0, an error naming the
+/// argument for NULL with n > 0.
+///
+/// # Safety
+/// If `p` is non-NULL it must point to `n` valid, initialized elements (the FMI contract).
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and, by the caller's contract, valid for n elements.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// As [`slice`], mutable.
+///
+/// # Safety
+/// If `p` is non-NULL it must point to `n` writable elements.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and, by the caller's contract, valid and writable for n elements.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+fn null_arg<M: Model>(
+    inst: &mut Instance<M>,
+    f: Func,
+    arg: &str,
+    n: usize,
+) -> Result<Status, Status> {
+    inst.fail(f, &format!("{arg} is NULL with n{arg} = {n}"))
+        .map(|()| Status::Ok)
+}
+
+fn null_ptr<M: Model>(inst: &mut Instance<M>, f: Func, arg: &str) -> Result<Status, Status> {
+    inst.fail(f, &format!("{arg} is NULL")).map(|()| Status::Ok)
+}
+
+fn ok(r: Result<(), Status>) -> Result<Status, Status> {
+    r.map(|()| Status::Ok)
+}
+
+/// `fmi2GetTypesPlatform`.
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`.
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Reads a C string argument; `None` for NULL or invalid UTF-8.
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+unsafe fn str_arg<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL and NUL-terminated by the FMI contract.
+    unsafe { CStr::from_ptr(p) }.to_str().ok()
+}
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// Pointer arguments are NULL or valid as the FMI standard describes.
+#[allow(clippy::too_many_arguments)] // the arguments of fmi2Instantiate
+pub unsafe fn instantiate<M: Model>(
+    meta: &'static MetaCell,
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    install_panic_hook();
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-NULL; the master passes a valid fmi2CallbackFunctions struct.
+    let cb = unsafe { *functions };
+    let Some(logger_fn) = cb.logger else {
+        // No way to report anything: refuse, as the standard requires a logger.
+        return std::ptr::null_mut();
+    };
+    // SAFETY: NULL or a NUL-terminated string, per the FMI contract.
+    let name = unsafe { str_arg(instance_name) };
+    let sink = CallbackSink {
+        logger: logger_fn,
+        env: cb.componentEnvironment as usize,
+        name: c_string(name.unwrap_or("")),
+    };
+    IN_FMU.with(|x| x.set(true));
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: as above, for every string argument.
+        let (guid, res) = unsafe { (str_arg(guid), str_arg(resource_location)) };
+        instantiate_safe::<M>(meta, name, fmu_type, guid, res, sink, logging_on != 0)
+    }));
+    IN_FMU.with(|x| x.set(false));
+    match r {
+        Ok(Some(b)) => {
+            let p = Box::into_raw(b);
+            registry()
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .insert(p as usize, TypeId::of::<M>());
+            p.cast()
+        }
+        _ => std::ptr::null_mut(),
+    }
+}
+
+fn instantiate_safe<M: Model>(
+    meta: &'static MetaCell,
+    name: Option<&str>,
+    fmu_type: fmi2Type,
+    guid: Option<&str>,
+    resources: Option<&str>,
+    sink: CallbackSink,
+    logging_on: bool,
+) -> Option<Box<Slot<M>>> {
+    let f = "fmi2Instantiate";
+    let fail = |sink: &CallbackSink, msg: String| {
+        sink.send(Status::Error, "logStatusError", &format!("{f}: {msg}"));
+        None
+    };
+    let meta = match meta.get_or_init(Meta::build::<M>) {
+        Ok(m) => m,
+        Err(e) => return fail(&sink, format!("the model is inconsistent: {e}")),
+    };
+    let Some(name) = name.filter(|n| !n.is_empty()) else {
+        return fail(&sink, "instanceName is NULL or empty".into());
+    };
+    if fmu_type != c::fmi2Type_fmi2CoSimulation {
+        return fail(
+            &sink,
+            format!("fmuType = {fmu_type}: this FMU supports only fmi2CoSimulation (1)"),
+        );
+    }
+    match guid {
+        Some(g) if g == meta.guid => {}
+        Some(g) => {
+            return fail(
+                &sink,
+                format!("GUID {g} does not match the FMU's GUID {}", meta.guid),
+            )
+        }
+        None => return fail(&sink, "fmuGUID is NULL".into()),
+    }
+    let logger = Logger::new(Box::new(sink), logging_on);
+    let mut text = None;
+    let file = M::INFO.parameter_file;
+    match (resources, file) {
+        (_, None) => {}
+        (None, Some(file)) | (Some(""), Some(file)) => {
+            logger.log(
+                crate::Category::Warning,
+                &format!(
+                    "{f}: no fmuResourceLocation given: using the built-in defaults of {file}"
+                ),
+            );
+        }
+        (Some(uri), Some(file)) => {
+            let dir = match crate::uri::decode_file_uri(uri) {
+                Ok(d) => d,
+                Err(e) => {
+                    logger.log(crate::Category::Error, &format!("{f}: {e}"));
+                    return None;
+                }
+            };
+            let path = dir.join(file);
+            match std::fs::read_to_string(&path) {
+                Ok(t) => text = Some((path.display().to_string(), t)),
+                Err(e) => {
+                    logger.log(
+                        crate::Category::Error,
+                        &format!(
+                            "{f}: cannot read the parameter file {}: {e}",
+                            path.display()
+                        ),
+                    );
+                    return None;
+                }
+            }
+        }
+    }
+    let params = text.as_ref().map(|(p, t)| (p.as_str(), t.as_str()));
+    match Instance::<M>::new(meta, name, logger, params) {
+        Ok(inst) => Some(Box::new(Slot {
+            busy: AtomicBool::new(false),
+            inst: UnsafeCell::new(inst),
+            strings: UnsafeCell::new(Vec::new()),
+        })),
+        Err((logger, e)) => {
+            logger.log(crate::Category::Error, &format!("{f}: {e}"));
+            None
+        }
+    }
+}
+
+/// `fmi2FreeInstance`: works in every state, after any error, and on NULL.
+pub fn free_instance<M: Model>(comp: fmi2Component) {
+    if comp.is_null() {
+        return;
+    }
+    let removed = {
+        let mut live = registry().lock().unwrap_or_else(|e| e.into_inner());
+        if live.get(&(comp as usize)) == Some(&TypeId::of::<M>()) {
+            // SAFETY: registered, so a live Slot<M>; checking busy before removal keeps a
+            // concurrent call (a master bug) from losing its instance under it.
+            let slot = unsafe { &*(comp as *const Slot<M>) };
+            if slot.busy.swap(true, Ordering::Acquire) {
+                false
+            } else {
+                live.remove(&(comp as usize));
+                true
+            }
+        } else {
+            false
+        }
+    };
+    if removed {
+        // SAFETY: created by Box::into_raw in `instantiate`, now out of the registry, so no
+        // other call can reach it; dropped exactly once.
+        let slot = unsafe { Box::from_raw(comp as *mut Slot<M>) };
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(slot)));
+    }
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// `categories` is NULL or points to `n` strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    comp: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let f = Func::SetDebugLogging;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or n pointers.
+        let Some(cats) = (unsafe { slice(categories, n) }) else {
+            return null_arg(inst, f, "categories", n);
+        };
+        let mut names = Vec::with_capacity(n);
+        for &p in cats {
+            // SAFETY: each element is NULL or a NUL-terminated string.
+            match unsafe { str_arg(p) } {
+                Some(s) => names.push(s),
+                None => return null_ptr(inst, f, "an element of categories"),
+            }
+        }
+        inst.set_debug_logging(on != 0, &names)
+    })
+}
+
+/// `fmi2SetupExperiment`.
+pub fn setup_experiment<M: Model>(
+    comp: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    with::<M>(comp, Func::SetupExperiment, |inst, _| {
+        ok(inst.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start,
+            (stop_defined != 0).then_some(stop),
+        ))
+    })
+}
+
+/// `fmi2EnterInitializationMode`.
+pub fn enter_initialization_mode<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::EnterInitializationMode, |i, _| {
+        ok(i.enter_initialization_mode())
+    })
+}
+
+/// `fmi2ExitInitializationMode`.
+pub fn exit_initialization_mode<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::ExitInitializationMode, |i, _| {
+        ok(i.exit_initialization_mode())
+    })
+}
+
+/// `fmi2Terminate`.
+pub fn terminate<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::Terminate, |i, _| ok(i.terminate()))
+}
+
+/// `fmi2Reset`.
+pub fn reset<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::Reset, |i, _| ok(i.reset()))
+}
+
+macro_rules! get_fn {
+    ($(#[$doc:meta])* $name:ident, $ty:ty, $method:ident, $func:expr, $conv:expr, $inner:ty) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `vr` and `value` are NULL or point to `nvr` elements.
+        pub unsafe fn $name<M: Model>(
+            comp: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $ty,
+        ) -> fmi2Status {
+            let f = $func;
+            with::<M>(comp, f, |inst, _| {
+                // SAFETY: the FMI contract: NULL or nvr elements.
+                let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+                    return null_arg(inst, f, "vr", nvr);
+                };
+                // SAFETY: as above, writable.
+                let Some(out) = (unsafe { slice_mut(value, nvr) }) else {
+                    return inst.fail(f, &format!("value is NULL with nvr = {nvr}")).map(|()| Status::Ok);
+                };
+                let mut tmp: Vec<$inner> = vec![Default::default(); nvr];
+                inst.$method(vrs, &mut tmp)?;
+                for (o, x) in out.iter_mut().zip(tmp) {
+                    *o = $conv(x);
+                }
+                Ok(Status::Ok)
+            })
+        }
+    };
+}
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn get_real<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Func::GetReal;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or nvr elements.
+        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+            return null_arg(inst, f, "vr", nvr);
+        };
+        // SAFETY: as above, writable.
+        let Some(out) = (unsafe { slice_mut(value, nvr) }) else {
+            return inst
+                .fail(f, &format!("value is NULL with nvr = {nvr}"))
+                .map(|()| Status::Ok);
+        };
+        ok(inst.get_real(vrs, out))
+    })
+}
+
+get_fn!(
+    /// `fmi2GetInteger`.
+    get_integer, fmi2Integer, get_integer, Func::GetInteger, |x: i32| x, i32
+);
+get_fn!(
+    /// `fmi2GetBoolean`.
+    get_boolean, fmi2Boolean, get_boolean, Func::GetBoolean, |x: bool| x as c_int, bool
+);
+
+/// `fmi2GetString`: the strings stay valid until the next call on the instance.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn get_string<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let f = Func::GetString;
+    with::<M>(comp, f, |inst, strings| {
+        // SAFETY: the FMI contract: NULL or nvr elements.
+        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+            return null_arg(inst, f, "vr", nvr);
+        };
+        // SAFETY: as above, writable.
+        let Some(out) = (unsafe { slice_mut(value, nvr) }) else {
+            return inst
+                .fail(f, &format!("value is NULL with nvr = {nvr}"))
+                .map(|()| Status::Ok);
+        };
+        let got = inst.get_string(vrs)?;
+        *strings = got.into_iter().map(c_string).collect();
+        for (o, s) in out.iter_mut().zip(strings.iter()) {
+            *o = s.as_ptr();
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn set_real<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let f = Func::SetReal;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or nvr elements.
+        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
+            return null_arg_pair(inst, f, vr.is_null(), nvr);
+        };
+        ok(inst.set_real(vrs, xs))
+    })
+}
+
+fn null_arg_pair<M: Model>(
+    inst: &mut Instance<M>,
+    f: Func,
+    vr_null: bool,
+    n: usize,
+) -> Result<Status, Status> {
+    if vr_null {
+        null_arg(inst, f, "vr", n)
+    } else {
+        inst.fail(f, &format!("value is NULL with nvr = {n}"))
+            .map(|()| Status::Ok)
+    }
+}
+
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn set_integer<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    let f = Func::SetInteger;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or nvr elements.
+        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
+            return null_arg_pair(inst, f, vr.is_null(), nvr);
+        };
+        ok(inst.set_integer(vrs, xs))
+    })
+}
+
+/// `fmi2SetBoolean`: any non-zero value is true.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn set_boolean<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    let f = Func::SetBoolean;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or nvr elements.
+        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
+            return null_arg_pair(inst, f, vr.is_null(), nvr);
+        };
+        let bools: Vec<bool> = xs.iter().map(|&b| b != 0).collect();
+        ok(inst.set_boolean(vrs, &bools))
+    })
+}
+
+/// `fmi2SetString`: a NULL element or one that is not UTF-8 is refused.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements; each string NULL or NUL-terminated.
+pub unsafe fn set_string<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    let f = Func::SetString;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or nvr elements.
+        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
+            return null_arg_pair(inst, f, vr.is_null(), nvr);
+        };
+        // SAFETY: each element NULL or NUL-terminated.
+        let strs: Vec<Option<&str>> = xs.iter().map(|&p| unsafe { str_arg(p) }).collect();
+        ok(inst.set_string(vrs, &strs))
+    })
+}
+
+/// `fmi2DoStep`.
+pub fn do_step<M: Model>(
+    comp: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    with::<M>(comp, Func::DoStep, |inst, _| {
+        inst.do_step(t, h, no_set_prior != 0)
+    })
+}
+
+/// `fmi2CancelStep`: never legal, as this FMU steps synchronously.
+pub fn cancel_step<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::CancelStep, |inst, _| {
+        ok(inst.enter(Func::CancelStep))
+    })
+}
+
+/// `fmi2GetFMUstate`.
+///
+/// # Safety
+/// `state` is NULL or points to an `fmi2FMUstate`.
+pub unsafe fn get_fmu_state<M: Model>(comp: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = Func::GetFMUstate;
+    with::<M>(comp, f, |inst, _| {
+        if state.is_null() {
+            return null_ptr(inst, f, "FMUstate");
+        }
+        // SAFETY: non-NULL, points to an fmi2FMUstate the master owns.
+        let existing = unsafe { *state } as usize;
+        let addr = inst.get_fmu_state(existing)?;
+        // SAFETY: as above.
+        unsafe { *state = addr as fmi2FMUstate };
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SetFMUstate`: only states this instance created are accepted (compared by address,
+/// never dereferenced).
+pub fn set_fmu_state<M: Model>(comp: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with::<M>(comp, Func::SetFMUstate, |inst, _| {
+        inst.set_fmu_state(state as usize)
+    })
+}
+
+/// `fmi2FreeFMUstate`: frees the state and sets `*state` to NULL.
+///
+/// # Safety
+/// `state` is NULL or points to an `fmi2FMUstate`.
+pub unsafe fn free_fmu_state<M: Model>(
+    comp: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Func::FreeFMUstate;
+    with::<M>(comp, f, |inst, _| {
+        if state.is_null() {
+            return null_ptr(inst, f, "FMUstate");
+        }
+        // SAFETY: non-NULL, points to an fmi2FMUstate the master owns.
+        let addr = unsafe { *state } as usize;
+        inst.free_fmu_state(addr)?;
+        // SAFETY: as above.
+        unsafe { *state = std::ptr::null_mut() };
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `size` is NULL or points to a `size_t`.
+pub unsafe fn serialized_size<M: Model>(
+    comp: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let f = Func::SerializedFMUstateSize;
+    with::<M>(comp, f, |inst, _| {
+        if size.is_null() {
+            return null_ptr(inst, f, "size");
+        }
+        let n = inst.serialized_size(state as usize)?;
+        // SAFETY: non-NULL, points to a size_t the master owns.
+        unsafe { *size = n };
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SerializeFMUstate`.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` writable bytes.
+pub unsafe fn serialize<M: Model>(
+    comp: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let f = Func::SerializeFMUstate;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or size writable bytes.
+        let Some(out) = (unsafe { slice_mut(bytes.cast::<u8>(), size) }) else {
+            return inst
+                .fail(f, &format!("serializedState is NULL with size = {size}"))
+                .map(|()| Status::Ok);
+        };
+        ok(inst.serialize_into(state as usize, out))
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` bytes; `state` NULL or points to an `fmi2FMUstate`.
+pub unsafe fn deserialize<M: Model>(
+    comp: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Func::DeSerializeFMUstate;
+    with::<M>(comp, f, |inst, _| {
+        // SAFETY: the FMI contract: NULL or size bytes.
+        let Some(blob) = (unsafe { slice(bytes.cast::<u8>(), size) }) else {
+            return inst
+                .fail(f, &format!("serializedState is NULL with size = {size}"))
+                .map(|()| Status::Ok);
+        };
+        if state.is_null() {
+            return null_ptr(inst, f, "FMUstate");
+        }
+        let addr = inst.deserialize(blob)?;
+        // SAFETY: non-NULL, points to an fmi2FMUstate the master owns.
+        unsafe { *state = addr as fmi2FMUstate };
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetDirectionalDerivative`: not provided (`providesDirectionalDerivative="false"`).
+pub fn get_directional_derivative<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::GetDirectionalDerivative, |inst, _| {
+        ok(inst.unsupported(
+            Func::GetDirectionalDerivative,
+            "this FMU does not provide directional derivatives (providesDirectionalDerivative=false)",
+        ))
+    })
+}
+
+/// `fmi2SetRealInputDerivatives`: not supported (`canInterpolateInputs="false"`).
+pub fn set_real_input_derivatives<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::SetRealInputDerivatives, |inst, _| {
+        ok(inst.unsupported(
+            Func::SetRealInputDerivatives,
+            "this FMU holds inputs constant over a step (canInterpolateInputs=false)",
+        ))
+    })
+}
+
+/// `fmi2GetRealOutputDerivatives`: not supported (`maxOutputDerivativeOrder="0"`).
+pub fn get_real_output_derivatives<M: Model>(comp: fmi2Component) -> fmi2Status {
+    with::<M>(comp, Func::GetRealOutputDerivatives, |inst, _| {
+        ok(inst.unsupported(
+            Func::GetRealOutputDerivatives,
+            "this FMU provides no output derivatives (maxOutputDerivativeOrder=0)",
+        ))
+    })
+}
+
+/// `fmi2GetStatus`: only meaningful for asynchronous steps, which this FMU does not do:
+/// `fmi2Discard` ("not available"), as the standard prescribes.
+///
+/// # Safety
+/// `value` is NULL or points to an `fmi2Status`.
+pub unsafe fn get_status<M: Model>(
+    comp: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    let f = Func::GetStatus;
+    with::<M>(comp, f, |inst, _| {
+        inst.enter(f)?;
+        if value.is_null() {
+            return null_ptr(inst, f, "value");
+        }
+        let _ = kind;
+        Ok(Status::Discard)
+    })
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
+///
+/// # Safety
+/// `value` is NULL or points to an `fmi2Real`.
+pub unsafe fn get_real_status<M: Model>(
+    comp: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Func::GetRealStatus;
+    with::<M>(comp, f, |inst, _| {
+        if value.is_null() {
+            return null_ptr(inst, f, "value");
+        }
+        if kind != c::fmi2StatusKind_fmi2LastSuccessfulTime {
+            inst.enter(f)?;
+            return Ok(Status::Discard);
+        }
+        let t = inst.last_successful_time()?;
+        // SAFETY: non-NULL, points to an fmi2Real the master owns.
+        unsafe { *value = t };
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetIntegerStatus`: no Integer status is defined for CS: `fmi2Discard`.
+///
+/// # Safety
+/// `value` is NULL or points to an `fmi2Integer`.
+pub unsafe fn get_integer_status<M: Model>(
+    comp: fmi2Component,
+    _kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let f = Func::GetIntegerStatus;
+    with::<M>(comp, f, |inst, _| {
+        inst.enter(f)?;
+        if value.is_null() {
+            return null_ptr(inst, f, "value");
+        }
+        Ok(Status::Discard)
+    })
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated`.
+///
+/// # Safety
+/// `value` is NULL or points to an `fmi2Boolean`.
+pub unsafe fn get_boolean_status<M: Model>(
+    comp: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let f = Func::GetBooleanStatus;
+    with::<M>(comp, f, |inst, _| {
+        if value.is_null() {
+            return null_ptr(inst, f, "value");
+        }
+        if kind != c::fmi2StatusKind_fmi2Terminated {
+            inst.enter(f)?;
+            return Ok(Status::Discard);
+        }
+        let b = inst.terminated_status()?;
+        // SAFETY: non-NULL, points to an fmi2Boolean the master owns.
+        unsafe { *value = b as fmi2Boolean };
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2GetStringStatus`: `fmi2PendingStatus` only exists for asynchronous steps:
+/// `fmi2Discard`.
+///
+/// # Safety
+/// `value` is NULL or points to an `fmi2String`.
+pub unsafe fn get_string_status<M: Model>(
+    comp: fmi2Component,
+    _kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let f = Func::GetStringStatus;
+    with::<M>(comp, f, |inst, _| {
+        inst.enter(f)?;
+        if value.is_null() {
+            return null_ptr(inst, f, "value");
+        }
+        Ok(Status::Discard)
+    })
+}

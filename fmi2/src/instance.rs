@@ -1,0 +1,1293 @@
+//! One FMU instance, in safe Rust: the FMI semantics (state machine, argument and range checks,
+//! initialization, stepping, FMU states) without any raw pointer. [`crate::ffi`] turns the C
+//! calls into calls of these methods.
+
+use crate::model::{Category, Ctx, Model, StateReader, StateWriter, StepError, Values};
+use crate::state::{Func, State};
+use crate::vars::{Causality, Initial, Store, Table, VarType, Variability, Variable};
+use sha2::{Digest, Sha256};
+
+/// The status of an FMI call (`fmi2Status`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    /// `fmi2OK`.
+    Ok,
+    /// `fmi2Warning`.
+    Warning,
+    /// `fmi2Discard`.
+    Discard,
+    /// `fmi2Error`.
+    Error,
+    /// `fmi2Fatal`.
+    Fatal,
+}
+
+/// Where log messages go (the master's callback, or a collector in tests).
+pub trait Sink: Send {
+    /// Sends one message. `category` is one of the declared log categories.
+    fn send(&self, status: Status, category: &str, message: &str);
+}
+
+/// A sink that drops everything.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NullSink;
+
+impl Sink for NullSink {
+    fn send(&self, _: Status, _: &str, _: &str) {}
+}
+
+/// A sink that collects messages (for tests and in-process runs).
+#[derive(Debug, Default, Clone)]
+pub struct VecSink(pub std::sync::Arc<std::sync::Mutex<Vec<(Status, String, String)>>>);
+
+impl Sink for VecSink {
+    fn send(&self, status: Status, category: &str, message: &str) {
+        if let Ok(mut v) = self.0.lock() {
+            v.push((status, category.to_string(), message.to_string()));
+        }
+    }
+}
+
+/// Filters messages by the categories the master switched on and forwards them to a [`Sink`].
+pub struct Logger {
+    sink: Box<dyn Sink>,
+    logging_on: bool,
+    /// Enabled categories, one bit per entry of [`Category::ALL`].
+    enabled: u8,
+}
+
+impl Logger {
+    /// A logger with every category on when `logging_on`, else errors and fatal only.
+    pub fn new(sink: Box<dyn Sink>, logging_on: bool) -> Self {
+        Logger {
+            sink,
+            logging_on,
+            enabled: 0xff,
+        }
+    }
+
+    fn bit(c: Category) -> u8 {
+        let i = Category::ALL
+            .iter()
+            .position(|(x, _, _)| *x == c)
+            .unwrap_or(0);
+        1 << i
+    }
+
+    /// Whether a message of this category would be sent. Errors and fatal errors are always
+    /// sent, so that a refusal is never silent.
+    pub fn enabled(&self, c: Category) -> bool {
+        matches!(c, Category::Error | Category::Fatal)
+            || (self.logging_on && self.enabled & Self::bit(c) != 0)
+    }
+
+    /// Sends a message if its category is enabled.
+    pub fn log(&self, c: Category, message: &str) {
+        if self.enabled(c) {
+            let status = match c {
+                Category::Events | Category::Calls => Status::Ok,
+                Category::Warning => Status::Warning,
+                Category::Error => Status::Error,
+                Category::Fatal => Status::Fatal,
+            };
+            self.sink.send(status, c.name(), message);
+        }
+    }
+
+    /// `fmi2SetDebugLogging`: with no categories, every category follows `on`; otherwise only
+    /// the named ones are switched. Returns the names not recognised.
+    pub fn set(&mut self, on: bool, categories: &[&str]) -> Vec<String> {
+        let mut unknown = Vec::new();
+        if categories.is_empty() {
+            self.logging_on = on;
+            self.enabled = 0xff;
+            return unknown;
+        }
+        if on {
+            if !self.logging_on {
+                self.enabled = 0;
+            }
+            self.logging_on = true;
+        }
+        for name in categories {
+            match Category::ALL.iter().find(|(_, n, _)| n == name) {
+                Some((c, _, _)) => {
+                    if on {
+                        self.enabled |= Self::bit(*c);
+                    } else {
+                        self.enabled &= !Self::bit(*c);
+                    }
+                }
+                None => unknown.push(name.to_string()),
+            }
+        }
+        unknown
+    }
+}
+
+impl std::fmt::Debug for Logger {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Logger")
+            .field("logging_on", &self.logging_on)
+            .field("enabled", &self.enabled)
+            .finish()
+    }
+}
+
+struct LogCtx<'a>(&'a Logger);
+
+impl Ctx for LogCtx<'_> {
+    fn log(&mut self, category: Category, message: &str) {
+        self.0.log(category, message)
+    }
+}
+
+/// Everything about a model that is the same for all its instances: the variable table with
+/// the default parameter values applied, the index from value reference to variable, the
+/// GUID, the XML.
+#[derive(Debug)]
+pub struct Meta {
+    /// The variable table; parameters carry their start values from the default parameter file.
+    pub table: Table,
+    /// Index into `table.vars` per store and value reference.
+    pub index: [Vec<usize>; 4],
+    /// Start values of every variable (the default parameter file applied).
+    pub defaults: Values,
+    /// `modelDescription.xml`.
+    pub xml: String,
+    /// The GUID in the XML.
+    pub guid: String,
+}
+
+impl Meta {
+    /// Declares the model's variables, applies its default parameter file and generates the
+    /// XML. An inconsistent table or parameter file is an error.
+    pub fn build<M: Model>() -> Result<Meta, String> {
+        let mut table = Table::new();
+        M::declare(&mut table);
+        let mut defaults = Values::from_table(&table);
+        if let Some(file) = M::INFO.parameter_file {
+            crate::params::apply(&table, &mut defaults, M::PARAMETERS, file)?;
+        }
+        for var in &mut table.vars {
+            if var.decl.causality == Causality::Parameter {
+                let i = var.vr as usize;
+                var.decl.start = Some(match var.vtype.store() {
+                    Store::Real => defaults.real[i].into(),
+                    Store::Integer => defaults.integer[i].into(),
+                    Store::Boolean => defaults.boolean[i].into(),
+                    Store::String => defaults.string[i].as_str().into(),
+                });
+            }
+        }
+        table.validate()?;
+        let index = table.index_by_vr();
+        let (xml, guid) = crate::xml::model_description(&M::INFO, &table);
+        Ok(Meta {
+            table,
+            index,
+            defaults,
+            xml,
+            guid,
+        })
+    }
+
+    /// The variable of a value reference in a store.
+    pub fn var(&self, store: Store, vr: u32) -> Option<&Variable> {
+        let s = store_index(store);
+        let i = *self.index[s].get(vr as usize)?;
+        self.table.vars.get(i)
+    }
+}
+
+fn store_index(s: Store) -> usize {
+    match s {
+        Store::Real => 0,
+        Store::Integer => 1,
+        Store::Boolean => 2,
+        Store::String => 3,
+    }
+}
+
+/// A saved FMU state (`fmi2FMUstate`): everything needed to continue from a point.
+#[derive(Clone, Debug)]
+pub struct Snapshot<M> {
+    state: State,
+    time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    dirty: bool,
+    values: Values,
+    model: M,
+}
+
+const MAGIC: &[u8; 8] = b"STAMAS2S";
+const FORMAT_VERSION: u64 = 1;
+const CHECKSUM_LEN: usize = 32;
+
+/// Relative tolerance when comparing the master's time with the instance's.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// One instance of a model.
+pub struct Instance<M: Model> {
+    meta: &'static Meta,
+    name: String,
+    logger: Logger,
+    state: State,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    no_set_prior: bool,
+    dirty: bool,
+    values: Values,
+    /// Start values with the instance's parameter file applied (what `fmi2Reset` restores).
+    initial_values: Values,
+    model: M,
+    /// FMU states handed out by `fmi2GetFMUstate`/`fmi2DeSerializeFMUstate`; the master holds
+    /// their addresses. Owned here, so freeing the instance frees them.
+    snapshots: Vec<Box<Snapshot<M>>>,
+    serialized: Vec<u8>,
+}
+
+impl<M: Model> std::fmt::Debug for Instance<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name)
+            .field("state", &self.state)
+            .field("time", &self.time)
+            .finish()
+    }
+}
+
+/// Result of a call: the status, with the message already logged.
+pub type Res<T = ()> = Result<T, Status>;
+
+impl<M: Model> Instance<M> {
+    /// `fmi2Instantiate` after the pointer checks: `parameter_text` is the instance's parameter
+    /// file (name, contents) if it has one.
+    pub fn new(
+        meta: &'static Meta,
+        name: &str,
+        logger: Logger,
+        parameter_text: Option<(&str, &str)>,
+    ) -> Result<Self, (Logger, String)> {
+        let mut values = meta.defaults.clone();
+        if let Some((file, text)) = parameter_text {
+            if let Err(e) = crate::params::apply(&meta.table, &mut values, text, file) {
+                return Err((logger, e));
+            }
+        }
+        let model = match M::new(&values) {
+            Ok(m) => m,
+            Err(e) => return Err((logger, e)),
+        };
+        Ok(Instance {
+            meta,
+            name: name.to_string(),
+            logger,
+            state: State::Instantiated,
+            time: M::INFO.start_time,
+            start_time: M::INFO.start_time,
+            stop_time: None,
+            last_successful_time: M::INFO.start_time,
+            no_set_prior: false,
+            dirty: true,
+            initial_values: values.clone(),
+            values,
+            model,
+            snapshots: Vec::new(),
+            serialized: Vec::new(),
+        })
+    }
+
+    /// The instance name given at instantiation.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The current state.
+    pub fn state(&self) -> State {
+        self.state
+    }
+    /// The current time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// The model's shared data.
+    pub fn meta(&self) -> &'static Meta {
+        self.meta
+    }
+    /// All current values (read-only).
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
+    /// The logger.
+    pub fn logger(&self) -> &Logger {
+        &self.logger
+    }
+
+    /// Logs an error of function `f` and moves to the Error state.
+    pub fn fail<T>(&mut self, f: Func, message: &str) -> Res<T> {
+        self.logger
+            .log(Category::Error, &format!("{}: {message}", f.c_name()));
+        if self.state != State::Fatal {
+            self.state = State::Error;
+        }
+        Err(Status::Error)
+    }
+
+    /// Logs a fatal error (a panic inside the model) and moves to the Fatal state.
+    pub fn fatal(&mut self, f: Func, message: &str) -> Status {
+        self.logger
+            .log(Category::Fatal, &format!("{}: {message}", f.c_name()));
+        self.state = State::Fatal;
+        Status::Fatal
+    }
+
+    /// Logs a warning of function `f`.
+    pub fn warn(&self, f: Func, message: &str) {
+        self.logger
+            .log(Category::Warning, &format!("{}: {message}", f.c_name()));
+    }
+
+    /// Checks the state table; logs every call in the `logAll` category.
+    pub fn enter(&mut self, f: Func) -> Res {
+        if self.logger.enabled(Category::Calls) {
+            self.logger.log(
+                Category::Calls,
+                &format!(
+                    "{} (state {}, time {})",
+                    f.c_name(),
+                    self.state.name(),
+                    self.time
+                ),
+            );
+        }
+        if f.allowed_in(self.state) {
+            Ok(())
+        } else if f == Func::CancelStep {
+            let s = self.state.name();
+            self.fail(
+                f,
+                &format!(
+                    "illegal call in state {s} (this FMU steps synchronously: \
+                     canRunAsynchronuously is false, so there is never a step to cancel)"
+                ),
+            )
+        } else {
+            let s = self.state.name();
+            self.fail(f, &format!("illegal call in state {s}"))
+        }
+    }
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Res<Status> {
+        self.enter(Func::SetDebugLogging)?;
+        let unknown = self.logger.set(on, categories);
+        if unknown.is_empty() {
+            Ok(Status::Ok)
+        } else {
+            let known: Vec<&str> = Category::ALL.iter().map(|c| c.1).collect();
+            self.warn(
+                Func::SetDebugLogging,
+                &format!(
+                    "unknown log categories {} ignored (known: {})",
+                    unknown.join(", "),
+                    known.join(", ")
+                ),
+            );
+            Ok(Status::Warning)
+        }
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Res {
+        let f = Func::SetupExperiment;
+        self.enter(f)?;
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return self.fail(f, &format!("tolerance = {tol} must be a finite number > 0"));
+            }
+        }
+        if !start.is_finite() {
+            return self.fail(f, &format!("startTime = {start} is not a finite number"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.fail(
+                    f,
+                    &format!("stopTime = {stop} must be a finite number >= startTime = {start}"),
+                );
+            }
+        }
+        self.start_time = start;
+        self.time = start;
+        self.last_successful_time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Res {
+        self.enter(Func::EnterInitializationMode)?;
+        self.state = State::InitializationMode;
+        self.dirty = true;
+        Ok(())
+    }
+
+    fn initialize(&mut self, f: Func) -> Res {
+        let mut values = self.values.clone();
+        let r = {
+            let mut ctx = LogCtx(&self.logger);
+            self.model.initialize(&mut values, &mut ctx)
+        };
+        match r {
+            Ok(()) => {}
+            Err(e) => return self.fail(f, &format!("initialization failed: {e}")),
+        }
+        if let Some(msg) = self.non_finite_output(&values) {
+            return self.fail(f, &format!("initialization produced {msg}"));
+        }
+        self.values = values;
+        self.dirty = false;
+        Ok(())
+    }
+
+    fn non_finite_output(&self, values: &Values) -> Option<String> {
+        values.real.iter().position(|x| !x.is_finite()).map(|i| {
+            let name = self
+                .meta
+                .var(Store::Real, i as u32)
+                .map(|v| v.name.as_str())
+                .unwrap_or("?");
+            format!("{name} = {}", values.real[i])
+        })
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&mut self) -> Res {
+        let f = Func::ExitInitializationMode;
+        self.enter(f)?;
+        self.initialize(f)?;
+        self.state = State::StepComplete;
+        self.last_successful_time = self.time;
+        Ok(())
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Res {
+        self.enter(Func::Terminate)?;
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    /// `fmi2Reset`: back to the state right after instantiation (FMU states are kept).
+    pub fn reset(&mut self) -> Res {
+        let f = Func::Reset;
+        self.enter(f)?;
+        let model = match M::new(&self.initial_values) {
+            Ok(m) => m,
+            Err(e) => return self.fail(f, &format!("could not rebuild the model: {e}")),
+        };
+        self.model = model;
+        self.values = self.initial_values.clone();
+        self.state = State::Instantiated;
+        self.time = M::INFO.start_time;
+        self.start_time = M::INFO.start_time;
+        self.stop_time = None;
+        self.last_successful_time = self.time;
+        self.no_set_prior = false;
+        self.dirty = true;
+        Ok(())
+    }
+
+    fn lookup(&mut self, f: Func, store: Store, vr: u32) -> Res<&'static Variable> {
+        match self.meta.var(store, vr) {
+            Some(v) => Ok(v),
+            None => {
+                let n = self.meta.table.count(store);
+                let range = if n == 0 {
+                    format!("this FMU has no {} variables", store.name())
+                } else {
+                    format!("{} references are 0..{}", store.name(), n - 1)
+                };
+                self.fail(f, &format!("unknown value reference {vr} ({range})"))
+            }
+        }
+    }
+
+    /// Before a get in initialization mode, recompute the outputs from what was set.
+    fn prepare_get(&mut self, f: Func) -> Res {
+        self.enter(f)?;
+        if self.state == State::InitializationMode && self.dirty {
+            self.initialize(f)?;
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Res {
+        self.get(Func::GetReal, Store::Real, vrs, out, |v, i| v.real[i])
+    }
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Res {
+        self.get(Func::GetInteger, Store::Integer, vrs, out, |v, i| {
+            v.integer[i]
+        })
+    }
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Res {
+        self.get(Func::GetBoolean, Store::Boolean, vrs, out, |v, i| {
+            v.boolean[i]
+        })
+    }
+    /// `fmi2GetString`: the strings, borrowed from the instance.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Res<Vec<&str>> {
+        let f = Func::GetString;
+        self.prepare_get(f)?;
+        for &vr in vrs {
+            self.lookup(f, Store::String, vr)?;
+        }
+        Ok(vrs
+            .iter()
+            .map(|&vr| self.values.string[vr as usize].as_str())
+            .collect())
+    }
+
+    fn get<T: Copy>(
+        &mut self,
+        f: Func,
+        store: Store,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Values, usize) -> T,
+    ) -> Res {
+        self.prepare_get(f)?;
+        for &vr in vrs {
+            self.lookup(f, store, vr)?;
+        }
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = read(&self.values, vr as usize);
+        }
+        Ok(())
+    }
+
+    /// Whether `var` may be set in the current state (the footnotes of the state table).
+    fn settable(&self, var: &Variable) -> Result<(), String> {
+        let d = &var.decl;
+        let name = &var.name;
+        let s = self.state;
+        if d.variability == Variability::Constant {
+            return Err(format!("{name} is a constant and cannot be set"));
+        }
+        match d.causality {
+            Causality::Output => return Err(format!("{name} is an output and cannot be set")),
+            Causality::CalculatedParameter => {
+                return Err(format!(
+                    "{name} is a calculated parameter and cannot be set"
+                ))
+            }
+            Causality::Local => {
+                return Err(format!("{name} is a local variable and cannot be set"))
+            }
+            Causality::Input => return Ok(()),
+            Causality::Parameter => {}
+        }
+        let exact = var.effective_initial() == Some(Initial::Exact);
+        let ok = match s {
+            State::Instantiated | State::InitializationMode => exact,
+            State::StepComplete => d.variability == Variability::Tunable,
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else if d.variability == Variability::Fixed {
+            Err(format!(
+                "{name} is a fixed parameter and cannot be set in state {}",
+                s.name()
+            ))
+        } else {
+            Err(format!("{name} cannot be set in state {}", s.name()))
+        }
+    }
+
+    fn check_number(var: &Variable, x: f64, shown: &str) -> Result<(), String> {
+        let name = &var.name;
+        if !x.is_finite() {
+            return Err(format!(
+                "{name} = {shown} is not a finite number (allowed range {})",
+                var.range_text()
+            ));
+        }
+        let d = &var.decl;
+        if d.min.is_some_and(|lo| x < lo) || d.max.is_some_and(|hi| x > hi) {
+            return Err(format!(
+                "{name} = {shown} is outside the allowed range {}",
+                var.range_text()
+            ));
+        }
+        Ok(())
+    }
+
+    fn check_all<T>(
+        &mut self,
+        f: Func,
+        store: Store,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Meta, &Variable, &T) -> Result<(), String>,
+    ) -> Res {
+        self.enter(f)?;
+        for (&vr, x) in vrs.iter().zip(values) {
+            let var = self.lookup(f, store, vr)?;
+            if let Err(e) = self.settable(var).and_then(|()| check(self.meta, var, x)) {
+                return self.fail(f, &e);
+            }
+        }
+        Ok(())
+    }
+
+    fn after_set(&mut self) {
+        if matches!(self.state, State::Instantiated | State::InitializationMode) {
+            self.dirty = true;
+        }
+    }
+
+    /// `fmi2SetReal`: all values are checked before any is stored.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Res {
+        self.check_all(Func::SetReal, Store::Real, vrs, values, |_, var, &x| {
+            Self::check_number(var, x, &crate::vars::fmt_num(x))
+        })?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.values.real[vr as usize] = x;
+        }
+        self.after_set();
+        Ok(())
+    }
+
+    /// `fmi2SetInteger`: all values are checked before any is stored; an Enumeration takes
+    /// only the values of its items.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Res {
+        self.check_all(
+            Func::SetInteger,
+            Store::Integer,
+            vrs,
+            values,
+            |meta, var, &x| {
+                Self::check_number(var, x as f64, &x.to_string())?;
+                if let VarType::Enumeration(t) = &var.vtype {
+                    if let Some(e) = meta.table.enums.iter().find(|e| &e.name == t) {
+                        if !e.items.iter().any(|it| it.1 == x) {
+                            let allowed: Vec<String> = e
+                                .items
+                                .iter()
+                                .map(|it| format!("{} ({})", it.1, it.0))
+                                .collect();
+                            return Err(format!(
+                                "{} = {x} is not an item of {t} (allowed: {})",
+                                var.name,
+                                allowed.join(", ")
+                            ));
+                        }
+                    }
+                }
+                Ok(())
+            },
+        )?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.values.integer[vr as usize] = x;
+        }
+        self.after_set();
+        Ok(())
+    }
+
+    /// `fmi2SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Res {
+        self.check_all(Func::SetBoolean, Store::Boolean, vrs, values, |_, _, _| {
+            Ok(())
+        })?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.values.boolean[vr as usize] = x;
+        }
+        self.after_set();
+        Ok(())
+    }
+
+    /// `fmi2SetString`. A `None` element is a NULL pointer in the master's array.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Res {
+        self.check_all(
+            Func::SetString,
+            Store::String,
+            vrs,
+            values,
+            |_, var, x| match x {
+                Some(_) => Ok(()),
+                None => Err(format!("{} = NULL is not a string", var.name)),
+            },
+        )?;
+        for (&vr, x) in vrs.iter().zip(values) {
+            self.values.string[vr as usize] = x.unwrap_or_default().to_string();
+        }
+        self.after_set();
+        Ok(())
+    }
+
+    /// `fmi2DoStep`.
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Res<Status> {
+        let f = Func::DoStep;
+        self.enter(f)?;
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(
+                f,
+                &format!(
+                    "communicationStepSize = {} must be > 0",
+                    crate::vars::fmt_num(h)
+                ),
+            );
+        }
+        let tol = TIME_TOLERANCE * self.time.abs().max(1.0);
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return self.fail(
+                f,
+                &format!(
+                    "currentCommunicationPoint = {} does not match the FMU's time {}",
+                    crate::vars::fmt_num(t),
+                    crate::vars::fmt_num(self.time)
+                ),
+            );
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return self.fail(
+                    f,
+                    &format!(
+                        "a step from {t} by {h} ends after stopTime = {stop} set in \
+                         fmi2SetupExperiment"
+                    ),
+                );
+            }
+        }
+        self.no_set_prior = no_set_prior;
+        let r = {
+            let mut ctx = LogCtx(&self.logger);
+            self.model.do_step(&mut self.values, t, h, &mut ctx)
+        };
+        match r {
+            Ok(()) => {
+                if let Some(msg) = self.non_finite_output(&self.values) {
+                    return self.fail(f, &format!("the step from {t} by {h} produced {msg}"));
+                }
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                Ok(Status::Ok)
+            }
+            Err(StepError::Discard(msg)) => {
+                self.logger.log(
+                    Category::Error,
+                    &format!("{}: step from {t} by {h} discarded: {msg}", f.c_name()),
+                );
+                self.state = State::StepFailed;
+                Ok(Status::Discard)
+            }
+            Err(StepError::Error(msg)) => {
+                self.fail(f, &format!("step from {t} by {h} failed: {msg}"))
+            }
+        }
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&mut self) -> Res<f64> {
+        self.enter(Func::GetRealStatus)?;
+        Ok(self.last_successful_time)
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: true once a step failed (the model cannot go on
+    /// from there without a restored state).
+    pub fn terminated_status(&mut self) -> Res<bool> {
+        self.enter(Func::GetBooleanStatus)?;
+        Ok(self.state == State::StepFailed)
+    }
+
+    /// Logs that a function is not supported by this FMU and fails.
+    pub fn unsupported(&mut self, f: Func, why: &str) -> Res {
+        self.enter(f)?;
+        self.fail(f, &format!("not supported: {why}"))
+    }
+
+    fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            state: self.state,
+            time: self.time,
+            stop_time: self.stop_time,
+            last_successful_time: self.last_successful_time,
+            dirty: self.dirty,
+            values: self.values.clone(),
+            model: self.model.clone(),
+        }
+    }
+
+    fn find_snapshot(&self, addr: usize) -> Option<usize> {
+        self.snapshots
+            .iter()
+            .position(|s| std::ptr::from_ref::<Snapshot<M>>(s) as usize == addr)
+    }
+
+    /// `fmi2GetFMUstate`: `existing` is the address the master passed in `*FMUstate` (0 for
+    /// NULL); an address this instance handed out is overwritten in place, anything else gets a
+    /// new state. Returns the state's address.
+    pub fn get_fmu_state(&mut self, existing: usize) -> Res<usize> {
+        self.enter(Func::GetFMUstate)?;
+        let snap = self.snapshot();
+        if let Some(i) = self.find_snapshot(existing) {
+            *self.snapshots[i] = snap;
+            return Ok(existing);
+        }
+        self.snapshots.push(Box::new(snap));
+        let last = self
+            .snapshots
+            .last()
+            .map(|b| std::ptr::from_ref::<Snapshot<M>>(b) as usize);
+        Ok(last.unwrap_or(0))
+    }
+
+    fn known_snapshot(&mut self, f: Func, addr: usize) -> Res<usize> {
+        match self.find_snapshot(addr) {
+            Some(i) => Ok(i),
+            None if addr == 0 => self.fail(f, "FMUstate is NULL"),
+            None => self.fail(
+                f,
+                &format!("FMUstate {addr:#x} was not created by this instance (or was freed)"),
+            ),
+        }
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn set_fmu_state(&mut self, addr: usize) -> Res<Status> {
+        let f = Func::SetFMUstate;
+        self.enter(f)?;
+        let i = self.known_snapshot(f, addr)?;
+        let snap = (*self.snapshots[i]).clone();
+        let mut status = Status::Ok;
+        if self.no_set_prior && snap.time < self.time {
+            self.warn(
+                f,
+                &format!(
+                    "restoring time {} before the current time {} although the master \
+                     promised not to (noSetFMUStatePriorToCurrentPoint)",
+                    snap.time, self.time
+                ),
+            );
+            status = Status::Warning;
+        }
+        self.restore(snap);
+        Ok(status)
+    }
+
+    fn restore(&mut self, s: Snapshot<M>) {
+        self.state = s.state;
+        self.time = s.time;
+        self.stop_time = s.stop_time;
+        self.last_successful_time = s.last_successful_time;
+        self.dirty = s.dirty;
+        self.values = s.values;
+        self.model = s.model;
+    }
+
+    /// `fmi2FreeFMUstate`. NULL is accepted and does nothing.
+    pub fn free_fmu_state(&mut self, addr: usize) -> Res {
+        let f = Func::FreeFMUstate;
+        self.enter(f)?;
+        if addr == 0 {
+            return Ok(());
+        }
+        let i = self.known_snapshot(f, addr)?;
+        self.snapshots.remove(i);
+        Ok(())
+    }
+
+    /// Number of FMU states this instance holds.
+    pub fn fmu_state_count(&self) -> usize {
+        self.snapshots.len()
+    }
+
+    fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
+        let mut w = StateWriter::default();
+        w.buf.extend_from_slice(MAGIC);
+        w.u64(FORMAT_VERSION);
+        w.str(&self.meta.guid);
+        w.byte(s.state.to_byte());
+        w.f64(s.time);
+        w.bool(s.stop_time.is_some());
+        w.f64(s.stop_time.unwrap_or(0.0));
+        w.f64(s.last_successful_time);
+        w.bool(s.dirty);
+        w.f64s(&s.values.real);
+        w.u64(s.values.integer.len() as u64);
+        for &x in &s.values.integer {
+            w.u64(x as u32 as u64);
+        }
+        w.bools(&s.values.boolean);
+        w.u64(s.values.string.len() as u64);
+        for x in &s.values.string {
+            w.str(x);
+        }
+        let mut m = StateWriter::default();
+        s.model.save(&mut m);
+        w.u64(m.buf.len() as u64);
+        w.buf.extend_from_slice(&m.buf);
+        let sum = Sha256::digest(&w.buf);
+        w.buf.extend_from_slice(&sum);
+        w.buf
+    }
+
+    /// `fmi2SerializedFMUstateSize`.
+    pub fn serialized_size(&mut self, addr: usize) -> Res<usize> {
+        let f = Func::SerializedFMUstateSize;
+        self.enter(f)?;
+        let i = self.known_snapshot(f, addr)?;
+        self.serialized = self.serialize(&self.snapshots[i]);
+        Ok(self.serialized.len())
+    }
+
+    /// `fmi2SerializeFMUstate` into `out`, whose length must be the serialized size.
+    pub fn serialize_into(&mut self, addr: usize, out: &mut [u8]) -> Res {
+        let f = Func::SerializeFMUstate;
+        self.enter(f)?;
+        let i = self.known_snapshot(f, addr)?;
+        let bytes = self.serialize(&self.snapshots[i]);
+        if out.len() != bytes.len() {
+            let msg = format!(
+                "size = {} but the state needs {} bytes (ask fmi2SerializedFMUstateSize)",
+                out.len(),
+                bytes.len()
+            );
+            return self.fail(f, &msg);
+        }
+        out.copy_from_slice(&bytes);
+        Ok(())
+    }
+
+    fn parse(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
+        if bytes.len() < MAGIC.len() + CHECKSUM_LEN {
+            return Err(format!(
+                "{} bytes is too short to be an FMU state",
+                bytes.len()
+            ));
+        }
+        if &bytes[..MAGIC.len()] != MAGIC {
+            return Err("not a serialized FMU state of this exporter (wrong magic)".into());
+        }
+        let (body, sum) = bytes.split_at(bytes.len() - CHECKSUM_LEN);
+        let mut r = StateReader::new(&body[MAGIC.len()..]);
+        let version = r.u64()?;
+        if version != FORMAT_VERSION {
+            return Err(format!(
+                "state format version {version}, this FMU reads version {FORMAT_VERSION}"
+            ));
+        }
+        let guid = r.str()?;
+        if guid != self.meta.guid {
+            return Err(format!(
+                "state belongs to GUID {guid}, this FMU is {}",
+                self.meta.guid
+            ));
+        }
+        if Sha256::digest(body).as_slice() != sum {
+            return Err("checksum mismatch: the state is corrupted".into());
+        }
+        let state_byte = r.byte()?;
+        let state = State::from_byte(state_byte)
+            .filter(|s| !matches!(s, State::Fatal))
+            .ok_or_else(|| format!("state corrupt: machine state {state_byte}"))?;
+        let time = r.f64()?;
+        let has_stop = r.bool()?;
+        let stop = r.f64()?;
+        let last = r.f64()?;
+        let dirty = r.bool()?;
+        if !(time.is_finite() && stop.is_finite() && last.is_finite()) {
+            return Err("state corrupt: non-finite time".into());
+        }
+        let t = &self.meta.table;
+        let mut values = Values::from_table(t);
+        r.f64s_into(&mut values.real)?;
+        let n = r.u64()?;
+        if n != values.integer.len() as u64 {
+            return Err(format!(
+                "state corrupt: {n} integers where {} expected",
+                values.integer.len()
+            ));
+        }
+        for x in values.integer.iter_mut() {
+            let u = r.u64()?;
+            *x = u32::try_from(u).map_err(|_| "state corrupt: integer".to_string())? as i32;
+        }
+        r.bools_into(&mut values.boolean)?;
+        let n = r.u64()?;
+        if n != values.string.len() as u64 {
+            return Err(format!(
+                "state corrupt: {n} strings where {} expected",
+                values.string.len()
+            ));
+        }
+        for x in values.string.iter_mut() {
+            *x = r.str()?;
+        }
+        for var in &t.vars {
+            let i = var.vr as usize;
+            let x = match var.vtype.store() {
+                Store::Real => values.real[i],
+                Store::Integer => values.integer[i] as f64,
+                _ => continue,
+            };
+            Self::check_number(var, x, &crate::vars::fmt_num(x))
+                .map_err(|e| format!("state corrupt: {e}"))?;
+        }
+        let model_len = r.u64()? as usize;
+        if model_len != r.remaining() {
+            return Err(format!(
+                "state corrupt: model state of {model_len} bytes, {} present",
+                r.remaining()
+            ));
+        }
+        let mut model = M::new(&values)?;
+        let start = body.len() - model_len;
+        let mut mr = StateReader::new(&body[start..]);
+        model.load(&mut mr)?;
+        if mr.remaining() != 0 {
+            return Err(format!(
+                "state corrupt: {} bytes of model state left unread",
+                mr.remaining()
+            ));
+        }
+        Ok(Snapshot {
+            state,
+            time,
+            stop_time: has_stop.then_some(stop),
+            last_successful_time: last,
+            dirty,
+            values,
+            model,
+        })
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks the blob completely, then registers it as a new FMU
+    /// state and returns its address. A bad blob changes nothing.
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Res<usize> {
+        let f = Func::DeSerializeFMUstate;
+        self.enter(f)?;
+        match self.parse(bytes) {
+            Ok(snap) => {
+                self.snapshots.push(Box::new(snap));
+                let last = self
+                    .snapshots
+                    .last()
+                    .map(|b| std::ptr::from_ref::<Snapshot<M>>(b) as usize);
+                Ok(last.unwrap_or(0))
+            }
+            Err(e) => {
+                // A refused blob is the master's mistake, not the instance's: report the error
+                // but keep the instance usable, so it "changes nothing".
+                self.logger
+                    .log(Category::Error, &format!("{}: {e}", f.c_name()));
+                Err(Status::Error)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Decl;
+
+    #[derive(Clone, Debug, Default)]
+    struct Counter {
+        n: f64,
+    }
+
+    impl Model for Counter {
+        const INFO: crate::ModelInfo = crate::ModelInfo {
+            model_name: "Counter",
+            model_identifier: "Counter",
+            description: "counts",
+            version: "1",
+            author: "t",
+            parameter_file: None,
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.1,
+            tolerance: 1e-6,
+        };
+        fn declare(t: &mut Table) {
+            t.real(
+                "rate",
+                Decl::parameter().start(1.0).range(0.0, 10.0).desc("rate"),
+            );
+            t.real("gain", Decl::tunable().start(1.0).desc("gain"));
+            t.real("u", Decl::input(0.0).range(-1.0, 1.0).desc("u"));
+            t.real("n", Decl::output().desc("n"));
+        }
+        fn new(_: &Values) -> Result<Self, String> {
+            Ok(Counter::default())
+        }
+        fn initialize(&mut self, v: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
+            self.n = 0.0;
+            v.real[3] = 0.0;
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            v: &mut Values,
+            _: f64,
+            h: f64,
+            _: &mut dyn Ctx,
+        ) -> Result<(), StepError> {
+            self.n += h * v.real[0] * v.real[1] + v.real[2];
+            v.real[3] = self.n;
+            Ok(())
+        }
+        fn save(&self, w: &mut StateWriter) {
+            w.f64(self.n);
+        }
+        fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+            self.n = r.f64()?;
+            Ok(())
+        }
+    }
+
+    fn meta() -> &'static Meta {
+        static M: std::sync::OnceLock<Meta> = std::sync::OnceLock::new();
+        M.get_or_init(|| Meta::build::<Counter>().unwrap())
+    }
+
+    fn instance() -> (Instance<Counter>, VecSink) {
+        let sink = VecSink::default();
+        let logger = Logger::new(Box::new(sink.clone()), true);
+        (Instance::new(meta(), "c", logger, None).unwrap(), sink)
+    }
+
+    fn last(sink: &VecSink) -> String {
+        sink.0
+            .lock()
+            .unwrap()
+            .last()
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
+    }
+
+    fn ready() -> (Instance<Counter>, VecSink) {
+        let (mut i, s) = instance();
+        i.setup_experiment(None, 0.0, Some(1.0)).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        (i, s)
+    }
+
+    #[test]
+    fn steps_and_checks_time_and_step_size() {
+        let (mut i, s) = ready();
+        assert_eq!(i.do_step(0.0, 0.5, false), Ok(Status::Ok));
+        let mut out = [0.0];
+        i.get_real(&[3], &mut out).unwrap();
+        assert_eq!(out[0], 0.5);
+        assert_eq!(i.do_step(0.4, 0.1, false), Err(Status::Error));
+        assert!(
+            last(&s).contains("does not match the FMU's time 0.5"),
+            "{}",
+            last(&s)
+        );
+        assert_eq!(i.state(), State::Error);
+        let (mut i, s) = ready();
+        assert_eq!(i.do_step(0.0, -0.1, false), Err(Status::Error));
+        assert_eq!(
+            last(&s),
+            "fmi2DoStep: communicationStepSize = -0.1 must be > 0"
+        );
+        let (mut i, s) = ready();
+        assert_eq!(i.do_step(0.0, 2.0, false), Err(Status::Error));
+        assert!(last(&s).contains("stopTime"));
+    }
+
+    #[test]
+    fn illegal_calls_are_refused_and_logged() {
+        let (mut i, s) = instance();
+        assert_eq!(i.do_step(0.0, 0.1, false), Err(Status::Error));
+        assert_eq!(last(&s), "fmi2DoStep: illegal call in state Instantiated");
+        assert_eq!(i.state(), State::Error);
+        i.reset().unwrap();
+        assert_eq!(i.state(), State::Instantiated);
+    }
+
+    #[test]
+    fn sets_are_checked_and_all_or_nothing() {
+        let (mut i, s) = ready();
+        assert!(i.set_real(&[2, 2], &[0.5, 2.0]).is_err());
+        assert!(last(&s).contains("u = 2 is outside the allowed range [-1, 1]"));
+        let mut out = [9.0];
+        i.get_real(&[2], &mut out).unwrap();
+        assert_eq!(
+            out[0], 0.0,
+            "the first value of a refused set must not land"
+        );
+        let (mut i, s) = ready();
+        assert!(i.set_real(&[0], &[2.0]).is_err());
+        assert_eq!(
+            last(&s),
+            "fmi2SetReal: rate is a fixed parameter and cannot be set in state StepComplete"
+        );
+        let (mut i, _) = ready();
+        assert!(
+            i.set_real(&[1], &[3.0]).is_ok(),
+            "tunable after initialization"
+        );
+        assert!(i.set_real(&[3], &[3.0]).is_err());
+        let (mut i, s) = ready();
+        assert!(i.set_real(&[2], &[f64::NAN]).is_err());
+        assert!(last(&s).contains("u = NaN is not a finite number (allowed range [-1, 1])"));
+        let (mut i, s) = ready();
+        assert!(i.get_real(&[99], &mut [0.0]).is_err());
+        assert!(last(&s).contains("unknown value reference 99 (Real references are 0..3)"));
+    }
+
+    #[test]
+    fn fmu_states_round_trip_and_refuse_bad_blobs() {
+        let (mut i, _) = ready();
+        i.do_step(0.0, 0.1, false).unwrap();
+        let a = i.get_fmu_state(0).unwrap();
+        i.do_step(0.1, 0.1, false).unwrap();
+        let mut x1 = [0.0];
+        i.get_real(&[3], &mut x1).unwrap();
+        i.set_fmu_state(a).unwrap();
+        assert!((i.time() - 0.1).abs() < 1e-15);
+        let n = i.serialized_size(a).unwrap();
+        let mut blob = vec![0; n];
+        i.serialize_into(a, &mut blob).unwrap();
+        let (mut j, _) = instance();
+        let b = j.deserialize(&blob).unwrap();
+        j.set_fmu_state(b).unwrap();
+        j.do_step(0.1, 0.1, false).unwrap();
+        let mut x2 = [0.0];
+        j.get_real(&[3], &mut x2).unwrap();
+        assert_eq!(x1[0].to_bits(), x2[0].to_bits());
+        for cut in [0, 7, 40, n - 1] {
+            assert!(j.deserialize(&blob[..cut]).is_err(), "truncated at {cut}");
+        }
+        for bit in (0..n * 8).step_by(37) {
+            let mut bad = blob.clone();
+            bad[bit / 8] ^= 1 << (bit % 8);
+            assert!(j.deserialize(&bad).is_err(), "bit {bit}");
+        }
+        assert_eq!(
+            j.state(),
+            State::StepComplete,
+            "a refused blob changes nothing"
+        );
+        assert_eq!(j.fmu_state_count(), 1);
+        assert!(j.set_fmu_state(12345).is_err());
+    }
+}

@@ -1,0 +1,344 @@
+//! `modelDescription.xml`, generated from the variable table.
+//!
+//! The output follows the FMI 2.0 XSD element order (CoSimulation, UnitDefinitions,
+//! TypeDefinitions, LogCategories, DefaultExperiment, ModelVariables, ModelStructure), lists only
+//! the units and types the variables use, and leaves out empty elements. The GUID is derived
+//! from the file itself: the SHA-256 of the XML written with an empty GUID, so it changes
+//! whenever anything in the interface changes and never otherwise.
+
+use crate::model::{Category, ModelInfo};
+use crate::units;
+use crate::vars::{fmt_real, Causality, Dependencies, Initial, StartValue, Table, VarType};
+use sha2::{Digest, Sha256};
+use std::fmt::Write;
+
+/// Escapes text for an XML attribute.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            c if (c as u32) < 0x20 && c != '\t' => {}
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The units a table uses (directly or through a declared type), in catalog order.
+pub fn used_units(table: &Table) -> Vec<&'static units::Unit> {
+    let mut names: Vec<&str> = Vec::new();
+    for v in &table.vars {
+        if let Some(u) = v.decl.unit {
+            names.push(u);
+        }
+        if let Some(t) = v.decl.declared_type.and_then(units::type_def) {
+            names.push(t.unit);
+        }
+    }
+    units::UNITS
+        .iter()
+        .filter(|u| names.contains(&u.name))
+        .collect()
+}
+
+/// The declared types a table uses, in catalog order.
+pub fn used_types(table: &Table) -> Vec<&'static units::TypeDef> {
+    units::TYPES
+        .iter()
+        .filter(|t| {
+            table
+                .vars
+                .iter()
+                .any(|v| v.decl.declared_type == Some(t.name))
+        })
+        .collect()
+}
+
+/// Generates the XML; returns it with its GUID.
+pub fn model_description(info: &ModelInfo, table: &Table) -> (String, String) {
+    let blank = write_xml(info, table, "");
+    let digest = Sha256::digest(blank.as_bytes());
+    let h: String = digest.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    let guid = format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    );
+    (write_xml(info, table, &guid), guid)
+}
+
+fn write_xml(info: &ModelInfo, table: &Table, guid: &str) -> String {
+    let mut x = String::new();
+    let e = escape;
+    // `write!` into a String cannot fail.
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" generationTool="stamas-fmu fmi2 {}" variableNamingConvention="structured" numberOfEventIndicators="0">"#,
+        e(info.model_name),
+        e(guid),
+        e(info.description),
+        e(info.author),
+        e(info.version),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        e(info.model_identifier)
+    );
+
+    let units = used_units(table);
+    if !units.is_empty() {
+        x.push_str("  <UnitDefinitions>\n");
+        for u in units {
+            let mut base = String::new();
+            for (n, &p) in units::BASE_NAMES.iter().zip(u.base.iter()) {
+                if p != 0 {
+                    let _ = write!(base, r#" {n}="{p}""#);
+                }
+            }
+            let _ = writeln!(x, r#"    <Unit name="{}">"#, e(u.name));
+            let _ = writeln!(x, "      <BaseUnit{base}/>");
+            for d in u.display {
+                let offset = if d.offset != 0.0 {
+                    format!(r#" offset="{}""#, fmt_real(d.offset))
+                } else {
+                    String::new()
+                };
+                let _ = writeln!(
+                    x,
+                    r#"      <DisplayUnit name="{}" factor="{}"{offset}/>"#,
+                    e(d.name),
+                    fmt_real(d.factor)
+                );
+            }
+            x.push_str("    </Unit>\n");
+        }
+        x.push_str("  </UnitDefinitions>\n");
+    }
+
+    let types = used_types(table);
+    if !types.is_empty() || !table.enums.is_empty() {
+        x.push_str("  <TypeDefinitions>\n");
+        for t in types {
+            let du = t
+                .display_unit
+                .map(|d| format!(r#" displayUnit="{}""#, e(d)))
+                .unwrap_or_default();
+            let _ = writeln!(x, r#"    <SimpleType name="{}">"#, e(t.name));
+            let _ = writeln!(
+                x,
+                r#"      <Real quantity="{}" unit="{}"{du}/>"#,
+                e(t.quantity),
+                e(t.unit)
+            );
+            x.push_str("    </SimpleType>\n");
+        }
+        for en in &table.enums {
+            let _ = writeln!(x, r#"    <SimpleType name="{}">"#, e(&en.name));
+            x.push_str("      <Enumeration>\n");
+            for (name, value, desc) in &en.items {
+                let _ = writeln!(
+                    x,
+                    r#"        <Item name="{}" value="{value}" description="{}"/>"#,
+                    e(name),
+                    e(desc)
+                );
+            }
+            x.push_str("      </Enumeration>\n");
+            x.push_str("    </SimpleType>\n");
+        }
+        x.push_str("  </TypeDefinitions>\n");
+    }
+
+    x.push_str("  <LogCategories>\n");
+    for (_, name, desc) in Category::ALL {
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            e(name),
+            e(desc)
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
+        fmt_real(info.start_time),
+        fmt_real(info.stop_time),
+        fmt_real(info.tolerance),
+        fmt_real(info.step_size)
+    );
+
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in table.vars.iter().enumerate() {
+        let d = &v.decl;
+        // Write `initial` only where it is given and not implied (inputs have none).
+        let initial = d
+            .initial
+            .filter(|_| d.causality != Causality::Input)
+            .filter(|i| !(d.causality == Causality::Parameter && *i == Initial::Exact))
+            .map(|i| format!(r#" initial="{}""#, i.as_str()))
+            .unwrap_or_default();
+        let _ = writeln!(x, "    <!-- index {} -->", i + 1);
+        let _ = writeln!(
+            x,
+            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}>"#,
+            e(&v.name),
+            v.vr,
+            e(&d.description),
+            d.causality.as_str(),
+            d.variability.as_str(),
+        );
+        let mut attrs = String::new();
+        if let Some(t) = d.declared_type {
+            let _ = write!(attrs, r#" declaredType="{}""#, e(t));
+        }
+        if let VarType::Enumeration(t) = &v.vtype {
+            let _ = write!(attrs, r#" declaredType="{}""#, e(t));
+        }
+        if matches!(v.vtype, VarType::Real) {
+            // A declared type supplies unit and display unit unless the variable overrides them.
+            if let Some(u) = d.unit {
+                let _ = write!(attrs, r#" unit="{}""#, e(u));
+            }
+            if let Some(du) = d.display_unit {
+                let _ = write!(attrs, r#" displayUnit="{}""#, e(du));
+            }
+        }
+        if matches!(
+            v.vtype,
+            VarType::Real | VarType::Integer | VarType::Enumeration(_)
+        ) {
+            let fmt = |x: f64| match v.vtype {
+                VarType::Real => fmt_real(x),
+                _ => format!("{}", x as i64),
+            };
+            if let Some(lo) = d.min {
+                let _ = write!(attrs, r#" min="{}""#, fmt(lo));
+            }
+            if let Some(hi) = d.max {
+                let _ = write!(attrs, r#" max="{}""#, fmt(hi));
+            }
+        }
+        if let Some(s) = &d.start {
+            let text = match s {
+                StartValue::Real(r) => fmt_real(*r),
+                StartValue::Integer(i) => i.to_string(),
+                StartValue::Boolean(b) => b.to_string(),
+                StartValue::String(s) => e(s),
+            };
+            let _ = write!(attrs, r#" start="{text}""#);
+        }
+        let elem = match v.vtype {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+            VarType::Enumeration(_) => "Enumeration",
+        };
+        let _ = writeln!(x, "      <{elem}{attrs}/>");
+        x.push_str("    </ScalarVariable>\n");
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    let outputs: Vec<(usize, &Dependencies)> = table
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.decl.causality == Causality::Output)
+        .map(|(i, v)| (i + 1, &v.decl.dependencies))
+        .collect();
+    let initial_unknowns: Vec<usize> = table
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(
+                v.decl.causality,
+                Causality::Output | Causality::CalculatedParameter
+            ) && matches!(
+                v.effective_initial(),
+                Some(Initial::Approx) | Some(Initial::Calculated)
+            )
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+    if outputs.is_empty() && initial_unknowns.is_empty() {
+        x.push_str("  <ModelStructure/>\n");
+    } else {
+        x.push_str("  <ModelStructure>\n");
+        if !outputs.is_empty() {
+            x.push_str("    <Outputs>\n");
+            for (i, dep) in outputs {
+                match dep {
+                    Dependencies::None => {
+                        let _ = writeln!(x, r#"      <Unknown index="{i}" dependencies=""/>"#);
+                    }
+                    Dependencies::All => {
+                        let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
+                    }
+                }
+            }
+            x.push_str("    </Outputs>\n");
+        }
+        if !initial_unknowns.is_empty() {
+            x.push_str("    <InitialUnknowns>\n");
+            for i in initial_unknowns {
+                let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
+            }
+            x.push_str("    </InitialUnknowns>\n");
+        }
+        x.push_str("  </ModelStructure>\n");
+    }
+    x.push_str("</fmiModelDescription>\n");
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Decl;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "T",
+            model_identifier: "T",
+            description: "a <test> & \"model\"",
+            version: "1",
+            author: "a",
+            parameter_file: None,
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.01,
+            tolerance: 1e-6,
+        }
+    }
+
+    #[test]
+    fn guid_follows_the_interface() {
+        let mut t = Table::new();
+        t.real("q", Decl::output().typ("Angle").desc("angle"));
+        let (x1, g1) = model_description(&info(), &t);
+        let (x2, g2) = model_description(&info(), &t);
+        assert_eq!((x1.clone(), g1.clone()), (x2, g2));
+        assert!(x1.contains(&format!(r#"guid="{g1}""#)));
+        t.real("tau", Decl::input(0.0).typ("Torque").desc("torque"));
+        let (x3, g3) = model_description(&info(), &t);
+        assert_ne!(g1, g3);
+        assert!(x3.contains(r#"<Unit name="N.m">"#) && x3.contains(r#"name="Torque""#));
+        assert!(!x1.contains("N.m"), "only used units are written");
+        assert!(x1.contains("a &lt;test&gt; &amp; &quot;model&quot;"));
+    }
+}
