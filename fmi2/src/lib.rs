@@ -374,6 +374,27 @@ macro_rules! export_fmi2 {
 
             #[cfg(test)]
             #[test]
+            fn random_fmi_call_sequences_never_crash() {
+                let res = ::std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
+                // STAMAS_RANDOM_CALLS and STAMAS_RANDOM_SEED scale the run up (scripts, fuzzing).
+                let env = |k: &str, d: u64| {
+                    ::std::env::var(k)
+                        .ok()
+                        .and_then(|v| v.parse().ok())
+                        .unwrap_or(d)
+                };
+                let (n, seed) = (
+                    env("STAMAS_RANDOM_CALLS", 20_000),
+                    env("STAMAS_RANDOM_SEED", 1),
+                );
+                let r = $crate::testing::random_calls::<M>(&META, &res, seed, n as usize)
+                    .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+                eprintln!("random FMI calls, seed {seed}: {r:?}");
+                assert!(r.by_status[0] > 1000 && r.by_status[3] > 1000, "{r:?}");
+            }
+
+            #[cfg(test)]
+            #[test]
             fn model_description_matches_the_checked_in_files() {
                 $crate::testing::check_model_description::<M>(env!("CARGO_MANIFEST_DIR"));
             }

@@ -42,3 +42,630 @@ pub fn check_model_description<M: Model>(manifest_dir: &str) {
         }
     }
 }
+
+/// A small deterministic random generator (xorshift64*), so runs repeat from their seed.
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator from a seed (any value; 0 is mapped to a fixed non-zero state).
+    pub fn new(seed: u64) -> Self {
+        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    /// A number in `0..n` (n > 0).
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n.max(1) as u64) as usize
+    }
+    /// True with probability `p`.
+    pub fn chance(&mut self, p: f64) -> bool {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 <= p
+    }
+    /// A real that is often nasty: NaN, infinities, huge, tiny, negative, or ordinary.
+    pub fn real(&mut self) -> f64 {
+        match self.below(10) {
+            0 => f64::NAN,
+            1 => f64::INFINITY,
+            2 => f64::NEG_INFINITY,
+            3 => 1e300,
+            4 => -1e-300,
+            5 => 0.0,
+            _ => {
+                (self.next_u64() as i64 as f64) / (i64::MAX as f64)
+                    * 10f64.powi(self.below(8) as i32 - 3)
+            }
+        }
+    }
+}
+
+/// Messages the master's logger received, per instance name (filled through fmi-sys's C
+/// logger handler and the `log` crate).
+static LOGGED: std::sync::Mutex<Option<std::collections::HashMap<String, usize>>> =
+    std::sync::Mutex::new(None);
+
+struct CountingLog;
+
+impl log::Log for CountingLog {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        let mut g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
+        *g.get_or_insert_with(Default::default)
+            .entry(record.target().to_string())
+            .or_insert(0) += 1;
+    }
+    fn flush(&self) {}
+}
+
+fn logged(name: &str) -> Option<usize> {
+    let g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
+    g.as_ref().map(|m| m.get(name).copied().unwrap_or(0))
+}
+
+/// What [`random_calls`] did.
+#[derive(Debug, Default, Clone, PartialEq, Eq)]
+pub struct CallReport {
+    /// Calls made.
+    pub calls: usize,
+    /// Calls per returned status (OK, Warning, Discard, Error, Fatal).
+    pub by_status: [usize; 5],
+    /// Refusals (fmi2Error on a live instance) that were logged.
+    pub refusals_logged: usize,
+}
+
+/// Drives model `M` through `n` random FMI calls (random function, random arguments: unknown
+/// and valid value references, NaN and infinite values, NULL arrays with non-zero counts, zero,
+/// negative and wrong-time steps, stale and foreign component and state pointers, corrupted
+/// state blobs), checking after each call that the status is a valid `fmi2Status`, that every
+/// `fmi2Error` on a live instance was logged, and that `fmi2FreeInstance` always succeeds. At
+/// the end every surviving instance is reset and must then reproduce a fresh instance's run
+/// bit for bit.
+///
+/// `resources` is the FMU crate's `resources/` directory, used for valid resource URIs.
+pub fn random_calls<M: Model>(
+    meta_cell: &'static crate::ffi::MetaCell,
+    resources: &Path,
+    seed: u64,
+    n: usize,
+) -> Result<CallReport, String> {
+    use crate::ffi as f;
+    use crate::ffi::sys as c;
+    use std::ffi::CString;
+    let _ = log::set_logger(&CountingLog).map(|()| log::set_max_level(log::LevelFilter::Trace));
+    {
+        let mut g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
+        g.get_or_insert_with(Default::default);
+    }
+    let meta = meta_cell
+        .get_or_init(Meta::build::<M>)
+        .as_ref()
+        .map_err(|e| e.clone())?;
+    let guid = CString::new(meta.guid.clone()).map_err(|e| e.to_string())?;
+    let bad_guid =
+        CString::new("{00000000-0000-0000-0000-000000000000}").map_err(|e| e.to_string())?;
+    let uri =
+        CString::new(format!("file://{}/", resources.display())).map_err(|e| e.to_string())?;
+    let bad_uri = CString::new("file:///no/such/dir/").map_err(|e| e.to_string())?;
+    let callbacks = c::fmi2CallbackFunctions {
+        logger: Some(c::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let counts = [
+        meta.table.count(crate::Store::Real),
+        meta.table.count(crate::Store::Integer),
+        meta.table.count(crate::Store::Boolean),
+        meta.table.count(crate::Store::String),
+    ];
+    let mut rng = Rng::new(seed);
+    let mut report = CallReport::default();
+    // Live components with their names; plus freed ones, to pass stale pointers.
+    let mut live: Vec<(c::fmi2Component, String)> = Vec::new();
+    let mut stale: Vec<c::fmi2Component> = vec![0x1000 as c::fmi2Component];
+    let mut states: Vec<c::fmi2FMUstate> = vec![0x2000 as c::fmi2FMUstate];
+    let mut blob: Vec<u8> = Vec::new();
+    let mut k = 0usize;
+    let strings: Vec<CString> = ["", "x", "a%sb%n", "long string ü"]
+        .iter()
+        .map(|s| CString::new(*s).unwrap_or_default())
+        .collect();
+    while report.calls < n {
+        report.calls += 1;
+        // Pick a component: mostly a live one, sometimes NULL, stale or garbage.
+        let pick =
+            |rng: &mut Rng, live: &[(c::fmi2Component, String)], stale: &[c::fmi2Component]| {
+                if !live.is_empty() && rng.chance(0.9) {
+                    let i = rng.below(live.len());
+                    (live[i].0, Some(live[i].1.clone()))
+                } else if rng.chance(0.5) {
+                    (std::ptr::null_mut(), None)
+                } else {
+                    (stale[rng.below(stale.len())], None)
+                }
+            };
+        let before = |name: &Option<String>| name.as_deref().and_then(logged);
+        let op = rng.below(24);
+        let (comp, name) = pick(&mut rng, &live, &stale);
+        let logged_before = before(&name);
+        // SAFETY (for the calls below): every pointer passed is NULL, a live or freed
+        // component (the registry refuses freed ones before any dereference), or points to
+        // a live local buffer of at least the stated length, except where a NULL array with
+        // a non-zero count is passed on purpose (the layer checks for NULL first).
+        let s: c::fmi2Status = unsafe {
+            match op {
+                0 | 1 => {
+                    if live.len() >= 3 {
+                        f::reset::<M>(comp)
+                    } else {
+                        k += 1;
+                        let nm = format!("rnd{seed}-{k}");
+                        let cname = CString::new(nm.clone()).unwrap_or_default();
+                        let good = rng.chance(0.8);
+                        let g = if good || rng.chance(0.5) {
+                            guid.as_ptr()
+                        } else {
+                            bad_guid.as_ptr()
+                        };
+                        let t = if good || rng.chance(0.5) {
+                            1
+                        } else {
+                            rng.below(3) as u32
+                        };
+                        let res = match rng.below(4) {
+                            0 => std::ptr::null(),
+                            1 => bad_uri.as_ptr(),
+                            _ => uri.as_ptr(),
+                        };
+                        let cb: *const c::fmi2CallbackFunctions = if good || rng.chance(0.7) {
+                            &callbacks
+                        } else {
+                            std::ptr::null()
+                        };
+                        let p = f::instantiate::<M>(
+                            meta_cell,
+                            cname.as_ptr(),
+                            t,
+                            g,
+                            res,
+                            cb,
+                            0,
+                            rng.below(2) as i32,
+                        );
+                        if !p.is_null() {
+                            live.push((p, nm));
+                        }
+                        c::fmi2Status_fmi2OK
+                    }
+                }
+                2 => {
+                    if rng.chance(0.3) {
+                        if let Some(i) = live.iter().position(|x| x.0 == comp) {
+                            let (p, _) = live.remove(i);
+                            f::free_instance::<M>(p);
+                            if is_live_probe::<M>(p) {
+                                return Err("fmi2FreeInstance left the instance alive".into());
+                            }
+                            stale.push(p);
+                        } else {
+                            f::free_instance::<M>(comp);
+                        }
+                    }
+                    c::fmi2Status_fmi2OK
+                }
+                3 => f::setup_experiment::<M>(
+                    comp,
+                    rng.below(2) as i32,
+                    rng.real(),
+                    if rng.chance(0.7) { 0.0 } else { rng.real() },
+                    rng.below(2) as i32,
+                    if rng.chance(0.5) { 1e9 } else { rng.real() },
+                ),
+                4 => f::enter_initialization_mode::<M>(comp),
+                5 => f::exit_initialization_mode::<M>(comp),
+                6 => {
+                    let mut t = 0.0;
+                    let _ = f::get_real_status::<M>(
+                        comp,
+                        c::fmi2StatusKind_fmi2LastSuccessfulTime,
+                        &mut t,
+                    );
+                    let t = if rng.chance(0.8) { t } else { rng.real() };
+                    let h = if rng.chance(0.8) {
+                        [1e-3, 1e-2, 0.1][rng.below(3)]
+                    } else {
+                        rng.real()
+                    };
+                    f::do_step::<M>(comp, t, h, rng.below(2) as i32)
+                }
+                7 => f::terminate::<M>(comp),
+                8 => f::reset::<M>(comp),
+                9..=12 => {
+                    let store = op - 9;
+                    let nvr = rng.below(5);
+                    let vrs: Vec<u32> = (0..nvr)
+                        .map(|_| {
+                            if rng.chance(0.85) {
+                                rng.below(counts[store].max(1)) as u32
+                            } else {
+                                rng.next_u64() as u32
+                            }
+                        })
+                        .collect();
+                    let vr_ptr = if nvr > 0 && rng.chance(0.05) {
+                        std::ptr::null()
+                    } else {
+                        vrs.as_ptr()
+                    };
+                    let null_vals = nvr > 0 && rng.chance(0.05);
+                    match store {
+                        0 => {
+                            let mut v = vec![0.0; nvr];
+                            let p = if null_vals {
+                                std::ptr::null_mut()
+                            } else {
+                                v.as_mut_ptr()
+                            };
+                            f::get_real::<M>(comp, vr_ptr, nvr, p)
+                        }
+                        1 => {
+                            let mut v = vec![0; nvr];
+                            let p = if null_vals {
+                                std::ptr::null_mut()
+                            } else {
+                                v.as_mut_ptr()
+                            };
+                            f::get_integer::<M>(comp, vr_ptr, nvr, p)
+                        }
+                        2 => {
+                            let mut v = vec![0; nvr];
+                            let p = if null_vals {
+                                std::ptr::null_mut()
+                            } else {
+                                v.as_mut_ptr()
+                            };
+                            f::get_boolean::<M>(comp, vr_ptr, nvr, p)
+                        }
+                        _ => {
+                            let mut v = vec![std::ptr::null(); nvr];
+                            let p = if null_vals {
+                                std::ptr::null_mut()
+                            } else {
+                                v.as_mut_ptr()
+                            };
+                            f::get_string::<M>(comp, vr_ptr, nvr, p)
+                        }
+                    }
+                }
+                13..=16 => {
+                    let store = op - 13;
+                    let nvr = rng.below(4);
+                    let vrs: Vec<u32> = (0..nvr)
+                        .map(|_| {
+                            if rng.chance(0.85) {
+                                rng.below(counts[store].max(1)) as u32
+                            } else {
+                                rng.next_u64() as u32
+                            }
+                        })
+                        .collect();
+                    let vr_ptr = if nvr > 0 && rng.chance(0.05) {
+                        std::ptr::null()
+                    } else {
+                        vrs.as_ptr()
+                    };
+                    let null_vals = nvr > 0 && rng.chance(0.05);
+                    match store {
+                        0 => {
+                            let v: Vec<f64> = (0..nvr)
+                                .map(|_| {
+                                    if rng.chance(0.5) {
+                                        rng.below(3) as f64 * 0.5
+                                    } else {
+                                        rng.real()
+                                    }
+                                })
+                                .collect();
+                            let p = if null_vals {
+                                std::ptr::null()
+                            } else {
+                                v.as_ptr()
+                            };
+                            f::set_real::<M>(comp, vr_ptr, nvr, p)
+                        }
+                        1 => {
+                            let v: Vec<i32> = (0..nvr)
+                                .map(|_| {
+                                    if rng.chance(0.5) {
+                                        rng.below(4) as i32
+                                    } else {
+                                        rng.next_u64() as i32
+                                    }
+                                })
+                                .collect();
+                            let p = if null_vals {
+                                std::ptr::null()
+                            } else {
+                                v.as_ptr()
+                            };
+                            f::set_integer::<M>(comp, vr_ptr, nvr, p)
+                        }
+                        2 => {
+                            let v: Vec<i32> = (0..nvr).map(|_| rng.next_u64() as i32 % 3).collect();
+                            let p = if null_vals {
+                                std::ptr::null()
+                            } else {
+                                v.as_ptr()
+                            };
+                            f::set_boolean::<M>(comp, vr_ptr, nvr, p)
+                        }
+                        _ => {
+                            let v: Vec<c::fmi2String> = (0..nvr)
+                                .map(|_| {
+                                    if rng.chance(0.1) {
+                                        std::ptr::null()
+                                    } else {
+                                        strings[rng.below(strings.len())].as_ptr()
+                                    }
+                                })
+                                .collect();
+                            let p = if null_vals {
+                                std::ptr::null()
+                            } else {
+                                v.as_ptr()
+                            };
+                            f::set_string::<M>(comp, vr_ptr, nvr, p)
+                        }
+                    }
+                }
+                17 => {
+                    let mut st: c::fmi2FMUstate = if rng.chance(0.7) {
+                        std::ptr::null_mut()
+                    } else {
+                        states[rng.below(states.len())]
+                    };
+                    let r = f::get_fmu_state::<M>(
+                        comp,
+                        if rng.chance(0.05) {
+                            std::ptr::null_mut()
+                        } else {
+                            &mut st
+                        },
+                    );
+                    if r == c::fmi2Status_fmi2OK && !st.is_null() && !states.contains(&st) {
+                        states.push(st);
+                    }
+                    r
+                }
+                18 => f::set_fmu_state::<M>(comp, states[rng.below(states.len())]),
+                19 => {
+                    let i = rng.below(states.len());
+                    let mut st = states[i];
+                    let r = f::free_fmu_state::<M>(comp, &mut st);
+                    if r == c::fmi2Status_fmi2OK && i > 0 {
+                        // Keep the freed address around as a stale state.
+                    }
+                    r
+                }
+                20 => {
+                    let st = states[rng.below(states.len())];
+                    let mut size = 0usize;
+                    let r = f::serialized_size::<M>(comp, st, &mut size);
+                    if r == c::fmi2Status_fmi2OK {
+                        let mut b = vec![0u8; size];
+                        let size2 = if rng.chance(0.1) { size / 2 } else { size };
+                        let r2 = f::serialize::<M>(comp, st, b.as_mut_ptr().cast(), size2);
+                        if r2 == c::fmi2Status_fmi2OK {
+                            blob = b;
+                        }
+                        r2
+                    } else {
+                        r
+                    }
+                }
+                21 => {
+                    let mut b = blob.clone();
+                    match rng.below(4) {
+                        0 if !b.is_empty() => {
+                            let i = rng.below(b.len());
+                            b[i] ^= 1 << rng.below(8);
+                        }
+                        1 => b.truncate(rng.below(b.len() + 1)),
+                        2 => b = (0..rng.below(200)).map(|_| rng.next_u64() as u8).collect(),
+                        _ => {}
+                    }
+                    let mut st: c::fmi2FMUstate = std::ptr::null_mut();
+                    let bp = if rng.chance(0.05) {
+                        std::ptr::null()
+                    } else {
+                        b.as_ptr().cast()
+                    };
+                    let r = f::deserialize::<M>(comp, bp, b.len(), &mut st);
+                    if r == c::fmi2Status_fmi2OK {
+                        states.push(st);
+                    }
+                    r
+                }
+                22 => match rng.below(4) {
+                    0 => f::get_directional_derivative::<M>(comp),
+                    1 => f::set_real_input_derivatives::<M>(comp),
+                    2 => f::get_real_output_derivatives::<M>(comp),
+                    _ => f::cancel_step::<M>(comp),
+                },
+                _ => {
+                    let kind = rng.below(5) as u32;
+                    let null = rng.chance(0.1);
+                    match rng.below(5) {
+                        0 => {
+                            let mut v = 0u32;
+                            f::get_status::<M>(
+                                comp,
+                                kind,
+                                if null { std::ptr::null_mut() } else { &mut v },
+                            )
+                        }
+                        1 => {
+                            let mut v = 0.0;
+                            f::get_real_status::<M>(
+                                comp,
+                                kind,
+                                if null { std::ptr::null_mut() } else { &mut v },
+                            )
+                        }
+                        2 => {
+                            let mut v = 0;
+                            f::get_integer_status::<M>(
+                                comp,
+                                kind,
+                                if null { std::ptr::null_mut() } else { &mut v },
+                            )
+                        }
+                        3 => {
+                            let mut v = 0;
+                            f::get_boolean_status::<M>(
+                                comp,
+                                kind,
+                                if null { std::ptr::null_mut() } else { &mut v },
+                            )
+                        }
+                        _ => {
+                            let cats = [c"logEvents".as_ptr(), c"nope".as_ptr()];
+                            let nc = rng.below(3);
+                            let p = if nc > 0 && rng.chance(0.1) {
+                                std::ptr::null()
+                            } else {
+                                cats.as_ptr()
+                            };
+                            f::set_debug_logging::<M>(comp, rng.below(2) as i32, nc, p)
+                        }
+                    }
+                }
+            }
+        };
+        if s > c::fmi2Status_fmi2Fatal {
+            return Err(format!(
+                "call {} (op {op}) returned status {s}",
+                report.calls
+            ));
+        }
+        report.by_status[s as usize] += 1;
+        if s == c::fmi2Status_fmi2Error {
+            if let (Some(b), Some(nm)) = (logged_before, &name) {
+                let a = logged(nm).unwrap_or(0);
+                if a <= b {
+                    return Err(format!(
+                        "call {} (op {op}) on {nm} returned fmi2Error without a log message",
+                        report.calls
+                    ));
+                }
+                report.refusals_logged += 1;
+            }
+        }
+    }
+    // Every survivor, once reset, behaves exactly like a fresh instance.
+    let reference = standard_run::<M>(meta_cell, &guid, &uri, &callbacks, None)?;
+    for (p, nm) in live.drain(..) {
+        // SAFETY: `p` is a live component of this model.
+        let r = f::reset::<M>(p);
+        if r != c::fmi2Status_fmi2OK {
+            return Err(format!(
+                "fmi2Reset of {nm} after the random calls returned {r}"
+            ));
+        }
+        let got = standard_run::<M>(meta_cell, &guid, &uri, &callbacks, Some(p))?;
+        if got
+            .iter()
+            .map(|x| x.to_bits())
+            .ne(reference.iter().map(|x| x.to_bits()))
+        {
+            return Err(format!(
+                "{nm}: after reset, a standard run differs from a fresh instance"
+            ));
+        }
+        f::free_instance::<M>(p);
+    }
+    Ok(report)
+}
+
+fn is_live_probe<M: Model>(p: crate::ffi::fmi2Component) -> bool {
+    // A freed instance refuses every call; a live one answers fmi2Reset (or refuses only
+    // because of its state, which it logs). Use a call without side effects on state:
+    // fmi2GetRealStatus on a freed component must return fmi2Error without dereferencing.
+    let mut t = 0.0;
+    // SAFETY: `t` is a valid fmi2Real; the component is checked against the registry first.
+    let s = unsafe {
+        crate::ffi::get_real_status::<M>(
+            p,
+            crate::ffi::sys::fmi2StatusKind_fmi2LastSuccessfulTime,
+            &mut t,
+        )
+    };
+    s != crate::ffi::sys::fmi2Status_fmi2Error
+}
+
+/// The default experiment through the C functions: setup, initialization, 20 steps of the
+/// default step size, then every Real value. With `existing`, uses that (reset) instance.
+fn standard_run<M: Model>(
+    meta_cell: &'static crate::ffi::MetaCell,
+    guid: &std::ffi::CStr,
+    uri: &std::ffi::CStr,
+    callbacks: &crate::ffi::sys::fmi2CallbackFunctions,
+    existing: Option<crate::ffi::fmi2Component>,
+) -> Result<Vec<f64>, String> {
+    use crate::ffi as f;
+    use crate::ffi::sys as c;
+    let info = M::INFO;
+    // SAFETY: all pointers are valid for the calls; `p` is live until freed below.
+    unsafe {
+        let p = match existing {
+            Some(p) => p,
+            None => f::instantiate::<M>(
+                meta_cell,
+                c"standard".as_ptr(),
+                c::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                callbacks,
+                0,
+                0,
+            ),
+        };
+        if p.is_null() {
+            return Err("fmi2Instantiate of a fresh instance failed".into());
+        }
+        let ok = c::fmi2Status_fmi2OK;
+        let mut steps = vec![
+            f::setup_experiment::<M>(p, 0, 0.0, info.start_time, 0, 0.0),
+            f::enter_initialization_mode::<M>(p),
+            f::exit_initialization_mode::<M>(p),
+        ];
+        let mut t = info.start_time;
+        for _ in 0..20 {
+            steps.push(f::do_step::<M>(p, t, info.step_size, 1));
+            t += info.step_size;
+        }
+        let meta = meta_cell
+            .get_or_init(Meta::build::<M>)
+            .as_ref()
+            .map_err(|e| e.clone())?;
+        let n = meta.table.count(crate::Store::Real);
+        let vrs: Vec<u32> = (0..n as u32).collect();
+        let mut out = vec![0.0; n];
+        steps.push(f::get_real::<M>(p, vrs.as_ptr(), n, out.as_mut_ptr()));
+        if existing.is_none() {
+            f::free_instance::<M>(p);
+        }
+        if let Some(bad) = steps.iter().position(|&s| s != ok) {
+            return Err(format!("standard run: call {bad} returned {}", steps[bad]));
+        }
+        Ok(out)
+    }
+}
