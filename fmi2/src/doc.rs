@@ -6,6 +6,7 @@ use crate::model::Model;
 use crate::vars::{Causality, StartValue, Store, VarType};
 use crate::xml::escape;
 use std::fmt::Write;
+use std::sync::Arc;
 
 /// How many Real outputs the default-run plot shows at most (the first ones declared).
 pub const PLOT_MAX_CURVES: usize = 8;
@@ -15,10 +16,11 @@ pub type DefaultRun = (Vec<f64>, Vec<(String, Vec<f64>)>);
 
 /// Runs the model's default experiment in-process and returns the time points and the values
 /// of the first [`PLOT_MAX_CURVES`] Real outputs (name, samples).
-pub fn default_run<M: Model>(meta: &'static Meta) -> Result<DefaultRun, String> {
+pub fn default_run<M: Model>(meta: &Arc<Meta>) -> Result<DefaultRun, String> {
     let info = M::INFO;
     let logger = Logger::new(Box::new(NullSink), false);
-    let mut inst = Instance::<M>::new(meta, "documentation", logger, None).map_err(|e| e.1)?;
+    let mut inst =
+        Instance::<M>::new(Arc::clone(meta), "documentation", logger, None).map_err(|e| e.1)?;
     let err = |s| format!("default run failed with status {s:?}");
     inst.setup_experiment(Some(info.tolerance), info.start_time, Some(info.stop_time))
         .map_err(err)?;
@@ -157,7 +159,7 @@ fn short(x: f64) -> String {
 }
 
 /// The whole documentation page.
-pub fn documentation<M: Model>(meta: &'static Meta) -> Result<String, String> {
+pub fn documentation<M: Model>(meta: &Arc<Meta>) -> Result<String, String> {
     let info = M::INFO;
     let e = escape;
     let mut h = String::new();

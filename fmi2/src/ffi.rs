@@ -20,20 +20,42 @@ use fmi_sys::fmi2 as c;
 pub use fmi_sys::fmi2 as sys;
 use std::any::TypeId;
 use std::cell::{Cell, RefCell, UnsafeCell};
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Mutex, Once, OnceLock};
+use std::sync::{Arc, Mutex, Once, Weak};
 
 pub use c::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
     fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
 };
 
-/// The per-model data the macro keeps in a `static` (built once, read-only afterwards).
-pub type MetaCell = OnceLock<Result<Meta, String>>;
+/// Where the macro keeps a model's [`Meta`]: shared by the live instances, built by the first
+/// and dropped with the last, so that unloading the library after freeing every instance
+/// leaves no memory behind.
+pub type MetaCell = Mutex<Weak<Meta>>;
+
+/// The model's shared data: the live one, or a new one.
+pub fn meta_for<M: Model>(cell: &MetaCell) -> Result<Arc<Meta>, String> {
+    let mut weak = cell.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(m) = weak.upgrade() {
+        return Ok(m);
+    }
+    let m = Arc::new(Meta::build::<M>()?);
+    *weak = Arc::downgrade(&m);
+    Ok(m)
+}
+
+/// Lets go of the cell's weak reference once no instance uses the data any more, so the
+/// allocation itself is freed too.
+fn release_meta(cell: &MetaCell) {
+    let mut weak = cell.lock().unwrap_or_else(|e| e.into_inner());
+    if weak.strong_count() == 0 {
+        *weak = Weak::new();
+    }
+}
 
 fn status(s: Status) -> fmi2Status {
     match s {
@@ -96,10 +118,11 @@ struct Slot<M: Model> {
     strings: UnsafeCell<Vec<CString>>,
 }
 
-/// Addresses of the live instances of this library, with their model type.
-fn registry() -> &'static Mutex<HashMap<usize, TypeId>> {
-    static LIVE: OnceLock<Mutex<HashMap<usize, TypeId>>> = OnceLock::new();
-    LIVE.get_or_init(|| Mutex::new(HashMap::new()))
+/// Addresses of the live instances of this library, with their model type. (A BTreeMap
+/// holds no memory when empty, so nothing outlives the last instance.)
+fn registry() -> &'static Mutex<BTreeMap<usize, TypeId>> {
+    static LIVE: Mutex<BTreeMap<usize, TypeId>> = Mutex::new(BTreeMap::new());
+    &LIVE
 }
 
 fn is_live<M: Model>(p: usize) -> bool {
@@ -117,8 +140,10 @@ thread_local! {
 fn install_panic_hook() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        // The hook captures nothing, so its Box allocates nothing that could outlive an
+        // unloaded library. Outside FMU calls (only possible when the crate is linked into a
+        // Rust program, as in tests) it prints like the default hook.
+        std::panic::set_hook(Box::new(|info| {
             if IN_FMU.with(Cell::get) {
                 let at = info
                     .location()
@@ -126,7 +151,7 @@ fn install_panic_hook() {
                     .unwrap_or_default();
                 PANIC_AT.with(|p| *p.borrow_mut() = at);
             } else {
-                previous(info);
+                eprintln!("{info}");
             }
         }));
     });
@@ -290,6 +315,7 @@ pub unsafe fn instantiate<M: Model>(
         instantiate_safe::<M>(meta, name, fmu_type, guid, res, sink, logging_on != 0)
     }));
     IN_FMU.with(|x| x.set(false));
+    release_meta(meta);
     match r {
         Ok(Some(b)) => {
             let p = Box::into_raw(b);
@@ -317,7 +343,7 @@ fn instantiate_safe<M: Model>(
         sink.send(Status::Error, "logStatusError", &format!("{f}: {msg}"));
         None
     };
-    let meta = match meta.get_or_init(Meta::build::<M>) {
+    let meta = match meta_for::<M>(meta) {
         Ok(m) => m,
         Err(e) => return fail(&sink, format!("the model is inconsistent: {e}")),
     };
@@ -331,7 +357,7 @@ fn instantiate_safe<M: Model>(
         );
     }
     match guid {
-        Some(g) if g == meta.guid => {}
+        Some(g) if g == meta.guid.as_str() => {}
         Some(g) => {
             return fail(
                 &sink,
@@ -392,7 +418,7 @@ fn instantiate_safe<M: Model>(
 }
 
 /// `fmi2FreeInstance`: works in every state, after any error, and on NULL.
-pub fn free_instance<M: Model>(comp: fmi2Component) {
+pub fn free_instance<M: Model>(meta: &MetaCell, comp: fmi2Component) {
     if comp.is_null() {
         return;
     }
@@ -406,6 +432,10 @@ pub fn free_instance<M: Model>(comp: fmi2Component) {
                 false
             } else {
                 live.remove(&(comp as usize));
+                if live.is_empty() {
+                    // An empty BTreeMap may keep its root node: drop it.
+                    *live = BTreeMap::new();
+                }
                 true
             }
         } else {
@@ -417,6 +447,7 @@ pub fn free_instance<M: Model>(comp: fmi2Component) {
         // other call can reach it; dropped exactly once.
         let slot = unsafe { Box::from_raw(comp as *mut Slot<M>) };
         let _ = catch_unwind(AssertUnwindSafe(move || drop(slot)));
+        release_meta(meta);
     }
 }
 

@@ -6,6 +6,7 @@ use crate::model::{Category, Ctx, Model, StateReader, StateWriter, StepError, Va
 use crate::state::{Func, State};
 use crate::vars::{Causality, Initial, Store, Table, VarType, Variability, Variable};
 use sha2::{Digest, Sha256};
+use std::sync::Arc;
 
 /// The status of an FMI call (`fmi2Status`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -230,7 +231,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// One instance of a model.
 pub struct Instance<M: Model> {
-    meta: &'static Meta,
+    meta: Arc<Meta>,
     name: String,
     logger: Logger,
     state: State,
@@ -267,7 +268,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2Instantiate` after the pointer checks: `parameter_text` is the instance's parameter
     /// file (name, contents) if it has one.
     pub fn new(
-        meta: &'static Meta,
+        meta: Arc<Meta>,
         name: &str,
         logger: Logger,
         parameter_text: Option<(&str, &str)>,
@@ -314,8 +315,8 @@ impl<M: Model> Instance<M> {
         self.time
     }
     /// The model's shared data.
-    pub fn meta(&self) -> &'static Meta {
-        self.meta
+    pub fn meta(&self) -> &Arc<Meta> {
+        &self.meta
     }
     /// All current values (read-only).
     pub fn values(&self) -> &Values {
@@ -506,9 +507,10 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn lookup(&mut self, f: Func, store: Store, vr: u32) -> Res<&'static Variable> {
-        match self.meta.var(store, vr) {
-            Some(v) => Ok(v),
+    /// Checks a value reference; returns the variable's index in the table.
+    fn lookup(&mut self, f: Func, store: Store, vr: u32) -> Res<usize> {
+        match self.meta.index[store_index(store)].get(vr as usize) {
+            Some(&i) => Ok(i),
             None => {
                 let n = self.meta.table.count(store);
                 let range = if n == 0 {
@@ -643,9 +645,10 @@ impl<M: Model> Instance<M> {
         check: impl Fn(&Meta, &Variable, &T) -> Result<(), String>,
     ) -> Res {
         self.enter(f)?;
+        let meta = Arc::clone(&self.meta);
         for (&vr, x) in vrs.iter().zip(values) {
-            let var = self.lookup(f, store, vr)?;
-            if let Err(e) = self.settable(var).and_then(|()| check(self.meta, var, x)) {
+            let var = &meta.table.vars[self.lookup(f, store, vr)?];
+            if let Err(e) = self.settable(var).and_then(|()| check(&meta, var, x)) {
                 return self.fail(f, &e);
             }
         }
@@ -1160,9 +1163,8 @@ mod tests {
         }
     }
 
-    fn meta() -> &'static Meta {
-        static M: std::sync::OnceLock<Meta> = std::sync::OnceLock::new();
-        M.get_or_init(|| Meta::build::<Counter>().unwrap())
+    fn meta() -> Arc<Meta> {
+        Arc::new(Meta::build::<Counter>().unwrap())
     }
 
     fn instance() -> (Instance<Counter>, VecSink) {

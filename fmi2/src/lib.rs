@@ -48,7 +48,7 @@ macro_rules! export_fmi2 {
             use super::*;
             use $crate::ffi::{self as f, *};
             type M = $model;
-            static META: f::MetaCell = f::MetaCell::new();
+            static META: f::MetaCell = f::MetaCell::new(::std::sync::Weak::new());
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
@@ -87,7 +87,7 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                f::free_instance::<M>(c)
+                f::free_instance::<M>(&META, c)
             }
             #[no_mangle]
             pub extern "C" fn fmi2SetupExperiment(

@@ -9,10 +9,10 @@ use std::path::Path;
 /// Compares (or, with `STAMAS_BLESS=1`, rewrites) the checked-in files of model `M`;
 /// `manifest_dir` is the FMU crate's directory (the files live in `../modelDescription/`).
 pub fn check_model_description<M: Model>(manifest_dir: &str) {
-    let meta: &'static Meta = Box::leak(Box::new(
+    let meta = std::sync::Arc::new(
         Meta::build::<M>().unwrap_or_else(|e| panic!("{}: {e}", M::INFO.model_identifier)),
-    ));
-    let doc = crate::doc::documentation::<M>(meta).unwrap_or_else(|e| panic!("{e}"));
+    );
+    let doc = crate::doc::documentation::<M>(&meta).unwrap_or_else(|e| panic!("{e}"));
     let dir = Path::new(manifest_dir).join("../modelDescription");
     let id = M::INFO.model_identifier;
     let bless = std::env::var("STAMAS_BLESS").is_ok_and(|v| v == "1");
@@ -143,10 +143,7 @@ pub fn random_calls<M: Model>(
         let mut g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
         g.get_or_insert_with(Default::default);
     }
-    let meta = meta_cell
-        .get_or_init(Meta::build::<M>)
-        .as_ref()
-        .map_err(|e| e.clone())?;
+    let meta = crate::ffi::meta_for::<M>(meta_cell)?;
     let guid = CString::new(meta.guid.clone()).map_err(|e| e.to_string())?;
     let bad_guid =
         CString::new("{00000000-0000-0000-0000-000000000000}").map_err(|e| e.to_string())?;
@@ -250,13 +247,13 @@ pub fn random_calls<M: Model>(
                     if rng.chance(0.3) {
                         if let Some(i) = live.iter().position(|x| x.0 == comp) {
                             let (p, _) = live.remove(i);
-                            f::free_instance::<M>(p);
+                            f::free_instance::<M>(meta_cell, p);
                             if is_live_probe::<M>(p) {
                                 return Err("fmi2FreeInstance left the instance alive".into());
                             }
                             stale.push(p);
                         } else {
-                            f::free_instance::<M>(comp);
+                            f::free_instance::<M>(meta_cell, comp);
                         }
                     }
                     c::fmi2Status_fmi2OK
@@ -590,7 +587,7 @@ pub fn random_calls<M: Model>(
                 "{nm}: after reset, a standard run differs from a fresh instance"
             ));
         }
-        f::free_instance::<M>(p);
+        f::free_instance::<M>(meta_cell, p);
     }
     Ok(report)
 }
@@ -652,16 +649,13 @@ fn standard_run<M: Model>(
             steps.push(f::do_step::<M>(p, t, info.step_size, 1));
             t += info.step_size;
         }
-        let meta = meta_cell
-            .get_or_init(Meta::build::<M>)
-            .as_ref()
-            .map_err(|e| e.clone())?;
+        let meta = crate::ffi::meta_for::<M>(meta_cell)?;
         let n = meta.table.count(crate::Store::Real);
         let vrs: Vec<u32> = (0..n as u32).collect();
         let mut out = vec![0.0; n];
         steps.push(f::get_real::<M>(p, vrs.as_ptr(), n, out.as_mut_ptr()));
         if existing.is_none() {
-            f::free_instance::<M>(p);
+            f::free_instance::<M>(meta_cell, p);
         }
         if let Some(bad) = steps.iter().position(|&s| s != ok) {
             return Err(format!("standard run: call {bad} returned {}", steps[bad]));
