@@ -1,0 +1,119 @@
+# Shared setup of `scripts/test` and `scripts/demo`; source it, don't run it.
+#
+# Makes a fresh Debian machine of the project's kind ready, and does nothing that is
+# already done (idempotent):
+#   - Debian packages the build needs (libclang-dev for fmi-sys's bindgen, a C compiler,
+#     binutils for `nm`), installed only when `dpkg -s` says they are missing; `apt-get
+#     update` only runs when something is to be installed;
+#   - the rustfmt and clippy components (a warning, not a failure, when rustup can't fetch);
+#   - `.venv` from `tests/requirements.txt`, rebuilt only when it is missing or the file's
+#     hash (stored in `.venv/requirements.sha256`) has changed.
+#
+# After sourcing: REPO_ROOT (absolute), VENV_PY (the venv's python), and the functions
+# `stage NAME CMD...` (runs CMD, prints a timing line) and `log MSG`.
+
+REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+VENV_DIR="$REPO_ROOT/.venv"
+VENV_PY="$VENV_DIR/bin/python"
+REQUIREMENTS="$REPO_ROOT/tests/requirements.txt"
+APT_PACKAGES=(libclang-dev gcc libc6-dev binutils)
+
+log() { printf '[%s] %s\n' "$(basename "$0")" "$*"; }
+
+# stage NAME CMD...: runs CMD and prints how long it took; a failure stops the script
+# (set -e in the caller) after saying which stage failed.
+stage() {
+    local name="$1"
+    shift
+    local t0 t1 rc=0
+    log "== $name: $*"
+    t0=$(date +%s.%N)
+    # A subshell with its own errexit: a function run as `f || ...` would ignore set -e.
+    set +e
+    (
+        set -e
+        "$@"
+    )
+    rc=$?
+    set -e
+    t1=$(date +%s.%N)
+    if [ "$rc" -ne 0 ]; then
+        printf '[%s] -- %-28s FAILED (exit %d) after %6.1f s\n' "$(basename "$0")" "$name" "$rc" \
+            "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
+        return "$rc"
+    fi
+    printf '[%s] -- %-28s ok in %6.1f s\n' "$(basename "$0")" "$name" \
+        "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
+}
+
+as_root() {
+    if [ "$(id -u)" -eq 0 ]; then
+        "$@"
+    elif command -v sudo >/dev/null 2>&1; then
+        sudo "$@"
+    else
+        log "need root to run: $* (missing Debian packages: install them, or run as root)"
+        return 1
+    fi
+}
+
+ensure_apt_packages() {
+    local missing=() p
+    for p in "${APT_PACKAGES[@]}"; do
+        if ! dpkg -s "$p" >/dev/null 2>&1; then
+            missing+=("$p")
+        fi
+    done
+    if [ "${#missing[@]}" -eq 0 ]; then
+        log "Debian packages present: ${APT_PACKAGES[*]}"
+        return 0
+    fi
+    log "installing Debian packages: ${missing[*]}"
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get update -q
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+ensure_rust_components() {
+    if ! command -v cargo >/dev/null 2>&1; then
+        log "cargo not found: this machine needs its Rust toolchain (rustup) on PATH"
+        return 1
+    fi
+    local c
+    for c in rustfmt clippy; do
+        local probe=fmt
+        [ "$c" = clippy ] && probe=clippy
+        if ! cargo "$probe" --version >/dev/null 2>&1; then
+            log "adding rust component $c"
+            rustup component add "$c" || log "warning: could not add $c (rustup could not fetch it)"
+        fi
+    done
+}
+
+ensure_venv() {
+    local want have=""
+    want="$(sha256sum "$REQUIREMENTS" | cut -d' ' -f1)"
+    [ -f "$VENV_DIR/requirements.sha256" ] && have="$(cat "$VENV_DIR/requirements.sha256")"
+    if [ -x "$VENV_PY" ] && [ "$want" = "$have" ]; then
+        log "venv up to date (.venv, requirements $want)"
+        return 0
+    fi
+    local py="${PYTHON:-python3}"
+    if ! "$py" -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else 1)'; then
+        log "warning: $("$py" --version 2>&1) found; tests/requirements.txt is pinned for CPython 3.11"
+    fi
+    log "creating .venv from tests/requirements.txt"
+    rm -rf "$VENV_DIR"
+    "$py" -m venv "$VENV_DIR"
+    "$VENV_PY" -m pip install -q --disable-pip-version-check --upgrade pip
+    "$VENV_PY" -m pip install -q --disable-pip-version-check -r "$REQUIREMENTS"
+    "$VENV_PY" -m pip check
+    # Written last: an interrupted install leaves no hash, so the next run starts over.
+    echo "$want" >"$VENV_DIR/requirements.sha256"
+}
+
+setup_all() {
+    cd "$REPO_ROOT"
+    stage "debian packages" ensure_apt_packages
+    stage "rust components" ensure_rust_components
+    stage "python venv" ensure_venv
+}
