@@ -1,0 +1,51 @@
+"""Folders with awkward names: the FMU unpacked under `dir with space %x%n` runs in fmpy with
+its default (printf-formatting) logger on, and the resource-location URI is decoded per
+RFC 3986 in every spelling masters send."""
+
+from __future__ import annotations
+
+import fmi2c
+import pytest
+from fmi2c import OK, run_in_child
+
+
+def test_dir_with_space_and_percent_runs_in_fmpy_with_logging(fmu, unpack_fmu):
+    u = unpack_fmu(fmu, under="dir with space %x%n")
+    assert " " in str(u.dir) and "%x%n" in str(u.dir)
+    r = run_in_child(fmi2c.sc_fmpy_simulate, str(u.dir), True)
+    md = u.md
+    assert r["rows"] == round((md.stop_time - md.start_time) / md.step_size) + 1
+    assert r["t1"] == pytest.approx(md.stop_time)
+    assert r["finite"]
+    # Whatever fmpy printed that mentions the folder shows it literally, not printf-mangled.
+    for line in r["printed"].splitlines():
+        if "dir with space" in line:
+            assert "dir with space %x%n" in line, line
+
+
+def test_resource_location_uri_forms(fmu, unpack_fmu, tmp_path):
+    u = unpack_fmu(fmu)
+    r = run_in_child(fmi2c.sc_resource_uri, str(u.dir), str(tmp_path))
+    assert r["applicable"], r.get("why")
+    for case in r["cases"]:
+        assert case["violations"] == []
+        assert case["instantiated"], f"{case['label']}: {case['uri']} refused: {case['records']}"
+        assert case["got"] == case["expect"], (
+            f"{case['label']}: {case['uri']} read {r['key']} = {case['got']}, expected {case['expect']} "
+            f"from the copy of {r['file']} in the folder the URI names"
+        )
+
+
+def test_instances_from_two_folders_are_independent(fmu, unpack_fmu):
+    a = unpack_fmu(fmu, under="first")
+    b = unpack_fmu(fmu, under="second copy")
+    ia = fmi2c.Instance(a.dir, "a")
+    ib = fmi2c.Instance(b.dir, "b")
+    try:
+        assert ia.ok and ib.ok
+        assert ia.initialize() == OK and ib.initialize() == OK
+        assert ia.do_step() == OK and ib.do_step() == OK
+        assert ia.snapshot() == ib.snapshot()
+    finally:
+        ia.free()
+        ib.free()

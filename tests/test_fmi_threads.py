@@ -1,0 +1,19 @@
+"""No global mutable state: four instances stepping in four threads at the same time give
+bit for bit what each gives alone (ctypes releases the GIL during every FMI call)."""
+
+from __future__ import annotations
+
+import fmi2c
+from fmi2c import run_in_child
+
+
+def test_four_threads_equal_one_alone(unpacked):
+    steps = 200
+    r = run_in_child(fmi2c.sc_threads, str(unpacked.dir), 4, steps)
+    assert r["errors"] == []
+    for i, (seq, thr) in enumerate(zip(r["sequential"], r["threaded"], strict=True)):
+        assert len(seq) == steps and all(len(h) == 64 for h in seq), seq[-1:]
+        assert thr == seq, f"instance {i} differs when stepped in a thread"
+    # The four runs had different inputs, so they are not trivially equal to each other.
+    if unpacked.md.of("Real", "input"):
+        assert len({tuple(s) for s in r["sequential"]}) == 4
