@@ -999,12 +999,14 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
         if not cands:
             return -1
         v = cands[0]
-        value = {
-            "Real": input_value(v, 0, 0.0),
-            "Integer": int(float(v.start or v.min or 0)),
-            "Boolean": 1 if v.start == "true" else 0,
-            "String": v.start or "",
-        }[t]
+        if t == "Real":
+            value = input_value(v, 0, 0.0)
+        elif t == "Integer":
+            value = int(float(v.start if v.start is not None else (v.min or 0)))
+        elif t == "Boolean":
+            value = 1 if v.start == "true" else 0
+        else:
+            value = v.start or ""
         return inst.set(t, [v.vr], [value])
     if fname == "fmi2GetFMUstate":
         st = c_void_p()
@@ -1171,6 +1173,7 @@ def sc_debug_logging(d: str) -> dict:
     on = _result(inst)
     inst.cb.take()
     s_off = inst.lib.fmi2SetDebugLogging(inst.c, 0, 0, None)
+    inst.cb.take()  # what the call itself logged before logging went off
     inst.do_step()
     inst.do_step()
     inst.get_real([md.max_vr("Real") + 1])  # an error: must still be reported
@@ -1541,8 +1544,12 @@ def _vr_by_name(md: ModelDescription, name: str) -> int:
     return md.var(name).vr
 
 
-def sc_couple_fmpy(fmu: str, out_name: str, in_name: str, observe: str, steps: int, h: float) -> dict:
-    """Jacobi master loop with fmpy: A.out -> B.in, both step from the same t."""
+def sc_couple_fmpy(
+    fmu: str, out_name: str, in_name: str, observe: str, steps: int, h: float, mode: str = "jacobi"
+) -> dict:
+    """fmpy master loop, A.out -> B.in. ``jacobi``: B gets A's output of the last
+    communication point, then both step (what libcosim does); ``gauss-seidel``: A steps
+    first and B gets A's new output (no delay)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -1566,8 +1573,12 @@ def sc_couple_fmpy(fmu: str, out_name: str, in_name: str, observe: str, steps: i
     ta, tb = [a.getReal([obs])[0]], [b.getReal([obs])[0]]
     t = 0.0
     for k in range(steps):
-        b.setReal([b_in], a.getReal([a_out]))
-        a.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        if mode == "jacobi":
+            b.setReal([b_in], a.getReal([a_out]))
+            a.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        else:
+            a.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            b.setReal([b_in], a.getReal([a_out]))
         b.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         t = (k + 1) * h
         ta.append(a.getReal([obs])[0])
@@ -1603,10 +1614,12 @@ def sc_couple_libcosim(fmu: str, out_name: str, in_name: str, observe: str, step
     ok = ex.simulate_until(target_time=steps * step_ns)
     series = {}
     for label, i in (("a", ia), ("b", ib)):
-        times, step_no, vals = obs.time_series_real_samples(
-            i, vr(i, observe), from_step=0, sample_count=steps + 1
-        )
-        series[label] = bits(vals)
-        series[label + "_t"] = list(times)
-        series[label + "_steps"] = list(step_no)
+        # libcosimpy 0.0.6 trims the sample arrays by counting step numbers equal to 0, which
+        # also drops one real sample when step 0 is among them: read step 0 on its own (as
+        # the first of two samples) and the rest from step 1 on.
+        t0, n0, v0 = obs.time_series_real_samples(i, vr(i, observe), from_step=0, sample_count=2)
+        t1, n1, v1 = obs.time_series_real_samples(i, vr(i, observe), from_step=1, sample_count=steps)
+        series[label] = bits(list(v0[:1]) + list(v1))
+        series[label + "_t"] = list(t0[:1]) + list(t1)
+        series[label + "_steps"] = list(n0[:1]) + list(n1)
     return {"connect_rc": rc, "ok": bool(ok), **series}

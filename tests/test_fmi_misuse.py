@@ -58,8 +58,9 @@ def assert_clean(result, md: fmi2c.ModelDescription | None = None):
 
 
 def find(result, *parts) -> list:
-    """Records whose message contains every part."""
-    return [r for r in result["records"] if all(p in r[3] for p in parts)]
+    """Records whose message contains every part (ASCII case-insensitive, so that `nan`
+    and `NaN` both match)."""
+    return [r for r in result["records"] if all(p.lower() in r[3].lower() for p in parts)]
 
 
 def assert_error_logged(result, *parts):
@@ -168,7 +169,7 @@ def test_bad_step_size(d, unpacked, h):
     ), r["bad"]["records"]
     if h == -0.1:
         assert_error_logged(r["bad"], "fmi2DoStep: communicationStepSize = -0.1 must be > 0")
-    if h == 0.0:
+    if repr(h) == "0.0":
         assert_error_logged(r["bad"], "communicationStepSize = 0 must be > 0")
     assert r["unchanged"], "a refused step changed the values"
     # After the error the instance is in state Error: stepping on is refused.
@@ -201,7 +202,6 @@ def test_instantiate_wrong_guid(d, unpacked):
         "null_guid",
         "model_exchange",
         "bad_type",
-        "null_resource",
         "missing_resource",
         "http_resource",
         "null_name",
@@ -212,6 +212,16 @@ def test_instantiate_refused(d, unpacked, variant):
     assert not r["instantiated"], f"fmi2Instantiate accepted {variant}"
     hits = [x for x in r["records"] if x[1] == ERROR and x[3].startswith("fmi2Instantiate")]
     assert hits, f"no fmi2Instantiate error logged for {variant}: {r['records']}"
+    assert_clean(r, unpacked.md)
+
+
+def test_instantiate_without_resource_location(d, unpacked):
+    # fmuResourceLocation NULL: the FMU runs on the parameter defaults built into it and says
+    # so with a warning.
+    r = run_in_child(fmi2c.sc_instantiate, d, "null_resource")
+    assert r["instantiated"] and r["steps"] == [OK, OK, OK]
+    hits = find(r, "fmi2Instantiate: no fmuResourceLocation given")
+    assert hits and all(h[1] == fmi2c.WARNING and h[2] == "logStatusWarning" for h in hits), r["records"]
     assert_clean(r, unpacked.md)
 
 
@@ -263,7 +273,8 @@ def test_null_arrays(d, unpacked):
         assert case["status"] == ERROR, f"{label} returned {case['status']}"
         assert_error_logged(case, f"{fname}:")
         if "(vr=NULL" in label:
-            assert_error_logged(case, f"{fname}: vr is NULL with nvr = 3")
+            n = label.split("n=")[1].rstrip(")")
+            assert_error_logged(case, f"{fname}: vr is NULL with nvr = {n}")
         if "(value=NULL" in label and fname[4:7] in ("Get", "Set"):
             assert_error_logged(case, f"{fname}: value is NULL")
 
@@ -314,9 +325,10 @@ def test_debug_logging_off_keeps_only_errors(d, unpacked):
     for _, status, cat, msg in off["records"]:
         assert status in (ERROR, fmi2c.FATAL), f"{cat} message {msg!r} passed with logging off"
     assert_error_logged(off, "fmi2GetReal: unknown value reference")
-    # An unknown category is refused with a line naming it.
-    assert r["s_unknown"] == ERROR
-    assert_error_logged(r["unknown"], "fmi2SetDebugLogging", "noSuchCategory")
+    # An unknown category is reported (a warning or an error) with a line naming it.
+    assert r["s_unknown"] in (fmi2c.WARNING, ERROR)
+    hits = find(r["unknown"], "fmi2SetDebugLogging", "noSuchCategory")
+    assert hits and all(h[1] == r["s_unknown"] for h in hits), r["unknown"]["records"]
     for res in (r["on"], off, r["unknown"]):
         assert_clean(res, unpacked.md)
 

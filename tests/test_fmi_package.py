@@ -10,22 +10,23 @@ import zipfile
 
 import fmi2c
 import fmpy
+from fmpy.validation import validate_fmu
 import pytest
 
 
 def test_validate_fmu(fmu):
-    assert fmpy.validate_fmu(str(fmu)) == []
+    assert validate_fmu(str(fmu)) == []
 
 
 def test_simulate_default_experiment(fmu):
     md = fmpy.read_model_description(str(fmu))
     de = md.defaultExperiment
+    start, stop, step = float(de.startTime), float(de.stopTime), float(de.stepSize)
     res = fmpy.simulate_fmu(str(fmu))
     t = res["time"]
-    n_expected = round((de.stopTime - de.startTime) / de.stepSize) + 1
-    assert len(t) == n_expected
-    assert t[0] == pytest.approx(de.startTime)
-    assert t[-1] == pytest.approx(de.stopTime)
+    assert len(t) == round((stop - start) / step) + 1
+    assert t[0] == pytest.approx(start)
+    assert t[-1] == pytest.approx(stop)
     for name in res.dtype.names:
         assert all(math.isfinite(float(x)) for x in res[name]), f"{name} has a non-finite value"
 

@@ -69,8 +69,11 @@ def main() -> int:
     t = free["time"]
     xe = exact(t, m, k, d, x0, v0)
     err = np.abs(free["x"] - xe)
-    write_csv(OUT / "free.csv", ["time", "x", "v", "energy", "x_exact"],
-              zip(t, free["x"], free["v"], free["energy"], xe, strict=True))
+    write_csv(
+        OUT / "free.csv",
+        ["time", "x", "v", "energy", "x_exact"],
+        zip(t, free["x"], free["v"], free["energy"], xe, strict=True),
+    )
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
     ax1.plot(t, free["x"], label="x (FMU, fmpy)")
     ax1.plot(t, xe, "--", label="x exact")
@@ -112,9 +115,19 @@ def main() -> int:
     inputs["brake"] = tin >= 5.0
     driven = simulate_fmu(str(FMU), input=inputs, output=["x", "v", "energy", "force", "brake", "moving"])
     td = driven["time"]
-    write_csv(OUT / "driven.csv", ["time", "force", "brake", "x", "v", "energy"],
-              zip(td, driven["force"], driven["brake"].astype(int), driven["x"], driven["v"],
-                  driven["energy"], strict=True))
+    write_csv(
+        OUT / "driven.csv",
+        ["time", "force", "brake", "x", "v", "energy"],
+        zip(
+            td,
+            driven["force"],
+            driven["brake"].astype(int),
+            driven["x"],
+            driven["v"],
+            driven["energy"],
+            strict=True,
+        ),
+    )
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
     ax1.plot(td, driven["x"], label="x")
     ax1.axvline(5.0, color="r", ls=":", label="brake on")
