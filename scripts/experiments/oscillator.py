@@ -15,7 +15,6 @@ from __future__ import annotations
 import csv
 import math
 import sys
-import time
 from pathlib import Path
 
 import matplotlib
@@ -30,7 +29,11 @@ OUT = Path("out/oscillator")
 
 
 def starts(md) -> dict[str, float]:
-    return {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
+    return {
+        v.name: float(v.start)
+        for v in md.modelVariables
+        if v.start is not None and v.type in ("Real", "Integer")
+    }
 
 
 def exact(t: np.ndarray, m: float, k: float, d: float, x0: float, v0: float) -> np.ndarray:
@@ -60,12 +63,10 @@ def main() -> int:
     p = starts(md)
     m, k, d, x0, v0 = (p[n] for n in ("mass", "stiffness", "damping", "x_start", "v_start"))
     de = md.defaultExperiment
-    h = de.stepSize
+    start, stop, h = float(de.startTime), float(de.stopTime), float(de.stepSize)
 
     # 1. free run
-    t0 = time.perf_counter()
     free = simulate_fmu(str(FMU), output=["x", "v", "energy"])
-    wall = time.perf_counter() - t0
     t = free["time"]
     xe = exact(t, m, k, d, x0, v0)
     err = np.abs(free["x"] - xe)
@@ -108,7 +109,7 @@ def main() -> int:
 
     # 3. driven run with the brake
     w0 = math.sqrt(k / m)
-    tin = np.arange(de.startTime, de.stopTime + h / 2, h)
+    tin = np.arange(start, stop + h / 2, h)
     inputs = np.zeros(len(tin), dtype=[("time", np.float64), ("force", np.float64), ("brake", np.bool_)])
     inputs["time"] = tin
     inputs["force"] = 2.0 * np.sin(w0 * tin)
@@ -147,16 +148,15 @@ def main() -> int:
     lines = [
         "# Oscillator.fmu co-simulated with fmpy",
         "",
-        f"Default experiment {de.startTime:g}..{de.stopTime:g} s, communication step {h:g} s; "
+        f"Default experiment {start:g}..{stop:g} s, communication step {h:g} s; "
         f"m = {m:g} kg, k = {k:g} N/m, d = {d:g} N.s/m, x(0) = {x0:g} m, v(0) = {v0:g} m/s.",
         "",
         "## Free run against the closed form (`free.png`, `free.csv`)",
         "",
         f"- max |x - x_exact| over {len(t)} points: {float(err.max()):.3e} m "
-        f"(substeps = {int(p.get('substeps', 0)) or 'default'} per communication step)",
+        f"(substeps = {int(p['substeps'])} RK4 steps per communication step)",
         f"- energy at the start {float(free['energy'][0]):.6f} J, at the end {float(free['energy'][-1]):.6f} J "
         "(damping dissipates it)",
-        f"- wall time of `simulate_fmu` (one run, this machine): {wall:.3f} s",
         "",
         "## RK4 substeps (`convergence.png`, `convergence.csv`)",
         "",
