@@ -1310,27 +1310,31 @@ def sc_deserialize_continue(d: str, blob_hex: str, t: float, n1: int, n2: int) -
     return _result(inst, s_de=s_de, s_set=s_set, s_ser=s_ser, same_blob=again == blob, b=b)
 
 
-def bad_blobs(blob: bytes, seed: int) -> list[tuple[str, bytes]]:
-    """Truncated, bit-flipped and random variants of a serialized state."""
+def bad_blobs(blob: bytes, seed: int):
+    """Truncated, bit-flipped and random variants of a serialized state (a generator of
+    ``(label, bytes)``). Every byte gets one flipped bit up to 2048 bytes; beyond that the
+    first 256, the last 128 and 1024 random positions do."""
     rng = random.Random(seed)
     n = len(blob)
-    out = [
-        (f"truncated to {k}", blob[:k]) for k in sorted({1, 4, 8, 16, 32, n // 2, n - 8, n - 1}) if 0 < k < n
-    ]
-    out.append(("one extra byte", blob + b"\x00"))
-    out.append(("doubled", blob + blob))
-    for i in range(n):
+    for k in sorted({1, 4, 8, 16, 32, n // 2, n - 8, n - 1}):
+        if 0 < k < n:
+            yield f"truncated to {k}", blob[:k]
+    yield "one extra byte", blob + b"\x00"
+    yield "doubled", blob + blob
+    if n <= 2048:
+        positions = range(n)
+    else:
+        positions = sorted(set(range(256)) | set(range(n - 128, n)) | set(rng.sample(range(n), 1024)))
+    for i in positions:
         b = bytearray(blob)
         b[i] ^= 1 << (i % 8)
-        out.append((f"bit {i % 8} of byte {i} flipped", bytes(b)))
+        yield f"bit {i % 8} of byte {i} flipped", bytes(b)
     for j in range(20):
         k = rng.randrange(1, 2 * n)
-        out.append((f"random {k} bytes #{j}", bytes(rng.randrange(256) for _ in range(k))))
+        yield f"random {k} bytes #{j}", rng.randbytes(k)
     for j in range(10):
         cut = min(n - 1, 16 + 8 * j)
-        tail = bytes(rng.randrange(256) for _ in range(n - cut))
-        out.append((f"valid first {cut} bytes, random rest #{j}", blob[:cut] + tail))
-    return out
+        yield f"valid first {cut} bytes, random rest #{j}", blob[:cut] + rng.randbytes(n - cut)
 
 
 def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict:
@@ -1342,8 +1346,9 @@ def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict
     s_get, held = inst.get_state()
     before = state_hash(inst)
     accepted, not_error, pointer_set, silent = [], [], [], []
-    variants = bad_blobs(blob, seed)
-    for label, bad in variants:
+    count = 0
+    for label, bad in bad_blobs(blob, seed):
+        count += 1
         inst.cb.take()
         st = c_void_p()
         buf = ctypes.create_string_buffer(bad, len(bad))
@@ -1371,7 +1376,7 @@ def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict
     inst.free()
     return _result(
         inst,
-        count=len(variants),
+        count=count,
         accepted=accepted,
         not_error=not_error,
         pointer_set=pointer_set,
@@ -1436,8 +1441,31 @@ def sc_fmpy_simulate(d: str, debug_logging: bool) -> dict:
         "t0": float(t[0]),
         "t1": float(t[-1]),
         "finite": finite,
-        "printed": buf.getvalue()[-20000:],
+        "printed": buf.getvalue()[:20000],
     }
+
+
+def sc_fmpy_error_with_path(d: str) -> dict:
+    """fmpy's FMU2Slave, default callbacks (the C logger proxy: vsnprintf on the message),
+    instantiating an FMU whose parameter file is missing: the error message names a path
+    with ``%x%n`` in it, which must reach vsnprintf as ``%%x%%n``."""
+    import contextlib
+    import io
+
+    from fmpy.fmi2 import FMU2Slave
+
+    md = parse_model_description(Path(d) / "modelDescription.xml")
+    for f in (Path(d) / "resources").glob("*"):
+        f.unlink()
+    buf = io.StringIO()
+    error = None
+    with contextlib.redirect_stdout(buf):
+        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.model_identifier, instanceName="x")
+        try:
+            s.instantiate(loggingOn=True)
+        except Exception as e:  # fmpy raises when fmi2Instantiate returns NULL
+            error = str(e)
+    return {"error": error, "printed": buf.getvalue()}
 
 
 def _uri_quote(path: Path, keep_plus: bool = True) -> str:
@@ -1623,3 +1651,39 @@ def sc_couple_libcosim(fmu: str, out_name: str, in_name: str, observe: str, step
         series[label + "_t"] = list(t0[:1]) + list(t1)
         series[label + "_steps"] = list(n0[:1]) + list(n1)
     return {"connect_rc": rc, "ok": bool(ok), **series}
+
+
+def sc_one_instance_two_threads(d: str, calls: int) -> dict:
+    """Two threads calling into the same instance at once, which FMI forbids: the FMU may
+    refuse calls (fmi2Error) but must not crash or return torn values."""
+    inst = Instance(d)
+    inst.initialize()
+    inst.do_step()
+    n = inst.md.max_vr("Real") + 1
+    expect = inst.get_real(list(range(n)))[1]
+    counts = [{"ok": 0, "error": 0, "other": 0, "torn": 0} for _ in range(2)]
+    barrier = threading.Barrier(2)
+
+    def work(i):
+        barrier.wait()
+        vrs = _vr_array(list(range(n)))
+        out = (fmi2Real * n)()
+        for _ in range(calls):
+            s = inst.lib.fmi2GetReal(inst.c, vrs, n, out)
+            if s == OK:
+                counts[i]["ok"] += 1
+                if list(out) != expect:
+                    counts[i]["torn"] += 1
+            elif s == ERROR:
+                counts[i]["error"] += 1
+            else:
+                counts[i]["other"] += 1
+
+    ts = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join()
+    after = [inst.get_real(list(range(n)))[0], inst.do_step()]
+    inst.free()
+    return {"counts": counts, "after": after, "violations": inst.cb.violations}

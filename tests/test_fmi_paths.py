@@ -23,6 +23,19 @@ def test_dir_with_space_and_percent_runs_in_fmpy_with_logging(fmu, unpack_fmu):
             assert "dir with space %x%n" in line, line
 
 
+def test_error_naming_a_percent_path_through_fmpys_printf_logger(fmu, unpack_fmu):
+    u = unpack_fmu(fmu, under="dir with space %x%n")
+    params = list((u.dir / "resources").glob("*.toml"))
+    if not params:
+        # Without a parameter file nothing in resources/ is read, so no message names it.
+        return
+    r = run_in_child(fmi2c.sc_fmpy_error_with_path, str(u.dir))
+    assert r["error"], "fmi2Instantiate succeeded without its parameter file"
+    lines = [line for line in r["printed"].splitlines() if "dir with space" in line]
+    assert lines, f"no message named the parameter file: {r['printed']!r}"
+    assert all("dir with space %x%n" in line for line in lines), lines
+
+
 def test_resource_location_uri_forms(fmu, unpack_fmu, tmp_path):
     u = unpack_fmu(fmu)
     r = run_in_child(fmi2c.sc_resource_uri, str(u.dir), str(tmp_path))

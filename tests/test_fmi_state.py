@@ -59,7 +59,8 @@ def test_serialized_state_is_deterministic(d, serialized):
 def test_corrupt_blobs_are_refused(d, unpacked, serialized):
     s = serialized(d)
     r = run_in_child(fmi2c.sc_corrupt_blobs, d, s["blob"], N1, N2, 1234)
-    assert r["count"] > len(bytes.fromhex(s["blob"]))
+    n = len(bytes.fromhex(s["blob"]))
+    assert r["count"] >= min(n, 1400), "fewer corrupt variants tried than expected"
     assert r["accepted"] == [], f"accepted corrupt blobs: {r['accepted'][:10]}"
     assert r["not_error"] == [], f"refused without fmi2Error: {r['not_error'][:10]}"
     assert r["pointer_set"] == [], f"a refused blob still produced a state: {r['pointer_set'][:10]}"

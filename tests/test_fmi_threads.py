@@ -17,3 +17,14 @@ def test_four_threads_equal_one_alone(unpacked):
     # The four runs had different inputs, so they are not trivially equal to each other.
     if unpacked.md.of("Real", "input"):
         assert len({tuple(s) for s in r["sequential"]}) == 4
+
+
+def test_one_instance_from_two_threads_does_not_crash(unpacked):
+    # Forbidden by FMI, done by careless masters: calls may be refused, never crash, and a
+    # call that succeeds returns the instance's real values.
+    r = run_in_child(fmi2c.sc_one_instance_two_threads, str(unpacked.dir), 5000)
+    for c in r["counts"]:
+        assert c["other"] == 0 and c["torn"] == 0, c
+        assert c["ok"] > 0
+    assert r["after"] == [fmi2c.OK, fmi2c.OK], "the instance is unusable after concurrent calls"
+    assert r["violations"] == []
