@@ -1188,7 +1188,15 @@ def sc_debug_logging(d: str) -> dict:
     s_unknown = inst.lib.fmi2SetDebugLogging(inst.c, 1, 1, unknown)
     unknown_result = _result(inst)
     inst.free()
+    # Instantiated with loggingOn = fmi2False: from the start only errors get through.
+    inst = Instance(d, md=md, logging_on=False)
+    inst.initialize()
+    inst.do_step()
+    inst.get_real([md.max_vr("Real") + 1])
+    quiet = _result(inst)
+    inst.free()
     return {
+        "quiet": quiet,
         "on": on,
         "off": off,
         "s_on": s_on,

@@ -325,6 +325,9 @@ def test_debug_logging_off_keeps_only_errors(d, unpacked):
     for _, status, cat, msg in off["records"]:
         assert status in (ERROR, fmi2c.FATAL), f"{cat} message {msg!r} passed with logging off"
     assert_error_logged(off, "fmi2GetReal: unknown value reference")
+    quiet = r["quiet"]
+    assert [x for x in quiet["records"] if x[1] not in (ERROR, fmi2c.FATAL)] == []
+    assert_error_logged(quiet, "fmi2GetReal: unknown value reference")
     # An unknown category is reported (a warning or an error) with a line naming it.
     assert r["s_unknown"] in (fmi2c.WARNING, ERROR)
     hits = find(r["unknown"], "fmi2SetDebugLogging", "noSuchCategory")
