@@ -563,3 +563,4 @@ mod tests {
         assert_eq!(a, b);
     }
 }
+fmi2::export_fmi2!(Astronaut);

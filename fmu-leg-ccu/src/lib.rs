@@ -440,3 +440,4 @@ mod tests {
         assert_eq!(fresh, m);
     }
 }
+fmi2::export_fmi2!(LegCcu);

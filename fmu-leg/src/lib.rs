@@ -1237,3 +1237,4 @@ impl Leg {
 
 #[cfg(test)]
 mod tests;
+fmi2::export_fmi2!(Leg);

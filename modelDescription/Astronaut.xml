@@ -1,0 +1,591 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{4bc9b4e4-8f84-9329-2331-ef89f6c21e69}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, or constant joint torques" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Astronaut" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="5.729577951308232E1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="5.729577951308232E1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="RotationalStiffness">
+      <Real quantity="RotationalSpringConstant" unit="N.m/rad"/>
+    </SimpleType>
+    <SimpleType name="RotationalDamping">
+      <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: limits reached, joints broken, safety stops"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Discard"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every FMI function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-3"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="period" valueReference="0" description="Gait period" causality="parameter" variability="tunable">
+      <Real declaredType="Time" unit="s" min="1E-1" max="100.0" start="9.87E-1"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="hip_flexion_fourier[1]" valueReference="1" description="Fourier coefficient 1 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="7.21E0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="hip_flexion_fourier[2]" valueReference="2" description="Fourier coefficient 2 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="1.064E1"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="hip_flexion_fourier[3]" valueReference="3" description="Fourier coefficient 3 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-6.74E0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="hip_flexion_fourier[4]" valueReference="4" description="Fourier coefficient 4 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-3.89E0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="hip_flexion_fourier[5]" valueReference="5" description="Fourier coefficient 5 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-2.03E0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="hip_flexion_fourier[6]" valueReference="6" description="Fourier coefficient 6 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-8.9E-1"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="hip_flexion_fourier[7]" valueReference="7" description="Fourier coefficient 7 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="2.15E0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="hip_flexion_fourier[8]" valueReference="8" description="Fourier coefficient 8 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-1.7E-1"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="hip_flexion_fourier[9]" valueReference="9" description="Fourier coefficient 9 (deg) of the hip flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-1.3E-1"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="knee_flexion_fourier[1]" valueReference="10" description="Fourier coefficient 1 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="2.178E1"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="knee_flexion_fourier[2]" valueReference="11" description="Fourier coefficient 2 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-7.51E0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="knee_flexion_fourier[3]" valueReference="12" description="Fourier coefficient 3 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-1.935E1"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="knee_flexion_fourier[4]" valueReference="13" description="Fourier coefficient 4 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-1.316E1"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="knee_flexion_fourier[5]" valueReference="14" description="Fourier coefficient 5 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="9.15E0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="knee_flexion_fourier[6]" valueReference="15" description="Fourier coefficient 6 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="1.1E-1"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="knee_flexion_fourier[7]" valueReference="16" description="Fourier coefficient 7 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="3.86E0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="knee_flexion_fourier[8]" valueReference="17" description="Fourier coefficient 8 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-1.07E0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="knee_flexion_fourier[9]" valueReference="18" description="Fourier coefficient 9 (deg) of the knee flexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="1.02E0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[1]" valueReference="19" description="Fourier coefficient 1 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="2.54E0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[2]" valueReference="20" description="Fourier coefficient 2 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="8.9E-1"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[3]" valueReference="21" description="Fourier coefficient 3 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="7.73E0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[4]" valueReference="22" description="Fourier coefficient 4 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="3.63E0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[5]" valueReference="23" description="Fourier coefficient 5 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-9.4E0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[6]" valueReference="24" description="Fourier coefficient 6 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-3.04E0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[7]" valueReference="25" description="Fourier coefficient 7 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="9E-2"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[8]" valueReference="26" description="Fourier coefficient 8 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="3.25E0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[9]" valueReference="27" description="Fourier coefficient 9 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-9.7E-1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[10]" valueReference="28" description="Fourier coefficient 10 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-6E-1"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[11]" valueReference="29" description="Fourier coefficient 11 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="-1.71E0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[12]" valueReference="30" description="Fourier coefficient 12 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="1.16E0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="ankle_dorsiflexion_fourier[13]" valueReference="31" description="Fourier coefficient 13 (deg) of the ankle dorsiflexion gait angle, order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
+      <Real min="-180.0" max="180.0" start="6.6E-1"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="hip_sign" valueReference="32" description="Sign from gait-lab hip flexion to the leg joint angle (+1 or -1)" causality="parameter" variability="fixed">
+      <Real min="-1.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="knee_sign" valueReference="33" description="Sign from gait-lab knee flexion to the leg joint angle (+1 or -1)" causality="parameter" variability="fixed">
+      <Real min="-1.0" max="1.0" start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="ankle_sign" valueReference="34" description="Sign from gait-lab ankle dorsiflexion to the leg joint angle (+1 or -1)" causality="parameter" variability="fixed">
+      <Real min="-1.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="ramp_time" valueReference="35" description="Time over which the reference blends from hold_pose into the gait" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="0.0" max="1000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="hold_pose[1]" valueReference="36" description="Angle held by joint 1 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="hold_pose[2]" valueReference="37" description="Angle held by joint 2 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="hold_pose[3]" valueReference="38" description="Angle held by joint 3 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="hold_pose[4]" valueReference="39" description="Angle held by joint 4 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="hold_pose[5]" valueReference="40" description="Angle held by joint 5 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="hold_pose[6]" valueReference="41" description="Angle held by joint 6 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="hold_pose[7]" valueReference="42" description="Angle held by joint 7 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-3.141592653589793E-1"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="hold_pose[8]" valueReference="43" description="Angle held by joint 8 when the gait does not drive it" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="kp[1]" valueReference="44" description="Proportional gain of the human&apos;s PD control of joint 1" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="300.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="kp[2]" valueReference="45" description="Proportional gain of the human&apos;s PD control of joint 2" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="kp[3]" valueReference="46" description="Proportional gain of the human&apos;s PD control of joint 3" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="300.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="kp[4]" valueReference="47" description="Proportional gain of the human&apos;s PD control of joint 4" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="kp[5]" valueReference="48" description="Proportional gain of the human&apos;s PD control of joint 5" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="kp[6]" valueReference="49" description="Proportional gain of the human&apos;s PD control of joint 6" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="40.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="kp[7]" valueReference="50" description="Proportional gain of the human&apos;s PD control of joint 7" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="kp[8]" valueReference="51" description="Proportional gain of the human&apos;s PD control of joint 8" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="kd[1]" valueReference="52" description="Derivative gain of the human&apos;s PD control of joint 1" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="kd[2]" valueReference="53" description="Derivative gain of the human&apos;s PD control of joint 2" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="kd[3]" valueReference="54" description="Derivative gain of the human&apos;s PD control of joint 3" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="kd[4]" valueReference="55" description="Derivative gain of the human&apos;s PD control of joint 4" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="8.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="kd[5]" valueReference="56" description="Derivative gain of the human&apos;s PD control of joint 5" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="5E-2"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="kd[6]" valueReference="57" description="Derivative gain of the human&apos;s PD control of joint 6" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="5E-1"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="kd[7]" valueReference="58" description="Derivative gain of the human&apos;s PD control of joint 7" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="3E-1"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="kd[8]" valueReference="59" description="Derivative gain of the human&apos;s PD control of joint 8" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="tau_max[1]" valueReference="60" description="Saturation of the human&apos;s PD torque at joint 1" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="tau_max[2]" valueReference="61" description="Saturation of the human&apos;s PD torque at joint 2" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="tau_max[3]" valueReference="62" description="Saturation of the human&apos;s PD torque at joint 3" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="tau_max[4]" valueReference="63" description="Saturation of the human&apos;s PD torque at joint 4" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="tau_max[5]" valueReference="64" description="Saturation of the human&apos;s PD torque at joint 5" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="tau_max[6]" valueReference="65" description="Saturation of the human&apos;s PD torque at joint 6" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="tau_max[7]" valueReference="66" description="Saturation of the human&apos;s PD torque at joint 7" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="tau_max[8]" valueReference="67" description="Saturation of the human&apos;s PD torque at joint 8" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="tau_constant[1]" valueReference="68" description="Human torque at joint 1 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="tau_constant[2]" valueReference="69" description="Human torque at joint 2 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="tau_constant[3]" valueReference="70" description="Human torque at joint 3 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="tau_constant[4]" valueReference="71" description="Human torque at joint 4 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="tau_constant[5]" valueReference="72" description="Human torque at joint 5 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="tau_constant[6]" valueReference="73" description="Human torque at joint 6 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="tau_constant[7]" valueReference="74" description="Human torque at joint 7 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="tau_constant[8]" valueReference="75" description="Human torque at joint 8 in constant-torque mode" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="q[1]" valueReference="76" description="Leg joint angle 1 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="q[2]" valueReference="77" description="Leg joint angle 2 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="q[3]" valueReference="78" description="Leg joint angle 3 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="q[4]" valueReference="79" description="Leg joint angle 4 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="q[5]" valueReference="80" description="Leg joint angle 5 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="q[6]" valueReference="81" description="Leg joint angle 6 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="q[7]" valueReference="82" description="Leg joint angle 7 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="q[8]" valueReference="83" description="Leg joint angle 8 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="qd[1]" valueReference="84" description="Leg joint velocity 1 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="qd[2]" valueReference="85" description="Leg joint velocity 2 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="qd[3]" valueReference="86" description="Leg joint velocity 3 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="qd[4]" valueReference="87" description="Leg joint velocity 4 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="qd[5]" valueReference="88" description="Leg joint velocity 5 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="qd[6]" valueReference="89" description="Leg joint velocity 6 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="qd[7]" valueReference="90" description="Leg joint velocity 7 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="qd[8]" valueReference="91" description="Leg joint velocity 8 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="tau_human[1]" valueReference="92" description="Human joint torque at joint 1 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="tau_human[2]" valueReference="93" description="Human joint torque at joint 2 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="tau_human[3]" valueReference="94" description="Human joint torque at joint 3 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="tau_human[4]" valueReference="95" description="Human joint torque at joint 4 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="tau_human[5]" valueReference="96" description="Human joint torque at joint 5 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="tau_human[6]" valueReference="97" description="Human joint torque at joint 6 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="tau_human[7]" valueReference="98" description="Human joint torque at joint 7 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="tau_human[8]" valueReference="99" description="Human joint torque at joint 8 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="q_ref[1]" valueReference="100" description="Reference angle of joint 1 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="q_ref[2]" valueReference="101" description="Reference angle of joint 2 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="q_ref[3]" valueReference="102" description="Reference angle of joint 3 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="q_ref[4]" valueReference="103" description="Reference angle of joint 4 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="q_ref[5]" valueReference="104" description="Reference angle of joint 5 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="q_ref[6]" valueReference="105" description="Reference angle of joint 6 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="q_ref[7]" valueReference="106" description="Reference angle of joint 7 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="q_ref[8]" valueReference="107" description="Reference angle of joint 8 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="qd_ref[1]" valueReference="108" description="Reference velocity of joint 1 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="qd_ref[2]" valueReference="109" description="Reference velocity of joint 2 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="qd_ref[3]" valueReference="110" description="Reference velocity of joint 3 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="qd_ref[4]" valueReference="111" description="Reference velocity of joint 4 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="qd_ref[5]" valueReference="112" description="Reference velocity of joint 5 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="qd_ref[6]" valueReference="113" description="Reference velocity of joint 6 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="qd_ref[7]" valueReference="114" description="Reference velocity of joint 7 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="qd_ref[8]" valueReference="115" description="Reference velocity of joint 8 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="mode" valueReference="0" description="1 walking (PD tracking of the gait), 2 constant joint torques" causality="parameter" variability="tunable">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="hip_joint" valueReference="1" description="Leg joint (1..8) driven by the hip flexion gait angle" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="3"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="knee_joint" valueReference="2" description="Leg joint (1..8) driven by the knee flexion gait angle" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="ankle_joint" valueReference="3" description="Leg joint (1..8) driven by the ankle dorsiflexion gait angle" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="6"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

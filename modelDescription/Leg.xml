@@ -1,0 +1,1899 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{9f3fd86b-4391-6cb0-deb1-4d52c1734626}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="5.729577951308232E1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="5.729577951308232E1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000.0"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/V2">
+      <BaseUnit kg="-1" m="-3" s="4" A="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+      <DisplayUnit name="kV" factor="1E-3"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Position">
+      <Real quantity="Position" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg"/>
+    </SimpleType>
+    <SimpleType name="Inertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="Energy">
+      <Real quantity="Energy" unit="J"/>
+    </SimpleType>
+    <SimpleType name="Voltage">
+      <Real quantity="Voltage" unit="V"/>
+    </SimpleType>
+    <SimpleType name="RotationalStiffness">
+      <Real quantity="RotationalSpringConstant" unit="N.m/rad"/>
+    </SimpleType>
+    <SimpleType name="RotationalDamping">
+      <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: limits reached, joints broken, safety stops"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Discard"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every FMI function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-3"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="dh_alpha[1]" valueReference="0" description="Table I modified-DH twist alpha_(i-1) before joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="dh_alpha[2]" valueReference="1" description="Table I modified-DH twist alpha_(i-1) before joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="dh_alpha[3]" valueReference="2" description="Table I modified-DH twist alpha_(i-1) before joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="dh_alpha[4]" valueReference="3" description="Table I modified-DH twist alpha_(i-1) before joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="dh_alpha[5]" valueReference="4" description="Table I modified-DH twist alpha_(i-1) before joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="dh_alpha[6]" valueReference="5" description="Table I modified-DH twist alpha_(i-1) before joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="dh_alpha[7]" valueReference="6" description="Table I modified-DH twist alpha_(i-1) before joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="dh_alpha[8]" valueReference="7" description="Table I modified-DH twist alpha_(i-1) before joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="dh_a[1]" valueReference="8" description="Table I modified-DH length a_(i-1) before joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="dh_a[2]" valueReference="9" description="Table I modified-DH length a_(i-1) before joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="dh_a[3]" valueReference="10" description="Table I modified-DH length a_(i-1) before joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="dh_a[4]" valueReference="11" description="Table I modified-DH length a_(i-1) before joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="3.93E-1"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="dh_a[5]" valueReference="12" description="Table I modified-DH length a_(i-1) before joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="3.63E-1"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="dh_a[6]" valueReference="13" description="Table I modified-DH length a_(i-1) before joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="dh_a[7]" valueReference="14" description="Table I modified-DH length a_(i-1) before joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="dh_a[8]" valueReference="15" description="Table I modified-DH length a_(i-1) before joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="-1.5E-1"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="dh_theta[1]" valueReference="16" description="Table I modified-DH angle offset theta of joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="dh_theta[2]" valueReference="17" description="Table I modified-DH angle offset theta of joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="dh_theta[3]" valueReference="18" description="Table I modified-DH angle offset theta of joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="dh_theta[4]" valueReference="19" description="Table I modified-DH angle offset theta of joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="dh_theta[5]" valueReference="20" description="Table I modified-DH angle offset theta of joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="dh_theta[6]" valueReference="21" description="Table I modified-DH angle offset theta of joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-1.5707963267948966E0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="dh_theta[7]" valueReference="22" description="Table I modified-DH angle offset theta of joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="dh_theta[8]" valueReference="23" description="Table I modified-DH angle offset theta of joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="dh_d[1]" valueReference="24" description="Table I modified-DH offset d of joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="dh_d[2]" valueReference="25" description="Table I modified-DH offset d of joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="dh_d[3]" valueReference="26" description="Table I modified-DH offset d of joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="dh_d[4]" valueReference="27" description="Table I modified-DH offset d of joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="dh_d[5]" valueReference="28" description="Table I modified-DH offset d of joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="dh_d[6]" valueReference="29" description="Table I modified-DH offset d of joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="dh_d[7]" valueReference="30" description="Table I modified-DH offset d of joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="dh_d[8]" valueReference="31" description="Table I modified-DH offset d of joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="mass[1]" valueReference="32" description="Mass of link 1 (moved by joint 1, hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1E-2"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="mass[2]" valueReference="33" description="Mass of link 2 (moved by joint 2, hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1E-2"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="mass[3]" valueReference="34" description="Mass of link 3 (moved by joint 3, hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1.034E1"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="mass[4]" valueReference="35" description="Mass of link 4 (moved by joint 4, knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="4.04E0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="mass[5]" valueReference="36" description="Mass of link 5 (moved by joint 5, ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1E-2"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="mass[6]" valueReference="37" description="Mass of link 6 (moved by joint 6, ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1E-2"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="mass[7]" valueReference="38" description="Mass of link 7 (moved by joint 7, ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1.01E0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="mass[8]" valueReference="39" description="Mass of link 8 (moved by joint 8, toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg" min="1E-6" max="1000.0" start="1E-2"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="com[1,1]" valueReference="40" description="Centre of gravity of link 1, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="com[1,2]" valueReference="41" description="Centre of gravity of link 1, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="com[1,3]" valueReference="42" description="Centre of gravity of link 1, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="com[2,1]" valueReference="43" description="Centre of gravity of link 2, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="com[2,2]" valueReference="44" description="Centre of gravity of link 2, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="com[2,3]" valueReference="45" description="Centre of gravity of link 2, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="com[3,1]" valueReference="46" description="Centre of gravity of link 3, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="1.815E-1"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="com[3,2]" valueReference="47" description="Centre of gravity of link 3, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="com[3,3]" valueReference="48" description="Centre of gravity of link 3, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="com[4,1]" valueReference="49" description="Centre of gravity of link 4, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="1.675E-1"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="com[4,2]" valueReference="50" description="Centre of gravity of link 4, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="com[4,3]" valueReference="51" description="Centre of gravity of link 4, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="com[5,1]" valueReference="52" description="Centre of gravity of link 5, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="com[5,2]" valueReference="53" description="Centre of gravity of link 5, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="com[5,3]" valueReference="54" description="Centre of gravity of link 5, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="com[6,1]" valueReference="55" description="Centre of gravity of link 6, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="com[6,2]" valueReference="56" description="Centre of gravity of link 6, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="com[6,3]" valueReference="57" description="Centre of gravity of link 6, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="com[7,1]" valueReference="58" description="Centre of gravity of link 7, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="-7E-2"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="com[7,2]" valueReference="59" description="Centre of gravity of link 7, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="com[7,3]" valueReference="60" description="Centre of gravity of link 7, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="com[8,1]" valueReference="61" description="Centre of gravity of link 8, x in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="com[8,2]" valueReference="62" description="Centre of gravity of link 8, y in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="com[8,3]" valueReference="63" description="Centre of gravity of link 8, z in the link frame" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="inertia[1,1]" valueReference="64" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="inertia[1,2]" valueReference="65" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="inertia[1,3]" valueReference="66" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="inertia[2,1]" valueReference="67" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="inertia[2,2]" valueReference="68" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="inertia[2,3]" valueReference="69" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="inertia[3,1]" valueReference="70" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="4.646E-2"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="inertia[3,2]" valueReference="71" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6898E-1"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="inertia[3,3]" valueReference="72" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.7809E-1"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="inertia[4,1]" valueReference="73" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="7.2E-3"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="inertia[4,2]" valueReference="74" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="6.181E-2"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="inertia[4,3]" valueReference="75" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="6.271E-2"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="inertia[5,1]" valueReference="76" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="inertia[5,2]" valueReference="77" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="inertia[5,3]" valueReference="78" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="inertia[6,1]" valueReference="79" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="inertia[6,2]" valueReference="80" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="inertia[6,3]" valueReference="81" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="inertia[7,1]" valueReference="82" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="8.7E-4"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="inertia[7,2]" valueReference="83" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="4.71E-3"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="inertia[7,3]" valueReference="84" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="4.88E-3"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="inertia[8,1]" valueReference="85" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame x axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="inertia[8,2]" valueReference="86" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame y axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="inertia[8,3]" valueReference="87" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame z axis" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="1E-12" max="1000.0" start="1.6E-6"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="gravity[1]" valueReference="88" description="Gravity, x in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Acceleration" unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="gravity[2]" valueReference="89" description="Gravity, y in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Acceleration" unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="gravity[3]" valueReference="90" description="Gravity, z in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Acceleration" unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="stiffness[1]" valueReference="91" description="Passive stiffness of joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="stiffness[2]" valueReference="92" description="Passive stiffness of joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="stiffness[3]" valueReference="93" description="Passive stiffness of joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="stiffness[4]" valueReference="94" description="Passive stiffness of joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="9.5E0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="stiffness[5]" valueReference="95" description="Passive stiffness of joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="11.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="stiffness[6]" valueReference="96" description="Passive stiffness of joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="stiffness[7]" valueReference="97" description="Passive stiffness of joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="stiffness[8]" valueReference="98" description="Passive stiffness of joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="3E-1"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="damping_ratio[1]" valueReference="99" description="Passive damping of joint 1 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="damping_ratio[2]" valueReference="100" description="Passive damping of joint 2 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="damping_ratio[3]" valueReference="101" description="Passive damping of joint 3 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="damping_ratio[4]" valueReference="102" description="Passive damping of joint 4 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="damping_ratio[5]" valueReference="103" description="Passive damping of joint 5 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="damping_ratio[6]" valueReference="104" description="Passive damping of joint 6 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="damping_ratio[7]" valueReference="105" description="Passive damping of joint 7 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="damping_ratio[8]" valueReference="106" description="Passive damping of joint 8 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="10.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="q_relaxed[1]" valueReference="107" description="Relaxed pose: rest angle of joint 1&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="q_relaxed[2]" valueReference="108" description="Relaxed pose: rest angle of joint 2&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="q_relaxed[3]" valueReference="109" description="Relaxed pose: rest angle of joint 3&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="q_relaxed[4]" valueReference="110" description="Relaxed pose: rest angle of joint 4&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="q_relaxed[5]" valueReference="111" description="Relaxed pose: rest angle of joint 5&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="q_relaxed[6]" valueReference="112" description="Relaxed pose: rest angle of joint 6&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="q_relaxed[7]" valueReference="113" description="Relaxed pose: rest angle of joint 7&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-3.141592653589793E-1"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="q_relaxed[8]" valueReference="114" description="Relaxed pose: rest angle of joint 8&apos;s passive spring" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="q_start[1]" valueReference="115" description="Initial angle of joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="q_start[2]" valueReference="116" description="Initial angle of joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="q_start[3]" valueReference="117" description="Initial angle of joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="q_start[4]" valueReference="118" description="Initial angle of joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="q_start[5]" valueReference="119" description="Initial angle of joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="q_start[6]" valueReference="120" description="Initial angle of joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="q_start[7]" valueReference="121" description="Initial angle of joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-3.141592653589793E-1"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="q_start[8]" valueReference="122" description="Initial angle of joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="qd_start[1]" valueReference="123" description="Initial velocity of joint 1 (hip_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="qd_start[2]" valueReference="124" description="Initial velocity of joint 2 (hip_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="qd_start[3]" valueReference="125" description="Initial velocity of joint 3 (hip_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="qd_start[4]" valueReference="126" description="Initial velocity of joint 4 (knee_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="qd_start[5]" valueReference="127" description="Initial velocity of joint 5 (ankle_adduction)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="qd_start[6]" valueReference="128" description="Initial velocity of joint 6 (ankle_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="qd_start[7]" valueReference="129" description="Initial velocity of joint 7 (ankle_rotation)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="qd_start[8]" valueReference="130" description="Initial velocity of joint 8 (toe_flexion)" causality="parameter" variability="fixed">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="q_lower[1]" valueReference="131" description="Lower range-of-motion limit of joint 1 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-5.235987755982988E-1"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="q_lower[2]" valueReference="132" description="Lower range-of-motion limit of joint 2 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-7.853981633974483E-1"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="q_lower[3]" valueReference="133" description="Lower range-of-motion limit of joint 3 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-3.490658503988659E-1"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="q_lower[4]" valueReference="134" description="Lower range-of-motion limit of joint 4 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-2.443460952792061E0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="q_lower[5]" valueReference="135" description="Lower range-of-motion limit of joint 5 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-1.7453292519943295E-1"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="q_lower[6]" valueReference="136" description="Lower range-of-motion limit of joint 6 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-6.108652381980153E-1"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="q_lower[7]" valueReference="137" description="Lower range-of-motion limit of joint 7 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-3.490658503988659E-1"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="q_lower[8]" valueReference="138" description="Lower range-of-motion limit of joint 8 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="-5.235987755982988E-1"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="q_upper[1]" valueReference="139" description="Upper range-of-motion limit of joint 1 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="7.853981633974483E-1"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="q_upper[2]" valueReference="140" description="Upper range-of-motion limit of joint 2 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="6.108652381980153E-1"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="q_upper[3]" valueReference="141" description="Upper range-of-motion limit of joint 3 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="2.0943951023931953E0"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="q_upper[4]" valueReference="142" description="Upper range-of-motion limit of joint 4 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="3.490658503988659E-2"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="q_upper[5]" valueReference="143" description="Upper range-of-motion limit of joint 5 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="2.617993877991494E-1"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="q_upper[6]" valueReference="144" description="Upper range-of-motion limit of joint 6 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="3.490658503988659E-1"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="q_upper[7]" valueReference="145" description="Upper range-of-motion limit of joint 7 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="1.7453292519943295E-1"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="q_upper[8]" valueReference="146" description="Upper range-of-motion limit of joint 8 (wall)" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.0" max="7.0" start="5.235987755982988E-1"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="wall_stiffness[1]" valueReference="147" description="Stiffness of joint 1&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="wall_stiffness[2]" valueReference="148" description="Stiffness of joint 2&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="wall_stiffness[3]" valueReference="149" description="Stiffness of joint 3&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="2000.0"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="wall_stiffness[4]" valueReference="150" description="Stiffness of joint 4&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="wall_stiffness[5]" valueReference="151" description="Stiffness of joint 5&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="wall_stiffness[6]" valueReference="152" description="Stiffness of joint 6&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="300.0"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="wall_stiffness[7]" valueReference="153" description="Stiffness of joint 7&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="300.0"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="wall_stiffness[8]" valueReference="154" description="Stiffness of joint 8&apos;s limit walls" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1E-6" max="10000000.0" start="5E-1"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="break_torque[1]" valueReference="155" description="Maximum torque of joint 1: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="break_torque[2]" valueReference="156" description="Maximum torque of joint 2: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="break_torque[3]" valueReference="157" description="Maximum torque of joint 3: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="break_torque[4]" valueReference="158" description="Maximum torque of joint 4: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="1.998E2"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="break_torque[5]" valueReference="159" description="Maximum torque of joint 5: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="break_torque[6]" valueReference="160" description="Maximum torque of joint 6: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="break_torque[7]" valueReference="161" description="Maximum torque of joint 7: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="break_torque[8]" valueReference="162" description="Maximum torque of joint 8: its wall breaks above it" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="max_step" valueReference="163" description="Largest internal RK4 step; a communication step is split equally" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-6" max="1E-1" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="sebs.waist_anchor[1]" valueReference="164" description="Elastic band&apos;s waist anchor, x in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="sebs.waist_anchor[2]" valueReference="165" description="Elastic band&apos;s waist anchor, y in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="sebs.waist_anchor[3]" valueReference="166" description="Elastic band&apos;s waist anchor, z in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="sebs.foot_anchor[1]" valueReference="167" description="Elastic band&apos;s foot anchor, x in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="sebs.foot_anchor[2]" valueReference="168" description="Elastic band&apos;s foot anchor, y in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="sebs.foot_anchor[3]" valueReference="169" description="Elastic band&apos;s foot anchor, z in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="6E-2"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="sebs.rest_length" valueReference="170" description="Elastic band rest length (slack below it)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="0.0" max="5.0" start="5E-1"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="sebs.full_length" valueReference="171" description="Elastic band length at full leg extension (commanded force reached)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="1E-3" max="5.0" start="9.16E-1"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="sebs.heating_time" valueReference="172" description="SMA time constant while the band force rises (heating)" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="5E-1"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="sebs.cooling_time" valueReference="173" description="SMA time constant while the band force falls (cooling)" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="4.8E0"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="sebs.max_force" valueReference="174" description="Largest band force the SMA actuators produce" causality="parameter" variability="fixed">
+      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="alas.heating_time" valueReference="175" description="ALAS SMA time constant while its torque magnitude rises (heating)" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="5E-1"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="alas.cooling_time" valueReference="176" description="ALAS SMA time constant while its torque falls (cooling)" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="4.8E0"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="alas.max_torque" valueReference="177" description="Largest ALAS torque magnitude" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="eapb.thigh_anchor[1]" valueReference="178" description="EAP band&apos;s proximal anchor, x in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="2E-1"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="eapb.thigh_anchor[2]" valueReference="179" description="EAP band&apos;s proximal anchor, y in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="-6E-2"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="eapb.thigh_anchor[3]" valueReference="180" description="EAP band&apos;s proximal anchor, z in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="eapb.shank_anchor[1]" valueReference="181" description="EAP band&apos;s distal anchor, x in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="1.5E-1"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="eapb.shank_anchor[2]" valueReference="182" description="EAP band&apos;s distal anchor, y in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="-5E-2"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="eapb.shank_anchor[3]" valueReference="183" description="EAP band&apos;s distal anchor, z in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="eapb.gain" valueReference="184" description="EAP force per squared voltage, F = gain V^2" causality="parameter" variability="fixed">
+      <Real unit="N/V2" min="1E-15" max="1.0" start="2E-6"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="eapb.time_constant" valueReference="185" description="EAP first-order time constant" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-5" max="100.0" start="5E-2"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="eapb.max_voltage" valueReference="186" description="EAP voltage saturation" causality="parameter" variability="fixed">
+      <Real declaredType="Voltage" unit="V" min="1E-3" max="1000000.0" start="5000.0"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="tau_human[1]" valueReference="187" description="Human torque at joint 1 (hip_adduction)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="tau_human[2]" valueReference="188" description="Human torque at joint 2 (hip_rotation)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="tau_human[3]" valueReference="189" description="Human torque at joint 3 (hip_flexion)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="tau_human[4]" valueReference="190" description="Human torque at joint 4 (knee_flexion)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="tau_human[5]" valueReference="191" description="Human torque at joint 5 (ankle_adduction)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="tau_human[6]" valueReference="192" description="Human torque at joint 6 (ankle_flexion)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="tau_human[7]" valueReference="193" description="Human torque at joint 7 (ankle_rotation)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="tau_human[8]" valueReference="194" description="Human torque at joint 8 (toe_flexion)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="band_force_command" valueReference="195" description="Commanded elastic-band force (from the CCU)" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 197 -->
+    <ScalarVariable name="alas_command" valueReference="196" description="Commanded ALAS torque on the ankle ab/adduction" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="eapb_voltage" valueReference="197" description="EAP band voltage" causality="input" variability="continuous">
+      <Real declaredType="Voltage" unit="V" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="f_ext[1]" valueReference="198" description="External force on link f_ext_link, x in the hip base frame" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="f_ext[2]" valueReference="199" description="External force on link f_ext_link, y in the hip base frame" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="f_ext[3]" valueReference="200" description="External force on link f_ext_link, z in the hip base frame" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="f_ext_point[1]" valueReference="201" description="Attack point of the external force, x in the frame of link f_ext_link" causality="input" variability="continuous">
+      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="f_ext_point[2]" valueReference="202" description="Attack point of the external force, y in the frame of link f_ext_link" causality="input" variability="continuous">
+      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="f_ext_point[3]" valueReference="203" description="Attack point of the external force, z in the frame of link f_ext_link" causality="input" variability="continuous">
+      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="q[1]" valueReference="204" description="Angle of joint 1 (hip_adduction)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="q[2]" valueReference="205" description="Angle of joint 2 (hip_rotation)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="q[3]" valueReference="206" description="Angle of joint 3 (hip_flexion)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="q[4]" valueReference="207" description="Angle of joint 4 (knee_flexion)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 209 -->
+    <ScalarVariable name="q[5]" valueReference="208" description="Angle of joint 5 (ankle_adduction)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="q[6]" valueReference="209" description="Angle of joint 6 (ankle_flexion)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="q[7]" valueReference="210" description="Angle of joint 7 (ankle_rotation)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="q[8]" valueReference="211" description="Angle of joint 8 (toe_flexion)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="qd[1]" valueReference="212" description="Velocity of joint 1 (hip_adduction)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="qd[2]" valueReference="213" description="Velocity of joint 2 (hip_rotation)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 215 -->
+    <ScalarVariable name="qd[3]" valueReference="214" description="Velocity of joint 3 (hip_flexion)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="qd[4]" valueReference="215" description="Velocity of joint 4 (knee_flexion)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="qd[5]" valueReference="216" description="Velocity of joint 5 (ankle_adduction)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="qd[6]" valueReference="217" description="Velocity of joint 6 (ankle_flexion)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="qd[7]" valueReference="218" description="Velocity of joint 7 (ankle_rotation)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="qd[8]" valueReference="219" description="Velocity of joint 8 (toe_flexion)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="tau_device[1]" valueReference="220" description="Device torque (SEBS + ALAS + EAPB) at joint 1" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="tau_device[2]" valueReference="221" description="Device torque (SEBS + ALAS + EAPB) at joint 2" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="tau_device[3]" valueReference="222" description="Device torque (SEBS + ALAS + EAPB) at joint 3" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="tau_device[4]" valueReference="223" description="Device torque (SEBS + ALAS + EAPB) at joint 4" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="tau_device[5]" valueReference="224" description="Device torque (SEBS + ALAS + EAPB) at joint 5" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="tau_device[6]" valueReference="225" description="Device torque (SEBS + ALAS + EAPB) at joint 6" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="tau_device[7]" valueReference="226" description="Device torque (SEBS + ALAS + EAPB) at joint 7" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="tau_device[8]" valueReference="227" description="Device torque (SEBS + ALAS + EAPB) at joint 8" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="tau_passive[1]" valueReference="228" description="Passive spring-damper torque at joint 1" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="tau_passive[2]" valueReference="229" description="Passive spring-damper torque at joint 2" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="tau_passive[3]" valueReference="230" description="Passive spring-damper torque at joint 3" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="tau_passive[4]" valueReference="231" description="Passive spring-damper torque at joint 4" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="tau_passive[5]" valueReference="232" description="Passive spring-damper torque at joint 5" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="tau_passive[6]" valueReference="233" description="Passive spring-damper torque at joint 6" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="tau_passive[7]" valueReference="234" description="Passive spring-damper torque at joint 7" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 236 -->
+    <ScalarVariable name="tau_passive[8]" valueReference="235" description="Passive spring-damper torque at joint 8" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 237 -->
+    <ScalarVariable name="tau_wall[1]" valueReference="236" description="Limit-wall torque at joint 1" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 238 -->
+    <ScalarVariable name="tau_wall[2]" valueReference="237" description="Limit-wall torque at joint 2" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 239 -->
+    <ScalarVariable name="tau_wall[3]" valueReference="238" description="Limit-wall torque at joint 3" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 240 -->
+    <ScalarVariable name="tau_wall[4]" valueReference="239" description="Limit-wall torque at joint 4" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="tau_wall[5]" valueReference="240" description="Limit-wall torque at joint 5" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 242 -->
+    <ScalarVariable name="tau_wall[6]" valueReference="241" description="Limit-wall torque at joint 6" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 243 -->
+    <ScalarVariable name="tau_wall[7]" valueReference="242" description="Limit-wall torque at joint 7" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 244 -->
+    <ScalarVariable name="tau_wall[8]" valueReference="243" description="Limit-wall torque at joint 8" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 245 -->
+    <ScalarVariable name="tau_ext[1]" valueReference="244" description="Torque of the external force at joint 1" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 246 -->
+    <ScalarVariable name="tau_ext[2]" valueReference="245" description="Torque of the external force at joint 2" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 247 -->
+    <ScalarVariable name="tau_ext[3]" valueReference="246" description="Torque of the external force at joint 3" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 248 -->
+    <ScalarVariable name="tau_ext[4]" valueReference="247" description="Torque of the external force at joint 4" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 249 -->
+    <ScalarVariable name="tau_ext[5]" valueReference="248" description="Torque of the external force at joint 5" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 250 -->
+    <ScalarVariable name="tau_ext[6]" valueReference="249" description="Torque of the external force at joint 6" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 251 -->
+    <ScalarVariable name="tau_ext[7]" valueReference="250" description="Torque of the external force at joint 7" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 252 -->
+    <ScalarVariable name="tau_ext[8]" valueReference="251" description="Torque of the external force at joint 8" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 253 -->
+    <ScalarVariable name="damping[1]" valueReference="252" description="Passive damping of joint 1, damping_ratio[1] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 254 -->
+    <ScalarVariable name="damping[2]" valueReference="253" description="Passive damping of joint 2, damping_ratio[2] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 255 -->
+    <ScalarVariable name="damping[3]" valueReference="254" description="Passive damping of joint 3, damping_ratio[3] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 256 -->
+    <ScalarVariable name="damping[4]" valueReference="255" description="Passive damping of joint 4, damping_ratio[4] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 257 -->
+    <ScalarVariable name="damping[5]" valueReference="256" description="Passive damping of joint 5, damping_ratio[5] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 258 -->
+    <ScalarVariable name="damping[6]" valueReference="257" description="Passive damping of joint 6, damping_ratio[6] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 259 -->
+    <ScalarVariable name="damping[7]" valueReference="258" description="Passive damping of joint 7, damping_ratio[7] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 260 -->
+    <ScalarVariable name="damping[8]" valueReference="259" description="Passive damping of joint 8, damping_ratio[8] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 261 -->
+    <ScalarVariable name="band_length" valueReference="260" description="Elastic band length, waist anchor to foot anchor" causality="output" variability="continuous">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 262 -->
+    <ScalarVariable name="band_extension" valueReference="261" description="Band extension (L - rest_length) / (full_length - rest_length), in [0, 1]" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 263 -->
+    <ScalarVariable name="band_force" valueReference="262" description="Elastic band tension force" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 264 -->
+    <ScalarVariable name="sma_force" valueReference="263" description="SMA actuator state of the band: force reached at full extension" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 265 -->
+    <ScalarVariable name="alas_torque" valueReference="264" description="ALAS SMA actuator state: torque on the ankle ab/adduction" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 266 -->
+    <ScalarVariable name="eapb_force" valueReference="265" description="EAP actuator state: tension of the EAP band" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 267 -->
+    <ScalarVariable name="origin[1,1]" valueReference="266" description="Origin of joint frame 1, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 268 -->
+    <ScalarVariable name="origin[1,2]" valueReference="267" description="Origin of joint frame 1, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 269 -->
+    <ScalarVariable name="origin[1,3]" valueReference="268" description="Origin of joint frame 1, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 270 -->
+    <ScalarVariable name="origin[2,1]" valueReference="269" description="Origin of joint frame 2, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 271 -->
+    <ScalarVariable name="origin[2,2]" valueReference="270" description="Origin of joint frame 2, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 272 -->
+    <ScalarVariable name="origin[2,3]" valueReference="271" description="Origin of joint frame 2, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 273 -->
+    <ScalarVariable name="origin[3,1]" valueReference="272" description="Origin of joint frame 3, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 274 -->
+    <ScalarVariable name="origin[3,2]" valueReference="273" description="Origin of joint frame 3, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 275 -->
+    <ScalarVariable name="origin[3,3]" valueReference="274" description="Origin of joint frame 3, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 276 -->
+    <ScalarVariable name="origin[4,1]" valueReference="275" description="Origin of joint frame 4, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 277 -->
+    <ScalarVariable name="origin[4,2]" valueReference="276" description="Origin of joint frame 4, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 278 -->
+    <ScalarVariable name="origin[4,3]" valueReference="277" description="Origin of joint frame 4, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 279 -->
+    <ScalarVariable name="origin[5,1]" valueReference="278" description="Origin of joint frame 5, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 280 -->
+    <ScalarVariable name="origin[5,2]" valueReference="279" description="Origin of joint frame 5, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 281 -->
+    <ScalarVariable name="origin[5,3]" valueReference="280" description="Origin of joint frame 5, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 282 -->
+    <ScalarVariable name="origin[6,1]" valueReference="281" description="Origin of joint frame 6, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 283 -->
+    <ScalarVariable name="origin[6,2]" valueReference="282" description="Origin of joint frame 6, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 284 -->
+    <ScalarVariable name="origin[6,3]" valueReference="283" description="Origin of joint frame 6, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 285 -->
+    <ScalarVariable name="origin[7,1]" valueReference="284" description="Origin of joint frame 7, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 286 -->
+    <ScalarVariable name="origin[7,2]" valueReference="285" description="Origin of joint frame 7, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 287 -->
+    <ScalarVariable name="origin[7,3]" valueReference="286" description="Origin of joint frame 7, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 288 -->
+    <ScalarVariable name="origin[8,1]" valueReference="287" description="Origin of joint frame 8, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 289 -->
+    <ScalarVariable name="origin[8,2]" valueReference="288" description="Origin of joint frame 8, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 290 -->
+    <ScalarVariable name="origin[8,3]" valueReference="289" description="Origin of joint frame 8, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 291 -->
+    <ScalarVariable name="orientation[1,1]" valueReference="290" description="Orientation of link frame 1 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 292 -->
+    <ScalarVariable name="orientation[1,2]" valueReference="291" description="Orientation of link frame 1 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 293 -->
+    <ScalarVariable name="orientation[1,3]" valueReference="292" description="Orientation of link frame 1 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 294 -->
+    <ScalarVariable name="orientation[1,4]" valueReference="293" description="Orientation of link frame 1 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 295 -->
+    <ScalarVariable name="orientation[2,1]" valueReference="294" description="Orientation of link frame 2 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 296 -->
+    <ScalarVariable name="orientation[2,2]" valueReference="295" description="Orientation of link frame 2 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 297 -->
+    <ScalarVariable name="orientation[2,3]" valueReference="296" description="Orientation of link frame 2 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 298 -->
+    <ScalarVariable name="orientation[2,4]" valueReference="297" description="Orientation of link frame 2 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 299 -->
+    <ScalarVariable name="orientation[3,1]" valueReference="298" description="Orientation of link frame 3 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 300 -->
+    <ScalarVariable name="orientation[3,2]" valueReference="299" description="Orientation of link frame 3 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 301 -->
+    <ScalarVariable name="orientation[3,3]" valueReference="300" description="Orientation of link frame 3 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 302 -->
+    <ScalarVariable name="orientation[3,4]" valueReference="301" description="Orientation of link frame 3 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 303 -->
+    <ScalarVariable name="orientation[4,1]" valueReference="302" description="Orientation of link frame 4 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 304 -->
+    <ScalarVariable name="orientation[4,2]" valueReference="303" description="Orientation of link frame 4 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 305 -->
+    <ScalarVariable name="orientation[4,3]" valueReference="304" description="Orientation of link frame 4 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 306 -->
+    <ScalarVariable name="orientation[4,4]" valueReference="305" description="Orientation of link frame 4 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 307 -->
+    <ScalarVariable name="orientation[5,1]" valueReference="306" description="Orientation of link frame 5 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 308 -->
+    <ScalarVariable name="orientation[5,2]" valueReference="307" description="Orientation of link frame 5 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 309 -->
+    <ScalarVariable name="orientation[5,3]" valueReference="308" description="Orientation of link frame 5 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 310 -->
+    <ScalarVariable name="orientation[5,4]" valueReference="309" description="Orientation of link frame 5 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 311 -->
+    <ScalarVariable name="orientation[6,1]" valueReference="310" description="Orientation of link frame 6 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 312 -->
+    <ScalarVariable name="orientation[6,2]" valueReference="311" description="Orientation of link frame 6 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 313 -->
+    <ScalarVariable name="orientation[6,3]" valueReference="312" description="Orientation of link frame 6 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 314 -->
+    <ScalarVariable name="orientation[6,4]" valueReference="313" description="Orientation of link frame 6 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 315 -->
+    <ScalarVariable name="orientation[7,1]" valueReference="314" description="Orientation of link frame 7 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 316 -->
+    <ScalarVariable name="orientation[7,2]" valueReference="315" description="Orientation of link frame 7 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 317 -->
+    <ScalarVariable name="orientation[7,3]" valueReference="316" description="Orientation of link frame 7 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 318 -->
+    <ScalarVariable name="orientation[7,4]" valueReference="317" description="Orientation of link frame 7 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 319 -->
+    <ScalarVariable name="orientation[8,1]" valueReference="318" description="Orientation of link frame 8 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 320 -->
+    <ScalarVariable name="orientation[8,2]" valueReference="319" description="Orientation of link frame 8 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 321 -->
+    <ScalarVariable name="orientation[8,3]" valueReference="320" description="Orientation of link frame 8 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 322 -->
+    <ScalarVariable name="orientation[8,4]" valueReference="321" description="Orientation of link frame 8 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 323 -->
+    <ScalarVariable name="sebs_waist[1]" valueReference="322" description="Elastic band waist attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 324 -->
+    <ScalarVariable name="sebs_waist[2]" valueReference="323" description="Elastic band waist attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 325 -->
+    <ScalarVariable name="sebs_waist[3]" valueReference="324" description="Elastic band waist attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 326 -->
+    <ScalarVariable name="sebs_foot[1]" valueReference="325" description="Elastic band foot attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 327 -->
+    <ScalarVariable name="sebs_foot[2]" valueReference="326" description="Elastic band foot attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 328 -->
+    <ScalarVariable name="sebs_foot[3]" valueReference="327" description="Elastic band foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 329 -->
+    <ScalarVariable name="sebs_force_vector[1]" valueReference="328" description="Band force on the foot attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 330 -->
+    <ScalarVariable name="sebs_force_vector[2]" valueReference="329" description="Band force on the foot attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 331 -->
+    <ScalarVariable name="sebs_force_vector[3]" valueReference="330" description="Band force on the foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 332 -->
+    <ScalarVariable name="eapb_thigh[1]" valueReference="331" description="EAP band proximal attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 333 -->
+    <ScalarVariable name="eapb_thigh[2]" valueReference="332" description="EAP band proximal attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 334 -->
+    <ScalarVariable name="eapb_thigh[3]" valueReference="333" description="EAP band proximal attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 335 -->
+    <ScalarVariable name="eapb_shank[1]" valueReference="334" description="EAP band distal attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 336 -->
+    <ScalarVariable name="eapb_shank[2]" valueReference="335" description="EAP band distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 337 -->
+    <ScalarVariable name="eapb_shank[3]" valueReference="336" description="EAP band distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 338 -->
+    <ScalarVariable name="eapb_force_vector[1]" valueReference="337" description="EAP band force on the distal attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 339 -->
+    <ScalarVariable name="eapb_force_vector[2]" valueReference="338" description="EAP band force on the distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 340 -->
+    <ScalarVariable name="eapb_force_vector[3]" valueReference="339" description="EAP band force on the distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 341 -->
+    <ScalarVariable name="f_ext_position[1]" valueReference="340" description="Attack point of the external force, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 342 -->
+    <ScalarVariable name="f_ext_position[2]" valueReference="341" description="Attack point of the external force, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 343 -->
+    <ScalarVariable name="f_ext_position[3]" valueReference="342" description="Attack point of the external force, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
+    </ScalarVariable>
+    <!-- index 344 -->
+    <ScalarVariable name="E_kin" valueReference="343" description="Kinetic energy of the leg, 1/2 qd^T M(q) qd" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J"/>
+    </ScalarVariable>
+    <!-- index 345 -->
+    <ScalarVariable name="E_pot" valueReference="344" description="Potential energy: gravity (zero at the hip) + joint springs + wall springs" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J"/>
+    </ScalarVariable>
+    <!-- index 346 -->
+    <ScalarVariable name="sebs.foot_link" valueReference="0" description="Link (1..8) carrying the band&apos;s foot anchor" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="7"/>
+    </ScalarVariable>
+    <!-- index 347 -->
+    <ScalarVariable name="alas.joint" valueReference="1" description="Joint (1..8) the ALAS torque acts on (ankle ab/adduction)" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="5"/>
+    </ScalarVariable>
+    <!-- index 348 -->
+    <ScalarVariable name="eapb.thigh_link" valueReference="2" description="Link (1..8) carrying the EAP band&apos;s proximal anchor" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="3"/>
+    </ScalarVariable>
+    <!-- index 349 -->
+    <ScalarVariable name="eapb.shank_link" valueReference="3" description="Link (1..8) carrying the EAP band&apos;s distal anchor" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
+    <!-- index 350 -->
+    <ScalarVariable name="f_ext_link" valueReference="4" description="Link (1..8) the external force acts on; 0: no external force" causality="input" variability="discrete">
+      <Integer min="0" max="8" start="0"/>
+    </ScalarVariable>
+    <!-- index 351 -->
+    <ScalarVariable name="limits_enabled" valueReference="0" description="Range-of-motion walls active (false: no walls, nothing breaks)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 352 -->
+    <ScalarVariable name="limit_active[1]" valueReference="1" description="Joint 1 (hip_adduction) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 353 -->
+    <ScalarVariable name="limit_active[2]" valueReference="2" description="Joint 2 (hip_rotation) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 354 -->
+    <ScalarVariable name="limit_active[3]" valueReference="3" description="Joint 3 (hip_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 355 -->
+    <ScalarVariable name="limit_active[4]" valueReference="4" description="Joint 4 (knee_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 356 -->
+    <ScalarVariable name="limit_active[5]" valueReference="5" description="Joint 5 (ankle_adduction) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 357 -->
+    <ScalarVariable name="limit_active[6]" valueReference="6" description="Joint 6 (ankle_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 358 -->
+    <ScalarVariable name="limit_active[7]" valueReference="7" description="Joint 7 (ankle_rotation) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 359 -->
+    <ScalarVariable name="limit_active[8]" valueReference="8" description="Joint 8 (toe_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 360 -->
+    <ScalarVariable name="broken[1]" valueReference="9" description="Joint 1 (hip_adduction) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 361 -->
+    <ScalarVariable name="broken[2]" valueReference="10" description="Joint 2 (hip_rotation) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 362 -->
+    <ScalarVariable name="broken[3]" valueReference="11" description="Joint 3 (hip_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 363 -->
+    <ScalarVariable name="broken[4]" valueReference="12" description="Joint 4 (knee_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 364 -->
+    <ScalarVariable name="broken[5]" valueReference="13" description="Joint 5 (ankle_adduction) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 365 -->
+    <ScalarVariable name="broken[6]" valueReference="14" description="Joint 6 (ankle_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 366 -->
+    <ScalarVariable name="broken[7]" valueReference="15" description="Joint 7 (ankle_rotation) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 367 -->
+    <ScalarVariable name="broken[8]" valueReference="16" description="Joint 8 (toe_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
