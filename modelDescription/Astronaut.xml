@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{4bc9b4e4-8f84-9329-2331-ef89f6c21e69}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, or constant joint torques" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{499f4714-ee2d-c39e-1ce4-005265357fa4}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, or constant joint torques" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Astronaut" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -358,200 +358,248 @@
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="q[1]" valueReference="76" description="Leg joint angle 1 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[1]" valueReference="76" description="Constant-torque mode: posture stiffness holding joint 1 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="q[2]" valueReference="77" description="Leg joint angle 2 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[2]" valueReference="77" description="Constant-torque mode: posture stiffness holding joint 2 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="q[3]" valueReference="78" description="Leg joint angle 3 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[3]" valueReference="78" description="Constant-torque mode: posture stiffness holding joint 3 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="q[4]" valueReference="79" description="Leg joint angle 4 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[4]" valueReference="79" description="Constant-torque mode: posture stiffness holding joint 4 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="q[5]" valueReference="80" description="Leg joint angle 5 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[5]" valueReference="80" description="Constant-torque mode: posture stiffness holding joint 5 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="q[6]" valueReference="81" description="Leg joint angle 6 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[6]" valueReference="81" description="Constant-torque mode: posture stiffness holding joint 6 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="q[7]" valueReference="82" description="Leg joint angle 7 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[7]" valueReference="82" description="Constant-torque mode: posture stiffness holding joint 7 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="q[8]" valueReference="83" description="Leg joint angle 8 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
+    <ScalarVariable name="hold_kp[8]" valueReference="83" description="Constant-torque mode: posture stiffness holding joint 8 at hold_pose" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="qd[1]" valueReference="84" description="Leg joint velocity 1 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[1]" valueReference="84" description="Constant-torque mode: posture damping of joint 1" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="qd[2]" valueReference="85" description="Leg joint velocity 2 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[2]" valueReference="85" description="Constant-torque mode: posture damping of joint 2" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="qd[3]" valueReference="86" description="Leg joint velocity 3 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[3]" valueReference="86" description="Constant-torque mode: posture damping of joint 3" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="qd[4]" valueReference="87" description="Leg joint velocity 4 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[4]" valueReference="87" description="Constant-torque mode: posture damping of joint 4" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="qd[5]" valueReference="88" description="Leg joint velocity 5 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[5]" valueReference="88" description="Constant-torque mode: posture damping of joint 5" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="qd[6]" valueReference="89" description="Leg joint velocity 6 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[6]" valueReference="89" description="Constant-torque mode: posture damping of joint 6" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="qd[7]" valueReference="90" description="Leg joint velocity 7 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[7]" valueReference="90" description="Constant-torque mode: posture damping of joint 7" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="qd[8]" valueReference="91" description="Leg joint velocity 8 (from the leg)" causality="input" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="hold_kd[8]" valueReference="91" description="Constant-torque mode: posture damping of joint 8" causality="parameter" variability="tunable">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="tau_human[1]" valueReference="92" description="Human joint torque at joint 1 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[1]" valueReference="92" description="Leg joint angle 1 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="tau_human[2]" valueReference="93" description="Human joint torque at joint 2 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[2]" valueReference="93" description="Leg joint angle 2 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="tau_human[3]" valueReference="94" description="Human joint torque at joint 3 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[3]" valueReference="94" description="Leg joint angle 3 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="tau_human[4]" valueReference="95" description="Human joint torque at joint 4 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[4]" valueReference="95" description="Leg joint angle 4 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="tau_human[5]" valueReference="96" description="Human joint torque at joint 5 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[5]" valueReference="96" description="Leg joint angle 5 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="tau_human[6]" valueReference="97" description="Human joint torque at joint 6 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[6]" valueReference="97" description="Leg joint angle 6 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="tau_human[7]" valueReference="98" description="Human joint torque at joint 7 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[7]" valueReference="98" description="Leg joint angle 7 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="tau_human[8]" valueReference="99" description="Human joint torque at joint 8 (to the leg)" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="q[8]" valueReference="99" description="Leg joint angle 8 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.283185307179586E0" max="6.283185307179586E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="q_ref[1]" valueReference="100" description="Reference angle of joint 1 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[1]" valueReference="100" description="Leg joint velocity 1 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="q_ref[2]" valueReference="101" description="Reference angle of joint 2 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[2]" valueReference="101" description="Leg joint velocity 2 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="q_ref[3]" valueReference="102" description="Reference angle of joint 3 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[3]" valueReference="102" description="Leg joint velocity 3 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="q_ref[4]" valueReference="103" description="Reference angle of joint 4 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[4]" valueReference="103" description="Leg joint velocity 4 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="q_ref[5]" valueReference="104" description="Reference angle of joint 5 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[5]" valueReference="104" description="Leg joint velocity 5 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="q_ref[6]" valueReference="105" description="Reference angle of joint 6 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[6]" valueReference="105" description="Leg joint velocity 6 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="q_ref[7]" valueReference="106" description="Reference angle of joint 7 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[7]" valueReference="106" description="Leg joint velocity 7 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="q_ref[8]" valueReference="107" description="Reference angle of joint 8 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="qd[8]" valueReference="107" description="Leg joint velocity 8 (from the leg)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="qd_ref[1]" valueReference="108" description="Reference velocity of joint 1 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[1]" valueReference="108" description="Human joint torque at joint 1 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="qd_ref[2]" valueReference="109" description="Reference velocity of joint 2 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[2]" valueReference="109" description="Human joint torque at joint 2 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="qd_ref[3]" valueReference="110" description="Reference velocity of joint 3 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[3]" valueReference="110" description="Human joint torque at joint 3 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="qd_ref[4]" valueReference="111" description="Reference velocity of joint 4 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[4]" valueReference="111" description="Human joint torque at joint 4 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="qd_ref[5]" valueReference="112" description="Reference velocity of joint 5 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[5]" valueReference="112" description="Human joint torque at joint 5 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="qd_ref[6]" valueReference="113" description="Reference velocity of joint 6 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[6]" valueReference="113" description="Human joint torque at joint 6 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="qd_ref[7]" valueReference="114" description="Reference velocity of joint 7 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[7]" valueReference="114" description="Human joint torque at joint 7 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="qd_ref[8]" valueReference="115" description="Reference velocity of joint 8 (walking mode)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tau_human[8]" valueReference="115" description="Human joint torque at joint 8 (to the leg)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 117 -->
+    <ScalarVariable name="q_ref[1]" valueReference="116" description="Reference angle of joint 1 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="q_ref[2]" valueReference="117" description="Reference angle of joint 2 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="q_ref[3]" valueReference="118" description="Reference angle of joint 3 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="q_ref[4]" valueReference="119" description="Reference angle of joint 4 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="q_ref[5]" valueReference="120" description="Reference angle of joint 5 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="q_ref[6]" valueReference="121" description="Reference angle of joint 6 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="q_ref[7]" valueReference="122" description="Reference angle of joint 7 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="q_ref[8]" valueReference="123" description="Reference angle of joint 8 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="qd_ref[1]" valueReference="124" description="Reference velocity of joint 1 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="qd_ref[2]" valueReference="125" description="Reference velocity of joint 2 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="qd_ref[3]" valueReference="126" description="Reference velocity of joint 3 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="qd_ref[4]" valueReference="127" description="Reference velocity of joint 4 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="qd_ref[5]" valueReference="128" description="Reference velocity of joint 5 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="qd_ref[6]" valueReference="129" description="Reference velocity of joint 6 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="qd_ref[7]" valueReference="130" description="Reference velocity of joint 7 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="qd_ref[8]" valueReference="131" description="Reference velocity of joint 8 (walking mode)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 133 -->
     <ScalarVariable name="mode" valueReference="0" description="1 walking (PD tracking of the gait), 2 constant joint torques" causality="parameter" variability="tunable">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 134 -->
     <ScalarVariable name="hip_joint" valueReference="1" description="Leg joint (1..8) driven by the hip flexion gait angle" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="3"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 135 -->
     <ScalarVariable name="knee_joint" valueReference="2" description="Leg joint (1..8) driven by the knee flexion gait angle" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="4"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 136 -->
     <ScalarVariable name="ankle_joint" valueReference="3" description="Leg joint (1..8) driven by the ankle dorsiflexion gait angle" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="6"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
@@ -560,24 +608,24 @@
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
@@ -586,6 +634,22 @@
       <Unknown index="114"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

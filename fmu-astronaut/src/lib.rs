@@ -14,8 +14,12 @@
 //!    ```
 //!    Joints the gait does not drive track `hold_pose`. The human torque is PD control,
 //!    saturated: `tau_human = clamp(kp (q_ref - q) + kd (qd_ref - qd), -tau_max, tau_max)`.
-//! 2. **Constant torques**: `tau_human = s(t) tau_constant` (tunable), ramped in with the same
-//!    `s(t)` so that a large torque does not hit the leg as a step.
+//! 2. **Constant torques**: `tau_human = s(t) tau_constant + hold_kp (hold_pose - q) - hold_kd qd`
+//!    (tunable), the constant torques ramped in with the same `s(t)` so that a large torque does
+//!    not hit the leg as a step, plus the posture control the human keeps on the joints with
+//!    non-zero `hold_kp`, `hold_kd` (default none: with Table I's axes, hip ab/adduction and
+//!    rotation are an unstable saddle under gravity once the hip flexes past about 35 deg, see
+//!    `fmu-leg/README.md`).
 //!
 //! Outputs after `doStep(t, h)` use the reference at `t + h` and the leg's `q`, `qd` held
 //! during the step (the one-step delay of the co-simulation).
@@ -72,6 +76,10 @@ pub struct Vrs {
     pub tau_max: usize,
     /// `tau_constant[1..8]`.
     pub tau_constant: usize,
+    /// `hold_kp[1..8]`.
+    pub hold_kp: usize,
+    /// `hold_kd[1..8]`.
+    pub hold_kd: usize,
     /// `q[1..8]` input.
     pub q: usize,
     /// `qd[1..8]` input.
@@ -177,6 +185,22 @@ pub fn layout(t: &mut Table) -> Vrs {
             .range(-1e4, 1e4)
             .desc(format!("Human torque at joint {i} in constant-torque mode"))
     }) as usize;
+    let hold_kp = t.real_array("hold_kp", N, |i| {
+        Decl::tunable()
+            .typ("RotationalStiffness")
+            .range(0.0, 1e5)
+            .desc(format!(
+                "Constant-torque mode: posture stiffness holding joint {i} at hold_pose"
+            ))
+    }) as usize;
+    let hold_kd = t.real_array("hold_kd", N, |i| {
+        Decl::tunable()
+            .typ("RotationalDamping")
+            .range(0.0, 1e4)
+            .desc(format!(
+                "Constant-torque mode: posture damping of joint {i}"
+            ))
+    }) as usize;
     let q = t.real_array("q", N, |i| {
         Decl::input(0.0)
             .typ("Angle")
@@ -240,6 +264,8 @@ pub fn layout(t: &mut Table) -> Vrs {
         kd,
         tau_max,
         tau_constant,
+        hold_kp,
+        hold_kd,
         q,
         qd,
         tau_human,
@@ -354,6 +380,8 @@ impl Astronaut {
             v.real[r.qd_ref + i] = qd_ref[i];
             let tau = if v.integer[r.mode] == 2 {
                 ramp(v.real[r.ramp_time], t).0 * v.real[r.tau_constant + i]
+                    + v.real[r.hold_kp + i] * (v.real[r.hold_pose + i] - v.real[r.q + i])
+                    - v.real[r.hold_kd + i] * v.real[r.qd + i]
             } else {
                 let pd = v.real[r.kp + i] * (q_ref[i] - v.real[r.q + i])
                     + v.real[r.kd + i] * (qd_ref[i] - v.real[r.qd + i]);
@@ -385,7 +413,8 @@ impl Model for Astronaut {
         and ankle dorsiflexion (degrees); q_ref = hold + s(t) (sign theta - hold) with \
         s = 3x<sup>2</sup> - 2x<sup>3</sup>, x = min(t / ramp_time, 1); joints the gait does not \
         drive track hold_pose; tau_human = clamp(kp (q_ref - q) + kd (qd_ref - qd), -tau_max, \
-        tau_max).</p><p>Constant torques (mode 2): tau_human = s(t) tau_constant.</p><p>Outputs after \
+        tau_max).</p><p>Constant torques (mode 2): tau_human = s(t) tau_constant + hold_kp (hold_pose - q) - \
+        hold_kd qd.</p><p>Outputs after \
         doStep(t, h) use the reference at t + h and the inputs held during the step.</p>";
 
     fn declare(t: &mut Table) {
@@ -533,6 +562,14 @@ mod tests {
             v.real[r.tau_human..r.tau_human + N],
             [0., 0., 50., 0., 0., 0., 0., 0.]
         );
+        // Posture hold on joint 1: restoring spring and damper.
+        v.real[r.hold_kp] = 200.0;
+        v.real[r.hold_kd] = 10.0;
+        v.real[r.q] = 0.01;
+        v.real[r.qd] = 0.1;
+        a.do_step(&mut v, 1.0, 0.5, &mut CollectCtx::default())
+            .unwrap();
+        assert!((v.real[r.tau_human] - (-2.0 - 1.0)).abs() < 1e-12);
     }
 
     #[test]
