@@ -48,7 +48,7 @@ fn main() {
             leg.do_step(&mut v, time, h, &mut ctx).unwrap();
             time += h;
             steps += 1;
-            if std::env::var("TRACE").is_ok() && steps % 500 == 0 && time < 30.0 {
+            if std::env::var("TRACE").is_ok() && steps.is_multiple_of(500) && time < 30.0 {
                 let q: Vec<String> = (1..=8)
                     .map(|i| format!("{:7.2}", v.real[vr(&format!("q[{i}]"))].to_degrees()))
                     .collect();
