@@ -154,6 +154,20 @@ def run_fmpy(sc: Scenario, dist: Path = DIST) -> dict[str, np.ndarray]:
             fmus[inst].enterInitializationMode()
             for name, value in sc.params.get(inst, {}).items():
                 setter(inst, name, value)
+        # As libcosim does during initialization: pass the connected values along (a few
+        # sweeps, so that values computed from other inputs settle) before leaving it.
+        init_groups = {}
+        for typ, si, sv, ti, tv in connections():
+            g = init_groups.setdefault((si, ti, typ), ([], []))
+            g[0].append(_kind(mds[si], sv)[1])
+            g[1].append(_kind(mds[ti], tv)[1])
+        for _sweep in range(3):
+            for (si, ti, typ), (src, dst) in init_groups.items():
+                if typ == "Real":
+                    fmus[ti].setReal(dst, fmus[si].getReal(src))
+                else:
+                    fmus[ti].setBoolean(dst, fmus[si].getBoolean(src))
+        for inst in INSTANCES:
             fmus[inst].exitInitializationMode()
 
         # Connections grouped per (source, target, type); each group moves its values
@@ -249,15 +263,16 @@ def run_libcosim(sc: Scenario, dist: Path = DIST) -> dict[str, np.ndarray]:
 
     log_output_level(CosimLogLevel.ERROR)
     ns = int(round(sc.h * 1e9))
+    # The checked-in SSD names its FMUs relative to itself (../../dist/<Model>.fmu); for
+    # another dist folder, a copy of it is laid out the same way in a temporary folder.
     with tempfile.TemporaryDirectory() as tmp:
-        # The SSD names its FMUs relative to itself (../../dist/); lay them out so.
-        sys_dir = Path(tmp) / "ssp" / "leg"
-        sys_dir.mkdir(parents=True)
-        (Path(tmp) / "dist").mkdir()
-        for model in INSTANCES.values():
-            shutil.copy(dist / f"{model}.fmu", Path(tmp) / "dist" / f"{model}.fmu")
-        (sys_dir / "SystemStructure.ssd").write_text(ssd_text())
-        ex = CosimExecution.from_ssp_file(ssp_path=str(sys_dir), step_size=ns)
+        ssd = SSD
+        if dist.resolve() != DIST.resolve():
+            (Path(tmp) / "a" / "b").mkdir(parents=True)
+            shutil.copytree(dist, Path(tmp) / "dist")
+            ssd = Path(tmp) / "a" / "b" / SSD.name
+            shutil.copy(SSD, ssd)
+        ex = CosimExecution.from_ssp_file(ssp_path=str(ssd), step_size=ns)
         idx = {inst: ex.slave_index_from_instance_name(inst) for inst in INSTANCES}
         vars_ = {}
         for inst, i in idx.items():

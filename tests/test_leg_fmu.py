@@ -1,0 +1,206 @@
+"""Leg.fmu through its C ABI: oracle, energy, walls, bad inputs, step-size independence.
+
+- the ``origin`` outputs and the energies against Pinocchio (``pin`` 4.1.0) on the chain of
+  Table I / Table II, built here from the paper's numbers (independent of the FMU's code);
+- energy conservation with damping, stiffness and walls off under gravity;
+- a wall hit at speed stops without overshoot, and a wall breaks above its torque with a
+  ``logEvents`` message naming the joint;
+- NaN and out-of-range inputs are refused and change nothing;
+- 1 ms and 10 ms communication steps agree to 1e-6 rad.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import fmi2c
+
+N = 8
+DEG = math.pi / 180
+# Table I (alpha deg, a m, theta deg, d m), modified DH; Table II masses, centres, inertias
+# (link frames, README "Inertia axes"); placeholders 0.01 kg spheres of 0.02 m.
+TABLE_I = [(0, 0, 0, 0), (90, 0, 90, 0), (90, 0, 90, 0), (0, 0.393, 0, 0), (-90, 0.363, 0, 0),
+           (90, 0, -90, 0), (-90, 0, 0, 0), (90, -0.15, 0, 0)]
+PH = 0.4 * 0.01 * 0.02**2
+SEG = {2: (10.34, (0.1815, 0, 0), (0.04646, 0.16898, 0.17809)),
+       3: (4.04, (0.1675, 0, 0), (0.0072, 0.06181, 0.06271)),
+       6: (1.01, (-0.07, 0, 0), (0.00087, 0.00471, 0.00488))}
+
+
+@pytest.fixture(scope="module")
+def leg(unpack_fmu):
+    return unpack_fmu("Leg")
+
+
+def start(leg, params=None, booleans=None, integers=None, logging=True) -> fmi2c.Instance:
+    inst = fmi2c.Instance(leg.dir, logging_on=logging)
+    assert inst.ok
+    md = inst.md
+    assert inst.setup(start=0.0) == fmi2c.OK
+    assert inst.enter_init() == fmi2c.OK
+    for name, value in (params or {}).items():
+        assert inst.set_real([md.var(name).vr], [value]) == fmi2c.OK, name
+    for name, value in (booleans or {}).items():
+        assert inst.set_boolean([md.var(name).vr], [int(value)]) == fmi2c.OK, name
+    for name, value in (integers or {}).items():
+        assert inst.set_integer([md.var(name).vr], [value]) == fmi2c.OK, name
+    assert inst.exit_init() == fmi2c.OK
+    return inst
+
+
+def get(inst, *names):
+    s, v = inst.get_real([inst.md.var(n).vr for n in names])
+    assert s == fmi2c.OK
+    return v
+
+
+def getb(inst, name):
+    s, v = inst.get_boolean([inst.md.var(name).vr])
+    assert s == fmi2c.OK
+    return bool(v[0])
+
+
+def pin_leg(gravity):
+    import pinocchio as pin
+
+    model = pin.Model()
+    parent = 0
+    for i, (al, a, th, d) in enumerate(TABLE_I):
+        placement = pin.SE3(pin.utils.rotate("x", al * DEG), np.array([a, 0.0, 0.0])) * pin.SE3(
+            pin.utils.rotate("z", th * DEG), np.array([0.0, 0.0, d])
+        )
+        jid = model.addJoint(parent, pin.JointModelRZ(), placement, f"joint{i + 1}")
+        m, c, diag = SEG.get(i, (0.01, (0, 0, 0), (PH, PH, PH)))
+        model.appendBodyToJoint(jid, pin.Inertia(m, np.array(c, float), np.diag(diag)), pin.SE3.Identity())
+        parent = jid
+    model.gravity.linear = np.array(gravity, float)
+    return model
+
+
+def test_origins_and_energies_match_pinocchio(leg):
+    import pinocchio as pin
+
+    g = [0.0, -9.81, 0.0]
+    model = pin_leg(g)
+    data = model.createData()
+    rng = np.random.default_rng(4)
+    lo = np.array([-30, -45, -20, -140, -10, -35, -20, -30]) * DEG
+    hi = np.array([45, 35, 120, 2, 15, 20, 10, 30]) * DEG
+    worst = {"origin": 0.0, "E_kin": 0.0, "E_pot": 0.0}
+    for _ in range(12):
+        q = rng.uniform(lo, hi)
+        v = rng.uniform(-2, 2, N)
+        params = {f"q_start[{i + 1}]": q[i] for i in range(N)}
+        params.update({f"qd_start[{i + 1}]": v[i] for i in range(N)})
+        params.update({f"gravity[{k + 1}]": g[k] for k in range(3)})
+        params.update({f"stiffness[{i + 1}]": 0.0 for i in range(N)})
+        inst = start(leg, params, booleans={"limits_enabled": False})
+        pin.forwardKinematics(model, data, q, v)
+        for i in range(N):
+            o = get(inst, *(f"origin[{i + 1},{k}]" for k in (1, 2, 3)))
+            worst["origin"] = max(worst["origin"], float(np.max(np.abs(np.array(o) - data.oMi[i + 1].translation))))
+        ek, ep = get(inst, "E_kin", "E_pot")
+        worst["E_kin"] = max(worst["E_kin"], abs(ek - pin.computeKineticEnergy(model, data, q, v)))
+        worst["E_pot"] = max(worst["E_pot"], abs(ep - pin.computePotentialEnergy(model, data, q)))
+        inst.free()
+    assert worst["origin"] < 1e-12, worst
+    assert worst["E_kin"] < 1e-10 and worst["E_pot"] < 1e-10, worst
+
+
+def test_energy_is_conserved_without_damping_stiffness_and_walls(leg):
+    params = {f"stiffness[{i + 1}]": 0.0 for i in range(N)}
+    params.update({f"damping_ratio[{i + 1}]": 0.0 for i in range(N)})
+    # RK4's energy error falls as max_step^4: at the default 1 ms it is about 1e-3 of the peak
+    # kinetic energy over 10 s of this chaotic swing; 0.1 ms brings it under 1e-6.
+    params["max_step"] = 1e-4
+    params.update({"gravity[2]": -9.81, "q_start[3]": 0.6, "q_start[4]": -0.8, "qd_start[1]": 0.5,
+                   "qd_start[3]": 1.0, "qd_start[6]": -1.0})
+    inst = start(leg, params, booleans={"limits_enabled": False})
+    e0 = sum(get(inst, "E_kin", "E_pot"))
+    peak, drift = 0.0, 0.0
+    for _ in range(1000):  # 10 s
+        assert inst.do_step(0.01) == fmi2c.OK
+        ek, ep = get(inst, "E_kin", "E_pot")
+        peak = max(peak, ek)
+        drift = max(drift, abs(ek + ep - e0))
+    inst.free()
+    assert peak > 1.0
+    assert drift < 1e-6 * peak, f"energy drift {drift:.3g} J, peak kinetic energy {peak:.3g} J"
+
+
+def test_wall_hit_at_speed_stops_without_overshoot(leg):
+    inst = start(leg, {"qd_start[4]": 3.0})
+    upper = 2 * DEG
+    xs = []
+    for _ in range(300):
+        assert inst.do_step(0.001) == fmi2c.OK
+        xs.append(get(inst, "q[4]")[0] - upper)
+    xs = np.array(xs)
+    k = int(np.argmax(xs > 0))
+    assert xs[k] > 0, "the knee never reached its wall"
+    peak = int(np.argmax(xs))
+    assert 0 < xs[peak] < 0.05
+    # Stays against the wall (no bounce back inside) and, past the peak, the penetration only
+    # shrinks (to 1 % of the peak: the free hip and ankle keep moving the shank).
+    assert np.all(xs[k:] > 0)
+    assert np.all(np.diff(xs[peak:]) < 0.01 * xs[peak])
+    assert getb(inst, "limit_active[4]") and not getb(inst, "broken[4]")
+    msgs = [r.message for r in inst.cb.records if r.category == "logEvents"]
+    assert any("joint 4 (knee_flexion) reached its upper limit" in m for m in msgs), msgs
+    inst.free()
+
+
+def test_wall_breaks_above_its_torque_and_names_the_joint(leg):
+    inst = start(leg, {"qd_start[4]": 3.0, "break_torque[4]": 5.0})
+    walls = []
+    for _ in range(300):
+        assert inst.do_step(0.001) == fmi2c.OK
+        walls.append(abs(get(inst, "tau_wall[4]")[0]))
+    assert getb(inst, "broken[4]") and not getb(inst, "limit_active[4]")
+    assert max(walls) <= 5.0
+    msgs = [r.message for r in inst.cb.records if r.category == "logEvents"]
+    assert any("joint 4 (knee_flexion) broke" in m and "break torque 5.000" in m for m in msgs), msgs
+    inst.free()
+
+
+@pytest.mark.parametrize(
+    "name, value",
+    [("tau_human[1]", float("nan")), ("tau_human[3]", 1e9), ("band_force_command", -1.0),
+     ("f_ext[2]", float("inf"))],
+)
+def test_bad_inputs_are_refused_and_change_nothing(leg, name, value):
+    good = start(leg, {"gravity[2]": -9.81})
+    bad = start(leg, {"gravity[2]": -9.81})
+    for inst in (good, bad):
+        assert inst.do_step(0.01) == fmi2c.OK
+    assert bad.set_real([bad.md.var(name).vr], [value]) == fmi2c.ERROR
+    errors = [r.message for r in bad.cb.records if r.status == fmi2c.ERROR]
+    assert any(name in m for m in errors), errors
+    # The refused call changed nothing: the input keeps its value, the state is the good one
+    # (the instance is now in FMI's error state: only getters, reset and free are allowed).
+    names = [name] + [f"q[{i + 1}]" for i in range(N)] + [f"qd[{i + 1}]" for i in range(N)]
+    assert get(good, *names) == get(bad, *names)
+    assert bad.do_step(0.01) == fmi2c.ERROR
+    assert bad.reset() == fmi2c.OK
+    good.free()
+    bad.free()
+
+
+def test_one_and_ten_millisecond_steps_agree(leg):
+    params = {"gravity[2]": -9.81}
+    inputs = {"tau_human[3]": 20.0, "tau_human[4]": 3.0, "band_force_command": 60.0,
+              "alas_command": 2.0, "eapb_voltage": 3000.0}
+    out = []
+    for h in (0.001, 0.01):
+        inst = start(leg, params)
+        for n, v in inputs.items():
+            assert inst.set_real([inst.md.var(n).vr], [v]) == fmi2c.OK
+        for _ in range(int(round(1.0 / h))):
+            assert inst.do_step(h) == fmi2c.OK
+        out.append(np.array(get(inst, *(f"q[{i + 1}]" for i in range(N)))))
+        inst.free()
+    assert np.max(np.abs(out[0] - out[1])) < 1e-6
+    assert abs(out[0][2]) > 0.1  # the hip moved
