@@ -1,7 +1,7 @@
 /* doStep(1 ms) benchmark of Leg.fmu through its C ABI (built and run by scripts/bench-leg).
  *
  * Loads binaries/linux64/Leg.so of an unpacked FMU with dlopen, instantiates it with earth
- * gravity, 50 N.m on hip flexion and a 60 N band command (so the device, the passive joints
+ * gravity, 20 N.m on hip flexion and a 60 N band command (so the device, the passive joints
  * and the dynamics all work), then times every fmi2DoStep of 1 ms with CLOCK_MONOTONIC and
  * prints the median, the 10th and 90th percentiles and the mean.
  *
@@ -91,7 +91,7 @@ int main(int argc, char **argv) {
     fmi2Component c = fmi2Instantiate("bench", 1 /* fmi2CoSimulation */, guid, uri, &cb, 0, 0);
     if (!c) { fprintf(stderr, "instantiate failed\n"); return 1; }
     const char *names[] = {"gravity[2]", "tau_human[3]", "band_force_command"};
-    fmi2Real vals[] = {-9.81, 50.0, 60.0};
+    fmi2Real vals[] = {-9.81, 20.0, 60.0};
     fmi2ValueReference vrs[3];
     for (int i = 0; i < 3; i++) {
         long r = vr_of(xml, names[i]);

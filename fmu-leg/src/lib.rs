@@ -50,7 +50,7 @@
 use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use limb::{
     crba, forward_dynamics, forward_kinematics, kinetic_energy, point_force_to_joint_torques,
-    potential_energy, rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits,
+    rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits,
     JointSpec, JointWall, LinkInertia, OdeSystem, Workspace,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, UnitQuaternion, Vector3};
@@ -663,6 +663,7 @@ fn chain_error(e: &ChainError) -> String {
 #[derive(Clone, Debug)]
 struct Params {
     gravity: Vector3<f64>,
+    mass_com: [(f64, Vector3<f64>); N],
     stiffness: JointVector,
     q_relaxed: JointVector,
     damping: JointVector,
@@ -939,6 +940,7 @@ impl Leg {
         .map_err(|e| format!("eapb: {e}"))?;
         let p = Params {
             gravity: v3(v, vr.gravity),
+            mass_com: core::array::from_fn(|i| (specs[i].inertia.mass, specs[i].inertia.com)),
             stiffness: jv(v, vr.stiffness),
             q_relaxed: jv(v, vr.q_relaxed),
             damping,
@@ -1075,7 +1077,7 @@ impl Leg {
             re[r.f_ext_position + k] = parts.ext_point[k];
         }
 
-        let (e_kin, e_pot) = self.energies();
+        let (e_kin, e_pot) = self.energies_at_poses();
         v.real[r.e_kin] = e_kin;
         v.real[r.e_pot] = e_pot;
         for i in 0..N {
@@ -1088,9 +1090,24 @@ impl Leg {
     /// gravity (zero at the hip origin) plus the joint springs plus the unbroken walls' springs.
     pub fn energies(&mut self) -> (f64, f64) {
         let q: JointVector = self.x.fixed_rows::<N>(0).into_owned();
+        forward_kinematics(&self.chain, &mut self.ws, &q);
+        self.energies_at_poses()
+    }
+
+    /// [`Leg::energies`] using the link poses already in the workspace (those of the current
+    /// `q`): `E_pot` gravity part `-sum_i m_i g . c_i` with `c_i` the centre of mass in the
+    /// hip frame.
+    fn energies_at_poses(&mut self) -> (f64, f64) {
+        let q: JointVector = self.x.fixed_rows::<N>(0).into_owned();
         let qd: JointVector = self.x.fixed_rows::<N>(N).into_owned();
+        let mut e = 0.0;
+        for (i, (m, com)) in self.p.mass_com.iter().enumerate() {
+            if let Some(c) = self.ws.point_position(i, com) {
+                e -= m * self.p.gravity.dot(&c);
+            }
+        }
+        // (kinetic_energy writes only velocity scratch, not the poses used above.)
         let k = kinetic_energy(&self.chain, &mut self.ws, &q, &qd);
-        let mut e = potential_energy(&self.chain, &mut self.ws, &q, &self.p.gravity);
         for i in 0..N {
             e += 0.5 * self.p.stiffness[i] * (q[i] - self.p.q_relaxed[i]).powi(2);
             if self.p.limits_enabled && !self.walls[i].is_broken() {

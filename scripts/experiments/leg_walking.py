@@ -162,9 +162,15 @@ def main() -> None:
         )
     lines += [
         "",
-        "As the exercise level grows the band resists knee extension more: the knee curve is "
-        "displaced (delayed and more flexed where the band is stretched) and the human needs a "
-        "larger knee torque to follow the same gait pattern, as the paper describes.",
+        f"As the exercise level grows, the band resists knee extension more and the human needs a "
+        f"larger knee torque to follow the same gait pattern: RMS {rows[0]['tau_knee_rms_Nm']:.1f} "
+        f"(off) to {rows[-1]['tau_knee_rms_Nm']:.1f} N.m (60 N), peak flexion "
+        f"{rows[0]['knee_max_deg']:.1f} to {rows[-1]['knee_max_deg']:.1f} deg, largest shift of "
+        f"the knee curve against the device-off run "
+        f"{max(abs(r['knee_delay_s']) for r in rows) * 1000:.0f} ms (sampling 5 ms). The curves "
+        "move much less than the paper's Fig. 10 because the astronaut's PD tracking is stiff "
+        "(kp = 200 N.m/rad at the knee): the device's effect shows in the torque more than in "
+        "the angle. See fmu-leg/README.md.",
         "",
         "fmpy vs libcosim, largest knee-angle difference per run: "
         + ", ".join(f"{d:.3g} rad" for d in diffs)
