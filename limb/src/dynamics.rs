@@ -54,23 +54,53 @@ pub fn rnea<const N: usize>(
     qdd: &SVector<f64, N>,
     gravity: &Vector3<f64>,
 ) -> SVector<f64, N> {
+    update_rot_rel(chain, ws, q);
+    rnea_core(chain, ws, qd, Some(qdd), gravity)
+}
+
+/// `ws.rot_rel[i] = Rtree_i RotZ(q_i + offset_i)` for every joint.
+#[inline]
+fn update_rot_rel<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>, q: &SVector<f64, N>) {
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        ws.rot_rel[i] = rot_mul_z(&b.rot_tree, q[i] + b.offset);
+    }
+}
+
+/// RNEA on the relative rotations already in `ws.rot_rel`; `qdd = None` means zero.
+#[inline]
+fn rnea_core<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    qd: &SVector<f64, N>,
+    qdd: Option<&SVector<f64, N>>,
+    gravity: &Vector3<f64>,
+) -> SVector<f64, N> {
     let a0 = -gravity;
     for i in 0..N {
         let b = &chain.bodies[i];
-        let r = rot_mul_z(&b.rot_tree, q[i] + b.offset);
-        ws.rot_rel[i] = r;
+        let r = ws.rot_rel[i];
         let p = b.pos_tree;
-        let (wp, dwp, ap) = if b.parent == NO_PARENT {
-            (Vector3::zeros(), Vector3::zeros(), a0)
+        let rt = r.transpose();
+        let qdd_i = match qdd {
+            Some(a) => a[i],
+            None => 0.0,
+        };
+        let (w, dw, a) = if b.parent == NO_PARENT {
+            (
+                Vector3::new(0.0, 0.0, qd[i]),
+                Vector3::new(0.0, 0.0, qdd_i),
+                rt * a0,
+            )
         } else {
             let k = b.parent;
-            (ws.omega[k], ws.domega[k], ws.dvel[k])
+            let (wp, dwp, ap) = (ws.omega[k], ws.domega[k], ws.dvel[k]);
+            let wr = rt * wp;
+            let w = Vector3::new(wr.x, wr.y, wr.z + qd[i]);
+            let dw = rt * dwp + Vector3::new(0.0, 0.0, qdd_i) - z_cross(qd[i], &wr);
+            let a = rt * (ap + dwp.cross(&p) + wp.cross(&wp.cross(&p)));
+            (w, dw, a)
         };
-        let rt = r.transpose();
-        let wr = rt * wp;
-        let w = Vector3::new(wr.x, wr.y, wr.z + qd[i]);
-        let dw = rt * dwp + Vector3::new(0.0, 0.0, qdd[i]) - z_cross(qd[i], &wr);
-        let a = rt * (ap + dwp.cross(&p) + wp.cross(&wp.cross(&p)));
         let h = b.h;
         let f = b.mass * a + dw.cross(&h) + w.cross(&w.cross(&h));
         let n = b.inertia_o * dw + w.cross(&(b.inertia_o * w)) + h.cross(&a);
@@ -140,9 +170,16 @@ pub fn crba<const N: usize>(
     ws: &mut Workspace<N>,
     q: &SVector<f64, N>,
 ) -> SMatrix<f64, N, N> {
+    update_rot_rel(chain, ws, q);
+    crba_core(chain, ws);
+    ws.mass_matrix
+}
+
+/// CRBA on the relative rotations already in `ws.rot_rel`, result in `ws.mass_matrix`.
+#[inline]
+fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
     for i in 0..N {
         let b = &chain.bodies[i];
-        ws.rot_rel[i] = rot_mul_z(&b.rot_tree, q[i] + b.offset);
         ws.ic_m[i] = b.mass;
         ws.ic_h[i] = b.h;
         ws.ic_i[i] = b.inertia_o;
@@ -187,7 +224,6 @@ pub fn crba<const N: usize>(
             mm[(j, i)] = n.z;
         }
     }
-    ws.mass_matrix
 }
 
 /// In-place Cholesky factorisation `M = L L^T` (lower triangle of `l` written); `false` if `M`
@@ -243,9 +279,10 @@ pub fn forward_dynamics<const N: usize>(
     tau: &SVector<f64, N>,
     gravity: &Vector3<f64>,
 ) -> Option<SVector<f64, N>> {
-    let nle = nonlinear_effects(chain, ws, q, qd, gravity);
+    update_rot_rel(chain, ws, q);
+    let nle = rnea_core(chain, ws, qd, None, gravity);
     let mut rhs = tau - nle;
-    crba(chain, ws, q);
+    crba_core(chain, ws);
     let m = ws.mass_matrix;
     if !cholesky_into(&m, &mut ws.chol) {
         return None;

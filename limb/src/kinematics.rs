@@ -295,3 +295,72 @@ pub fn point_force_to_joint_torques<const N: usize>(
         tau,
     )
 }
+
+/// The 6xN geometric Jacobians of every link-frame origin, kept up to date column by column.
+///
+/// Columns of joints that do not move a link are zero from construction and never written
+/// again, so [`LinkJacobians::update`] only computes the `sum_i depth(i)` non-zero columns (the
+/// fields are private so they stay zero). Create it once (it holds `6 N²` numbers; box it if
+/// `N` is large), then call `update` after each [`forward_kinematics`]. Allocation-free.
+///
+/// ```
+/// use limb::{leg, forward_kinematics, link_jacobian, LinkJacobians, Workspace};
+/// use nalgebra::SVector;
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let mut jacs = LinkJacobians::<8>::new();
+/// forward_kinematics(&chain, &mut ws, &SVector::from_element(0.2));
+/// jacs.update(&chain, &ws);
+/// assert_eq!(jacs.get(5).unwrap(), &link_jacobian(&chain, &ws, 5).unwrap());
+/// ```
+#[derive(Clone, Debug)]
+pub struct LinkJacobians<const N: usize> {
+    jac: [SMatrix<f64, 6, N>; N],
+}
+
+impl<const N: usize> Default for LinkJacobians<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> LinkJacobians<N> {
+    /// All Jacobians zero.
+    pub fn new() -> Self {
+        LinkJacobians {
+            jac: [SMatrix::zeros(); N],
+        }
+    }
+
+    /// Recomputes every link-origin Jacobian from the poses of the last
+    /// [`forward_kinematics`] call on `ws`, for the same `chain` it was used with.
+    pub fn update(&mut self, chain: &Chain<N>, ws: &Workspace<N>) {
+        for i in 0..N {
+            let p = ws.link_pos[i];
+            let jac = &mut self.jac[i];
+            let mut j = i;
+            while j != crate::chain::NO_PARENT {
+                let z = ws.joint_rot[j].column(2);
+                let d = p - ws.joint_pos[j];
+                let mut col = jac.column_mut(j);
+                col[0] = z[1] * d.z - z[2] * d.y;
+                col[1] = z[2] * d.x - z[0] * d.z;
+                col[2] = z[0] * d.y - z[1] * d.x;
+                col[3] = z[0];
+                col[4] = z[1];
+                col[5] = z[2];
+                j = chain.bodies[j].parent;
+            }
+        }
+    }
+
+    /// Jacobian of the origin of link `i` (rows: linear, angular velocity; base frame).
+    pub fn get(&self, i: usize) -> Option<&SMatrix<f64, 6, N>> {
+        self.jac.get(i)
+    }
+
+    /// All of them, indexed by link.
+    pub fn all(&self) -> &[SMatrix<f64, 6, N>; N] {
+        &self.jac
+    }
+}

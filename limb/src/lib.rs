@@ -67,6 +67,7 @@ pub use joint_models::{
 };
 pub use kinematics::{
     forward_kinematics, link_jacobian, point_force_to_joint_torques, point_jacobian,
-    point_jacobian_into, point_position, point_velocity, wrench_to_joint_torques, Pose,
+    point_jacobian_into, point_position, point_velocity, wrench_to_joint_torques, LinkJacobians,
+    Pose,
 };
 pub use workspace::Workspace;

@@ -124,8 +124,17 @@ fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
                 }
             }
         }
-        // J^T f equals the virtual work of f (and of a pure torque m).
+        // The all-links Jacobian set agrees with the per-link function.
         forward_kinematics(chain, &mut ws, &q);
+        let mut set = LinkJacobians::<N>::new();
+        set.update(chain, &ws);
+        for link in 0..N {
+            assert_eq!(
+                set.get(link).unwrap(),
+                &link_jacobian(chain, &ws, link).unwrap()
+            );
+        }
+        // J^T f equals the virtual work of f (and of a pure torque m).
         for link in 0..N {
             let p = rng.vec3(-0.1, 0.1);
             let f = rng.vec3(-10.0, 10.0);
