@@ -7,6 +7,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 const G: Vector3<f64> = Vector3::new(0.0, 0.0, -9.81);
 const CONFIGS: usize = 100;
+const FD_CONFIGS: usize = 25;
 
 fn vee_of_rdot(
     r_plus: &Matrix3<f64>,
@@ -27,7 +28,7 @@ fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
     let mut ws = Workspace::<N>::new();
     let z = SVector::<f64, N>::zeros();
     let mut worst = [0.0f64; 8];
-    for _ in 0..CONFIGS {
+    for config in 0..CONFIGS {
         let q = rng.vector::<N>(-3.0, 3.0);
         let qd = rng.vector::<N>(-2.0, 2.0);
         let qdd = rng.vector::<N>(-5.0, 5.0);
@@ -86,8 +87,10 @@ fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
                 / (2.0 * h);
             assert!((dv - g[i]).abs() < 1e-7, "dV/dq_{i} {dv} vs g {}", g[i]);
         }
-        // Jacobians vs central differences of the forward kinematics.
+        // Jacobians vs central differences of the forward kinematics (fewer configurations:
+        // this is N² forward-kinematics calls each).
         forward_kinematics(chain, &mut ws, &q);
+        let fd_jacobians = config < FD_CONFIGS;
         let points: [Vector3<f64>; 2] = [Vector3::zeros(), rng.vec3(-0.2, 0.2)];
         for link in 0..N {
             for p in &points {
@@ -101,6 +104,9 @@ fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
                 let v = point_velocity(chain, &ws, link, p, &qd).unwrap();
                 assert!((v - jac * qd).amax() < 1e-12);
                 for j in 0..N {
+                    if !fd_jacobians {
+                        break;
+                    }
                     let mut e = z;
                     e[j] = h;
                     forward_kinematics(chain, &mut ws, &(q + e));

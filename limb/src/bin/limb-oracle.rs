@@ -1,0 +1,217 @@
+//! `limb-oracle`: reads a JSON request on stdin, writes `limb`'s kinematics and dynamics as
+//! JSON on stdout (used by the Python oracle test against Pinocchio and the Robotics Toolbox).
+//!
+//! Request:
+//!
+//! ```json
+//! { "chain": "table_i_leg",            // or "joints": [ {...}, ... ] (see below)
+//!   "gravity": [0, 0, -9.81],
+//!   "configs": [ { "q": [...], "qd": [...], "qdd": [...] }, ... ] }
+//! ```
+//!
+//! A joint: `{"name": "j1", "parent": null | index, "convention": "modified" | "standard",
+//! "alpha": rad, "a": m, "theta": rad, "d": m, "offset": rad, "mass": kg, "com": [3],
+//! "inertia": [[3], [3], [3]]}` (inertia about the centre of mass, link frame). Chains of 1 to
+//! 12 joints and of 22 joints are supported.
+//!
+//! Response: `{"n": N, "results": [ {"poses": [4x4 row-major per link], "mass_matrix": NxN,
+//! "rnea": [N], "kinetic_energy": T, "potential_energy": V} ]}`; on bad input a message on
+//! stderr naming the field and exit status 2.
+use limb::{
+    crba, forward_kinematics, kinetic_energy, leg, potential_energy, rnea, Chain, DhRow, JointSpec,
+    LinkInertia, Placement, Workspace,
+};
+use nalgebra::{Matrix3, SVector, Vector3};
+use serde_json::{json, Value};
+use std::io::Read;
+use std::process::ExitCode;
+
+fn num(v: &Value, field: &str) -> Result<f64, String> {
+    v.as_f64()
+        .ok_or_else(|| format!("{field} must be a number, got {v}"))
+}
+
+fn vec_of(v: &Value, field: &str, len: usize) -> Result<Vec<f64>, String> {
+    let a = v
+        .as_array()
+        .ok_or_else(|| format!("{field} must be an array of {len} numbers"))?;
+    if a.len() != len {
+        return Err(format!("{field} must have {len} entries, got {}", a.len()));
+    }
+    a.iter()
+        .enumerate()
+        .map(|(i, x)| num(x, &format!("{field}[{i}]")))
+        .collect()
+}
+
+fn joint(v: &Value, i: usize) -> Result<JointSpec, String> {
+    let f = |k: &str| format!("joints[{i}].{k}");
+    let get = |k: &str| v.get(k).ok_or_else(|| format!("{} is missing", f(k)));
+    let opt_num = |k: &str| -> Result<f64, String> {
+        match v.get(k) {
+            None => Ok(0.0),
+            Some(x) => num(x, &f(k)),
+        }
+    };
+    let name = v
+        .get("name")
+        .and_then(Value::as_str)
+        .map(str::to_owned)
+        .unwrap_or_else(|| format!("joint{}", i + 1));
+    let parent = match v.get("parent") {
+        None => i.checked_sub(1),
+        Some(Value::Null) => None,
+        Some(p) => Some(
+            p.as_u64()
+                .ok_or_else(|| format!("{} must be null or a joint index", f("parent")))?
+                as usize,
+        ),
+    };
+    let row = DhRow::new(
+        opt_num("alpha")?,
+        opt_num("a")?,
+        opt_num("theta")?,
+        opt_num("d")?,
+    );
+    let placement = match v
+        .get("convention")
+        .and_then(Value::as_str)
+        .unwrap_or("modified")
+    {
+        "modified" => Placement::ModifiedDh(row),
+        "standard" => Placement::StandardDh(row),
+        other => {
+            return Err(format!(
+                "{} must be \"modified\" or \"standard\", got {other:?}",
+                f("convention")
+            ))
+        }
+    };
+    let com = vec_of(get("com")?, &f("com"), 3)?;
+    let rows = get("inertia")?
+        .as_array()
+        .ok_or_else(|| format!("{} must be a 3x3 array", f("inertia")))?;
+    if rows.len() != 3 {
+        return Err(format!("{} must have 3 rows", f("inertia")));
+    }
+    let mut inertia = Matrix3::zeros();
+    for (r, row) in rows.iter().enumerate() {
+        let x = vec_of(row, &format!("{}[{r}]", f("inertia")), 3)?;
+        for c in 0..3 {
+            inertia[(r, c)] = x[c];
+        }
+    }
+    Ok(JointSpec {
+        name,
+        parent,
+        placement,
+        offset: opt_num("offset")?,
+        inertia: LinkInertia::new(
+            num(get("mass")?, &f("mass"))?,
+            Vector3::new(com[0], com[1], com[2]),
+            inertia,
+        ),
+        limits: Default::default(),
+    })
+}
+
+fn run<const N: usize>(chain: &Chain<N>, req: &Value) -> Result<Value, String> {
+    let g = match req.get("gravity") {
+        None => Vector3::new(0.0, 0.0, -9.81),
+        Some(v) => {
+            let g = vec_of(v, "gravity", 3)?;
+            Vector3::new(g[0], g[1], g[2])
+        }
+    };
+    let configs = req
+        .get("configs")
+        .and_then(Value::as_array)
+        .ok_or("configs must be an array of {q, qd, qdd}")?;
+    let mut ws = Workspace::<N>::new();
+    let mut results = Vec::with_capacity(configs.len());
+    for (k, c) in configs.iter().enumerate() {
+        let read = |name: &str| -> Result<SVector<f64, N>, String> {
+            match c.get(name) {
+                None if name != "q" => Ok(SVector::zeros()),
+                None => Err(format!("configs[{k}].q is missing")),
+                Some(v) => Ok(SVector::from_column_slice(&vec_of(
+                    v,
+                    &format!("configs[{k}].{name}"),
+                    N,
+                )?)),
+            }
+        };
+        let (q, qd, qdd) = (read("q")?, read("qd")?, read("qdd")?);
+        forward_kinematics(chain, &mut ws, &q);
+        let poses: Vec<Value> = (0..N)
+            .map(|i| {
+                let h = ws.link_pose(i).expect("i < N").to_homogeneous();
+                json!((0..4)
+                    .map(|r| (0..4).map(|c| h[(r, c)]).collect::<Vec<_>>())
+                    .collect::<Vec<_>>())
+            })
+            .collect();
+        let m = crba(chain, &mut ws, &q);
+        let tau = rnea(chain, &mut ws, &q, &qd, &qdd, &g);
+        let t = kinetic_energy(chain, &mut ws, &q, &qd);
+        let v = potential_energy(chain, &mut ws, &q, &g);
+        results.push(json!({
+            "poses": poses,
+            "mass_matrix": (0..N).map(|r| (0..N).map(|c| m[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            "rnea": tau.iter().copied().collect::<Vec<_>>(),
+            "kinetic_energy": t,
+            "potential_energy": v,
+        }));
+    }
+    Ok(json!({ "n": N, "results": results }))
+}
+
+fn dispatch(specs: &[JointSpec], req: &Value) -> Result<Value, String> {
+    macro_rules! sizes {
+        ($($n:literal)*) => {
+            match specs.len() {
+                $($n => run(&Chain::<$n>::new(specs).map_err(|e| e.to_string())?, req),)*
+                n => Err(format!("joints: {n} joints not supported (1-12 or 22)")),
+            }
+        };
+    }
+    sizes!(1 2 3 4 5 6 7 8 9 10 11 12 22)
+}
+
+fn main_inner() -> Result<Value, String> {
+    let mut input = String::new();
+    std::io::stdin()
+        .read_to_string(&mut input)
+        .map_err(|e| format!("reading stdin: {e}"))?;
+    let req: Value =
+        serde_json::from_str(&input).map_err(|e| format!("request is not JSON: {e}"))?;
+    match (req.get("chain"), req.get("joints")) {
+        (Some(c), None) => match c.as_str() {
+            Some("table_i_leg") => run(&leg::table_i_leg().map_err(|e| e.to_string())?, &req),
+            _ => Err(format!("chain must be \"table_i_leg\", got {c}")),
+        },
+        (None, Some(j)) => {
+            let a = j.as_array().ok_or("joints must be an array")?;
+            let specs = a
+                .iter()
+                .enumerate()
+                .map(|(i, v)| joint(v, i))
+                .collect::<Result<Vec<_>, _>>()?;
+            dispatch(&specs, &req)
+        }
+        _ => Err("give exactly one of \"chain\" and \"joints\"".into()),
+    }
+}
+
+fn main() -> ExitCode {
+    match main_inner() {
+        Ok(v) => {
+            println!("{v}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("limb-oracle: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

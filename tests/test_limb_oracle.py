@@ -1,0 +1,191 @@
+"""limb against two independent oracles: the Table I leg (modified DH) with the Table II mass
+properties, built from the same DH rows and inertias in Pinocchio (`pin`) and in
+roboticstoolbox-python, must give the same link poses, mass matrix and inverse dynamics
+as `limb` (via its `limb-oracle` binary) to 1e-10 on 100 random configurations.
+
+The DH rows and inertias are transcribed here from the paper's tables (with the axis mapping
+documented in limb's `leg` module), not read from limb, so a transcription slip on either
+side shows up.
+"""
+import json
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+ORACLE = ROOT / "target" / "release" / "limb-oracle"
+TOL = 1e-10
+CONFIGS = 100
+GRAVITY = np.array([0.0, 0.0, -9.81])
+
+# Table I: alpha (deg), a (m), theta (deg), d (m); Craig's modified DH.
+TABLE_I = [
+    (0, 0, 0, 0),
+    (90, 0, 90, 0),
+    (90, 0, 90, 0),
+    (0, 0.393, 0, 0),
+    (-90, 0.363, 0, 0),
+    (90, 0, -90, 0),
+    (-90, 0, 0, 0),
+    (90, -0.15, 0, 0),
+]
+
+
+def _sphere(m, r):
+    return m, np.zeros(3), np.eye(3) * 0.4 * m * r * r
+
+
+# Table II on the DH link frames: thigh on link 3, shank on link 4, foot on link 7 (index 6).
+# Thigh/shank: table (X, Y, Z) -> link (y, z, x); foot: (X, Y, Z) -> (x, y, z).
+LINKS = [_sphere(0.01, 0.02)] * 8
+LINKS[2] = (10.340, np.array([0.1815, 0, 0]), np.diag([0.04646, 0.16898, 0.17809]))
+LINKS[3] = (4.040, np.array([0.1675, 0, 0]), np.diag([0.00720, 0.06181, 0.06271]))
+LINKS[6] = (1.010, np.array([-0.070, 0, 0]), np.diag([0.00087, 0.00471, 0.00488]))
+
+
+def oracle_binary():
+    """The release oracle binary; built with cargo if it is not there yet."""
+    if not ORACLE.exists():
+        subprocess.run(
+            ["cargo", "build", "--release", "-p", "limb", "--bin", "limb-oracle"],
+            cwd=ROOT,
+            check=True,
+        )
+    assert ORACLE.exists(), f"cargo did not produce {ORACLE}"
+    return ORACLE
+
+
+def limb_results(configs):
+    req = {
+        "chain": "table_i_leg",
+        "gravity": GRAVITY.tolist(),
+        "configs": [{"q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist()} for q, qd, qdd in configs],
+    }
+    out = subprocess.run(
+        [str(oracle_binary())], input=json.dumps(req), capture_output=True, text=True, check=True
+    )
+    res = json.loads(out.stdout)
+    assert res["n"] == 8
+    return res["results"]
+
+
+def limb_results_from_joints(joints, configs):
+    req = {
+        "joints": joints,
+        "gravity": GRAVITY.tolist(),
+        "configs": [{"q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist()} for q, qd, qdd in configs],
+    }
+    out = subprocess.run(
+        [str(oracle_binary())], input=json.dumps(req), capture_output=True, text=True, check=True
+    )
+    return json.loads(out.stdout)["results"]
+
+
+@pytest.fixture(scope="module")
+def configs():
+    rng = np.random.default_rng(20141)
+    return [
+        (rng.uniform(-math.pi, math.pi, 8), rng.uniform(-2, 2, 8), rng.uniform(-5, 5, 8))
+        for _ in range(CONFIGS)
+    ]
+
+
+@pytest.fixture(scope="module")
+def limb_out(configs):
+    return limb_results(configs)
+
+
+def pinocchio_leg():
+    pin = pytest.importorskip("pinocchio")
+    model = pin.Model()
+    parent = 0
+    for i, (alpha, a, theta, d) in enumerate(TABLE_I):
+        rx = pin.SE3(pin.utils.rotate("x", math.radians(alpha)), np.zeros(3))
+        tx = pin.SE3(np.eye(3), np.array([a, 0.0, 0.0]))
+        rz = pin.SE3(pin.utils.rotate("z", math.radians(theta)), np.zeros(3))
+        tz = pin.SE3(np.eye(3), np.array([0.0, 0.0, d]))
+        jid = model.addJoint(parent, pin.JointModelRZ(), rx * tx * rz * tz, f"joint{i + 1}")
+        m, com, inertia = LINKS[i]
+        model.appendBodyToJoint(jid, pin.Inertia(m, com, inertia), pin.SE3.Identity())
+        parent = jid
+    model.gravity.linear = GRAVITY
+    return pin, model, model.createData()
+
+
+def rtb_leg():
+    rtb = pytest.importorskip("roboticstoolbox")
+    links = []
+    for i, (alpha, a, theta, d) in enumerate(TABLE_I):
+        m, com, inertia = LINKS[i]
+        links.append(
+            rtb.RevoluteMDH(
+                d=d, a=a, alpha=math.radians(alpha), offset=math.radians(theta),
+                m=m, r=com, I=inertia, Jm=0.0, G=1.0, B=0.0, Tc=[0.0, 0.0],
+            )
+        )
+    return rtb.DHRobot(links, name="table_i_leg", gravity=GRAVITY)
+
+
+def test_pinocchio_poses_mass_matrix_rnea(configs, limb_out):
+    pin, model, data = pinocchio_leg()
+    worst = {"pose": 0.0, "M": 0.0, "rnea": 0.0}
+    for (q, qd, qdd), res in zip(configs, limb_out):
+        pin.forwardKinematics(model, data, q)
+        for i in range(8):
+            h = data.oMi[i + 1].homogeneous
+            worst["pose"] = max(worst["pose"], np.abs(h - np.array(res["poses"][i])).max())
+        m = pin.crba(model, data, q)
+        m = np.triu(m) + np.triu(m, 1).T
+        worst["M"] = max(worst["M"], np.abs(m - np.array(res["mass_matrix"])).max())
+        tau = pin.rnea(model, data, q, qd, qdd)
+        worst["rnea"] = max(worst["rnea"], np.abs(tau - np.array(res["rnea"])).max())
+        # Energies as a bonus check.
+        assert abs(pin.computeKineticEnergy(model, data, q, qd) - res["kinetic_energy"]) < TOL
+        assert abs(pin.computePotentialEnergy(model, data, q) - res["potential_energy"]) < TOL
+    print("pinocchio worst differences:", worst)
+    for k, v in worst.items():
+        assert v < TOL, f"{k} differs from Pinocchio by {v:e}"
+
+
+def test_rtb_poses_mass_matrix_rnea(configs, limb_out):
+    robot = rtb_leg()
+    worst = {"pose": 0.0, "M": 0.0, "rnea": 0.0}
+    for (q, qd, qdd), res in zip(configs, limb_out):
+        frames = robot.fkine_all(q)
+        assert len(frames) == 9  # base + 8 links
+        for i in range(8):
+            worst["pose"] = max(worst["pose"], np.abs(frames[i + 1].A - np.array(res["poses"][i])).max())
+        worst["M"] = max(worst["M"], np.abs(robot.inertia(q) - np.array(res["mass_matrix"])).max())
+        tau = robot.rne(q, qd, qdd, gravity=GRAVITY)
+        worst["rnea"] = max(worst["rnea"], np.abs(tau - np.array(res["rnea"])).max())
+    print("roboticstoolbox worst differences:", worst)
+    for k, v in worst.items():
+        assert v < TOL, f"{k} differs from roboticstoolbox by {v:e}"
+
+
+def test_generic_joint_list_matches_builtin_leg(configs, limb_out):
+    """The same leg given to the oracle as plain joint rows (the path a data file takes)."""
+    joints = []
+    for i, (alpha, a, theta, d) in enumerate(TABLE_I):
+        m, com, inertia = LINKS[i]
+        joints.append({
+            "parent": None if i == 0 else i - 1,
+            "convention": "modified",
+            "alpha": math.radians(alpha), "a": a, "theta": math.radians(theta), "d": d,
+            "mass": m, "com": list(com), "inertia": inertia.tolist(),
+        })
+    res = limb_results_from_joints(joints, configs[:10])
+    for a, b in zip(res, limb_out[:10]):
+        assert np.abs(np.array(a["mass_matrix"]) - np.array(b["mass_matrix"])).max() < 1e-13
+        assert np.abs(np.array(a["rnea"]) - np.array(b["rnea"])).max() < 1e-11
+
+
+def test_oracle_rejects_bad_input():
+    bad = {"joints": [{"mass": -1.0, "com": [0, 0, 0], "inertia": np.eye(3).tolist()}],
+           "configs": [{"q": [0.0]}]}
+    out = subprocess.run([str(oracle_binary())], input=json.dumps(bad), capture_output=True, text=True)
+    assert out.returncode == 2
+    assert "mass must be > 0" in out.stderr
