@@ -50,8 +50,8 @@
 use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use limb::{
     crba, forward_dynamics, forward_kinematics, kinetic_energy, point_force_to_joint_torques,
-    rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits,
-    JointSpec, JointWall, LinkInertia, OdeSystem, Workspace,
+    rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits, JointSpec, JointWall,
+    LinkInertia, OdeSystem, Workspace,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, UnitQuaternion, Vector3};
 

@@ -190,7 +190,22 @@ def main() -> None:
         "",
         "## Differences from the paper",
         "",
-        "See `fmu-leg/README.md`, section *Leg extension: steady state*, for the explanation.",
+        f"- Hip flexion {steady[2]:.0f} vs 47 deg, knee {steady[3]:.0f} vs -38 deg: with Table II's "
+        "masses the straight leg's gravity torque about the hip is about 50 N.m at 90 deg; "
+        "50 N.m = 15 N.m/rad q3 + gravity balances here, the knee hanging on its 9.5 N.m/rad "
+        "spring. The paper's pose needs more weight further out or a stiffer hip; it does not "
+        "give its gravity direction, nor whether the 0.50 m band already pulled (ours is slack "
+        "when off).",
+        f"- Ankle flexion {steady[5]:.1f} vs -27 deg: the foot (1.01 kg at 0.07 m) weighs 0.69 N.m "
+        "about the ankle, 2.6 deg on 15 N.m/rad; 27 deg would need about 7 N.m.",
+        f"- Ankle rotation {steady[6]:.0f} vs 0 deg: the paper's relaxed pose has -18 deg there "
+        "and no torque acts on that joint; with the relaxed pose as the springs' rest it stays.",
+        "- Hip ab/adduction and rotation are held by the astronaut (Astronaut hold_kp/hold_kd): "
+        "with Table I's axis order the planar pose is a saddle of gravity for joints 1 and 2 "
+        "beyond about 35 deg of hip flexion, and a free leg rolls over and breaks its hip walls "
+        "within 3 s.",
+        "",
+        "Details: `fmu-leg/README.md`, section *Leg extension (Fig. 8): steady state*.",
         "",
         "Files: `angles.png`, `torques.png`, `timeseries.csv` (fmpy, every 10 ms), "
         "`steady_state.csv`.",
