@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{499f4714-ee2d-c39e-1ce4-005265357fa4}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, or constant joint torques" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{7a1137b5-a6c8-2558-be2f-c4807c235e0b}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, or constant joint torques" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Astronaut" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -51,7 +51,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every FMI function call"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-3"/>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-2"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="period" valueReference="0" description="Gait period" causality="parameter" variability="tunable">

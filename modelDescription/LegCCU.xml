@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LegCCU" guid="{70bf697e-5393-25f7-1d63-b413dee8afd3}" description="Central control unit of the STAMAS leg device: exercise level to commanded elastic-band force, with a latched safety stop on joint limits, broken joints and device torques over a threshold" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LegCCU" guid="{bc35608a-b5c4-dac9-cb2d-6f7cc0340bfb}" description="Central control unit of the STAMAS leg device: exercise level to commanded elastic-band force, with a latched safety stop on joint limits, broken joints and device torques over a threshold" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LegCCU" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -24,193 +24,197 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every FMI function call"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-3"/>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-2"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="level_force[1]" valueReference="0" description="Commanded band force at exercise level 1" causality="parameter" variability="tunable">
-      <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="40.0"/>
+    <ScalarVariable name="max_band_force" valueReference="0" description="Largest band force the CCU commands at any level (the device&apos;s rating)" causality="parameter" variability="fixed">
+      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="level_force[2]" valueReference="1" description="Commanded band force at exercise level 2" causality="parameter" variability="tunable">
-      <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="50.0"/>
+    <ScalarVariable name="level_force[1]" valueReference="1" description="Commanded band force at exercise level 1" causality="parameter" variability="fixed">
+      <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="40.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="level_force[3]" valueReference="2" description="Commanded band force at exercise level 3" causality="parameter" variability="tunable">
-      <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="60.0"/>
+    <ScalarVariable name="level_force[2]" valueReference="2" description="Commanded band force at exercise level 2" causality="parameter" variability="fixed">
+      <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="torque_threshold[1]" valueReference="3" description="Safety stop when |tau_device[1]| exceeds this torque (joint 1)" causality="parameter" variability="tunable">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="100.0"/>
+    <ScalarVariable name="level_force[3]" valueReference="3" description="Commanded band force at exercise level 3" causality="parameter" variability="fixed">
+      <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="60.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="torque_threshold[2]" valueReference="4" description="Safety stop when |tau_device[2]| exceeds this torque (joint 2)" causality="parameter" variability="tunable">
+    <ScalarVariable name="torque_threshold[1]" valueReference="4" description="Safety stop when |tau_device[1]| exceeds this torque (joint 1)" causality="parameter" variability="tunable">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="torque_threshold[3]" valueReference="5" description="Safety stop when |tau_device[3]| exceeds this torque (joint 3)" causality="parameter" variability="tunable">
+    <ScalarVariable name="torque_threshold[2]" valueReference="5" description="Safety stop when |tau_device[2]| exceeds this torque (joint 2)" causality="parameter" variability="tunable">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="torque_threshold[4]" valueReference="6" description="Safety stop when |tau_device[4]| exceeds this torque (joint 4)" causality="parameter" variability="tunable">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="9.99E1"/>
+    <ScalarVariable name="torque_threshold[3]" valueReference="6" description="Safety stop when |tau_device[3]| exceeds this torque (joint 3)" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="torque_threshold[5]" valueReference="7" description="Safety stop when |tau_device[5]| exceeds this torque (joint 5)" causality="parameter" variability="tunable">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="75.0"/>
+    <ScalarVariable name="torque_threshold[4]" valueReference="7" description="Safety stop when |tau_device[4]| exceeds this torque (joint 4)" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="9.99E1"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="torque_threshold[6]" valueReference="8" description="Safety stop when |tau_device[6]| exceeds this torque (joint 6)" causality="parameter" variability="tunable">
+    <ScalarVariable name="torque_threshold[5]" valueReference="8" description="Safety stop when |tau_device[5]| exceeds this torque (joint 5)" causality="parameter" variability="tunable">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="torque_threshold[7]" valueReference="9" description="Safety stop when |tau_device[7]| exceeds this torque (joint 7)" causality="parameter" variability="tunable">
+    <ScalarVariable name="torque_threshold[6]" valueReference="9" description="Safety stop when |tau_device[6]| exceeds this torque (joint 6)" causality="parameter" variability="tunable">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="torque_threshold[8]" valueReference="10" description="Safety stop when |tau_device[8]| exceeds this torque (joint 8)" causality="parameter" variability="tunable">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="15.0"/>
+    <ScalarVariable name="torque_threshold[7]" valueReference="10" description="Safety stop when |tau_device[7]| exceeds this torque (joint 7)" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="tau_device[1]" valueReference="11" description="Device torque at joint 1, from the leg" causality="input" variability="continuous">
-      <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
+    <ScalarVariable name="torque_threshold[8]" valueReference="11" description="Safety stop when |tau_device[8]| exceeds this torque (joint 8)" causality="parameter" variability="tunable">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="tau_device[2]" valueReference="12" description="Device torque at joint 2, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[1]" valueReference="12" description="Device torque at joint 1, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="tau_device[3]" valueReference="13" description="Device torque at joint 3, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[2]" valueReference="13" description="Device torque at joint 2, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="tau_device[4]" valueReference="14" description="Device torque at joint 4, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[3]" valueReference="14" description="Device torque at joint 3, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="tau_device[5]" valueReference="15" description="Device torque at joint 5, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[4]" valueReference="15" description="Device torque at joint 4, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="tau_device[6]" valueReference="16" description="Device torque at joint 6, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[5]" valueReference="16" description="Device torque at joint 5, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="tau_device[7]" valueReference="17" description="Device torque at joint 7, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[6]" valueReference="17" description="Device torque at joint 6, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="tau_device[8]" valueReference="18" description="Device torque at joint 8, from the leg" causality="input" variability="continuous">
+    <ScalarVariable name="tau_device[7]" valueReference="18" description="Device torque at joint 7, from the leg" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="band_force_command" valueReference="19" description="Commanded compression force of the elastic band (SEBS)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="tau_device[8]" valueReference="19" description="Device torque at joint 8, from the leg" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
+    <ScalarVariable name="band_force_command" valueReference="20" description="Commanded compression force of the elastic band (SEBS)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 22 -->
     <ScalarVariable name="exercise_level" valueReference="0" description="Exercise level: 0 off, 1..3 (0 also releases a latched safety stop)" causality="input" variability="discrete">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 23 -->
     <ScalarVariable name="stop_reason" valueReference="1" description="Why the safety stop latched: 0 none, 1 limit, 2 break, 3 torque" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 24 -->
     <ScalarVariable name="stop_joint" valueReference="2" description="Joint (1..8) that caused the safety stop, 0 if none" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 25 -->
     <ScalarVariable name="safety_enabled" valueReference="0" description="Enables the safety stop" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 26 -->
     <ScalarVariable name="stop_on_limit" valueReference="1" description="Stop when a joint reports its range-of-motion limit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 27 -->
     <ScalarVariable name="stop_on_break" valueReference="2" description="Stop when a joint reports broken" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 28 -->
     <ScalarVariable name="limit_active[1]" valueReference="3" description="Joint 1 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="limit_active[2]" valueReference="4" description="Joint 2 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="limit_active[3]" valueReference="5" description="Joint 3 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="limit_active[4]" valueReference="6" description="Joint 4 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="limit_active[5]" valueReference="7" description="Joint 5 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="limit_active[6]" valueReference="8" description="Joint 6 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="limit_active[7]" valueReference="9" description="Joint 7 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="limit_active[8]" valueReference="10" description="Joint 8 is at its range-of-motion limit (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="broken[1]" valueReference="11" description="Joint 1 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="broken[2]" valueReference="12" description="Joint 2 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="broken[3]" valueReference="13" description="Joint 3 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="broken[4]" valueReference="14" description="Joint 4 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="broken[5]" valueReference="15" description="Joint 5 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="broken[6]" valueReference="16" description="Joint 6 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="broken[7]" valueReference="17" description="Joint 7 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="broken[8]" valueReference="18" description="Joint 8 is broken (from the leg)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="safety_stop" valueReference="19" description="The safety stop is latched: the band force command is 0" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
       <Unknown index="23" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20"/>
-      <Unknown index="22"/>
+      <Unknown index="21"/>
       <Unknown index="23"/>
-      <Unknown index="43"/>
+      <Unknown index="24"/>
+      <Unknown index="44"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

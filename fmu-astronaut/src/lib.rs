@@ -22,7 +22,9 @@
 //!    `fmu-leg/README.md`).
 //!
 //! Outputs after `doStep(t, h)` use the reference at `t + h` and the leg's `q`, `qd` held
-//! during the step (the one-step delay of the co-simulation).
+//! during the step (the one-step delay of the co-simulation). The time is the Astronaut's own
+//! clock, the sum of its steps since the start (resynchronised to `t` if the master's time
+//! differs by more than 1e-9 relative), so a restored FMU state continues bit for bit.
 //!
 //! ```
 //! use fmi2::{CollectCtx, Model, Table, Values};
@@ -404,7 +406,7 @@ impl Model for Astronaut {
         parameter_file: Some("astronaut.toml"),
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.001,
+        step_size: 0.01,
         tolerance: 1e-6,
     };
     const PARAMETERS: &'static str = include_str!("../resources/astronaut.toml");
@@ -445,7 +447,13 @@ impl Model for Astronaut {
         h: f64,
         _ctx: &mut dyn Ctx,
     ) -> Result<(), StepError> {
-        self.time = t + h;
+        // The Astronaut keeps its own clock (the sum of the steps), so that a restored state
+        // continues bit for bit whatever rounding the master's time carries; it follows the
+        // master's time when that jumps (a first step from another start time).
+        if (t - self.time).abs() > 1e-9 * t.abs().max(1.0) {
+            self.time = t;
+        }
+        self.time += h;
         self.outputs(v, self.time);
         Ok(())
     }

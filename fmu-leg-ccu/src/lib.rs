@@ -5,7 +5,7 @@
 //!
 //! ```text
 //! F_cmd = 0                       if level = 0 or the safety stop is latched
-//!       = level_force[level]      otherwise (level = 1, 2, 3)
+//!       = min(level_force[level], max_band_force)   otherwise (level = 1, 2, 3)
 //! ```
 //!
 //! The safety stop latches (and logs a `logEvents` message naming the joint) when, with
@@ -68,6 +68,8 @@ impl StopReason {
 /// Value references of every variable (bases of arrays), in declaration order.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Vrs {
+    /// `max_band_force` (Real).
+    pub max_band_force: usize,
     /// `level_force[1..3]` (Real).
     pub level_force: usize,
     /// `torque_threshold[1..8]` (Real).
@@ -98,8 +100,15 @@ pub struct Vrs {
 
 /// Declares every variable and returns their value references.
 pub fn layout(t: &mut Table) -> Vrs {
+    let max_band_force = t.real(
+        "max_band_force",
+        Decl::parameter()
+            .typ("Force")
+            .range(0.0, 1e4)
+            .desc("Largest band force the CCU commands at any level (the device's rating)"),
+    ) as usize;
     let level_force = t.real_array("level_force", 3, |k| {
-        Decl::tunable()
+        Decl::parameter()
             .typ("Force")
             .range(0.0, 500.0)
             .desc(format!("Commanded band force at exercise level {k}"))
@@ -167,6 +176,7 @@ pub fn layout(t: &mut Table) -> Vrs {
         Decl::discrete_output().desc("The safety stop is latched: the band force command is 0"),
     ) as usize;
     Vrs {
+        max_band_force,
         level_force,
         torque_threshold,
         tau_device,
@@ -239,7 +249,7 @@ impl LegCcu {
         let cmd = if self.reason != StopReason::None || !(1..=3).contains(&level) {
             0.0
         } else {
-            v.real[r.level_force + level as usize - 1]
+            v.real[r.level_force + level as usize - 1].min(v.real[r.max_band_force])
         };
         v.real[r.band_force_command] = cmd;
         v.integer[r.stop_reason] = self.reason as i32;
@@ -260,12 +270,13 @@ impl Model for LegCcu {
         parameter_file: Some("leg_ccu.toml"),
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.001,
+        step_size: 0.01,
         tolerance: 1e-6,
     };
     const PARAMETERS: &'static str = include_str!("../resources/leg_ccu.toml");
     const EQUATIONS_HTML: &'static str = "<p>band_force_command = 0 if exercise_level = 0 or \
-        the safety stop is latched, otherwise level_force[exercise_level].</p>\
+        the safety stop is latched, otherwise min(level_force[exercise_level], \
+        max_band_force).</p>\
         <p>The safety stop latches when safety_enabled and, for some joint i, \
         (stop_on_break and broken[i]) or (stop_on_limit and limit_active[i]) or \
         |tau_device[i]| &gt; torque_threshold[i]; it is released when exercise_level = 0. \
@@ -355,6 +366,9 @@ mod tests {
         v.integer[r.exercise_level] = 3;
         m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
         assert_eq!(v.real[r.band_force_command], 80.0);
+        v.real[r.max_band_force] = 70.0;
+        m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+        assert_eq!(v.real[r.band_force_command], 70.0);
         assert!(ctx.messages.is_empty());
     }
 

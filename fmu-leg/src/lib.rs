@@ -1131,7 +1131,7 @@ impl Model for Leg {
         parameter_file: Some("leg.toml"),
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.001,
+        step_size: 0.01,
         tolerance: 1e-6,
     };
     const PARAMETERS: &'static str = include_str!("../resources/leg.toml");
