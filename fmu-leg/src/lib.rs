@@ -81,8 +81,13 @@ pub type JointVector = SVector<f64, N>;
 pub type State = SVector<f64, S>;
 
 /// Value references of the variables (bases of arrays; matrices are row-major).
+///
+/// Each field is the value reference of the variable of the same name (of element 1 for an
+/// array, of element `[1,1]` for a matrix; `sebs_*`, `alas_*` and `eapb_*` parameter fields
+/// name the `sebs.*`, `alas.*`, `eapb.*` parameters, `e_kin` and `e_pot` the outputs `E_kin`
+/// and `E_pot`); the Integer and Boolean fields index those stores. See [`layout`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[allow(missing_docs)]
+#[allow(missing_docs)] // one field per variable, documented in the variable table
 pub struct Vrs {
     // Real parameters.
     pub dh_alpha: usize,
