@@ -16,7 +16,7 @@ REPO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 VENV_DIR="$REPO_ROOT/.venv"
 VENV_PY="$VENV_DIR/bin/python"
 REQUIREMENTS="$REPO_ROOT/tests/requirements.txt"
-APT_PACKAGES=(libclang-dev gcc libc6-dev binutils)
+APT_PACKAGES=(libclang-dev gcc libc6-dev binutils valgrind)
 
 log() { printf '[%s] %s\n' "$(basename "$0")" "$*"; }
 
