@@ -355,7 +355,8 @@ if __name__ == "__main__":
         t_end=2.0,
         params={
             "leg": {"gravity[2]": -9.81},
-            "astronaut": {"mode": 2, "ramp_time": 0.5},
+            "astronaut": {"mode": 2, "ramp_time": 0.5, "hold_kp[1]": 200.0, "hold_kd[1]": 10.0,
+                          "hold_kp[2]": 200.0, "hold_kd[2]": 10.0},
             "ccu": {"level_force[1]": 40.0},
         },
         schedule=[(1.0, "ccu", "exercise_level", 1)],
