@@ -1,0 +1,437 @@
+//! `HandCCU.fmu`: the central control unit (CCU) of the HEMS hand exoskeleton.
+//!
+//! Force feedforward (the paper's section IV-B, refs. [15], [16]): per finger `f`
+//!
+//! ```text
+//! u_f = clamp(gain * max(s_f, 0), 0, force_max)      while running
+//! u_f = 0                                             while stopped
+//! ```
+//!
+//! where `s_f` is the fingertip sensor reading (`tip_sensor_force[f]`, N) and `u_f` the tendon
+//! force command (`tendon_force_command[f]`, N). A tendon can only pull, so a negative reading
+//! commands nothing. `saturated[f]` is true while the unclamped command exceeds `force_max`.
+//!
+//! **Safety stop.** With `stop_on_limit` true, the first step that sees any
+//! `limit_active[j]` (j = 1..22, Table IV order, from `Hand.fmu`) latches `safety_stop`: all
+//! commands go to zero and stay there until the master sets `enable` to false and back to true
+//! (a rising edge of `enable` clears the latch). `enable = false` also commands zero.
+//!
+//! The controller is sampled: at each `doStep(t, h)` it reads its inputs (as set at `t`) and
+//! holds the resulting command over the step, as a digital CCU would.
+//!
+//! ```
+//! use fmi2::{CollectCtx, Model, Table, Values};
+//! use handccu::HandCcu;
+//!
+//! let mut t = Table::new();
+//! HandCcu::declare(&mut t);
+//! let mut v = Values::from_table(&t);
+//! fmi2::params::apply(&t, &mut v, HandCcu::PARAMETERS, "handccu.toml").unwrap();
+//! let mut ccu = HandCcu::new(&v).unwrap();
+//! let mut ctx = CollectCtx::default();
+//! ccu.initialize(&mut v, &mut ctx).unwrap();
+//! let s = t.by_name("tip_sensor_force[3]").unwrap().vr as usize;
+//! let u = t.by_name("tendon_force_command[3]").unwrap().vr as usize;
+//! v.real[s] = 10.0;                       // the astronaut pushes the middle tip sensor
+//! ccu.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+//! assert_eq!(v.real[u], 30.0);            // gain 3
+//! ```
+#![deny(missing_docs)]
+#![deny(unsafe_code)]
+
+use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
+
+/// Number of fingers (thumb, index, middle, ring, little).
+pub const FINGERS: usize = 5;
+/// Number of hand joints (Table IV).
+pub const JOINTS: usize = 22;
+
+/// Finger names, in the order of the `[f]` index.
+pub const FINGER_NAMES: [&str; FINGERS] = ["thumb", "index", "middle", "ring", "little"];
+
+/// Joint names of Table IV, in the order of the `[j]` index.
+pub const JOINT_NAMES: [&str; JOINTS] = [
+    "CMC1.1", "CMC1.2", "MCP1.1", "MCP1.2", "IP1", "MCP2.1", "MCP2.2", "PIP2", "DIP2", "MCP3.1",
+    "MCP3.2", "PIP3", "DIP3", "MCP4.1", "MCP4.2", "PIP4", "DIP4", "IMC45", "MCP5.1", "MCP5.2",
+    "PIP5", "DIP5",
+];
+
+/// Value references, in declaration order.
+mod vr {
+    use super::{FINGERS, JOINTS};
+    // Real store.
+    pub const GAIN: usize = 0;
+    pub const FORCE_MAX: usize = 1;
+    pub const SENSOR: usize = 2;
+    pub const COMMAND: usize = SENSOR + FINGERS;
+    // Boolean store.
+    pub const STOP_ON_LIMIT: usize = 0;
+    pub const ENABLE: usize = 1;
+    pub const LIMIT: usize = 2;
+    pub const SAFETY_STOP: usize = LIMIT + JOINTS;
+    pub const SATURATED: usize = SAFETY_STOP + 1;
+}
+
+/// The controller's internal state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct HandCcu {
+    /// Latched safety stop.
+    stopped: bool,
+    /// `enable` as seen at the previous step (for the rising edge that clears the latch).
+    enable_prev: bool,
+    /// Commands held over the current step.
+    command: [f64; FINGERS],
+    /// Saturation flags of the held commands.
+    saturated: [bool; FINGERS],
+}
+
+/// The feedforward law for one finger: `clamp(gain * max(s, 0), 0, force_max)` and whether
+/// the clamp at `force_max` was active.
+///
+/// ```
+/// assert_eq!(handccu::feedforward(3.0, 250.0, 10.0), (30.0, false));
+/// assert_eq!(handccu::feedforward(3.0, 250.0, -5.0), (0.0, false));
+/// assert_eq!(handccu::feedforward(3.0, 250.0, 100.0), (250.0, true));
+/// ```
+pub fn feedforward(gain: f64, force_max: f64, sensor: f64) -> (f64, bool) {
+    let raw = gain * sensor.max(0.0);
+    if raw > force_max {
+        (force_max, true)
+    } else {
+        (raw.max(0.0), false)
+    }
+}
+
+impl HandCcu {
+    /// Computes the commands from the inputs now in `v`, updating the safety latch.
+    fn update(&mut self, v: &Values, ctx: &mut dyn Ctx, t: f64) {
+        let enable = v.boolean[vr::ENABLE];
+        if enable && !self.enable_prev && self.stopped {
+            self.stopped = false;
+            ctx.event(&format!("t = {t} s: safety stop cleared by enable"));
+        }
+        self.enable_prev = enable;
+        if v.boolean[vr::STOP_ON_LIMIT] && !self.stopped {
+            if let Some(j) = (0..JOINTS).find(|&j| v.boolean[vr::LIMIT + j]) {
+                self.stopped = true;
+                ctx.event(&format!(
+                    "t = {t} s: safety stop: joint {} (limit_active[{}]) reached its limit; \
+                     all tendon force commands set to 0",
+                    JOINT_NAMES[j],
+                    j + 1
+                ));
+            }
+        }
+        let (gain, fmax) = (v.real[vr::GAIN], v.real[vr::FORCE_MAX]);
+        for f in 0..FINGERS {
+            let (u, sat) = if self.stopped || !enable {
+                (0.0, false)
+            } else {
+                feedforward(gain, fmax, v.real[vr::SENSOR + f])
+            };
+            self.command[f] = u;
+            self.saturated[f] = sat;
+        }
+    }
+
+    fn outputs(&self, v: &mut Values) {
+        v.real[vr::COMMAND..vr::COMMAND + FINGERS].copy_from_slice(&self.command);
+        v.boolean[vr::SAFETY_STOP] = self.stopped;
+        v.boolean[vr::SATURATED..vr::SATURATED + FINGERS].copy_from_slice(&self.saturated);
+    }
+}
+
+impl Model for HandCcu {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "HandCCU",
+        model_identifier: "HandCCU",
+        description: "Central control unit of the HEMS hand exoskeleton: force feedforward from \
+                      the fingertip sensors to the tendon force commands, with saturation and a \
+                      latched safety stop on a joint limit",
+        version: env!("CARGO_PKG_VERSION"),
+        author: "stamas-fmu developers",
+        parameter_file: Some("handccu.toml"),
+        start_time: 0.0,
+        stop_time: 10.0,
+        step_size: 0.001,
+        tolerance: 1e-6,
+    };
+    const PARAMETERS: &'static str = include_str!("../resources/handccu.toml");
+    const EQUATIONS_HTML: &'static str = "<p>Per finger f: u<sub>f</sub> = clamp(gain &middot; \
+        max(s<sub>f</sub>, 0), 0, force_max) while running, u<sub>f</sub> = 0 while stopped or \
+        not enabled; s<sub>f</sub> = <code>tip_sensor_force[f]</code>, u<sub>f</sub> = \
+        <code>tendon_force_command[f]</code>. With <code>stop_on_limit</code>, any \
+        <code>limit_active[j]</code> latches <code>safety_stop</code> until a rising edge of \
+        <code>enable</code>. Inputs are sampled at the start of each communication step and the \
+        command is held over the step.</p>";
+
+    fn declare(t: &mut Table) {
+        t.real(
+            "gain",
+            Decl::tunable().unit("1").range(0.0, 100.0).desc(
+                "Feedforward gain: tendon force command per newton of fingertip sensor force",
+            ),
+        );
+        t.real(
+            "force_max",
+            Decl::tunable()
+                .typ("Force")
+                .range(0.0, 1000.0)
+                .desc("Saturation of each tendon force command"),
+        );
+        t.real_array("tip_sensor_force", FINGERS, |f| {
+            Decl::input(0.0).typ("Force").range(-1e4, 1e4).desc(format!(
+                "Fingertip force sensor reading, {} (from Hand.fmu tip_sensor_force[{f}])",
+                FINGER_NAMES[f - 1]
+            ))
+        });
+        t.real_array("tendon_force_command", FINGERS, |f| {
+            Decl::output().typ("Force").desc(format!(
+                "Tendon force command to the SMA actuator, {} (to Hand.fmu tendon_force_command[{f}])",
+                FINGER_NAMES[f - 1]
+            ))
+        });
+        t.boolean(
+            "stop_on_limit",
+            Decl::parameter().desc("Latch a safety stop when any joint reaches its limit"),
+        );
+        t.boolean(
+            "enable",
+            Decl::discrete_input().start(true).desc(
+                "Controller enabled; false commands zero, a rising edge clears a safety stop",
+            ),
+        );
+        t.boolean_array("limit_active", JOINTS, |j| {
+            Decl::discrete_input().start(false).desc(format!(
+                "Joint {} is at its limit (from Hand.fmu limit_active[{j}])",
+                JOINT_NAMES[j - 1]
+            ))
+        });
+        t.boolean(
+            "safety_stop",
+            Decl::discrete_output().desc("Safety stop latched: all tendon force commands are zero"),
+        );
+        t.boolean_array("saturated", FINGERS, |f| {
+            Decl::discrete_output().desc(format!(
+                "Command of the {} tendon is clamped at force_max",
+                FINGER_NAMES[f - 1]
+            ))
+        });
+    }
+
+    fn new(_v: &Values) -> Result<Self, String> {
+        Ok(HandCcu::default())
+    }
+
+    fn initialize(&mut self, v: &mut Values, ctx: &mut dyn Ctx) -> Result<(), String> {
+        *self = HandCcu {
+            enable_prev: v.boolean[vr::ENABLE],
+            ..HandCcu::default()
+        };
+        self.update(v, ctx, 0.0);
+        self.outputs(v);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        _h: f64,
+        ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError> {
+        self.update(v, ctx, t);
+        self.outputs(v);
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.bool(self.stopped);
+        w.bool(self.enable_prev);
+        w.f64s(&self.command);
+        w.bools(&self.saturated);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let mut s = HandCcu {
+            stopped: r.bool()?,
+            enable_prev: r.bool()?,
+            ..HandCcu::default()
+        };
+        r.f64s_into(&mut s.command)?;
+        r.bools_into(&mut s.saturated)?;
+        if let Some(x) = s.command.iter().find(|x| !x.is_finite() || **x < 0.0) {
+            return Err(format!("state corrupt: tendon force command {x}"));
+        }
+        *self = s;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::{Category, CollectCtx};
+
+    /// Gives every parameter declared without a start value the one from the parameter file
+    /// (what the export layer does at build time), so that the table validates.
+    fn fill_parameter_starts(t: &mut Table, v: &Values) {
+        use fmi2::{Causality, StartValue, Store};
+        for var in &mut t.vars {
+            if var.decl.causality == Causality::Parameter && var.decl.start.is_none() {
+                let i = var.vr as usize;
+                var.decl.start = Some(match var.vtype.store() {
+                    Store::Real => StartValue::Real(v.real[i]),
+                    Store::Integer => StartValue::Integer(v.integer[i]),
+                    Store::Boolean => StartValue::Boolean(v.boolean[i]),
+                    Store::String => StartValue::String(v.string[i].clone()),
+                });
+            }
+        }
+    }
+
+    struct Rig {
+        t: Table,
+        v: Values,
+        ccu: HandCcu,
+        ctx: CollectCtx,
+    }
+
+    impl Rig {
+        fn new() -> Rig {
+            let mut t = Table::new();
+            HandCcu::declare(&mut t);
+            let mut v = Values::from_table(&t);
+            fmi2::params::apply(&t, &mut v, HandCcu::PARAMETERS, "handccu.toml").unwrap();
+            fill_parameter_starts(&mut t, &v);
+            t.validate().unwrap();
+            let mut ccu = HandCcu::new(&v).unwrap();
+            let mut ctx = CollectCtx::default();
+            ccu.initialize(&mut v, &mut ctx).unwrap();
+            Rig { t, v, ccu, ctx }
+        }
+        fn vr(&self, name: &str) -> usize {
+            self.t.by_name(name).unwrap().vr as usize
+        }
+        fn set(&mut self, name: &str, x: f64) {
+            let i = self.vr(name);
+            self.v.real[i] = x;
+        }
+        fn set_b(&mut self, name: &str, x: bool) {
+            let i = self.vr(name);
+            self.v.boolean[i] = x;
+        }
+        fn get(&self, name: &str) -> f64 {
+            self.v.real[self.vr(name)]
+        }
+        fn get_b(&self, name: &str) -> bool {
+            self.v.boolean[self.vr(name)]
+        }
+        fn step(&mut self) {
+            self.ccu
+                .do_step(&mut self.v, 0.0, 1e-3, &mut self.ctx)
+                .unwrap();
+        }
+    }
+
+    #[test]
+    fn interface_names_match_the_hand() {
+        let r = Rig::new();
+        for f in 1..=FINGERS {
+            r.vr(&format!("tip_sensor_force[{f}]"));
+            r.vr(&format!("tendon_force_command[{f}]"));
+        }
+        for j in 1..=JOINTS {
+            r.vr(&format!("limit_active[{j}]"));
+        }
+        assert_eq!(r.get("gain"), 3.0);
+    }
+
+    #[test]
+    fn command_is_gain_times_sensor_per_finger_and_saturates() {
+        let mut r = Rig::new();
+        for f in 1..=FINGERS {
+            r.set(&format!("tip_sensor_force[{f}]"), 10.0 * f as f64);
+        }
+        r.step();
+        for f in 1..=FINGERS {
+            assert_eq!(
+                r.get(&format!("tendon_force_command[{f}]")),
+                30.0 * f as f64
+            );
+            assert!(!r.get_b(&format!("saturated[{f}]")));
+        }
+        r.set("tip_sensor_force[2]", 200.0);
+        r.set("tip_sensor_force[4]", -3.0);
+        r.step();
+        assert_eq!(r.get("tendon_force_command[2]"), 250.0);
+        assert!(r.get_b("saturated[2]"));
+        assert_eq!(r.get("tendon_force_command[4]"), 0.0);
+        r.set("gain", 1.5);
+        r.step();
+        assert_eq!(r.get("tendon_force_command[1]"), 15.0);
+    }
+
+    #[test]
+    fn a_limit_latches_the_safety_stop_until_enable_is_cycled() {
+        let mut r = Rig::new();
+        r.set("tip_sensor_force[3]", 20.0);
+        r.step();
+        assert_eq!(r.get("tendon_force_command[3]"), 60.0);
+        r.set_b("limit_active[12]", true); // PIP3
+        r.step();
+        assert!(r.get_b("safety_stop"));
+        assert_eq!(r.get("tendon_force_command[3]"), 0.0);
+        assert!(r
+            .ctx
+            .messages
+            .iter()
+            .any(|(c, m)| *c == Category::Events && m.contains("PIP3")));
+        // The limit going away does not clear the latch.
+        r.set_b("limit_active[12]", false);
+        r.step();
+        assert!(r.get_b("safety_stop"));
+        assert_eq!(r.get("tendon_force_command[3]"), 0.0);
+        // Enable false -> true clears it.
+        r.set_b("enable", false);
+        r.step();
+        assert_eq!(r.get("tendon_force_command[3]"), 0.0);
+        r.set_b("enable", true);
+        r.step();
+        assert!(!r.get_b("safety_stop"));
+        assert_eq!(r.get("tendon_force_command[3]"), 60.0);
+    }
+
+    #[test]
+    fn without_stop_on_limit_a_limit_does_not_stop() {
+        let mut r = Rig::new();
+        r.set_b("stop_on_limit", false);
+        r.set("tip_sensor_force[1]", 1.0);
+        r.set_b("limit_active[1]", true);
+        r.step();
+        assert!(!r.get_b("safety_stop"));
+        assert_eq!(r.get("tendon_force_command[1]"), 3.0);
+    }
+
+    #[test]
+    fn state_round_trips_and_corrupt_state_is_refused() {
+        let mut r = Rig::new();
+        r.set("tip_sensor_force[5]", 7.0);
+        r.set_b("limit_active[22]", true);
+        r.step();
+        let mut w = StateWriter::default();
+        r.ccu.save(&mut w);
+        let mut fresh = HandCcu::new(&r.v).unwrap();
+        fresh.load(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!(fresh, r.ccu);
+        let before = fresh.clone();
+        for cut in 0..w.buf.len() {
+            assert!(fresh.load(&mut StateReader::new(&w.buf[..cut])).is_err());
+            assert_eq!(fresh, before);
+        }
+        let mut bad = w.buf.clone();
+        bad[2 + 8..2 + 16].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+        assert!(fresh.load(&mut StateReader::new(&bad)).is_err());
+        assert_eq!(fresh, before);
+    }
+}
