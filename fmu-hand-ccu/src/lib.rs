@@ -435,3 +435,5 @@ mod tests {
         assert_eq!(fresh, before);
     }
 }
+
+fmi2::export_fmi2!(HandCcu);
