@@ -1,0 +1,637 @@
+//! The FMI face of the hand: variable table, parameter mapping and the [`fmi2::Model`] impl.
+
+use crate::geometry::{
+    HandGeometry, ATTACK_POINTS, FINGERS, FINGER_NAMES, JOINTS, JOINT_NAMES, SEGMENT_NAMES,
+};
+use crate::model::{Hand, HandParams, HandState, Inputs, JointVector, Torques};
+use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
+use nalgebra::{Rotation3, UnitQuaternion};
+
+/// What each attack point is, in the order of `attack_point[p,k]`.
+pub const ATTACK_POINT_NAMES: [&str; ATTACK_POINTS] = [
+    "thumb MC1 bearing",
+    "thumb PP1 bearing",
+    "thumb tip",
+    "index palm bearing",
+    "index PP2 bearing",
+    "index PM2 bearing",
+    "index tip",
+    "middle palm bearing",
+    "middle PP3 bearing",
+    "middle PM3 bearing",
+    "middle tip",
+    "ring palm bearing",
+    "ring PP4 bearing",
+    "ring PM4 bearing",
+    "ring tip",
+    "little MC5 bearing",
+    "little PP5 bearing",
+    "little PM5 bearing",
+    "little tip",
+];
+
+/// Value references of every variable group (Real store unless noted), looked up by name
+/// once from the declared table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Vr {
+    q_start: usize,
+    q_rest: usize,
+    q_min: usize,
+    q_max: usize,
+    glove_stiffness: usize,
+    glove_damping: usize,
+    pressure_coefficient: usize,
+    suit_pressure: usize,
+    wall_stiffness: usize,
+    max_substep: usize,
+    length: usize,
+    base: usize,
+    angle: usize,
+    bearing_height: usize,
+    bearing_fraction: usize,
+    metacarpal_fraction: usize,
+    tip_height: usize,
+    anchor: usize,
+    heating_time: usize,
+    cooling_time: usize,
+    force_max: usize,
+    tau_human: usize,
+    tip_force: usize,
+    command: usize,
+    q: usize,
+    qd: usize,
+    tau_human_total: usize,
+    tau_tip: usize,
+    tau_device: usize,
+    tau_glove: usize,
+    tau_pressure: usize,
+    tau_wall: usize,
+    tendon_force: usize,
+    tendon_length: usize,
+    tip_sensor: usize,
+    tip_position: usize,
+    attack_point: usize,
+    attack_force: usize,
+    origin: usize,
+    orientation: usize,
+    residual: usize,
+    /// Boolean store.
+    limits_enabled: usize,
+    /// Boolean store.
+    limit_active: usize,
+}
+
+impl Vr {
+    fn from_table(t: &Table) -> Result<Vr, String> {
+        let r = |n: &str| {
+            t.by_name(n)
+                .map(|v| v.vr as usize)
+                .ok_or_else(|| format!("variable {n} not declared"))
+        };
+        Ok(Vr {
+            q_start: r("q_start[1]")?,
+            q_rest: r("q_rest[1]")?,
+            q_min: r("q_min[1]")?,
+            q_max: r("q_max[1]")?,
+            glove_stiffness: r("glove_stiffness[1]")?,
+            glove_damping: r("glove_damping[1]")?,
+            pressure_coefficient: r("pressure_coefficient[1]")?,
+            suit_pressure: r("suit_pressure")?,
+            wall_stiffness: r("wall_stiffness")?,
+            max_substep: r("max_substep")?,
+            length: r("length.MC1")?,
+            base: r("geometry.metacarpal_base[1,1]")?,
+            angle: r("geometry.metacarpal_angle[1]")?,
+            bearing_height: r("tendon.bearing_height")?,
+            bearing_fraction: r("tendon.bearing_fraction")?,
+            metacarpal_fraction: r("tendon.metacarpal_fraction")?,
+            tip_height: r("tendon.tip_height")?,
+            anchor: r("tendon.anchor[1,1]")?,
+            heating_time: r("tendon.heating_time")?,
+            cooling_time: r("tendon.cooling_time")?,
+            force_max: r("tendon.force_max")?,
+            tau_human: r("tau_human[1]")?,
+            tip_force: r("tip_force[1]")?,
+            command: r("tendon_force_command[1]")?,
+            q: r("q[1]")?,
+            qd: r("qd[1]")?,
+            tau_human_total: r("tau_human_total[1]")?,
+            tau_tip: r("tau_tip[1]")?,
+            tau_device: r("tau_device[1]")?,
+            tau_glove: r("tau_glove[1]")?,
+            tau_pressure: r("tau_pressure[1]")?,
+            tau_wall: r("tau_wall[1]")?,
+            tendon_force: r("tendon_force[1]")?,
+            tendon_length: r("tendon_length[1]")?,
+            tip_sensor: r("tip_sensor_force[1]")?,
+            tip_position: r("tip_position[1,1]")?,
+            attack_point: r("attack_point[1,1]")?,
+            attack_force: r("attack_force[1,1]")?,
+            origin: r("origin[1,1]")?,
+            orientation: r("orientation[1,1]")?,
+            residual: r("torque_residual")?,
+            limits_enabled: r("limits_enabled")?,
+            limit_active: r("limit_active[1]")?,
+        })
+    }
+}
+
+fn arr<const N: usize>(v: &[f64], base: usize) -> [f64; N] {
+    core::array::from_fn(|i| v[base + i])
+}
+
+fn jv(v: &[f64], base: usize) -> JointVector {
+    JointVector::from_fn(|i, _| v[base + i])
+}
+
+/// `Hand.fmu`: the FMI model (parameters, inputs and outputs around [`Hand`]).
+#[derive(Clone, Debug)]
+pub struct HandFmu {
+    vr: Vr,
+    hand: Hand,
+    state: HandState,
+    torques: Torques,
+}
+
+impl HandFmu {
+    /// Reads the tunable and fixed parameters from `v`.
+    fn params(vr: &Vr, v: &Values) -> HandParams {
+        let r = &v.real;
+        let geometry = HandGeometry {
+            length: arr(r, vr.length),
+            metacarpal_base: core::array::from_fn(|f| arr(r, vr.base + 3 * f)),
+            metacarpal_angle: arr(r, vr.angle),
+            q_min: arr(r, vr.q_min),
+            q_max: arr(r, vr.q_max),
+            bearing_height: r[vr.bearing_height],
+            bearing_fraction: r[vr.bearing_fraction],
+            metacarpal_fraction: r[vr.metacarpal_fraction],
+            tip_height: r[vr.tip_height],
+            anchor: core::array::from_fn(|f| arr(r, vr.anchor + 3 * f)),
+        };
+        HandParams {
+            geometry,
+            q_rest: arr(r, vr.q_rest),
+            glove_stiffness: arr(r, vr.glove_stiffness),
+            glove_damping: arr(r, vr.glove_damping),
+            pressure_coefficient: arr(r, vr.pressure_coefficient),
+            suit_pressure: r[vr.suit_pressure],
+            limits_enabled: v.boolean[vr.limits_enabled],
+            wall_stiffness: r[vr.wall_stiffness],
+            heating_time: r[vr.heating_time],
+            cooling_time: r[vr.cooling_time],
+            force_max: r[vr.force_max],
+            max_substep: r[vr.max_substep],
+        }
+    }
+
+    fn inputs(&self, v: &Values) -> Inputs {
+        let r = &v.real;
+        Inputs {
+            tau_human: jv(r, self.vr.tau_human),
+            tip_force: arr(r, self.vr.tip_force),
+            tendon_force_command: arr(r, self.vr.command),
+        }
+    }
+
+    /// Re-reads the tunable parameters (glove, pressure, actuator) before a step.
+    fn tune(&mut self, v: &Values) -> Result<(), String> {
+        self.hand.retune(&Self::params(&self.vr, v))
+    }
+
+    /// Evaluates the torques at the current state and writes every output.
+    fn outputs(&mut self, v: &mut Values) {
+        let inp = self.inputs(v);
+        let s = self.state;
+        self.hand
+            .evaluate(&s.q, &s.tendon_force, &inp, &mut self.torques);
+        let vr = self.vr;
+        let t = &self.torques;
+        let r = &mut v.real;
+        for j in 0..JOINTS {
+            r[vr.q + j] = s.q[j];
+            r[vr.qd + j] = t.qd[j];
+            r[vr.tau_human_total + j] = t.human[j];
+            r[vr.tau_tip + j] = t.tip[j];
+            r[vr.tau_device + j] = t.device[j];
+            r[vr.tau_glove + j] = t.glove[j];
+            r[vr.tau_pressure + j] = t.pressure[j];
+            r[vr.tau_wall + j] = t.wall[j];
+            v.boolean[vr.limit_active + j] = self.hand.wall(j, s.q[j]).1;
+        }
+        r[vr.residual] = t.sum().amax();
+        for f in 0..FINGERS {
+            r[vr.tendon_force + f] = s.tendon_force[f];
+            r[vr.tendon_length + f] = self.hand.tendon_length(f);
+            r[vr.tip_sensor + f] = inp.tip_force[f].max(0.0);
+            let p = self.hand.tip_position(f);
+            r[vr.tip_position + 3 * f..vr.tip_position + 3 * f + 3].copy_from_slice(p.as_slice());
+        }
+        for i in 0..ATTACK_POINTS {
+            let (p, f) = (self.hand.attack_points()[i], self.hand.attack_forces()[i]);
+            r[vr.attack_point + 3 * i..vr.attack_point + 3 * i + 3].copy_from_slice(p.as_slice());
+            r[vr.attack_force + 3 * i..vr.attack_force + 3 * i + 3].copy_from_slice(f.as_slice());
+        }
+        for j in 0..JOINTS {
+            if let Some(pose) = self.hand.workspace().link_pose(j) {
+                let o = vr.origin + 3 * j;
+                r[o..o + 3].copy_from_slice(pose.translation.as_slice());
+                let quat = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+                    pose.rotation,
+                ));
+                let o = vr.orientation + 4 * j;
+                r[o..o + 4].copy_from_slice(&[quat.w, quat.i, quat.j, quat.k]);
+            }
+        }
+    }
+
+    /// The physics model (for tests and benchmarks).
+    pub fn hand(&self) -> &Hand {
+        &self.hand
+    }
+}
+
+fn finger(f: usize) -> &'static str {
+    FINGER_NAMES[f - 1]
+}
+
+fn joint(j: usize) -> &'static str {
+    JOINT_NAMES[j - 1]
+}
+
+const XYZ: [&str; 3] = ["x", "y", "z"];
+
+impl Model for HandFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "Hand",
+        model_identifier: "Hand",
+        description: "Astronaut right hand (22 joints, Stillfried structure, Table IV) in the \
+                      pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static \
+                      joint-torque balance integrated by RK4",
+        version: env!("CARGO_PKG_VERSION"),
+        author: "stamas-fmu developers",
+        parameter_file: Some("hand.toml"),
+        start_time: 0.0,
+        stop_time: 10.0,
+        step_size: 0.001,
+        tolerance: 1e-6,
+    };
+    const PARAMETERS: &'static str = include_str!("../resources/hand.toml");
+    const EQUATIONS_HTML: &'static str = include_str!("equations.html");
+
+    fn declare(t: &mut Table) {
+        let pi = std::f64::consts::PI;
+        // ---- joint parameters
+        t.real_array("q_start", JOINTS, |j| {
+            Decl::parameter()
+                .typ("Angle")
+                .range(-pi, pi)
+                .desc(format!("Initial angle of {}", joint(j)))
+        });
+        t.real_array("q_rest", JOINTS, |j| {
+            Decl::tunable()
+                .typ("Angle")
+                .range(-pi, pi)
+                .desc(format!("Relaxed angle of the glove at {}", joint(j)))
+        });
+        t.real_array("q_min", JOINTS, |j| {
+            Decl::parameter()
+                .typ("Angle")
+                .range(-pi, pi)
+                .desc(format!("Lower limit of {} (Table IV)", joint(j)))
+        });
+        t.real_array("q_max", JOINTS, |j| {
+            Decl::parameter()
+                .typ("Angle")
+                .range(-pi, pi)
+                .desc(format!("Upper limit of {} (Table IV)", joint(j)))
+        });
+        t.real_array("glove_stiffness", JOINTS, |j| {
+            Decl::tunable()
+                .typ("RotationalStiffness")
+                .range(0.0, 1000.0)
+                .desc(format!("EVA glove stiffness K at {} (Table V)", joint(j)))
+        });
+        t.real_array("glove_damping", JOINTS, |j| {
+            Decl::tunable()
+                .typ("RotationalDamping")
+                .range(1e-3, 1000.0)
+                .desc(format!("EVA glove damping D at {} (Table V)", joint(j)))
+        });
+        t.real_array("pressure_coefficient", JOINTS, |j| {
+            Decl::tunable()
+                .unit("N.m/Pa")
+                .range(0.0, 1e-3)
+                .desc(format!(
+                    "Opening torque per pascal of suit pressure at {} (dV/dq of the glove; placeholder)",
+                    joint(j)
+                ))
+        });
+        t.real(
+            "suit_pressure",
+            Decl::tunable()
+                .typ("Pressure")
+                .range(0.0, 1e5)
+                .desc("Suit pressure (29.6 kPa for the EVA suit)"),
+        );
+        t.boolean(
+            "limits_enabled",
+            Decl::parameter().desc("Joint-limit walls (Table IV ranges) active"),
+        );
+        t.real(
+            "wall_stiffness",
+            Decl::parameter()
+                .typ("RotationalStiffness")
+                .range(1.0, 1e4)
+                .desc("Stiffness of the one-sided joint-limit walls (placeholder)"),
+        );
+        t.real(
+            "max_substep",
+            Decl::parameter()
+                .typ("Time")
+                .range(1e-6, 0.01)
+                .desc("Largest internal RK4 step"),
+        );
+        // ---- geometry
+        for (i, s) in SEGMENT_NAMES.iter().enumerate() {
+            let src = if i < 3 || !s.starts_with("MC") {
+                "Table IV"
+            } else {
+                "see README"
+            };
+            t.real(
+                format!("length.{s}"),
+                Decl::parameter()
+                    .typ("Length")
+                    .range(0.001, 0.2)
+                    .desc(format!("Length of segment {s} ({src})")),
+            );
+        }
+        t.real_matrix("geometry.metacarpal_base", FINGERS, 3, |f, k| {
+            Decl::parameter()
+                .typ("Position")
+                .range(-0.2, 0.2)
+                .desc(format!(
+                    "{} of the {} metacarpal's base in the palm frame (thumb: CMC1)",
+                    XYZ[k - 1],
+                    finger(f)
+                ))
+        });
+        t.real_array("geometry.metacarpal_angle", FINGERS, |f| {
+            Decl::parameter().typ("Angle").range(-pi, pi).desc(format!(
+                "Direction of the {} metacarpal in the palm plane, from +x toward +y",
+                finger(f)
+            ))
+        });
+        // ---- tendons
+        t.real(
+            "tendon.bearing_height",
+            Decl::parameter()
+                .typ("Length")
+                .range(0.0, 0.05)
+                .desc("Distance of the roller bearings from the bone axis, flexion side"),
+        );
+        t.real(
+            "tendon.bearing_fraction",
+            Decl::parameter()
+                .unit("1")
+                .range(0.0, 1.0)
+                .desc("Position of the phalanx bearings along their phalanx"),
+        );
+        t.real(
+            "tendon.metacarpal_fraction",
+            Decl::parameter()
+                .unit("1")
+                .range(0.0, 1.0)
+                .desc("Position of the metacarpal bearings along their metacarpal"),
+        );
+        t.real(
+            "tendon.tip_height",
+            Decl::parameter()
+                .typ("Length")
+                .range(0.0, 0.05)
+                .desc("Distance of the tendon's end from the distal phalanx's axis"),
+        );
+        t.real_matrix("tendon.anchor", FINGERS, 3, |f, k| {
+            Decl::parameter()
+                .typ("Position")
+                .range(-0.2, 0.2)
+                .desc(format!(
+                    "{} of the {} tendon's anchor on the palm, palm frame",
+                    XYZ[k - 1],
+                    finger(f)
+                ))
+        });
+        t.real(
+            "tendon.heating_time",
+            Decl::tunable()
+                .typ("Time")
+                .range(1e-3, 100.0)
+                .desc("SMA actuator time constant while the force rises (heating)"),
+        );
+        t.real(
+            "tendon.cooling_time",
+            Decl::tunable()
+                .typ("Time")
+                .range(1e-3, 100.0)
+                .desc("SMA actuator time constant while the force falls (cooling)"),
+        );
+        t.real(
+            "tendon.force_max",
+            Decl::tunable()
+                .typ("Force")
+                .range(0.0, 2000.0)
+                .desc("Largest tendon force the actuator delivers"),
+        );
+        // ---- inputs
+        t.real_array("tau_human", JOINTS, |j| {
+            Decl::input(0.0)
+                .typ("Torque")
+                .range(-50.0, 50.0)
+                .desc(format!("Torque the astronaut applies at {}", joint(j)))
+        });
+        t.real_array("tip_force", FINGERS, |f| {
+            Decl::input(0.0)
+                .typ("Force")
+                .range(0.0, 500.0)
+                .desc(format!(
+                    "Force the astronaut presses on the {} fingertip sensor",
+                    finger(f)
+                ))
+        });
+        t.real_array("tendon_force_command", FINGERS, |f| {
+            Decl::input(0.0).typ("Force").range(0.0, 1e4).desc(format!(
+                "Tendon force command of the {} SMA actuator (clamped to tendon.force_max)",
+                finger(f)
+            ))
+        });
+        // ---- outputs
+        t.real_array("q", JOINTS, |j| {
+            Decl::output()
+                .typ("Angle")
+                .desc(format!("Angle of {}", joint(j)))
+        });
+        t.real_array("qd", JOINTS, |j| {
+            Decl::output()
+                .typ("AngularVelocity")
+                .desc(format!("Angular velocity of {}", joint(j)))
+        });
+        let torque = |what: &'static str| {
+            move |j: usize| {
+                Decl::output()
+                    .typ("Torque")
+                    .desc(format!("{what} at {}", joint(j)))
+            }
+        };
+        t.real_array(
+            "tau_human_total",
+            JOINTS,
+            torque("astronaut torque: tau_human plus the tip-sensor push"),
+        );
+        t.real_array(
+            "tau_tip",
+            JOINTS,
+            torque("part of tau_human_total from the tip-sensor push"),
+        );
+        t.real_array("tau_device", JOINTS, torque("HEMS tendon torque"));
+        t.real_array(
+            "tau_glove",
+            JOINTS,
+            torque("EVA glove torque -K (q - q_rest) - D qd"),
+        );
+        t.real_array("tau_pressure", JOINTS, torque("suit pressure torque"));
+        t.real_array("tau_wall", JOINTS, torque("joint-limit wall torque"));
+        t.real(
+            "torque_residual",
+            Decl::output()
+                .typ("Torque")
+                .desc("max over joints of |tau_human_total + tau_device + tau_glove + tau_pressure + tau_wall|"),
+        );
+        t.real_array("tendon_force", FINGERS, |f| {
+            Decl::output().typ("Force").desc(format!(
+                "Actual {} tendon force (after the SMA actuator)",
+                finger(f)
+            ))
+        });
+        t.real_array("tendon_length", FINGERS, |f| {
+            Decl::output().typ("Length").desc(format!(
+                "Length of the {} tendon from its anchor to the tip",
+                finger(f)
+            ))
+        });
+        t.real_array("tip_sensor_force", FINGERS, |f| {
+            Decl::output().typ("Force").desc(format!(
+                "Reading of the {} fingertip force sensor (tip_force sampled at the step)",
+                finger(f)
+            ))
+        });
+        t.real_matrix("tip_position", FINGERS, 3, |f, k| {
+            Decl::output().typ("Position").desc(format!(
+                "{} of the {} fingertip, palm frame",
+                XYZ[k - 1],
+                finger(f)
+            ))
+        });
+        t.real_matrix("attack_point", ATTACK_POINTS, 3, |p, k| {
+            Decl::output().typ("Position").desc(format!(
+                "{} of tendon attack point {p} ({}), palm frame",
+                XYZ[k - 1],
+                ATTACK_POINT_NAMES[p - 1]
+            ))
+        });
+        t.real_matrix("attack_force", ATTACK_POINTS, 3, |p, k| {
+            Decl::output().typ("Force").desc(format!(
+                "{} of the tendon force at attack point {p} ({}), palm frame",
+                XYZ[k - 1],
+                ATTACK_POINT_NAMES[p - 1]
+            ))
+        });
+        t.real_matrix("origin", JOINTS, 3, |j, k| {
+            Decl::output().typ("Position").desc(format!(
+                "{} of the origin of link frame {} (joint axis = its z), palm frame",
+                XYZ[k - 1],
+                joint(j)
+            ))
+        });
+        t.real_matrix("orientation", JOINTS, 4, |j, k| {
+            Decl::output().unit("1").desc(format!(
+                "Unit quaternion ({}) of link frame {} in the palm frame",
+                ["w", "x", "y", "z"][k - 1],
+                joint(j)
+            ))
+        });
+        t.boolean_array("limit_active", JOINTS, |j| {
+            Decl::discrete_output().desc(format!("{} is beyond a limit (the wall acts)", joint(j)))
+        });
+    }
+
+    fn new(v: &Values) -> Result<Self, String> {
+        let mut t = Table::new();
+        Self::declare(&mut t);
+        let vr = Vr::from_table(&t)?;
+        let hand = Hand::new(Self::params(&vr, v))?;
+        let state = HandState {
+            q: jv(&v.real, vr.q_start),
+            tendon_force: [0.0; FINGERS],
+        };
+        let torques = Torques::zero();
+        Ok(HandFmu {
+            vr,
+            hand,
+            state,
+            torques,
+        })
+    }
+
+    fn initialize(&mut self, v: &mut Values, _ctx: &mut dyn Ctx) -> Result<(), String> {
+        *self = Self::new(v)?;
+        self.outputs(v);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError> {
+        self.tune(v).map_err(StepError::Error)?;
+        let inp = self.inputs(v);
+        let before: [bool; JOINTS] = core::array::from_fn(|j| v.boolean[self.vr.limit_active + j]);
+        self.hand
+            .step(&mut self.state, &inp, h)
+            .map_err(|e| StepError::Discard(format!("t = {t} s: {e}")))?;
+        self.outputs(v);
+        for (j, was) in before.iter().enumerate() {
+            let now = v.boolean[self.vr.limit_active + j];
+            if now && !was {
+                ctx.event(&format!(
+                    "t = {} s: {} reached its limit (q = {:.4} rad)",
+                    t + h,
+                    JOINT_NAMES[j],
+                    self.state.q[j]
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.f64s(self.state.q.as_slice());
+        w.f64s(&self.state.tendon_force);
+    }
+
+    fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let mut q = [0.0; JOINTS];
+        let mut f = [0.0; FINGERS];
+        r.f64s_into(&mut q)?;
+        r.f64s_into(&mut f)?;
+        if let Some(x) = q.iter().chain(f.iter()).find(|x| !x.is_finite()) {
+            return Err(format!("state corrupt: non-finite value {x}"));
+        }
+        self.state.q = JointVector::from_column_slice(&q);
+        self.state.tendon_force = f;
+        Ok(())
+    }
+}
