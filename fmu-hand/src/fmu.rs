@@ -222,7 +222,7 @@ impl HandFmu {
         r[vr.residual] = t.sum().amax();
         for f in 0..FINGERS {
             r[vr.tendon_force + f] = s.tendon_force[f];
-            r[vr.tendon_length + f] = self.hand.tendon_length(f);
+            r[vr.tendon_length + f] = self.hand.last_tendon_lengths()[f];
             r[vr.tip_sensor + f] = inp.tip_force[f].max(0.0);
             let p = self.hand.tip_position(f);
             r[vr.tip_position + 3 * f..vr.tip_position + 3 * f + 3].copy_from_slice(p.as_slice());

@@ -188,6 +188,8 @@ pub struct Hand {
     /// Scratch: attack points (palm frame) and their forces of the last evaluation.
     points: [Vector3<f64>; ATTACK_POINTS],
     forces: [Vector3<f64>; ATTACK_POINTS],
+    /// Scratch: tendon lengths of the last evaluation.
+    lengths: [f64; FINGERS],
 }
 
 /// Unit vector from `a` to `b`, zero if they coincide.
@@ -233,6 +235,7 @@ impl Hand {
             lags,
             points: [Vector3::zeros(); ATTACK_POINTS],
             forces: [Vector3::zeros(); ATTACK_POINTS],
+            lengths: [0.0; FINGERS],
         })
     }
 
@@ -282,6 +285,12 @@ impl Hand {
     /// Forces (palm frame, N) the tendons apply at [`Hand::attack_points`].
     pub fn attack_forces(&self) -> &[Vector3<f64>; ATTACK_POINTS] {
         &self.forces
+    }
+
+    /// Tendon lengths (m) at the pose of the last [`Hand::device_torques`] or
+    /// [`Hand::evaluate`] call.
+    pub fn last_tendon_lengths(&self) -> &[f64; FINGERS] {
+        &self.lengths
     }
 
     /// Runs forward kinematics at `q`.
@@ -340,6 +349,7 @@ impl Hand {
         for f in 0..FINGERS {
             let n = self.route(f, &mut r);
             let t = tendon[f];
+            self.lengths[f] = (1..n).map(|k| (r[k] - r[k - 1]).norm()).sum();
             for k in 1..n {
                 let back = unit(&r[k], &r[k - 1]);
                 let fwd = if k + 1 < n {

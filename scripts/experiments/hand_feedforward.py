@@ -1,0 +1,216 @@
+"""Hand experiment 2 (paper Fig. 13): force feedforward from the fingertip sensor.
+
+Hand.fmu coupled to HandCCU.fmu (gain 3): the astronaut keeps the initial torques
+[0, 1.5, 1.0, 0.8] N.m on MCP3.1, MCP3.2, PIP3, DIP3 and pushes the middle fingertip sensor
+with a force rising from 0 to PEAK N, then stops pushing. The controller commands three times
+the sensor force to the middle tendon's SMA actuator; when the push stops the actuator cools
+and the suit pressure and the glove reopen the hand.
+
+Run twice, with the same result expected:
+
+- a plain fmpy master (``fmpy.fmi2.FMU2Slave``, Jacobi coupling: outputs at t feed the
+  other FMU's step from t);
+- libcosimpy from the SSP ``scripts/ssp/hand_feedforward/SystemStructure.ssd`` (the same
+  connections, libcosim's fixed-step algorithm), the push applied by an override manipulator.
+
+Writes out/hand_feedforward/: feedforward.png (Fig. 13), feedforward.csv, masters.csv and
+summary.md. Run from the repo root with dist/ built (``scripts/demo`` does both).
+"""
+
+from __future__ import annotations
+
+import csv
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import hand_closing as hc  # noqa: E402
+
+OUT = Path("out/hand_feedforward")
+H = 0.01
+RISE_START, RISE_END = 1.0, 7.0
+PEAK = 35.0
+STOP = 16.0
+GAIN = 3.0
+
+RECORD = (
+    ["tip_force[3]", "tip_sensor_force[3]", "tendon_force[3]", "torque_residual"]
+    + [f"q[{j}]" for j in hc.MIDDLE]
+    + [f"{s}[{j}]" for s in hc.SOURCES + ["tau_tip"] for j in hc.MIDDLE]
+)
+RECORD_BOOL = [f"limit_active[{j}]" for j in hc.MIDDLE]
+SENSORS = [f"tip_sensor_force[{f}]" for f in range(1, 6)]
+COMMANDS = [f"tendon_force_command[{f}]" for f in range(1, 6)]
+LIMITS = [f"limit_active[{j}]" for j in range(1, 23)]
+
+
+def push(t: float, peak: float = PEAK, end: float = RISE_END) -> float:
+    """The astronaut's push on the middle tip sensor (N): a ramp, then released."""
+    if t < RISE_START or t >= end:
+        return 0.0
+    return peak * (t - RISE_START) / (end - RISE_START)
+
+
+def run_fmpy(stop: float = STOP, h: float = H, peak: float = PEAK, end: float = RISE_END):
+    """Hand + HandCCU with a plain fmpy Jacobi loop; returns time series (after each step)."""
+    hand = hc.Slave(hc.FMU, "hand", hc.start_values())
+    ccu = hc.Slave(hc.CCU, "ccu", {"gain": GAIN})
+    n = int(round(stop / h))
+    times, rows, rows_b, cmd = [], [], [], []
+    for i in range(n):
+        t = i * h
+        sensors = hand.reals(SENSORS)
+        limits = hand.bools(LIMITS)
+        commands = ccu.reals(COMMANDS)
+        ccu.fmu.setReal([ccu.vr[x] for x in SENSORS], sensors)
+        ccu.fmu.setBoolean([ccu.vr[x] for x in LIMITS], limits)
+        hand.fmu.setReal([hand.vr[x] for x in COMMANDS], commands)
+        hand.set("tip_force[3]", push(t, peak, end))
+        hand.step(t, h)
+        ccu.step(t, h)
+        times.append(t + h)
+        rows.append(hand.reals(RECORD))
+        rows_b.append(hand.bools(RECORD_BOOL))
+        cmd.append(ccu.reals(["tendon_force_command[3]"])[0])
+    hand.close()
+    ccu.close()
+    out = {"time": np.array(times), "tendon_force_command[3]": np.array(cmd)}
+    arr = np.array(rows)
+    for k, name in enumerate(RECORD):
+        out[name] = arr[:, k]
+    arr_b = np.array(rows_b, dtype=bool)
+    for k, name in enumerate(RECORD_BOOL):
+        out[name] = arr_b[:, k]
+    return out
+
+
+def run_cosim(stop: float = STOP, h: float = H, peak: float = PEAK, end: float = RISE_END):
+    """The same coupling from the SSP with libcosimpy."""
+    ssp = hc.ssp_dir("hand_feedforward")
+    return hc.cosim_run(ssp, h, stop, lambda t: {"tip_force[3]": push(t, peak, end)}, RECORD, RECORD_BOOL)
+
+
+def plots(r) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = r["time"]
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(9, 9))
+    ax = axes[0]
+    for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True):
+        ax.plot(t, r[f"tau_human_total[{j}]"], label=n)
+    ax.set_ylabel("astronaut torque [N.m]")
+    ax.set_title("Hand.fmu + HandCCU.fmu, force feedforward gain 3 (cf. paper Fig. 13)")
+    ax.legend(ncol=4, fontsize=8)
+    ax = axes[1]
+    ax.plot(t, r["tip_sensor_force[3]"], label="tip sensor force [N]")
+    ax.plot(t, r["tendon_force_command[3]"], "--", label="tendon force command [N]")
+    ax.plot(t, r["tendon_force[3]"], label="tendon force (SMA) [N]")
+    ax.set_ylabel("force [N]")
+    ax.legend(fontsize=8)
+    ax = axes[2]
+    for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True):
+        ax.plot(t, np.degrees(r[f"q[{j}]"]), label=n)
+    ax.set_ylabel("joint angle [deg]")
+    ax.set_xlabel("time [s]")
+    ax.legend(ncol=4, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(OUT / "feedforward.png", dpi=110)
+    plt.close(fig)
+
+
+def main() -> int:
+    for p in (hc.FMU, hc.CCU):
+        if not p.is_file():
+            print(f"{p} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
+            return 1
+    OUT.mkdir(parents=True, exist_ok=True)
+    r = run_fmpy()
+    c = run_cosim()
+    names = ["time", "tendon_force_command[3]"] + RECORD + RECORD_BOOL
+    hc.write_csv(OUT / "feedforward.csv", r, names)
+    keys = [f"q[{j}]" for j in hc.MIDDLE] + ["tendon_force[3]", "tip_sensor_force[3]"]
+    diff = {k: float(np.max(np.abs(r[k] - c[k]))) for k in keys}
+    with (OUT / "masters.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["variable", "max_abs_difference_fmpy_vs_libcosim"])
+        w.writerows(diff.items())
+    plots(r)
+
+    t = r["time"]
+    i_rel = int(np.argmax(t >= RISE_END)) - 1
+    q = {n: np.degrees(r[f"q[{j}]"]) for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True)}
+    i0 = int(np.argmax(t >= RISE_START)) - 1
+    tf = r["tendon_force[3]"]
+    t_half = None
+    peak_force = float(tf[i_rel])
+    below = np.nonzero((t > RISE_END) & (tf <= 0.5 * peak_force))[0]
+    if below.size:
+        t_half = float(t[below[0]] - RISE_END)
+    limits = [n for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True) if r[f"limit_active[{j}]"].any()]
+    lines = [
+        "# Hand experiment 2: force feedforward (paper Fig. 13)",
+        "",
+        f"Hand.fmu + HandCCU.fmu (gain {GAIN:g}), communication step {H * 1e3:g} ms; the astronaut "
+        f"keeps [0, 1.5, 1.0, 0.8] N.m on MCP3.1..DIP3 and pushes the middle tip sensor from 0 to "
+        f"{PEAK:g} N between t = {RISE_START:g} and {RISE_END:g} s, then releases it. Plot "
+        "`feedforward.png`, data `feedforward.csv`.",
+        "",
+        "| | before the push | at release | end of run |",
+        "|---|---|---|---|",
+    ]
+    for n in hc.NAMES:
+        lines.append(f"| {n} (deg) | {q[n][i0]:.1f} | {q[n][i_rel]:.1f} | {q[n][-1]:.1f} |")
+    for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True):
+        lines.append(
+            f"| astronaut torque {n} (N.m) | {r[f'tau_human_total[{j}]'][i0]:.2f} | "
+            f"{r[f'tau_human_total[{j}]'][i_rel]:.2f} | {r[f'tau_human_total[{j}]'][-1]:.2f} |"
+        )
+    lines.append(f"| tendon force (N) | {tf[i0]:.1f} | {tf[i_rel]:.1f} | {tf[-1]:.1f} |")
+    lines += [
+        "",
+        "## Beside the paper's statements",
+        "",
+        "- *The torques at MCP and PIP are not amplified; the DIP torque results from the push on "
+        "the tip sensor.* Model: the push enters as the astronaut's torque J^T F of the pad force "
+        "(`tau_tip`); at release it adds "
+        + ", ".join(f"{n} {r[f'tau_tip[{j}]'][i_rel]:.2f}" for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True))
+        + " N.m: in the curled finger the pad force's line passes close to the MCP, so the push "
+        "shows at the distal joints, as in the paper, while the initial MCP torque stays as set. "
+        "The amplification (gain 3) acts through the tendon.",
+        "- *As the astronaut closes the hand, the glove's resistance grows and the astronaut must "
+        "apply higher torques to keep closing.* Model: the astronaut's torque at release is "
+        + ", ".join(f"{n} {r[f'tau_human_total[{j}]'][i_rel]:.2f}" for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True))
+        + " N.m, against the glove torques "
+        + ", ".join(f"{n} {r[f'tau_glove[{j}]'][i_rel]:.2f}" for j, n in zip(hc.MIDDLE, hc.NAMES, strict=True))
+        + " N.m.",
+        "- *When the push stops, the actuators cool down and the air pressure opens the hand.* "
+        f"Model: the tendon force falls from {peak_force:.1f} N with the 2 s cooling constant "
+        + (f"(half of it after {t_half:.2f} s)" if t_half is not None else "")
+        + f"; the finger reopens to MCP3.2 {q['MCP3.2'][-1]:.1f}, PIP3 {q['PIP3'][-1]:.1f}, DIP3 "
+        f"{q['DIP3'][-1]:.1f} deg, the pose the initial torques hold against the glove and the "
+        "suit pressure. The reopening is slower than the closing because cooling is slower than "
+        "heating (0.3 s).",
+        f"- Joint limits reached: {', '.join(limits) or 'none'}; "
+        + ("the CCU's safety stop would have cut the command." if limits else "the CCU's safety stop did not trigger."),
+        "",
+        "## Two masters",
+        "",
+        "fmpy (Jacobi loop) against libcosimpy 0.0.6 from the SSP, same 10 ms step: max |difference| "
+        + ", ".join(f"{k} {v:.2e}" for k, v in diff.items())
+        + " (`masters.csv`).",
+        "",
+        f"Balance check: max torque_residual over the run {float(np.max(r['torque_residual'])):.1e} N.m.",
+    ]
+    (OUT / "summary.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
