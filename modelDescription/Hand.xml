@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{fcc23c17-dccf-563c-c43f-1be870f3037a}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{7f3a1172-f56e-a426-5952-7e93ff43a943}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -81,7 +81,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every FMI function call"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-3"/>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-2"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="q_start[1]" valueReference="0" description="Initial angle of CMC1.1" causality="parameter" variability="fixed">
@@ -2988,90 +2988,94 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 727 -->
+    <ScalarVariable name="substeps" valueReference="0" description="Number of RK4 substeps the last doStep took" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 728 -->
     <ScalarVariable name="limit_active[1]" valueReference="1" description="CMC1.1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 728 -->
+    <!-- index 729 -->
     <ScalarVariable name="limit_active[2]" valueReference="2" description="CMC1.2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 729 -->
+    <!-- index 730 -->
     <ScalarVariable name="limit_active[3]" valueReference="3" description="MCP1.1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 730 -->
+    <!-- index 731 -->
     <ScalarVariable name="limit_active[4]" valueReference="4" description="MCP1.2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 731 -->
+    <!-- index 732 -->
     <ScalarVariable name="limit_active[5]" valueReference="5" description="IP1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 732 -->
+    <!-- index 733 -->
     <ScalarVariable name="limit_active[6]" valueReference="6" description="MCP2.1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 733 -->
+    <!-- index 734 -->
     <ScalarVariable name="limit_active[7]" valueReference="7" description="MCP2.2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 734 -->
+    <!-- index 735 -->
     <ScalarVariable name="limit_active[8]" valueReference="8" description="PIP2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 735 -->
+    <!-- index 736 -->
     <ScalarVariable name="limit_active[9]" valueReference="9" description="DIP2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 736 -->
+    <!-- index 737 -->
     <ScalarVariable name="limit_active[10]" valueReference="10" description="MCP3.1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 737 -->
+    <!-- index 738 -->
     <ScalarVariable name="limit_active[11]" valueReference="11" description="MCP3.2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 738 -->
+    <!-- index 739 -->
     <ScalarVariable name="limit_active[12]" valueReference="12" description="PIP3 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 739 -->
+    <!-- index 740 -->
     <ScalarVariable name="limit_active[13]" valueReference="13" description="DIP3 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 740 -->
+    <!-- index 741 -->
     <ScalarVariable name="limit_active[14]" valueReference="14" description="MCP4.1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 741 -->
+    <!-- index 742 -->
     <ScalarVariable name="limit_active[15]" valueReference="15" description="MCP4.2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 742 -->
+    <!-- index 743 -->
     <ScalarVariable name="limit_active[16]" valueReference="16" description="PIP4 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 743 -->
+    <!-- index 744 -->
     <ScalarVariable name="limit_active[17]" valueReference="17" description="DIP4 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 744 -->
+    <!-- index 745 -->
     <ScalarVariable name="limit_active[18]" valueReference="18" description="IMC45 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 745 -->
+    <!-- index 746 -->
     <ScalarVariable name="limit_active[19]" valueReference="19" description="MCP5.1 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 746 -->
+    <!-- index 747 -->
     <ScalarVariable name="limit_active[20]" valueReference="20" description="MCP5.2 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 747 -->
+    <!-- index 748 -->
     <ScalarVariable name="limit_active[21]" valueReference="21" description="PIP5 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 748 -->
+    <!-- index 749 -->
     <ScalarVariable name="limit_active[22]" valueReference="22" description="DIP5 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
@@ -3575,6 +3579,7 @@
       <Unknown index="746" dependencies=""/>
       <Unknown index="747" dependencies=""/>
       <Unknown index="748" dependencies=""/>
+      <Unknown index="749" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="252"/>
@@ -4074,6 +4079,7 @@
       <Unknown index="746"/>
       <Unknown index="747"/>
       <Unknown index="748"/>
+      <Unknown index="749"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{92a32fd8-a679-3eff-3266-3ee72ccd0ffd}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{70b9577b-5807-9060-55e0-f01f444e7c42}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandCCU" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -22,7 +22,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Every FMI function call"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-3"/>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1E-6" stepSize="1E-2"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="gain" valueReference="0" description="Feedforward gain: tendon force command per newton of fingertip sensor force" causality="parameter" variability="tunable">
@@ -173,22 +173,26 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 38 -->
+    <ScalarVariable name="stopped_by" valueReference="0" description="Joint (1..22, Table IV order) whose limit latched the safety stop; 0 for none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 39 -->
     <ScalarVariable name="saturated[1]" valueReference="25" description="Command of the thumb tendon is clamped at force_max" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="saturated[2]" valueReference="26" description="Command of the index tendon is clamped at force_max" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="saturated[3]" valueReference="27" description="Command of the middle tendon is clamped at force_max" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="saturated[4]" valueReference="28" description="Command of the ring tendon is clamped at force_max" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="saturated[5]" valueReference="29" description="Command of the little tendon is clamped at force_max" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
@@ -206,6 +210,7 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8"/>
@@ -219,6 +224,7 @@
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
+      <Unknown index="43"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

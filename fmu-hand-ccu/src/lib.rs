@@ -70,6 +70,8 @@ mod vr {
     pub const LIMIT: usize = 2;
     pub const SAFETY_STOP: usize = LIMIT + JOINTS;
     pub const SATURATED: usize = SAFETY_STOP + 1;
+    // Integer store.
+    pub const STOPPED_BY: usize = 0;
 }
 
 /// The controller's internal state.
@@ -77,6 +79,8 @@ mod vr {
 pub struct HandCcu {
     /// Latched safety stop.
     stopped: bool,
+    /// Joint (1-based, Table IV order) whose limit latched the stop; 0 for none.
+    stopped_by: i32,
     /// `enable` as seen at the previous step (for the rising edge that clears the latch).
     enable_prev: bool,
     /// Commands held over the current step.
@@ -108,12 +112,14 @@ impl HandCcu {
         let enable = v.boolean[vr::ENABLE];
         if enable && !self.enable_prev && self.stopped {
             self.stopped = false;
+            self.stopped_by = 0;
             ctx.event(&format!("t = {t} s: safety stop cleared by enable"));
         }
         self.enable_prev = enable;
         if v.boolean[vr::STOP_ON_LIMIT] && !self.stopped {
             if let Some(j) = (0..JOINTS).find(|&j| v.boolean[vr::LIMIT + j]) {
                 self.stopped = true;
+                self.stopped_by = j as i32 + 1;
                 ctx.event(&format!(
                     "t = {t} s: safety stop: joint {} (limit_active[{}]) reached its limit; \
                      all tendon force commands set to 0",
@@ -137,6 +143,7 @@ impl HandCcu {
     fn outputs(&self, v: &mut Values) {
         v.real[vr::COMMAND..vr::COMMAND + FINGERS].copy_from_slice(&self.command);
         v.boolean[vr::SAFETY_STOP] = self.stopped;
+        v.integer[vr::STOPPED_BY] = self.stopped_by;
         v.boolean[vr::SATURATED..vr::SATURATED + FINGERS].copy_from_slice(&self.saturated);
     }
 }
@@ -153,7 +160,7 @@ impl Model for HandCcu {
         parameter_file: Some("handccu.toml"),
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.001,
+        step_size: 0.01,
         tolerance: 1e-6,
     };
     const PARAMETERS: &'static str = include_str!("../resources/handccu.toml");
@@ -211,6 +218,12 @@ impl Model for HandCcu {
             "safety_stop",
             Decl::discrete_output().desc("Safety stop latched: all tendon force commands are zero"),
         );
+        t.integer(
+            "stopped_by",
+            Decl::discrete_output().desc(
+                "Joint (1..22, Table IV order) whose limit latched the safety stop; 0 for none",
+            ),
+        );
         t.boolean_array("saturated", FINGERS, |f| {
             Decl::discrete_output().desc(format!(
                 "Command of the {} tendon is clamped at force_max",
@@ -247,14 +260,21 @@ impl Model for HandCcu {
 
     fn save(&self, w: &mut StateWriter) {
         w.bool(self.stopped);
+        w.u64(self.stopped_by as u32 as u64);
         w.bool(self.enable_prev);
         w.f64s(&self.command);
         w.bools(&self.saturated);
     }
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let stopped = r.bool()?;
+        let stopped_by = r.u64()?;
+        if stopped_by > JOINTS as u64 {
+            return Err(format!("state corrupt: stopped_by {stopped_by} > {JOINTS}"));
+        }
         let mut s = HandCcu {
-            stopped: r.bool()?,
+            stopped,
+            stopped_by: stopped_by as i32,
             enable_prev: r.bool()?,
             ..HandCcu::default()
         };
@@ -381,6 +401,7 @@ mod tests {
         r.set_b("limit_active[12]", true); // PIP3
         r.step();
         assert!(r.get_b("safety_stop"));
+        assert_eq!(r.v.integer[r.vr("stopped_by")], 12);
         assert_eq!(r.get("tendon_force_command[3]"), 0.0);
         assert!(r
             .ctx
@@ -399,6 +420,7 @@ mod tests {
         r.set_b("enable", true);
         r.step();
         assert!(!r.get_b("safety_stop"));
+        assert_eq!(r.v.integer[r.vr("stopped_by")], 0);
         assert_eq!(r.get("tendon_force_command[3]"), 60.0);
     }
 
@@ -430,7 +452,7 @@ mod tests {
             assert_eq!(fresh, before);
         }
         let mut bad = w.buf.clone();
-        bad[2 + 8..2 + 16].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+        bad[2 + 16..2 + 24].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
         assert!(fresh.load(&mut StateReader::new(&bad)).is_err());
         assert_eq!(fresh, before);
     }

@@ -75,6 +75,8 @@ struct Vr {
     origin: usize,
     orientation: usize,
     residual: usize,
+    /// Integer store.
+    substeps: usize,
     /// Boolean store.
     limits_enabled: usize,
     /// Boolean store.
@@ -130,6 +132,7 @@ impl Vr {
             origin: r("origin[1,1]")?,
             orientation: r("orientation[1,1]")?,
             residual: r("torque_residual")?,
+            substeps: r("substeps")?,
             limits_enabled: r("limits_enabled")?,
             limit_active: r("limit_active[1]")?,
         })
@@ -273,7 +276,7 @@ impl Model for HandFmu {
         parameter_file: Some("hand.toml"),
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.001,
+        step_size: 0.01,
         tolerance: 1e-6,
     };
     const PARAMETERS: &'static str = include_str!("../resources/hand.toml");
@@ -560,6 +563,10 @@ impl Model for HandFmu {
                 joint(j)
             ))
         });
+        t.integer(
+            "substeps",
+            Decl::discrete_output().desc("Number of RK4 substeps the last doStep took"),
+        );
         t.boolean_array("limit_active", JOINTS, |j| {
             Decl::discrete_output().desc(format!("{} is beyond a limit (the wall acts)", joint(j)))
         });
@@ -586,6 +593,7 @@ impl Model for HandFmu {
     fn initialize(&mut self, v: &mut Values, _ctx: &mut dyn Ctx) -> Result<(), String> {
         *self = Self::new(v)?;
         self.outputs(v);
+        v.integer[self.vr.substeps] = 0;
         Ok(())
     }
 
@@ -603,6 +611,7 @@ impl Model for HandFmu {
             .step(&mut self.state, &inp, h)
             .map_err(|e| StepError::Discard(format!("t = {t} s: {e}")))?;
         self.outputs(v);
+        v.integer[self.vr.substeps] = i32::try_from(self.hand.substeps(h)).unwrap_or(i32::MAX);
         for (j, was) in before.iter().enumerate() {
             let now = v.boolean[self.vr.limit_active + j];
             if now && !was {

@@ -190,6 +190,8 @@ pub struct Hand {
     forces: [Vector3<f64>; ATTACK_POINTS],
     /// Scratch: tendon lengths of the last evaluation.
     lengths: [f64; FINGERS],
+    /// Fingertip of each finger: link and point in its frame.
+    tips: [(usize, Vector3<f64>); FINGERS],
 }
 
 /// Unit vector from `a` to `b`, zero if they coincide.
@@ -226,7 +228,9 @@ impl Hand {
             .map_err(|e| format!("joint wall of {}: wall_stiffness: {e}", JOINT_NAMES[j]))?;
         }
         let lags = Self::lags(&params)?;
+        let tips = core::array::from_fn(|f| params.geometry.tip(f));
         Ok(Hand {
+            tips,
             params,
             chain,
             routes,
@@ -323,7 +327,7 @@ impl Hand {
 
     /// Fingertip of finger `f` in the palm frame at the current pose.
     pub fn tip_position(&self, f: usize) -> Vector3<f64> {
-        let (j, p) = self.params.geometry.tip(f);
+        let (j, p) = self.tips[f];
         self.world(Some(j), &p)
     }
 
@@ -378,7 +382,7 @@ impl Hand {
         for (f, &push) in tip_force.iter().enumerate() {
             let push = push.max(0.0);
             if push > 0.0 {
-                let (j, p) = self.params.geometry.tip(f);
+                let (j, p) = self.tips[f];
                 if let Some(pose) = self.ws.link_pose(j) {
                     let normal = pose.rotation * Vector3::y();
                     self.add_force(j, &p, &(push * normal), tau);
@@ -439,6 +443,21 @@ impl Hand {
             dx[JOINTS + f] = self.lags[f].derivative_at(inp.tendon_force_command[f], tendon[f]);
         }
         dx
+    }
+
+    /// Number of RK4 substeps a step of `h` seconds takes: `ceil(h / max_substep)`, at least 1
+    /// (saturating at `usize::MAX` for absurd `h`).
+    pub fn substeps(&self, h: f64) -> usize {
+        // The tolerance keeps e.g. h = 0.01, max_substep = 0.001 at 10 substeps (the quotient
+        // rounds to 10.000000000000002).
+        let n = (h / self.params.max_substep * (1.0 - 1e-12))
+            .ceil()
+            .max(1.0);
+        if n.is_finite() && n < usize::MAX as f64 {
+            n as usize
+        } else {
+            usize::MAX
+        }
     }
 
     /// Advances `state` by `h` seconds with the inputs held, in `ceil(h / max_substep)` RK4

@@ -1,0 +1,69 @@
+//! No heap allocation per step: a counting global allocator around `Hand::step` and the FMI
+//! model's `do_step` (one test binary, one test, so nothing else allocates meanwhile).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: forwarded unchanged to the system allocator.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: forwarded unchanged to the system allocator.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn stepping_does_not_allocate() {
+    use fmi2::{CollectCtx, Model, Table, Values};
+    use hand::model::{Hand, HandParams, HandState, Inputs, JointVector};
+
+    let p = HandParams::defaults();
+    let mut h = Hand::new(p.clone()).unwrap();
+    let mut s = HandState {
+        q: JointVector::from_column_slice(&p.q_rest),
+        tendon_force: [0.0; 5],
+    };
+    let inp = Inputs {
+        tendon_force_command: [60.0, 70.0, 80.0, 70.0, 60.0],
+        tip_force: [0.0, 0.0, 5.0, 0.0, 0.0],
+        ..Default::default()
+    };
+    let before = ALLOCS.load(Ordering::Relaxed);
+    for _ in 0..50 {
+        h.step(&mut s, &inp, 0.002).unwrap();
+    }
+    assert_eq!(
+        ALLOCS.load(Ordering::Relaxed) - before,
+        0,
+        "Hand::step allocated"
+    );
+
+    let mut t = Table::new();
+    hand::HandFmu::declare(&mut t);
+    let mut v = Values::from_table(&t);
+    fmi2::params::apply(&t, &mut v, hand::HandFmu::PARAMETERS, "hand.toml").unwrap();
+    let mut m = hand::HandFmu::new(&v).unwrap();
+    let mut ctx = CollectCtx::default();
+    m.initialize(&mut v, &mut ctx).unwrap();
+    let cmd = t.by_name("tendon_force_command[3]").unwrap().vr as usize;
+    v.real[cmd] = 50.0;
+    let before = ALLOCS.load(Ordering::Relaxed);
+    for _ in 0..50 {
+        m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
+    }
+    assert_eq!(
+        ALLOCS.load(Ordering::Relaxed) - before,
+        0,
+        "HandFmu::do_step allocated"
+    );
+}
