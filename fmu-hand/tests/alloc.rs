@@ -1,15 +1,23 @@
 //! No heap allocation per step: a counting global allocator around `Hand::step` and the FMI
-//! model's `do_step` (one test binary, one test, so nothing else allocates meanwhile).
+//! model's `do_step`. Only allocations of the test's own thread count (the test harness's
+//! threads allocate at any time).
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    static COUNT_HERE: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        if COUNT_HERE.try_with(|c| c.get()).unwrap_or(false) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
         // SAFETY: forwarded unchanged to the system allocator.
         unsafe { System.alloc(layout) }
     }
@@ -26,6 +34,7 @@ static GLOBAL: Counting = Counting;
 fn stepping_does_not_allocate() {
     use fmi2::{CollectCtx, Model, Table, Values};
     use hand::model::{Hand, HandParams, HandState, Inputs, JointVector};
+    COUNT_HERE.with(|c| c.set(true));
 
     let p = HandParams::defaults();
     let mut h = Hand::new(p.clone()).unwrap();
