@@ -189,3 +189,34 @@ def test_oracle_rejects_bad_input():
     out = subprocess.run([str(oracle_binary())], input=json.dumps(bad), capture_output=True, text=True)
     assert out.returncode == 2
     assert "mass must be > 0" in out.stderr
+
+
+def test_pinocchio_tree_hand(configs):
+    """The 22-joint five-finger test tree (five branches off the palm): limb's description of
+    its placements and inertias, rebuilt in Pinocchio, gives the same poses, M and RNEA."""
+    pin = pytest.importorskip("pinocchio")
+    rng = np.random.default_rng(7)
+    cfgs = [(rng.uniform(-1.5, 1.5, 22), rng.uniform(-2, 2, 22), rng.uniform(-5, 5, 22)) for _ in range(20)]
+    req = {"chain": "hand_tree", "gravity": GRAVITY.tolist(),
+           "configs": [{"q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist()} for q, qd, qdd in cfgs]}
+    out = subprocess.run([str(oracle_binary())], input=json.dumps(req), capture_output=True, text=True, check=True)
+    res = json.loads(out.stdout)
+    assert res["n"] == 22
+    roots = [j for j in res["joints"] if j["parent"] == -1]
+    assert len(roots) == 5  # thumb, index, middle, ring and the little finger's IMC45
+    model = pin.Model()
+    for j in res["joints"]:
+        h = np.array(j["placement"])
+        jid = model.addJoint(j["parent"] + 1, pin.JointModelRZ(), pin.SE3(h[:3, :3], h[:3, 3]), j["name"])
+        model.appendBodyToJoint(jid, pin.Inertia(j["mass"], np.array(j["com"]), np.array(j["inertia"])),
+                                pin.SE3.Identity())
+    model.gravity.linear = GRAVITY
+    data = model.createData()
+    for (q, qd, qdd), r in zip(cfgs, res["results"]):
+        pin.forwardKinematics(model, data, q)
+        for i in range(22):
+            assert np.abs(data.oMi[i + 1].homogeneous - np.array(r["joint_poses"][i])).max() < TOL
+        m = pin.crba(model, data, q)
+        m = np.triu(m) + np.triu(m, 1).T
+        assert np.abs(m - np.array(r["mass_matrix"])).max() < TOL
+        assert np.abs(pin.rnea(model, data, q, qd, qdd) - np.array(r["rnea"])).max() < TOL

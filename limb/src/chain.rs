@@ -538,6 +538,27 @@ impl<const N: usize> Chain<N> {
         false
     }
 
+    /// Fixed transform from the parent's *joint* frame (or the base) to joint frame `i` at
+    /// `q_i = 0`, the constant angle offset included: `J_i(q) = J_p(i) * placement * RotZ(q_i)`.
+    /// This is what a Pinocchio `addJoint(parent, JointModelRZ(), placement)` takes.
+    pub fn joint_placement(&self, i: usize) -> Option<crate::Pose> {
+        self.bodies.get(i).map(|b| crate::Pose {
+            rotation: crate::kinematics::rot_mul_z(&b.rot_tree, b.offset),
+            translation: b.pos_tree,
+        })
+    }
+
+    /// Mass properties of link `i` expressed in its *joint* frame (centre of mass and inertia
+    /// about it); equal to the spec's except for standard-DH joints.
+    pub fn joint_frame_inertia(&self, i: usize) -> Option<LinkInertia> {
+        self.bodies.get(i).map(|b| {
+            let c = b.com;
+            let ic =
+                b.inertia_o - b.mass * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
+            LinkInertia::new(b.mass, c, 0.5 * (ic + ic.transpose()))
+        })
+    }
+
     /// Fixed pose of link frame `i` relative to its own joint frame (identity for modified DH
     /// and explicit transforms).
     pub fn link_in_joint(&self, i: usize) -> Option<Isometry3<f64>> {

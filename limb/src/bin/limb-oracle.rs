@@ -14,9 +14,16 @@
 //! "inertia": [[3], [3], [3]]}` (inertia about the centre of mass, link frame). Chains of 1 to
 //! 12 joints and of 22 joints are supported.
 //!
-//! Response: `{"n": N, "results": [ {"poses": [4x4 row-major per link], "mass_matrix": NxN,
-//! "rnea": [N], "kinetic_energy": T, "potential_energy": V} ]}`; on bad input a message on
-//! stderr naming the field and exit status 2.
+//! `"chain"` may also be `"hand_tree"`: the 22-joint five-finger test tree of limb's tests and
+//! benches (`limb/tests/common/mod.rs`).
+//!
+//! Response: `{"n": N, "joints": [description], "results": [ {"poses": [4x4 row-major per
+//! link], "joint_poses": [4x4 per joint frame], "mass_matrix": NxN, "rnea": [N],
+//! "kinetic_energy": T, "potential_energy": V} ]}`. The description of joint `i` gives
+//! `parent` (-1 for the base), `placement` (4x4: parent joint frame to joint frame at q = 0,
+//! offsets included), `mass`, `com` and `inertia` (about the centre of mass) in the joint frame:
+//! enough to rebuild the chain in another library. On bad input: a message on stderr naming
+//! the field, exit status 2.
 use limb::{
     crba, forward_kinematics, kinetic_energy, leg, potential_energy, rnea, Chain, DhRow, JointSpec,
     LinkInertia, Placement, Workspace,
@@ -24,6 +31,33 @@ use limb::{
 use nalgebra::{Matrix3, SVector, Vector3};
 use serde_json::{json, Value};
 use std::io::Read;
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+fn mat4(h: &nalgebra::Matrix4<f64>) -> Value {
+    json!((0..4)
+        .map(|r| (0..4).map(|c| h[(r, c)]).collect::<Vec<_>>())
+        .collect::<Vec<_>>())
+}
+
+fn describe<const N: usize>(chain: &Chain<N>) -> Value {
+    let joints: Vec<Value> = (0..N)
+        .map(|i| {
+            let p = chain.joint_placement(i).expect("i < N");
+            let li = chain.joint_frame_inertia(i).expect("i < N");
+            json!({
+                "name": chain.name(i),
+                "parent": chain.parent(i).flatten().map_or(-1, |p| p as i64),
+                "placement": mat4(&p.to_homogeneous()),
+                "mass": li.mass,
+                "com": [li.com.x, li.com.y, li.com.z],
+                "inertia": (0..3).map(|r| (0..3).map(|c| li.inertia[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    json!(joints)
+}
 use std::process::ExitCode;
 
 fn num(v: &Value, field: &str) -> Result<f64, String> {
@@ -144,12 +178,10 @@ fn run<const N: usize>(chain: &Chain<N>, req: &Value) -> Result<Value, String> {
         let (q, qd, qdd) = (read("q")?, read("qd")?, read("qdd")?);
         forward_kinematics(chain, &mut ws, &q);
         let poses: Vec<Value> = (0..N)
-            .map(|i| {
-                let h = ws.link_pose(i).expect("i < N").to_homogeneous();
-                json!((0..4)
-                    .map(|r| (0..4).map(|c| h[(r, c)]).collect::<Vec<_>>())
-                    .collect::<Vec<_>>())
-            })
+            .map(|i| mat4(&ws.link_pose(i).expect("i < N").to_homogeneous()))
+            .collect();
+        let joint_poses: Vec<Value> = (0..N)
+            .map(|i| mat4(&ws.joint_pose(i).expect("i < N").to_homogeneous()))
             .collect();
         let m = crba(chain, &mut ws, &q);
         let tau = rnea(chain, &mut ws, &q, &qd, &qdd, &g);
@@ -157,13 +189,14 @@ fn run<const N: usize>(chain: &Chain<N>, req: &Value) -> Result<Value, String> {
         let v = potential_energy(chain, &mut ws, &q, &g);
         results.push(json!({
             "poses": poses,
+            "joint_poses": joint_poses,
             "mass_matrix": (0..N).map(|r| (0..N).map(|c| m[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "rnea": tau.iter().copied().collect::<Vec<_>>(),
             "kinetic_energy": t,
             "potential_energy": v,
         }));
     }
-    Ok(json!({ "n": N, "results": results }))
+    Ok(json!({ "n": N, "joints": describe(chain), "results": results }))
 }
 
 fn dispatch(specs: &[JointSpec], req: &Value) -> Result<Value, String> {
@@ -188,7 +221,10 @@ fn main_inner() -> Result<Value, String> {
     match (req.get("chain"), req.get("joints")) {
         (Some(c), None) => match c.as_str() {
             Some("table_i_leg") => run(&leg::table_i_leg().map_err(|e| e.to_string())?, &req),
-            _ => Err(format!("chain must be \"table_i_leg\", got {c}")),
+            Some("hand_tree") => run(&common::hand_tree(), &req),
+            _ => Err(format!(
+                "chain must be \"table_i_leg\" or \"hand_tree\", got {c}"
+            )),
         },
         (None, Some(j)) => {
             let a = j.as_array().ok_or("joints must be an array")?;
