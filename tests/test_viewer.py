@@ -1,0 +1,530 @@
+"""The browser viewer (issue 8), in headless Debian Chromium driven by playwright-core.
+
+Synthetic result files with the FMUs' naming convention (a leg walk that reaches a limit, a leg
+run that breaks the knee, a hand closing, a bare chain with most groups missing) go through
+scripts/experiments/zz_viewer_pages.py; each page must load from file:// with no console error
+and draw a non-blank scene, clicking a link must show labels equal to the file's values at that
+time, the breaking run must stop at the break with the red banner naming the joint, and the
+live page must follow frames sent from here over a loopback WebSocket. Real experiment results
+in out/ (leg_*, hand_*), when present, get the load check too. Screenshots: out/screenshots/.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+VIEWER = ROOT / "viewer"
+SHOTS = ROOT / "out" / "screenshots"
+CHROMIUM = "/usr/bin/chromium"
+
+sys.path.insert(0, str(VIEWER))
+
+LEG_NAMES = [
+    "hip_adduction", "hip_rotation", "hip_flexion", "knee_flexion",
+    "ankle_adduction", "ankle_flexion", "ankle_rotation", "toe_flexion",
+]  # fmt: skip
+
+
+# ------------------------------------------------------------------ synthetic results
+
+
+def qmul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    )
+
+
+def qaxis(axis, angle):
+    s = math.sin(angle / 2)
+    return (math.cos(angle / 2), axis[0] * s, axis[1] * s, axis[2] * s)
+
+
+def rotz(v, a):
+    c, s = math.cos(a), math.sin(a)
+    return (c * v[0] - s * v[1], s * v[0] + c * v[1], v[2])
+
+
+def rotx(v, a):
+    c, s = math.cos(a), math.sin(a)
+    return (v[0], c * v[1] - s * v[2], s * v[1] + c * v[2])
+
+
+def add(a, b):
+    return tuple(x + y for x, y in zip(a, b))
+
+
+def write_csv(path: Path, header, rows):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def synth_leg(path: Path, break_joint: int | None = None, break_time: float = 0.62):
+    """A planar-ish swing of the 8-joint leg in the hip frame (leg along -y, flexion about z).
+
+    Joint 4 (knee) is against its limit for 0.30 s <= t < 0.46 s; with ``break_joint`` that
+    joint is broken from ``break_time`` on. Band force from the foot toward a waist anchor.
+    """
+    n = 8
+    header = ["time"]
+    header += [f"q[{i}]" for i in range(1, n + 1)] + [f"qd[{i}]" for i in range(1, n + 1)]
+    for src in ("human", "device", "passive", "wall"):
+        header += [f"tau_{src}[{i}]" for i in range(1, n + 1)]
+    header += [f"origin[{i},{k}]" for i in range(1, n + 1) for k in (1, 2, 3)]
+    header += [f"orientation[{i},{k}]" for i in range(1, n + 1) for k in (1, 2, 3, 4)]
+    header += [f"sebs_waist[{k}]" for k in (1, 2, 3)] + [f"sebs_foot[{k}]" for k in (1, 2, 3)]
+    header += [f"sebs_force_vector[{k}]" for k in (1, 2, 3)]
+    header += [f"limit_active[{i}]" for i in range(1, n + 1)] + [f"broken[{i}]" for i in range(1, n + 1)]
+    rows = []
+    to_x = qaxis((0, 1, 0), math.pi / 2)  # local z -> x (hip/ankle adduction axes)
+    to_my = qaxis((1, 0, 0), math.pi / 2)  # local z -> -y (rotations along the leg)
+    for step in range(501):
+        t = step * 0.002
+        q = [0.0] * n
+        q[2] = 0.5 * math.sin(2 * math.pi * t)  # hip flexion
+        q[3] = -0.6 - 0.5 * math.sin(2 * math.pi * t)  # knee
+        q[5] = 0.2 * math.sin(2 * math.pi * t)  # ankle flexion
+        q[7] = 0.1
+        qd = [0.0] * n
+        qd[2] = math.pi * math.cos(2 * math.pi * t)
+        a3, a4, a6 = q[2], q[2] + q[3], q[2] + q[3] + q[5]
+        hip = (0.0, 0.0, 0.0)
+        knee = rotz((0, -0.393, 0), a3)
+        ankle = add(knee, rotz((0, -0.363, 0), a4))
+        toe = add(ankle, rotz((0.15, -0.04, 0), a6))
+        org = [hip, hip, hip, knee, ankle, ankle, ankle, toe]
+        qz = [qaxis((0, 0, 1), a) for a in (0, 0, a3, a4, a4, a6, a6, a6 + q[7])]
+        quats = [qmul(qz[0], to_x), qmul(qz[1], to_my), qz[2], qz[3], qmul(qz[4], to_x), qz[5], qmul(qz[6], to_my), qz[7]]
+        broken = [False] * n
+        if break_joint is not None and t >= break_time - 1e-12:
+            broken[break_joint - 1] = True
+        limit = [False] * n
+        limit[3] = 0.30 - 1e-12 <= t < 0.46 - 1e-12
+        tau = {
+            "human": [3.0 * math.sin(2 * math.pi * t + i) for i in range(n)],
+            "device": [(i + 1) * 1.5 * math.cos(2 * math.pi * t) for i in range(n)],
+            "passive": [-15.0 * qi for qi in q],
+            "wall": [(40.0 if limit[i] else 0.0) for i in range(n)],
+        }
+        waist = (0.12, 0.35, 0.05)
+        foot = add(ankle, rotz((0.05, -0.03, 0), a6))
+        d = [w - f for w, f in zip(waist, foot)]
+        dn = math.sqrt(sum(x * x for x in d))
+        F = 60.0 + 25.0 * math.sin(2 * math.pi * t)
+        fv = [F * x / dn for x in d]
+        row = [round(t, 6)] + q + qd
+        for src in ("human", "device", "passive", "wall"):
+            row += tau[src]
+        row += [c for o in org for c in o] + [c for qq in quats for c in qq]
+        row += list(waist) + list(foot) + fv + limit + broken
+        rows.append(row)
+    write_csv(path, header, rows)
+    return header, rows
+
+
+def synth_hand(path: Path):
+    """A closing hand: 22 joints in the FMU's order, five chains on the palm, tendon forces."""
+    chains = [(1, 5), (6, 9), (10, 13), (14, 17), (18, 22)]
+    base = [(-0.035, 0.02, -0.01), (-0.025, 0.09, 0.0), (-0.005, 0.095, 0.0), (0.015, 0.09, 0.0), (0.03, 0.03, 0.0)]
+    seglen = [
+        [0.0, 0.045, 0.0, 0.035, 0.03],  # thumb: CMC1.1|CMC1.2 -> MCP1.x, MCP1.1|MCP1.2 -> IP1, IP1 -> tip
+        [0.0, 0.047, 0.029, 0.022],
+        [0.0, 0.052, 0.033, 0.026],
+        [0.0, 0.048, 0.031, 0.024],
+        [0.05, 0.0, 0.038, 0.022, 0.02],  # little: IMC45 -> MCP5.1|MCP5.2, -> PIP5, -> DIP5, -> tip
+    ]
+    header = ["time"] + [f"q[{j}]" for j in range(1, 23)]
+    for src in ("human", "device", "glove", "pressure", "wall"):
+        header += [f"tau_{src}[{j}]" for j in range(1, 23)]
+    header += [f"origin[{j},{k}]" for j in range(1, 23) for k in (1, 2, 3)]
+    header += [f"orientation[{j},{k}]" for j in range(1, 23) for k in (1, 2, 3, 4)]
+    header += [f"tip_position[{f},{k}]" for f in range(1, 6) for k in (1, 2, 3)]
+    header += [f"attack_point[{p},{k}]" for p in range(1, 20) for k in (1, 2, 3)]
+    header += [f"attack_force[{p},{k}]" for p in range(1, 20) for k in (1, 2, 3)]
+    header += [f"limit_active[{j}]" for j in range(1, 23)]
+    rows = []
+    to_x = qaxis((0, 1, 0), math.pi / 2)
+    for step in range(301):
+        t = step * 0.01
+        close = 0.5 * (1 - math.cos(math.pi * t / 3.0))
+        org, quats, tips, pts, frc = [], [], [], [], []
+        qv = [0.0] * 22
+        for f, ((a, b), b0, lens) in enumerate(zip(chains, base, seglen)):
+            p = b0
+            ang = 0.0
+            dirv = (-0.6, 0.8, 0.0) if f == 0 else (0.0, 1.0, 0.0)
+            pts_f = []
+            for m, j in enumerate(range(a, b + 1)):
+                flex = 1.2 * close if (m > 0 and not (f == 4 and m == 1)) else 0.0
+                qv[j - 1] = flex
+                ang += flex
+                org.append(p)
+                quats.append(qmul(qaxis((1, 0, 0), -ang), to_x))
+                v = rotx((dirv[0] * lens[m], dirv[1] * lens[m], 0.0), -ang)
+                if lens[m] > 0:
+                    pts_f.append(add(p, tuple(0.5 * x for x in v)))
+                p = add(p, v)
+            tips.append(p)
+            pts_f = (pts_f + [p])[-(3 if f == 0 else 4):]
+            F = 30.0 * close
+            for k, pt in enumerate(pts_f):
+                prev = pts_f[k - 1] if k > 0 else b0
+                d = [x - y for x, y in zip(prev, pt)]
+                dn = math.sqrt(sum(x * x for x in d)) or 1.0
+                pts.append(pt)
+                frc.append(tuple(F * x / dn for x in d))
+        row = [round(t, 6)] + qv
+        row += [0.5 * math.sin(t + j) for j in range(22)]
+        row += [2.0 * close * (j % 4 + 1) / 4 for j in range(22)]
+        row += [-0.3 * x for x in qv]
+        row += [-0.1] * 22
+        row += [0.0] * 22
+        row += [c for o in org for c in o] + [c for qq in quats for c in qq] + [c for tp in tips for c in tp]
+        row += [c for pt in pts for c in pt] + [c for fv in frc for c in fv]
+        row += [t > 2.5 and j == 11 for j in range(22)]
+        rows.append(row)
+    write_csv(path, header, rows)
+    return header, rows
+
+
+def synth_bare(path: Path):
+    """A 3-joint chain with origins and angles only: every optional group is missing."""
+    header = ["time", "q[1]", "q[2]", "q[3]"] + [f"origin[{i},{k}]" for i in (1, 2, 3) for k in (1, 2, 3)]
+    rows = []
+    for step in range(101):
+        t = step * 0.01
+        a = 0.4 * math.sin(t)
+        o1 = (0, 0, 0)
+        o2 = (math.sin(a), math.cos(a), 0)
+        o3 = add(o2, (math.sin(2 * a), math.cos(2 * a), 0))
+        rows.append([t, a, a, 0.0, *o1, *o2, *o3])
+    write_csv(path, header, rows)
+    return header, rows
+
+
+# ------------------------------------------------------------------ browser plumbing
+
+
+def ensure_setup():
+    """node_modules and Chromium: run viewer/setup.sh when either is missing."""
+    if shutil.which("node") is None:
+        pytest.fail("node is not installed: run viewer/setup.sh (installs Debian nodejs and npm when missing)")
+    if not (VIEWER / "node_modules" / "playwright-core").is_dir() or not Path(CHROMIUM).exists():
+        r = subprocess.run(["bash", str(VIEWER / "setup.sh")], capture_output=True, text=True, timeout=900)
+        if r.returncode != 0:
+            pytest.fail(f"viewer/setup.sh failed (exit {r.returncode}):\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"{CHROMIUM} missing after viewer/setup.sh (Debian package chromium)")
+
+
+@pytest.fixture(scope="module")
+def pages(tmp_path_factory):
+    """Synthetic results in a temporary out/ and their viewer pages, written by the demo step."""
+    ensure_setup()
+    import stamas_viewer
+
+    stamas_viewer.build_bundle()
+    out = tmp_path_factory.mktemp("out")
+    data = {
+        "synth_leg_walk": synth_leg(out / "synth_leg_walk" / "leg_walk.csv"),
+        "synth_leg_break": synth_leg(out / "synth_leg_break" / "leg_break.csv", break_joint=4),
+        "synth_hand_close": synth_hand(out / "synth_hand_close" / "hand_close.csv"),
+        "synth_bare_chain": synth_bare(out / "synth_bare_chain" / "chain.csv"),
+    }
+    (out / "not_a_run").mkdir()
+    (out / "not_a_run" / "table.csv").write_text("case,peak\n1,2.0\n")
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "experiments" / "zz_viewer_pages.py"), "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    return out, data
+
+
+def drive(jobs: list[dict], timeout: float = 90.0, on_line=None) -> dict:
+    """Run browser jobs (one Chromium, a page per job); return {job name: result}.
+
+    ``on_line(text)`` is called for every line a ``say`` step prints, while the page waits.
+    """
+    spec = {"screenshot_dir": str(SHOTS), "jobs": jobs}
+    p = subprocess.Popen(
+        ["node", str(VIEWER / "tests" / "drive.mjs"), json.dumps(spec)],
+        cwd=VIEWER,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    timer = threading.Timer(timeout, p.kill)
+    timer.start()
+    try:
+        result = None
+        for line in p.stdout:
+            if line.startswith("{"):
+                result = json.loads(line)
+            elif on_line is not None:
+                on_line(line.strip())
+        err = p.stderr.read()
+        p.wait()
+    finally:
+        timer.cancel()
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert result is not None, f"driver printed no result (exit {p.returncode}); stderr:\n{err[-3000:]}"
+    assert "fatal" not in result, result["fatal"]
+    return result["results"]
+
+
+def ok(res: dict) -> dict:
+    assert "fatal" not in res, f"{res['fatal']}\nconsole: {res.get('console_errors')}"
+    assert res["console_errors"] == [], res["console_errors"]
+    return res
+
+
+def col(header, rows, name, row):
+    return float(rows[row][header.index(name)])
+
+
+def row_at(rows, t):
+    """Index of the last row with time <= t (what the page shows at t)."""
+    k = 0
+    for i, r in enumerate(rows):
+        if r[0] <= t + 1e-12:
+            k = i
+    return k
+
+
+SYNTH = ["synth_leg_walk", "synth_leg_break", "synth_hand_close", "synth_bare_chain"]
+
+
+def real_result_pages():
+    """Pages of the real leg_*/hand_* experiments, when scripts/demo has written them."""
+    out = ROOT / "out"
+    if not out.is_dir():
+        return []
+    return sorted(p for p in out.glob("*/viewer.html") if p.parent.name.startswith(("leg_", "hand_")))
+
+
+@pytest.fixture(scope="module")
+def browser(pages):
+    """Every file:// check in one browser run (Chromium starts once)."""
+    out, _ = pages
+    url = lambda name: (out / name / "viewer.html").as_uri()  # noqa: E731
+    jobs = [{"name": n, "url": url(n), "steps": [{"do": "snap", "name": f"{n}.png"}]} for n in SYNTH]
+    jobs += [
+        {
+            "name": "click",
+            "url": url("synth_leg_walk"),
+            "steps": [
+                {"do": "time", "t": 0.35},
+                {"do": "snap", "name": "before"},
+                {"do": "click_link", "joint": 4},
+                {"do": "snap", "name": "synth_leg_walk_labels.png"},
+                {"do": "click_link", "joint": 4},
+                {"do": "snap", "name": "after"},
+                {"do": "time", "t": 0.8},
+                {"do": "click_link", "joint": 6},
+                {"do": "snap", "name": "foot"},
+            ],
+        },
+        {
+            "name": "break",
+            "url": url("synth_leg_break"),
+            "steps": [
+                {"do": "snap", "name": "start"},
+                {"do": "play", "speed": 1},
+                {"do": "wait_stopped"},
+                {"do": "snap", "name": "synth_leg_break_stopped.png"},
+            ],
+        },
+        {
+            "name": "hand_click",
+            "url": url("synth_hand_close"),
+            "steps": [{"do": "time", "t": 2.0}, {"do": "click_link", "joint": 12}, {"do": "snap", "name": "synth_hand_labels.png"}],
+        },
+    ]
+    for page in real_result_pages():
+        jobs.append({"name": f"real:{page.parent.name}", "url": page.as_uri(), "steps": [{"do": "snap", "name": f"{page.parent.name}.png"}]})
+    return drive(jobs)
+
+
+# ------------------------------------------------------------------ tests
+
+
+def test_pages_written_only_for_runs(pages):
+    out, data = pages
+    for name in data:
+        html = (out / name / "viewer.html").read_text()
+        assert "<script src=" not in html and "<link rel=\"stylesheet\"" not in html
+    assert not (out / "not_a_run" / "viewer.html").exists()
+    summary = (out / "zz_viewer_pages" / "summary.md").read_text()
+    assert "not_a_run" in summary and "synth_leg_walk/viewer.html" in summary
+
+
+@pytest.mark.parametrize("name", SYNTH)
+def test_page_loads_and_draws(pages, browser, name):
+    _, data = pages
+    res = ok(browser[name])
+    px = res["pixels"]
+    assert px["colours"] > 20 and px["non_background"] > 0.01, px
+    snap = res["snaps"][0]
+    st = snap["state"]
+    assert st["rows"] == len(data[name][1])
+    assert any(s["visible"] for s in st["segments"])
+    if name == "synth_bare_chain":
+        notes = " ".join(snap["notes"])
+        assert "no link orientations" in notes and "band (SEBS)" in notes and "tendon" in notes
+    if name == "synth_hand_close":
+        assert len(st["joints"]) == 22 and st["joints"][9] == "MCP3.1"
+        assert sum(f.startswith("tendon") for f in st["forces"]) == 19
+        # one segment per distinct link: 22 joints less the 5 concurrent MCP pairs and CMC1 pair
+        assert len(st["segments"]) == 16
+
+
+def test_click_link_shows_values_of_the_file(pages, browser):
+    header, rows = pages[1]["synth_leg_walk"]
+    before, on, after, foot = ok(browser["click"])["snaps"]
+    assert before["labels"] == [] and after["labels"] == []
+    i = row_at(rows, 0.35)
+    assert on["state"]["row"] == i
+    labels = {lab["var"]: lab for lab in on["labels"]}
+    # the shank link carries the knee: its torque label (device torque, the default) is the file's
+    lab = labels["tau_device[4]"]
+    want = col(header, rows, "tau_device[4]", i)
+    assert float(lab["value"]) == pytest.approx(want, rel=1e-8, abs=1e-12)
+    shown = float(lab["text"].split("τ device")[1].split("N·m")[0])
+    assert shown == pytest.approx(want, rel=1e-3)
+    assert lab["text"].startswith("knee_flexion")
+    # the knee is at its limit at t = 0.35 s: its segment is amber (level 1)
+    seg = next(s for s in on["state"]["segments"] if 3 in s["owners"])
+    assert seg["level"] == 1
+    assert "at limit: knee_flexion" in on["status"]
+    # the foot link: band force label = |sebs_force_vector| at that row
+    i = row_at(rows, 0.8)
+    mag = math.sqrt(sum(col(header, rows, f"sebs_force_vector[{k}]", i) ** 2 for k in (1, 2, 3)))
+    lab = next(lab for lab in foot["labels"] if lab["name"] == "band (SEBS) on the foot")
+    assert float(lab["value"]) == pytest.approx(mag, rel=1e-6)
+    assert float(lab["text"].split(":")[1].split("N")[0]) == pytest.approx(mag, rel=1e-3)
+    ankle = {lab["var"] for lab in foot["labels"] if lab["unit"] == "N·m"}
+    assert ankle == {"tau_device[5]", "tau_device[6]", "tau_device[7]"}
+
+
+def test_hand_click_labels(pages, browser):
+    header, rows = pages[1]["synth_hand_close"]
+    snap = ok(browser["hand_click"])["snaps"][0]
+    i = row_at(rows, 2.0)
+    labels = {lab["var"]: lab for lab in snap["labels"]}
+    lab = labels["tau_device[12]"]
+    assert lab["text"].startswith("PIP3")
+    assert float(lab["value"]) == pytest.approx(col(header, rows, "tau_device[12]", i), rel=1e-8)
+    tendon = [lab for lab in snap["labels"] if lab["unit"] == "N"]
+    assert tendon and all(lab["name"].startswith("tendon: middle") for lab in tendon)
+
+
+def test_break_stops_playback_with_red_banner(pages, browser):
+    header, rows = pages[1]["synth_leg_break"]
+    start, stop = ok(browser["break"])["snaps"]
+    assert start["banner"] is None
+    first = next(i for i, r in enumerate(rows) if r[header.index("broken[4]")])
+    assert stop["state"]["t"] == pytest.approx(rows[first][0], abs=1e-9)
+    assert stop["state"]["stoppedAt"] == pytest.approx(rows[first][0], abs=1e-9)
+    assert stop["banner"] and "knee_flexion (joint 4) broke at t = 0.62 s" in stop["banner"]
+    seg = next(s for s in stop["state"]["segments"] if 3 in s["owners"])
+    assert seg["level"] == 2
+
+
+def test_real_experiment_pages(browser):
+    """leg_*/hand_* pages from scripts/demo, when present, load and draw like the synthetic ones."""
+    real = {k: v for k, v in browser.items() if k.startswith("real:")}
+    for name, res in real.items():
+        res = ok(res)
+        assert res["pixels"]["colours"] > 20 and res["pixels"]["non_background"] > 0.01, name
+    print(f"real experiment pages checked: {len(real)}")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_live_mode_follows_frames_and_stops_at_a_break(pages):
+    try:
+        import stamas_live
+    except ImportError as e:
+        pytest.fail(f"live mode needs the websockets package (tests/requirements.txt): {e}")
+    header, rows = pages[1]["synth_leg_break"]
+    port = free_port()
+    server = subprocess.Popen(
+        [sys.executable, str(ROOT / "scripts" / "view"), "--live", str(port), "--duration", "90"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 30
+        while True:
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
+                break
+            except OSError:
+                assert server.poll() is None, server.stderr.read()
+                assert time.monotonic() < deadline, "live server did not start"
+                time.sleep(0.1)
+        tx = {}
+
+        def on_line(text):
+            if text == "CONNECTED":  # send 200 frames one by one, as a co-simulation loop does
+                tx["s"] = stamas_live.LiveSender(f"ws://127.0.0.1:{port}/ws/producer", title="synthetic leg", columns=header)
+                for r in rows[:200]:
+                    tx["s"].frame(dict(zip(header, r)))
+            elif text == "FOLLOWED":  # the rest in one batch, through the break at 0.62 s
+                tx["s"].frames([dict(zip(header, r)) for r in rows[200:400]])
+                tx["s"].close()
+
+        steps = [
+            {"do": "wait_live"},
+            {"do": "say", "text": "CONNECTED"},
+            {"do": "wait_time", "t": rows[199][0]},
+            {"do": "click_link", "joint": 4},
+            {"do": "snap", "name": "live.png"},
+            {"do": "say", "text": "FOLLOWED"},
+            {"do": "wait_time", "t": 0.62},
+            {"do": "snap", "name": "live_break.png"},
+        ]
+        res = drive([{"name": "live", "url": f"http://127.0.0.1:{port}/", "live": True, "steps": steps}], on_line=on_line)
+    finally:
+        server.terminate()
+        server.wait(timeout=10)
+    follow, brk = ok(res["live"])["snaps"]
+    st = follow["state"]
+    assert st["rows"] == 200 and st["run"] == "synthetic leg" and st["follow"]
+    assert st["t"] == pytest.approx(rows[199][0])
+    lab = next(lab for lab in follow["labels"] if lab["var"] == "tau_device[4]")
+    assert float(lab["value"]) == pytest.approx(col(header, rows, "tau_device[4]", 199), rel=1e-8)
+    # the break stops following at its instant, with the banner, although later frames arrived
+    assert brk["state"]["t"] == pytest.approx(0.62) and not brk["state"]["follow"]
+    assert brk["state"]["rows"] == 400
+    assert "knee_flexion (joint 4) broke at t = 0.62 s" in (brk["banner"] or "")
