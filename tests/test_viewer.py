@@ -20,6 +20,8 @@ import subprocess
 import sys
 import threading
 import time
+import urllib.error
+import urllib.request
 from pathlib import Path
 
 import pytest
@@ -528,3 +530,34 @@ def test_live_mode_follows_frames_and_stops_at_a_break(pages):
     assert brk["state"]["t"] == pytest.approx(0.62) and not brk["state"]["follow"]
     assert brk["state"]["rows"] == 400
     assert "knee_flexion (joint 4) broke at t = 0.62 s" in (brk["banner"] or "")
+
+
+def test_view_serves_a_result_and_rejects_bad_input(pages, tmp_path):
+    out, _ = pages
+    csv_path = out / "synth_leg_walk" / "leg_walk.csv"
+    page = tmp_path / "page.html"
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "view"), str(csv_path), "--write", str(page)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert '"name":"leg_walk"' in page.read_text()
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "view"), str(tmp_path / "missing.csv")], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "missing.csv: no such file or folder" in r.stderr
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "view"), str(out / "not_a_run")], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "no CSV with a 'time' column" in r.stderr
+    port = free_port()
+    server = subprocess.Popen(
+        [sys.executable, str(ROOT / "scripts" / "view"), str(out / "synth_leg_walk"), "--port", str(port), "--duration", "30"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert server.stdout.readline().strip() == f"viewer: http://127.0.0.1:{port}/"
+        with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=10) as resp:
+            assert resp.headers["Content-Type"].startswith("text/html")
+            body = resp.read().decode()
+        assert '"name":"leg_walk"' in body and 'id="stamas-data"' in body
+        with pytest.raises(urllib.error.HTTPError):
+            urllib.request.urlopen(f"http://127.0.0.1:{port}/other", timeout=10)
+    finally:
+        server.terminate()
+        server.wait(timeout=10)

@@ -189,15 +189,22 @@ function advance(dt) {
   scanOnsets();
   const hit = S.onsets.find((o) => o.t > S.t && o.t <= t1);
   if (hit) {
-    S.t = hit.t;
-    S.playing = false;
-    S.stopped = hit;
-    followBox.checked = false;
+    stopAt(hit);
     return;
   }
   const end = run.time[run.length - 1];
   S.t = Math.min(t1, end);
   if (S.t >= end && !S.live) S.playing = false;
+}
+
+/** Stop playback (and live following) at a red onset; the plot shows the joint. */
+function stopAt(hit) {
+  S.t = hit.t;
+  S.playing = false;
+  S.stopped = hit;
+  followBox.checked = false;
+  S.joint = hit.joints[0].i - 1;
+  jointSel.value = String(S.joint);
 }
 
 function updateBanner(row) {
@@ -230,11 +237,8 @@ function tick(now) {
     if (S.live && followBox.checked) {
       scanOnsets();
       const hit = S.onsets.find((o) => o.t > S.t);
-      if (hit) {
-        S.t = hit.t;
-        followBox.checked = false;
-        S.stopped = hit;
-      } else S.t = run.time[run.length - 1];
+      if (hit) stopAt(hit);
+      else S.t = run.time[run.length - 1];
     } else if (S.playing) advance(dt * Number(speedSel.value));
     const row = run.index(S.t);
     playBtn.textContent = S.playing ? '❚❚ pause' : '▶ play';

@@ -232,7 +232,11 @@ export class View {
       this.root.add(l);
       return l;
     });
+    const axes = new THREE.AxesHelper(1);
+    axes.name = 'base-axes';
+    this.root.add(axes);
     this.fit(run, d);
+    axes.scale.setScalar(0.08 * this.size);
   }
 
   makeLabel(kind) {
@@ -260,7 +264,7 @@ export class View {
     const center = box.getCenter(new THREE.Vector3());
     const size = Math.max(box.getSize(new THREE.Vector3()).length(), 4 * this.radius, 1e-3);
     const dir = new THREE.Vector3(...((d.profile && d.profile.view) || [0.6, 0.5, 1])).normalize();
-    const dist = (0.75 * size) / Math.tan((this.camera.fov * Math.PI) / 360);
+    const dist = (0.5 * size) / Math.tan((this.camera.fov * Math.PI) / 360);
     this.camera.position.copy(center).addScaledVector(dir, dist);
     this.camera.near = dist / 100;
     this.camera.far = dist * 100;
@@ -312,6 +316,8 @@ export class View {
       if (s.box) s.box.material.color.setHex(color);
     }
     if (this.box && this.box.kind === 'foot') this.poseFoot(org, i);
+    // Labels of a labeled link stack in a column beside the link's middle.
+    this.slots = new Map();
     // Forces.
     for (const f of this.forces) {
       const p = v3(run, f.point, i);
@@ -331,7 +337,7 @@ export class View {
       }
       f.label.visible = labeled && finite(p);
       if (f.label.visible) {
-        f.label.position.copy(p).addScaledVector(show ? F.clone().normalize() : new THREE.Vector3(), Math.min(mag * opts.forceScale, 0.1 * this.size) * 0.5);
+        this.stack(f.label, f.seg);
         this.setLabel(f.label.element, `${f.name}: ${fmt(mag)} N`, { var: f.var, value: mag, unit: 'N', name: f.name });
       }
     }
@@ -355,13 +361,19 @@ export class View {
       const l = this.torqueLabels[k];
       l.visible = labeled && !!col && finite(org[k]);
       if (l.visible) {
-        const off = this.segments[seg].owners.indexOf(k);
-        l.position.copy(org[k]);
-        l.center.set(-0.1, 0.5 - 1.2 * off);
+        this.stack(l, seg);
         const src = col.slice(4, col.indexOf('['));
         this.setLabel(l.element, `${j.name}: τ ${src} ${fmt(tau)} N·m`, { var: col, value: tau, unit: 'N·m', name: j.name });
       }
     });
+  }
+
+  stack(label, seg) {
+    const s = this.segments[seg];
+    const k = this.slots.get(seg) || 0;
+    this.slots.set(seg, k + 1);
+    label.position.copy(s.a).add(s.b).multiplyScalar(0.5);
+    label.center.set(-0.15, 0.5 + 1.25 * k);
   }
 
   torqueColumn(j, source) {
