@@ -223,6 +223,14 @@ def synth_bare(path: Path):
     return header, rows
 
 
+def synth_scalar(path: Path):
+    """No limb at all (like the oscillator experiment): only the plot strip has something."""
+    header = ["time", "x", "v"]
+    rows = [[i * 0.01, math.cos(i * 0.01), -math.sin(i * 0.01)] for i in range(201)]
+    write_csv(path, header, rows)
+    return header, rows
+
+
 # ------------------------------------------------------------------ browser plumbing
 
 
@@ -251,6 +259,7 @@ def pages(tmp_path_factory):
         "synth_leg_break": synth_leg(out / "synth_leg_break" / "leg_break.csv", break_joint=4),
         "synth_hand_close": synth_hand(out / "synth_hand_close" / "hand_close.csv"),
         "synth_bare_chain": synth_bare(out / "synth_bare_chain" / "chain.csv"),
+        "synth_scalar": synth_scalar(out / "synth_scalar" / "signal.csv"),
     }
     (out / "not_a_run").mkdir()
     (out / "not_a_run" / "table.csv").write_text("case,peak\n1,2.0\n")
@@ -334,7 +343,7 @@ def browser(pages):
     """Every file:// check in one browser run (Chromium starts once)."""
     out, _ = pages
     url = lambda name: (out / name / "viewer.html").as_uri()  # noqa: E731
-    jobs = [{"name": n, "url": url(n), "steps": [{"do": "snap", "name": f"{n}.png"}]} for n in SYNTH]
+    jobs = [{"name": n, "url": url(n), "steps": [{"do": "snap", "name": f"{n}.png"}]} for n in SYNTH + ["synth_scalar"]]
     jobs += [
         {
             "name": "click",
@@ -403,6 +412,13 @@ def test_page_loads_and_draws(pages, browser, name):
         assert sum(f.startswith("tendon") for f in st["forces"]) == 19
         # one segment per distinct link: 22 joints less the 5 concurrent MCP pairs and CMC1 pair
         assert len(st["segments"]) == 16
+
+
+def test_page_without_a_limb_says_so(pages, browser):
+    snap = ok(browser["synth_scalar"])["snaps"][0]
+    assert snap["state"]["rows"] == 201 and snap["state"]["segments"] == []
+    assert any("no joint origins" in n for n in snap["notes"])
+    assert snap["plot_options"] == ["x", "v"] and snap["empty_note"]
 
 
 def test_click_link_shows_values_of_the_file(pages, browser):

@@ -25,6 +25,9 @@ const header = el('header', {}, el('h1', { text: DATA.title || 'stamas viewer' }
 const banner = el('div', { id: 'banner', role: 'alert' });
 banner.hidden = true;
 const viewEl = el('div', { id: 'view' });
+const emptyEl = el('div', { id: 'empty', text: 'nothing to pose in this run (no origin[i,k] columns): see the notes and the plot below' });
+emptyEl.hidden = true;
+viewEl.append(emptyEl);
 const playBtn = el('button', { id: 'play', type: 'button', text: '▶ play' });
 const slider = el('input', { id: 'time', type: 'range', min: '0', max: '1', step: 'any', value: '0' });
 const timeText = el('span', { id: 'time-text', text: 't = 0 s' });
@@ -137,11 +140,17 @@ function selectRun(k) {
   S.checked = 0;
   S.onsets = [];
   view.build(run, S.d);
+  emptyEl.hidden = S.d.nJoints > 0;
   sourceSel.replaceChildren(...S.d.sources.map((s) => el('option', { value: s, text: s })));
   const pref = TORQUE_DEFAULT.find((s) => S.d.sources.includes(s)) || S.d.sources[0];
   if (pref) sourceSel.value = pref;
-  jointSel.replaceChildren(...S.d.joints.map((j, i) => el('option', { value: String(i), text: `${j.i} ${j.name}` })));
-  S.joint = Math.min(S.joint, Math.max(0, S.d.joints.length - 1));
+  // Plot strip: the joints, or (nothing to pose) any column of the run.
+  S.plotColumns = S.d.joints.length ? null : run.columns.filter((c) => c !== 'time');
+  const opts = S.plotColumns
+    ? S.plotColumns.map((c, i) => el('option', { value: String(i), text: c }))
+    : S.d.joints.map((j, i) => el('option', { value: String(i), text: `${j.i} ${j.name}` }));
+  jointSel.replaceChildren(...opts);
+  S.joint = Math.min(S.joint, Math.max(0, (S.plotColumns || S.d.joints).length - 1));
   jointSel.value = String(S.joint);
   const list = [...S.d.notes];
   if (S.d.missingForces.length) list.push(`force groups not in this result (not drawn): ${S.d.missingForces.join('; ')}`);
@@ -247,7 +256,8 @@ function tick(now) {
       view.dirty = false;
       view.update(row, opts());
       updateBanner(row);
-      plot.draw(run, S.d, S.joint, S.t);
+      if (S.plotColumns) plot.drawColumn(run, S.plotColumns[S.joint], S.t);
+      else plot.draw(run, S.d, S.joint, S.t);
       if (document.activeElement !== slider) slider.value = String(S.t);
       timeText.textContent = `t = ${S.t.toFixed(3)} s`;
       const o = opts();

@@ -26,6 +26,13 @@ export class Plot {
     this.ctx = canvas.getContext('2d');
   }
 
+  /** Fallback for runs with nothing to pose: one column over time. */
+  drawColumn(run, col, t) {
+    const cols = col ? { [col]: col } : {};
+    const d = { joints: [{ i: 0, name: col || 'no column', q: null, torques: {}, plain: cols }] };
+    this.draw(run, d, 0, t);
+  }
+
   draw(run, d, jointIndex, t) {
     const c = this.canvas;
     const dpr = window.devicePixelRatio || 1;
@@ -100,7 +107,7 @@ export class Plot {
       g.fillText('deg', 2, T + ph / 2);
       legend.push(['#000', `${j.q} (deg)`]);
     }
-    const cols = Object.entries(j.torques);
+    const cols = Object.entries(j.plain || j.torques);
     if (cols.length) {
       const vals = [];
       for (const [, col] of cols) for (let i = 0; i < n; i += step) vals.push(run.at(col, i));
@@ -108,12 +115,12 @@ export class Plot {
       cols.forEach(([src, col], k) => {
         const color = SOURCE_COLORS[k % SOURCE_COLORS.length];
         series(col, 1, lo, hi, color, 1.2);
-        legend.push([color, `τ ${src}`]);
+        legend.push([color, j.plain ? src : `τ ${src}`]);
       });
       g.fillStyle = '#333';
       g.fillText(`${lo.toPrecision(3)}`, L + pw + 4, T + ph);
       g.fillText(`${hi.toPrecision(3)}`, L + pw + 4, T + 9);
-      g.fillText('N·m', L + pw + 4, T + ph / 2);
+      if (!j.plain) g.fillText('N·m', L + pw + 4, T + ph / 2);
     }
     // frame, time axis, cursor
     g.strokeStyle = '#999';
@@ -122,7 +129,7 @@ export class Plot {
     g.fillStyle = '#333';
     g.fillText(`${t0.toFixed(2)} s`, L, h - 4);
     g.fillText(`${t1.toFixed(2)} s`, L + pw - 40, h - 4);
-    g.fillText(`joint ${j.i}: ${j.name}`, L + 4, 12);
+    g.fillText(j.plain ? 'plot' : `joint ${j.i}: ${j.name}`, L + 4, 12);
     let x = L + 150;
     for (const [color, text] of legend) {
       g.fillStyle = color;

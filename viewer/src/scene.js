@@ -255,7 +255,7 @@ export class View {
         const p = v3(run, j.origin, i);
         if (finite(p)) box.expandByPoint(p);
       }
-      for (const t of d.tips.values()) {
+      for (const t of [...d.tips.values(), ...d.forces.map((f) => f.point)]) {
         const p = v3(run, t, i);
         if (finite(p)) box.expandByPoint(p);
       }
@@ -264,7 +264,7 @@ export class View {
     const center = box.getCenter(new THREE.Vector3());
     const size = Math.max(box.getSize(new THREE.Vector3()).length(), 4 * this.radius, 1e-3);
     const dir = new THREE.Vector3(...((d.profile && d.profile.view) || [0.6, 0.5, 1])).normalize();
-    const dist = (0.5 * size) / Math.tan((this.camera.fov * Math.PI) / 360);
+    const dist = (0.6 * size) / Math.tan((this.camera.fov * Math.PI) / 360);
     this.camera.position.copy(center).addScaledVector(dir, dist);
     this.camera.near = dist / 100;
     this.camera.far = dist * 100;

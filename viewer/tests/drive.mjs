@@ -86,6 +86,8 @@ async function snap(page, name, snaps) {
     banner: document.getElementById('banner').hidden ? null : document.getElementById('banner').textContent,
     notes: [...document.querySelectorAll('#notes li')].map((e) => e.textContent),
     status: document.getElementById('status').textContent,
+    plot_options: [...document.querySelectorAll('#joint option')].map((e) => e.textContent),
+    empty_note: !document.getElementById('empty').hidden,
   }));
   s.name = name;
   if (name && name.endsWith('.png') && spec.screenshot_dir) {
