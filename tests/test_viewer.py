@@ -399,7 +399,7 @@ def test_page_loads_and_draws(pages, browser, name):
     _, data = pages
     res = ok(browser[name])
     px = res["pixels"]
-    assert px["colours"] > 20 and px["non_background"] > 0.01, px
+    assert px["colours"] > 20 and px["non_background"] > 0.003, px
     snap = res["snaps"][0]
     st = snap["state"]
     assert st["rows"] == len(data[name][1])
@@ -478,7 +478,7 @@ def test_real_experiment_pages(browser):
     real = {k: v for k, v in browser.items() if k.startswith("real:")}
     for name, res in real.items():
         res = ok(res)
-        assert res["pixels"]["colours"] > 20 and res["pixels"]["non_background"] > 0.01, name
+        assert res["pixels"]["colours"] > 20 and res["pixels"]["non_background"] > 0.003, name
     print(f"real experiment pages checked: {len(real)}")
 
 

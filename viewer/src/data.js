@@ -8,16 +8,13 @@ export class Run {
     this.name = name;
     this.columns = [];
     this.cols = new Map();
+    this.constants = new Map();
     columns.forEach((c, j) => this.addColumn(c, values ? Array.from(values[j], (v) => (v === null ? NaN : v)) : []));
     for (const [k, v] of Object.entries(constants)) {
       if (!this.cols.has(k)) this.constants.set(k, v);
     }
     if (!this.cols.has('time')) throw new Error(`run ${name}: no "time" column`);
     this.time = this.cols.get('time');
-  }
-  get constants() {
-    if (!this._constants) this._constants = new Map();
-    return this._constants;
   }
   addColumn(name, arr) {
     this.columns.push(name);
@@ -198,14 +195,4 @@ export function severity(run, joint, i) {
 export function redReason(run, joint, i) {
   if (joint.broken && run.at(joint.broken, i) > 0.5) return 'broke';
   return 'reached its torque limit';
-}
-
-/** Rows where some joint turns red (severity 2 after not being 2), with the joints. */
-export function redOnsets(run, d, from = 1) {
-  const out = [];
-  for (let i = Math.max(from, 1); i < run.length; i += 1) {
-    const js = d.joints.filter((j) => severity(run, j, i) === 2 && severity(run, j, i - 1) !== 2);
-    if (js.length) out.push({ row: i, t: run.time[i], joints: js });
-  }
-  return out;
 }

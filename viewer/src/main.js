@@ -77,7 +77,7 @@ let baseForce = 1;
 let baseTorque = 1;
 
 view.onPick = (seg) => {
-  S.joint = seg.start === undefined ? S.joint : seg.owners[seg.owners.length - 1];
+  S.joint = seg.owners[seg.owners.length - 1];
   jointSel.value = String(S.joint);
   S.lastRow = -1;
 };
@@ -218,14 +218,15 @@ function stopAt(hit) {
 
 function updateBanner(row) {
   const run = S.run;
-  const red = [];
+  const reds = [];
   S.d.joints.forEach((j) => {
     if (severity(run, j, row) === 2) {
       let k = row;
       while (k > 0 && severity(run, j, k - 1) === 2) k -= 1;
-      red.push(`${j.name} (joint ${j.i}) ${redReason(run, j, row)} at t = ${fmt(run.time[k])} s`);
+      reds.push({ k, text: `${j.name} (joint ${j.i}) ${redReason(run, j, row)} at t = ${fmt(run.time[k])} s` });
     }
   });
+  const red = reds.sort((a, b) => a.k - b.k).map((r) => r.text);
   banner.hidden = red.length === 0;
   const text = red.length ? `⚠ ${red.join('; ')}` : '';
   if (banner.textContent !== text) banner.textContent = text;

@@ -248,9 +248,17 @@ export class View {
   }
 
   fit(run, d) {
+    // Fit the poses before the first break (a limb that flails after it would shrink the rest).
+    let end = run.length;
+    for (let i = 0; i < run.length; i += 1) {
+      if (d.joints.some((j) => severity(run, j, i) === 2)) {
+        end = Math.max(1, i);
+        break;
+      }
+    }
     const box = new THREE.Box3();
-    const step = Math.max(1, Math.floor(run.length / 200));
-    for (let i = 0; i < run.length; i += step) {
+    const step = Math.max(1, Math.floor(end / 200));
+    for (let i = 0; i < end; i += step) {
       for (const j of d.joints) {
         const p = v3(run, j.origin, i);
         if (finite(p)) box.expandByPoint(p);
