@@ -577,3 +577,25 @@ def test_view_serves_a_result_and_rejects_bad_input(pages, tmp_path):
     finally:
         server.terminate()
         server.wait(timeout=10)
+
+
+def test_load_run_thins_but_keeps_every_flag_change(tmp_path):
+    import stamas_viewer
+
+    n = 20_001
+    header = ["time", "x", "limit_active[1]", "weird</script>[1]"]
+    rows = [[i * 1e-3, math.sin(i * 1e-3), 1 if 7_777 <= i < 12_345 else 0, "nan" if i == 5 else 1.0] for i in range(n)]
+    write_csv(tmp_path / "long.csv", header, rows)
+    run = stamas_viewer.load_run(tmp_path / "long.csv", max_values=8_000)
+    assert run["rows_total"] == n and run["columns"] == header
+    time_col, flag = run["values"][0], run["values"][2]
+    assert len(time_col) < n / 5
+    for i in (7_776, 7_777, 12_344, 12_345, n - 1):
+        k = time_col.index(pytest.approx(i * 1e-3))
+        assert flag[k] == (1.0 if 7_777 <= i < 12_345 else 0.0)
+    assert run["values"][3][time_col.index(0.005)] is None  # non-finite -> null in the page
+    html = stamas_viewer.page_html("t<i>tle", [run])
+    assert "</script>[1]" not in html and "weird\\u003c/script>[1]" in html
+    with pytest.raises(stamas_viewer.ViewerError, match="no 'time' column"):
+        (tmp_path / "bad.csv").write_text("t,x\n0,1\n")
+        stamas_viewer.load_run(tmp_path / "bad.csv")

@@ -128,7 +128,9 @@ def load_run(path: Path, max_values: int = MAX_VALUES) -> dict:
     side = path.with_suffix(".params.json")
     if side.exists():
         raw = json.loads(side.read_text())
-        constants = {str(k): float(v) for k, v in raw.items() if isinstance(v, (int, float))}
+        if not isinstance(raw, dict):
+            raise ViewerError(f"{side.name}: expected a JSON object of parameter name -> number")
+        constants = {str(k): float(v) for k, v in raw.items() if isinstance(v, (int, float)) and math.isfinite(v)}
     return {"name": path.stem, "columns": header, "values": cols, "constants": constants, "rows_total": n}
 
 
