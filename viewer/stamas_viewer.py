@@ -127,7 +127,10 @@ def load_run(path: Path, max_values: int = MAX_VALUES) -> dict:
     constants = {}
     side = path.with_suffix(".params.json")
     if side.exists():
-        raw = json.loads(side.read_text())
+        try:
+            raw = json.loads(side.read_text())
+        except ValueError as e:
+            raise ViewerError(f"{side.name}: not valid JSON ({e})") from None
         if not isinstance(raw, dict):
             raise ViewerError(f"{side.name}: expected a JSON object of parameter name -> number")
         constants = {str(k): float(v) for k, v in raw.items() if isinstance(v, (int, float)) and math.isfinite(v)}
