@@ -223,6 +223,41 @@ def synth_bare(path: Path):
     return header, rows
 
 
+def synth_cosim(path: Path, leg):
+    """A co-simulation result: two runs side by side, columns `level<n>.<instance>.<variable>`;
+    the human torque comes from the astronaut instance (as scripts/experiments/leg_* record)."""
+    header, rows = leg
+    own = [c for c in header[1:] if not c.startswith("tau_human")]
+    human = [f"tau_human[{i}]" for i in range(1, 9)]
+    out_h = ["time"]
+    for lvl in (1, 2):
+        out_h += [f"level{lvl}.leg.{c}" for c in own] + [f"level{lvl}.astronaut.{c}" for c in human]
+    out_h += ["level1.ccu.safety_stop", "level2.ccu.safety_stop"]
+    idx = {c: k for k, c in enumerate(header)}
+    out_r = []
+    for r in rows:
+        row = [r[0]]
+        for lvl in (1, 2):
+            row += [r[idx[c]] * (lvl if c.startswith("tau_device") else 1) for c in own] + [r[idx[c]] for c in human]
+        out_r.append(row + [0, 0])
+    write_csv(path, out_h, out_r)
+    return out_h, out_r
+
+
+def synth_hand_middle(path: Path, hand):
+    """The columns hand_closing records: the middle finger only (joints 10-13) and its tip."""
+    header, rows = hand
+    mid = (10, 11, 12, 13)
+    keep = ["time"] + [f"q[{j}]" for j in mid]
+    keep += [f"tau_{s}[{j}]" for s in ("human", "device", "glove", "pressure", "wall") for j in mid]
+    keep += [f"origin[{j},{k}]" for j in mid for k in (1, 2, 3)] + [f"tip_position[3,{k}]" for k in (1, 2, 3)]
+    keep += [f"limit_active[{j}]" for j in mid]
+    idx = [header.index(c) for c in keep]
+    out_r = [[r[k] for k in idx] for r in rows]
+    write_csv(path, keep, out_r)
+    return keep, out_r
+
+
 def synth_scalar(path: Path):
     """No limb at all (like the oscillator experiment): only the plot strip has something."""
     header = ["time", "x", "v"]
@@ -261,6 +296,8 @@ def pages(tmp_path_factory):
         "synth_bare_chain": synth_bare(out / "synth_bare_chain" / "chain.csv"),
         "synth_scalar": synth_scalar(out / "synth_scalar" / "signal.csv"),
     }
+    data["synth_cosim"] = synth_cosim(out / "synth_cosim" / "timeseries.csv", data["synth_leg_walk"])
+    data["synth_hand_middle"] = synth_hand_middle(out / "synth_hand_middle" / "closing.csv", data["synth_hand_close"])
     (out / "not_a_run").mkdir()
     (out / "not_a_run" / "table.csv").write_text("case,peak\n1,2.0\n")
     r = subprocess.run(
@@ -327,7 +364,7 @@ def row_at(rows, t):
     return k
 
 
-SYNTH = ["synth_leg_walk", "synth_leg_break", "synth_hand_close", "synth_bare_chain"]
+SYNTH = ["synth_leg_walk", "synth_leg_break", "synth_hand_close", "synth_bare_chain", "synth_cosim", "synth_hand_middle"]
 
 
 def real_result_pages():
@@ -371,6 +408,21 @@ def browser(pages):
             ],
         },
         {
+            "name": "cosim_click",
+            "url": url("synth_cosim"),
+            "steps": [
+                {"do": "run", "index": 1},
+                {"do": "time", "t": 0.35},
+                {"do": "click_link", "joint": 4},
+                {"do": "snap", "name": "synth_cosim_level2.png"},
+            ],
+        },
+        {
+            "name": "hand_middle_click",
+            "url": url("synth_hand_middle"),
+            "steps": [{"do": "time", "t": 2.0}, {"do": "click_link", "joint": 12}, {"do": "snap", "name": "synth_hand_middle_labels.png"}],
+        },
+        {
             "name": "hand_click",
             "url": url("synth_hand_close"),
             "steps": [{"do": "time", "t": 2.0}, {"do": "click_link", "joint": 12}, {"do": "snap", "name": "synth_hand_labels.png"}],
@@ -412,6 +464,32 @@ def test_page_loads_and_draws(pages, browser, name):
         assert sum(f.startswith("tendon") for f in st["forces"]) == 19
         # one segment per distinct link: 22 joints less the 5 concurrent MCP pairs and CMC1 pair
         assert len(st["segments"]) == 16
+
+
+def test_cosimulation_columns_split_into_limbs(pages, browser):
+    header, rows = pages[1]["synth_cosim"]
+    first = ok(browser["synth_cosim"])["snaps"][0]
+    assert first["runs"] == ["timeseries: level1.leg", "timeseries: level2.leg"]
+    assert len(first["state"]["joints"]) == 8 and "band (SEBS) on the foot" in first["state"]["forces"]
+    # the astronaut's tau_human[i] joins the leg it acts on
+    assert "human" in first["state"]["sources"]
+    snap = ok(browser["cosim_click"])["snaps"][0]
+    assert snap["state"]["run"] == "timeseries: level2.leg"
+    i = row_at(rows, 0.35)
+    lab = next(lab for lab in snap["labels"] if lab["var"] == "tau_device[4]")
+    assert float(lab["value"]) == pytest.approx(col(header, rows, "level2.leg.tau_device[4]", i), rel=1e-8)
+    assert float(lab["value"]) != pytest.approx(col(header, rows, "level1.leg.tau_device[4]", i), rel=1e-3)
+
+
+def test_a_finger_alone_is_drawn_with_the_hand_names(pages, browser):
+    header, rows = pages[1]["synth_hand_middle"]
+    snap = ok(browser["synth_hand_middle"])["snaps"][0]
+    assert snap["state"]["joints"] == ["MCP3.1", "MCP3.2", "PIP3", "DIP3"]
+    # MCP3.1 and MCP3.2 share an origin: proximal, middle and distal phalanx (to the tip)
+    assert [s["owners"] for s in snap["state"]["segments"]] == [[3], [2], [0, 1]]
+    lab = next(lab for lab in ok(browser["hand_middle_click"])["snaps"][0]["labels"] if lab["var"] == "tau_device[12]")
+    assert lab["text"].startswith("PIP3")
+    assert float(lab["value"]) == pytest.approx(col(header, rows, "tau_device[12]", row_at(rows, 2.0)), rel=1e-8)
 
 
 def test_page_without_a_limb_says_so(pages, browser):

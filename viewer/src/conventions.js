@@ -57,14 +57,14 @@ export const FORCE_GROUPS = [
 export const GENERIC_FORCE = { point: '_point', vector: '_force' };
 
 /**
- * Limb profiles, recognised by their joint count and columns: joint names, tree topology
+ * Limb profiles, recognised by their largest joint index and device columns: joint names, tree topology
  * (the FMUs' joint order), the box (foot or palm) and the drawing sizes. Anything not
  * recognised is drawn as a plain chain (parent of joint i is joint i-1).
  */
 export const PROFILES = [
   {
     name: 'Leg',
-    match: (d) => d.nJoints === 8,
+    match: (d) => d.nJoints <= 8 && (d.nJoints === 8 || ['sebs_foot', 'band_force', 'band_length', 'eapb_force', 'alas_torque'].some(d.has)),
     jointNames: [
       'hip_adduction', 'hip_rotation', 'hip_flexion', 'knee_flexion',
       'ankle_adduction', 'ankle_flexion', 'ankle_rotation', 'toe_flexion',
@@ -78,7 +78,7 @@ export const PROFILES = [
   },
   {
     name: 'Hand',
-    match: (d) => d.nJoints === 22,
+    match: (d) => d.nJoints <= 22 && (d.nJoints > 8 || ['tip_position', 'attack_point', 'tendon_force', 'tau_glove'].some(d.has)),
     jointNames: [
       'CMC1.1', 'CMC1.2', 'MCP1.1', 'MCP1.2', 'IP1', 'MCP2.1', 'MCP2.2', 'PIP2', 'DIP2', 'MCP3.1',
       'MCP3.2', 'PIP3', 'DIP3', 'MCP4.1', 'MCP4.2', 'PIP4', 'DIP4', 'IMC45', 'MCP5.1', 'MCP5.2',

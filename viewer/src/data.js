@@ -67,36 +67,117 @@ function mat(run, base, i, ks) {
   return names.every((n) => run.has(n)) ? names : null;
 }
 
-/** Largest i such that `base[1..i]` (or `base[1..i,k]`) all exist. */
-function count(run, test) {
-  let n = 0;
-  while (test(n + 1)) n += 1;
-  return n;
+const esc = (s) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+
+/**
+ * Prefixes of the limbs in a set of columns: '' for plain FMU names, or instance prefixes such
+ * as `leg.` or `level1.leg.` (co-simulation results name columns `<instance>.<variable>`).
+ * A limb is a prefix in front of `origin[i,k]` or `q[i]`.
+ */
+export function limbPrefixes(columns) {
+  const re = new RegExp(`^(.*?)(?:${esc(C.ORIGIN)}\\[\\d+,\\d+\\]|${esc(C.ANGLE)}\\[\\d+\\])$`);
+  const set = new Set();
+  for (const c of columns) {
+    const m = re.exec(c);
+    if (m && (m[1] === '' || m[1].endsWith('.'))) set.add(m[1]);
+  }
+  return [...set];
 }
 
 /**
- * What a run lets the viewer draw: joints (origins, axes, angles, torques by source, flags),
- * topology, tips, force groups, the profile, and notes on what is missing.
+ * One limb of a run: the columns under `prefix` with the prefix stripped, plus the columns of
+ * its sibling instances (same parent prefix) stripped of their instance name where that does
+ * not collide (e.g. `astronaut.tau_human[4]` beside `leg.q[4]` becomes `tau_human[4]`).
+ * Reads through to the underlying run, so a live run that grows is seen as it grows.
+ */
+export class LimbView {
+  constructor(base, prefix) {
+    this.base = base;
+    this.prefix = prefix;
+    this.name = prefix ? `${base.name}: ${prefix.slice(0, -1)}` : base.name;
+    this.remap();
+  }
+  remap() {
+    const P = this.prefix;
+    const map = new Map();
+    if (!P) {
+      for (const c of this.base.columns) map.set(c, c);
+    } else {
+      const parent = P.slice(0, P.slice(0, -1).lastIndexOf('.') + 1);
+      for (const c of this.base.columns) if (c.startsWith(P)) map.set(c.slice(P.length), c);
+      for (const c of this.base.columns) {
+        if (!c.startsWith(parent) || c.startsWith(P)) continue;
+        const rest = c.slice(parent.length);
+        const dot = rest.indexOf('.');
+        const br = rest.indexOf('[');
+        if (dot > 0 && (br < 0 || dot < br)) {
+          const n = rest.slice(dot + 1);
+          if (!map.has(n)) map.set(n, c);
+        }
+      }
+    }
+    map.set('time', 'time');
+    this.map = map;
+    this.columns = [...map.keys()];
+    this.seen = this.base.columns.length;
+  }
+  get time() {
+    return this.base.time;
+  }
+  get length() {
+    return this.base.length;
+  }
+  get constants() {
+    return this.base.constants;
+  }
+  has(n) {
+    return this.map.has(n) || this.base.constants.has(n);
+  }
+  at(n, i) {
+    const c = this.map.get(n);
+    return c !== undefined ? this.base.at(c, i) : this.base.constants.get(n);
+  }
+  index(t) {
+    return this.base.index(t);
+  }
+}
+
+/** The limbs of a run (one view per limb prefix; the whole run when it has none). */
+export function limbViews(run) {
+  const ps = limbPrefixes(run.columns);
+  return (ps.length ? ps : ['']).map((p) => new LimbView(run, p));
+}
+
+/**
+ * What a run lets the viewer draw: the joints it has data for (origins, axes, angles, torques
+ * by source, flags), the tree among the posed ones, tips, force groups, the profile, and notes
+ * on what is missing. `joints[k].i` is the FMU's 1-based joint index; `parents[k]` indexes
+ * `joints` (-1: a root, or not posed).
  */
 export function describe(run) {
   const notes = [];
-  const nJoints = count(run, (i) => mat(run, C.ORIGIN, i, [1, 2, 3]) !== null);
-  const d = { nJoints, joints: [], parents: [], forces: [], tips: new Map(), notes };
+  // Joint indices present in any joint-indexed column.
+  const jre = new RegExp(
+    `^(?:${esc(C.ORIGIN)}\\[(\\d+),[1-3]\\]|(?:${[C.ANGLE, C.VELOCITY, C.LIMIT_ACTIVE, C.BROKEN].map(esc).join('|')}|${esc(C.TORQUE_PREFIX)}[A-Za-z0-9_]+)\\[(\\d+)\\])$`,
+  );
+  const present = new Set();
+  const sources = new Set();
+  const tre = new RegExp(`^${esc(C.TORQUE_PREFIX)}([A-Za-z0-9_]+)\\[(\\d+)\\]$`);
+  for (const c of run.columns) {
+    const m = jre.exec(c);
+    if (m) present.add(Number(m[1] || m[2]));
+    const t = tre.exec(c);
+    if (t) sources.add(t[1]);
+  }
+  const maxIndex = present.size ? Math.max(...present) : 0;
+  const has = (base) => run.columns.some((c) => c.startsWith(`${base}[`) || c === base);
+  const d = { nJoints: maxIndex, joints: [], parents: [], forces: [], tips: new Map(), notes, has };
   const profile = C.PROFILES.find((p) => p.match(d)) || null;
   d.profile = profile;
-  if (nJoints === 0) {
-    notes.push(`no joint origins (columns ${C.ORIGIN}[i,k]): nothing to pose`);
-  }
-  // Torque sources present.
-  const sources = new Set();
-  const re = new RegExp(`^${C.TORQUE_PREFIX}([A-Za-z0-9_]+)\\[(\\d+)\\]$`);
-  for (const c of run.columns) {
-    const m = re.exec(c);
-    if (m) sources.add(m[1]);
-  }
   d.sources = [...sources];
+  const ids = [...present].sort((a, b) => a - b);
   let anyQuat = false;
-  for (let i = 1; i <= nJoints; i += 1) {
+  for (const i of ids) {
     const name = profile && profile.jointNames[i - 1] ? profile.jointNames[i - 1] : `joint ${i}`;
     const quat = mat(run, C.ORIENTATION, i, [1, 2, 3, 4]);
     anyQuat = anyQuat || quat !== null;
@@ -120,28 +201,50 @@ export function describe(run) {
       torqueLimit: lim && limSrc ? { limit: lim, torque: limSrc } : null,
     });
   }
-  if (nJoints > 0 && !anyQuat) notes.push(`no link orientations (${C.ORIENTATION}[i,k]): torques drawn without axes are not shown`);
-  if (nJoints > 0 && d.sources.length === 0) notes.push(`no joint torques (${C.TORQUE_PREFIX}<source>[i])`);
-  if (nJoints > 0 && !d.joints.some((j) => j.limit)) notes.push(`no ${C.LIMIT_ACTIVE}[i] flags: limits are not shown`);
-  if (nJoints > 0 && !d.joints.some((j) => j.broken || j.torqueLimit)) {
+  const posed = d.joints.filter((j) => j.origin);
+  d.nPosed = posed.length;
+  if (posed.length === 0) notes.push(`no joint origins (columns ${C.ORIGIN}[i,k]): nothing to pose`);
+  else if (posed.length < d.joints.length) {
+    notes.push(`joints without origins (not drawn): ${d.joints.filter((j) => !j.origin).map((j) => j.name).join(', ')}`);
+  }
+  if (posed.length > 0 && !anyQuat) notes.push(`no link orientations (${C.ORIENTATION}[i,k]): torques are not drawn as arrows`);
+  if (d.joints.length > 0 && d.sources.length === 0) notes.push(`no joint torques (${C.TORQUE_PREFIX}<source>[i])`);
+  if (d.joints.length > 0 && !d.joints.some((j) => j.limit)) notes.push(`no ${C.LIMIT_ACTIVE}[i] flags: limits are not shown`);
+  if (d.joints.length > 0 && !d.joints.some((j) => j.broken || j.torqueLimit)) {
     notes.push(`no ${C.BROKEN}[i] flags or torque limits: breaks are not shown`);
   }
-  // Topology: profile chains (validated against the joint count) or one plain chain.
-  d.parents = new Array(nJoints).fill(-1);
-  const chains = profile ? profile.chains : [[1, nJoints]];
-  for (const [a, b] of chains) {
-    for (let i = a + 1; i <= Math.min(b, nJoints); i += 1) d.parents[i - 1] = i - 2;
-  }
-  // Leaves in joint order get the tip columns in order.
+  // Topology among the posed joints: profile chains (or one chain in index order); the parent
+  // of a posed joint is the nearest posed joint before it on its chain.
+  const k0 = new Map(d.joints.map((j, k) => [j.i, k]));
+  d.byI = k0;
+  d.parents = new Array(d.joints.length).fill(-1);
+  const chains = profile ? profile.chains : [[1, maxIndex]];
+  const chainOf = new Map();
+  chains.forEach(([a, b], f) => {
+    let prev = -1;
+    for (let i = a; i <= b; i += 1) {
+      const k = k0.get(i);
+      if (k === undefined || !d.joints[k].origin) continue;
+      d.parents[k] = prev;
+      chainOf.set(k, f);
+      prev = k;
+    }
+  });
+  // Tips: with a profile, tip f ends chain f; otherwise the leaves in joint order.
   const isParent = new Set(d.parents.filter((p) => p >= 0));
   const leaves = [];
-  for (let j = 0; j < nJoints; j += 1) if (!isParent.has(j)) leaves.push(j);
+  d.joints.forEach((j, k) => {
+    if (j.origin && !isParent.has(k)) leaves.push(k);
+  });
   for (const base of C.TIPS) {
-    const nt = count(run, (f) => mat(run, base, f, [1, 2, 3]) !== null);
-    if (nt > 0) {
-      leaves.slice(0, nt).forEach((leaf, f) => d.tips.set(leaf, mat(run, base, f + 1, [1, 2, 3])));
-      break;
+    const tipIdx = [];
+    for (let f = 1; f <= Math.max(chains.length, leaves.length); f += 1) if (mat(run, base, f, [1, 2, 3])) tipIdx.push(f);
+    if (!tipIdx.length) continue;
+    for (const f of tipIdx) {
+      const leaf = profile ? leaves.find((k) => chainOf.get(k) === f - 1) : leaves[f - 1];
+      if (leaf !== undefined) d.tips.set(leaf, mat(run, base, f, [1, 2, 3]));
     }
+    break;
   }
   // Force groups.
   const missing = [];
@@ -159,10 +262,14 @@ export function describe(run) {
   for (const g of groups) {
     const sign = g.sign || 1;
     if (g.indexed) {
-      const n = count(run, (p) => mat(run, g.point, p, [1, 2, 3]) && mat(run, g.vector, p, [1, 2, 3]));
-      for (let p = 1; p <= n; p += 1) {
+      let n = 0;
+      for (let p = 1; p <= 64; p += 1) {
+        const pc = mat(run, g.point, p, [1, 2, 3]);
+        const vc = mat(run, g.vector, p, [1, 2, 3]);
+        if (!pc || !vc) continue;
+        n += 1;
         const label = g.names && g.names[p - 1] ? `${g.label}: ${g.names[p - 1]}` : `${g.label} ${p}`;
-        d.forces.push({ label, point: mat(run, g.point, p, [1, 2, 3]), vector: mat(run, g.vector, p, [1, 2, 3]), sign, var: `${g.vector}[${p},*]` });
+        d.forces.push({ label, point: pc, vector: vc, sign, var: `${g.vector}[${p},*]` });
       }
       if (n === 0 && !g.generic) missing.push(`${g.label} (${g.point}[p,k], ${g.vector}[p,k])`);
     } else {

@@ -2,7 +2,7 @@
 // the 3D view, the timeline and the plot strip, and applies the safety rules (amber at a limit,
 // red + banner + stop when a joint breaks or reaches its torque limit).
 import './style.css';
-import { Run, describe, severity, redReason } from './data.js';
+import { Run, describe, severity, redReason, limbViews } from './data.js';
 import { View, fmt } from './scene.js';
 import { Plot } from './plot.js';
 import { TORQUE_DEFAULT } from './conventions.js';
@@ -69,7 +69,8 @@ const help = el('div', {
 document.body.append(el('div', { id: 'app' }, header, banner, viewEl, controls, status, plotCanvas, notes, help));
 
 // ---- state
-const runs = (DATA.runs || []).map((r) => new Run(r.name, r.columns, r.values, r.constants || {}));
+// Every limb of every run is one entry of the run menu (co-simulation results hold several).
+const runs = (DATA.runs || []).flatMap((r) => limbViews(new Run(r.name, r.columns, r.values, r.constants || {})));
 const S = { run: null, d: null, t: 0, playing: false, lastRow: -1, joint: 0, live: null, onsets: [], checked: 0 };
 const view = new View(viewEl);
 const plot = new Plot(plotCanvas);
@@ -140,7 +141,7 @@ function selectRun(k) {
   S.checked = 0;
   S.onsets = [];
   view.build(run, S.d);
-  emptyEl.hidden = S.d.nJoints > 0;
+  emptyEl.hidden = S.d.nPosed > 0;
   sourceSel.replaceChildren(...S.d.sources.map((s) => el('option', { value: s, text: s })));
   const pref = TORQUE_DEFAULT.find((s) => S.d.sources.includes(s)) || S.d.sources[0];
   if (pref) sourceSel.value = pref;
@@ -212,7 +213,7 @@ function stopAt(hit) {
   S.playing = false;
   S.stopped = hit;
   followBox.checked = false;
-  S.joint = hit.joints[0].i - 1;
+  S.joint = S.d.joints.indexOf(hit.joints[0]);
   jointSel.value = String(S.joint);
 }
 
@@ -312,36 +313,41 @@ function connectLive() {
       return;
     }
     const rows = msg.type === 'frame' ? [msg.values] : msg.type === 'frames' ? msg.rows : [];
-    if (msg.type === 'meta' || (!S.liveRun && rows.length)) {
+    if (msg.type === 'meta' || (!S.liveBase && rows.length)) {
       const cols = msg.columns || Object.keys(rows[0] || { time: 0 });
-      S.liveRun = new Run(msg.title || 'live', cols.includes('time') ? cols : ['time', ...cols], null, msg.constants || {});
-      runs.push(S.liveRun);
-      runSel.append(el('option', { value: String(runs.length - 1), text: S.liveRun.name }));
-      selectRun(runs.length - 1);
+      S.liveBase = new Run(msg.title || 'live', cols.includes('time') ? cols : ['time', ...cols], null, msg.constants || {});
+      setLiveViews(0);
       followBox.checked = true;
     }
     if (!rows.length) return;
-    const before = S.liveRun.columns.length;
-    const had = S.liveRun.length;
+    const base = S.liveBase;
+    const before = base.columns.length;
+    const had = base.length;
     for (const r of rows) {
-      if (r && Number.isFinite(Number(r.time))) S.liveRun.append(r);
+      if (r && Number.isFinite(Number(r.time))) base.append(r);
     }
     S.live.frames += rows.length;
     S.live.text = `live: ${S.live.frames} frames`;
-    if (S.run === S.liveRun) {
-      // Rebuild when the first rows arrive (segments and camera need poses) or columns change;
-      // rescale the arrows as the largest values grow.
-      if (S.liveRun.columns.length !== before || (had === 0 && S.liveRun.length > 0)) {
-        const k = runs.indexOf(S.liveRun);
-        const t = S.t;
-        selectRun(k);
-        S.t = t;
-      }
-      else if ((had ^ S.liveRun.length) > had) rescale();
-      updateSlider();
-      S.lastRow = -1;
-    }
+    // Rebuild when the first rows arrive (segments and camera need poses) or columns change;
+    // rescale the arrows as the largest values grow.
+    if (base.columns.length !== before || (had === 0 && base.length > 0)) {
+      const t = S.t;
+      setLiveViews(Math.max(0, S.liveViews.indexOf(S.run)));
+      S.t = t;
+    } else if ((had ^ base.length) > had) rescale();
+    updateSlider();
+    S.lastRow = -1;
   };
+}
+
+/** (Re)make the live run's limb views, replace them in the run menu, select number k. */
+function setLiveViews(k) {
+  const old = new Set(S.liveViews || []);
+  for (let i = runs.length - 1; i >= 0; i -= 1) if (old.has(runs[i])) runs.splice(i, 1);
+  S.liveViews = limbViews(S.liveBase);
+  runs.push(...S.liveViews);
+  runSel.replaceChildren(...runs.map((r, i) => el('option', { value: String(i), text: r.name })));
+  selectRun(runs.indexOf(S.liveViews[Math.min(k, S.liveViews.length - 1)]));
 }
 
 // ---- start
@@ -365,6 +371,7 @@ window.__stamas = {
     stoppedAt: S.stopped ? S.stopped.t : null,
     joints: S.d ? S.d.joints.map((j) => j.name) : [],
     forces: S.d ? S.d.forces.map((f) => f.label) : [],
+    sources: S.d ? S.d.sources : [],
     segments: view.segments ? view.segments.map((s) => ({ owners: s.owners, level: s.level, visible: s.mesh.visible })) : [],
   }),
   setTime: (t) => {
@@ -377,6 +384,6 @@ window.__stamas = {
     speedSel.value = String(s);
   },
   selectRun: (k) => selectRun(k),
-  linkPoint: (joint) => view.screenPoint(joint - 1),
+  linkPoint: (joint) => view.screenPoint(S.d.byI.get(joint)),
   labels: () => [...document.querySelectorAll('.label')].filter((e) => e.style.display !== 'none').map((e) => ({ text: e.textContent, ...e.dataset })),
 };

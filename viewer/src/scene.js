@@ -129,10 +129,10 @@ export class View {
     this.run = run;
     this.d = d;
     const prof = d.profile || {};
-    const n = d.nJoints;
+    const n = d.joints.length;
     const i0 = 0;
     // Typical length for sizes when no profile: median distance between joint origins.
-    const org = d.joints.map((j) => v3(run, j.origin, i0));
+    const org = d.joints.map((j) => this.origin(j, i0));
     const dists = [];
     d.parents.forEach((p, j) => {
       if (p >= 0) {
@@ -154,6 +154,7 @@ export class View {
     const segs = [];
     // Resolve from the leaves upward so a collapsed joint joins its child's segment.
     for (let j = n - 1; j >= 0; j -= 1) {
+      if (!d.joints[j].origin) continue;
       const c = child[j];
       const collapsed = c >= 0 && org[j].distanceTo(org[c]) <= EPS;
       if (collapsed) {
@@ -181,17 +182,19 @@ export class View {
     }
     // Foot / palm box.
     this.box = null;
-    if (prof.box && prof.box.kind === 'foot' && n >= prof.box.to) {
-      const s = this.segments[rep[prof.box.from - 1]];
+    const kFrom = prof.box ? d.byI.get(prof.box.from) : undefined;
+    const kTo = prof.box ? d.byI.get(prof.box.to) : undefined;
+    if (prof.box && prof.box.kind === 'foot' && kFrom !== undefined && kTo !== undefined && rep[kFrom] >= 0 && d.joints[kTo].origin) {
+      const s = this.segments[rep[kFrom]];
       const g = new THREE.BoxGeometry(1, 1, 1);
       s.box = new THREE.Mesh(g, mat());
       s.box.userData.segment = s.id;
       this.root.add(s.box);
-      this.box = { kind: 'foot', seg: s, cfg: prof.box };
-    } else if (prof.box && prof.box.kind === 'palm' && n > 0) {
+      this.box = { kind: 'foot', seg: s, cfg: prof.box, from: kFrom, to: kTo, axis: d.byI.get(prof.box.axisJoint) };
+    } else if (prof.box && prof.box.kind === 'palm' && d.nPosed > 0) {
       const pts = [new THREE.Vector3(0, 0, 0)];
       d.parents.forEach((p, j) => {
-        if (p < 0) pts.push(org[j]);
+        if (p < 0 && d.joints[j].origin) pts.push(org[j]);
       });
       const bb = new THREE.Box3().setFromPoints(pts);
       const size = bb.getSize(new THREE.Vector3());
@@ -213,7 +216,7 @@ export class View {
     });
     // Torque round arrows (only where the joint axis is known).
     this.torques = d.joints.map((j) => {
-      if (!j.quat) return null;
+      if (!j.quat || !j.origin) return null;
       const g = new THREE.Group();
       const m = new THREE.MeshStandardMaterial({ color: COLORS.torque, side: THREE.DoubleSide });
       const arc = new THREE.Mesh(new THREE.TorusGeometry(1, 0.06, 8, 40, 1.5 * Math.PI), m);
@@ -239,6 +242,10 @@ export class View {
     axes.scale.setScalar(0.08 * this.size);
   }
 
+  origin(j, i) {
+    return j.origin ? v3(this.run, j.origin, i) : new THREE.Vector3(NaN, NaN, NaN);
+  }
+
   makeLabel(kind) {
     const div = document.createElement('div');
     div.className = `label label-${kind}`;
@@ -260,7 +267,7 @@ export class View {
     const step = Math.max(1, Math.floor(end / 200));
     for (let i = 0; i < end; i += step) {
       for (const j of d.joints) {
-        const p = v3(run, j.origin, i);
+        const p = this.origin(j, i);
         if (finite(p)) box.expandByPoint(p);
       }
       for (const t of [...d.tips.values(), ...d.forces.map((f) => f.point)]) {
@@ -287,7 +294,7 @@ export class View {
     const run = this.run;
     const d = this.d;
     if (!run || i < 0) return;
-    const org = d.joints.map((j) => v3(run, j.origin, i));
+    const org = d.joints.map((j) => this.origin(j, i));
     const sev = d.joints.map((j) => severity(run, j, i));
     this.severities = sev;
     const up = new THREE.Vector3(0, 1, 0);
@@ -399,8 +406,8 @@ export class View {
 
   poseFoot(org, i) {
     const { seg, cfg } = this.box;
-    const a = org[cfg.from - 1];
-    const toe = org[cfg.to - 1];
+    const a = org[this.box.from];
+    const toe = org[this.box.to];
     const box = seg.box;
     const along = toe.clone().sub(a);
     const len = along.length();
@@ -410,7 +417,7 @@ export class View {
     }
     box.visible = true;
     const x = along.normalize();
-    const jq = this.d.joints[cfg.axisJoint - 1].quat;
+    const jq = this.box.axis !== undefined ? this.d.joints[this.box.axis].quat : null;
     let z = jq ? new THREE.Vector3(0, 0, 1).applyQuaternion(quat(this.run, jq, i)) : new THREE.Vector3(0, 0, 1);
     z.addScaledVector(x, -z.dot(x));
     if (z.length() < 1e-6) z = new THREE.Vector3(1, 0, 0).cross(x);
@@ -438,9 +445,9 @@ export class View {
     return best;
   }
 
-  /** Client coordinates of the middle of the segment that carries joint k (0-based). */
+  /** Client coordinates of the middle of the segment that carries joint d.joints[k]. */
   screenPoint(k) {
-    const s = this.segments[this.jointSeg[k]];
+    const s = k === undefined ? null : this.segments[this.jointSeg[k]];
     if (!s || !s.a) return null;
     const m = s.a.clone().add(s.b).multiplyScalar(0.5).project(this.camera);
     const r = this.renderer.domElement.getBoundingClientRect();

@@ -5,6 +5,7 @@
 // json: { screenshot_dir, timeout_ms, jobs: [{ name, url, live, steps: [...] }, ...] }: one
 // browser, one fresh page per job. Each step is one of
 //   {do: "time", t}                 set the playback time (pauses)
+//   {do: "run", index}              pick run number index in the run menu
 //   {do: "click_link", joint}       click the middle of the link carrying joint (1-based)
 //   {do: "play", speed}             set the speed and press the play button
 //   {do: "wait_stopped"}            wait until playback has stopped
@@ -88,6 +89,7 @@ async function snap(page, name, snaps) {
     status: document.getElementById('status').textContent,
     plot_options: [...document.querySelectorAll('#joint option')].map((e) => e.textContent),
     empty_note: !document.getElementById('empty').hidden,
+    runs: [...document.querySelectorAll('#run option')].map((e) => e.textContent),
   }));
   s.name = name;
   if (name && name.endsWith('.png') && spec.screenshot_dir) {
@@ -114,6 +116,9 @@ async function runJob(job) {
     for (const st of job.steps || []) {
       if (st.do === 'time') {
         await page.evaluate((t) => window.__stamas.setTime(t), st.t);
+        await frames(page);
+      } else if (st.do === 'run') {
+        await page.selectOption('#run', String(st.index));
         await frames(page);
       } else if (st.do === 'click_link') {
         const p = await page.evaluate((j) => window.__stamas.linkPoint(j), st.joint);
