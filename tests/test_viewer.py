@@ -430,7 +430,21 @@ def browser(pages):
     ]
     for page in real_result_pages():
         jobs.append({"name": f"real:{page.parent.name}", "url": page.as_uri(), "steps": [{"do": "snap", "name": f"{page.parent.name}.png"}]})
-    return drive(jobs)
+    # One page per URL: the jobs on the same page run one after the other on it (each starts
+    # with a snap of the state the previous one left, which is what the page shows anyway).
+    merged = {}
+    for j in jobs:
+        merged.setdefault(j["url"], []).append(j)
+    res = drive([{"name": url, "url": url, "steps": [st for j in js for st in j["steps"]]} for url, js in merged.items()])
+    out_res = {}
+    for url, js in merged.items():
+        r = res[url]
+        snaps = list(r.get("snaps", []))
+        for j in js:
+            n = sum(st["do"] == "snap" for st in j["steps"])
+            out_res[j["name"]] = {**r, "snaps": snaps[:n]}
+            snaps = snaps[n:]
+    return out_res
 
 
 # ------------------------------------------------------------------ tests
