@@ -116,7 +116,7 @@ function rescale() {
   const d = S.d;
   if (!run || !d) return;
   const fm = forceMax(run, d);
-  baseForce = fm > 0 ? (0.3 * view.size) / fm : 1;
+  baseForce = fm > 0 ? (0.5 * view.size) / fm : 1;
   const cols = d.joints.map((j) => j.torques[sourceSel.value]).filter(Boolean);
   const tm = maxAbs(run, cols);
   baseTorque = tm > 0 ? (0.12 * view.size) / tm : 1;

@@ -191,7 +191,8 @@ export class View {
       s.box.userData.segment = s.id;
       this.root.add(s.box);
       this.box = { kind: 'foot', seg: s, cfg: prof.box, from: kFrom, to: kTo, axis: d.byI.get(prof.box.axisJoint) };
-    } else if (prof.box && prof.box.kind === 'palm' && d.nPosed > 0) {
+    } else if (prof.box && prof.box.kind === 'palm' && d.parents.filter((p, j) => p < 0 && d.joints[j].origin).length >= 3) {
+      // (only with three or more fingers: one finger alone gives no palm shape)
       const pts = [new THREE.Vector3(0, 0, 0)];
       d.parents.forEach((p, j) => {
         if (p < 0 && d.joints[j].origin) pts.push(org[j]);
