@@ -258,6 +258,14 @@ def synth_hand_middle(path: Path, hand):
     return keep, out_r
 
 
+def synth_angles_only(path: Path):
+    """What leg_walking records today: a few angles and the band force, instance-prefixed."""
+    header = ["time", "leg.q[3]", "leg.q[4]", "leg.q[6]", "leg.band_force", "astronaut.q_ref[4]"]
+    rows = [[i * 0.01, 0.3 * math.sin(i * 0.01), -0.5, 0.1, 40.0, -0.5] for i in range(101)]
+    write_csv(path, header, rows)
+    return header, rows
+
+
 def synth_scalar(path: Path):
     """No limb at all (like the oscillator experiment): only the plot strip has something."""
     header = ["time", "x", "v"]
@@ -296,6 +304,7 @@ def pages(tmp_path_factory):
         "synth_bare_chain": synth_bare(out / "synth_bare_chain" / "chain.csv"),
         "synth_scalar": synth_scalar(out / "synth_scalar" / "signal.csv"),
     }
+    data["synth_angles_only"] = synth_angles_only(out / "synth_angles_only" / "timeseries.csv")
     data["synth_cosim"] = synth_cosim(out / "synth_cosim" / "timeseries.csv", data["synth_leg_walk"])
     data["synth_hand_middle"] = synth_hand_middle(out / "synth_hand_middle" / "closing.csv", data["synth_hand_close"])
     (out / "not_a_run").mkdir()
@@ -380,7 +389,7 @@ def browser(pages):
     """Every file:// check in one browser run (Chromium starts once)."""
     out, _ = pages
     url = lambda name: (out / name / "viewer.html").as_uri()  # noqa: E731
-    jobs = [{"name": n, "url": url(n), "steps": [{"do": "snap", "name": f"{n}.png"}]} for n in SYNTH + ["synth_scalar"]]
+    jobs = [{"name": n, "url": url(n), "steps": [{"do": "snap", "name": f"{n}.png"}]} for n in SYNTH + ["synth_scalar", "synth_angles_only"]]
     jobs += [
         {
             "name": "click",
@@ -511,6 +520,14 @@ def test_page_without_a_limb_says_so(pages, browser):
     assert snap["state"]["rows"] == 201 and snap["state"]["segments"] == []
     assert any("no joint origins" in n for n in snap["notes"])
     assert snap["plot_options"] == ["x", "v"] and snap["empty_note"]
+
+
+def test_joints_without_origins_are_plotted_not_posed(pages, browser):
+    snap = ok(browser["synth_angles_only"])["snaps"][0]
+    assert snap["runs"] == ["timeseries: leg"]
+    assert snap["state"]["joints"] == ["hip_flexion", "knee_flexion", "ankle_flexion"]
+    assert snap["state"]["segments"] == [] and snap["empty_note"]
+    assert snap["plot_options"] == ["3 hip_flexion", "4 knee_flexion", "6 ankle_flexion"]
 
 
 def test_click_link_shows_values_of_the_file(pages, browser):
