@@ -147,10 +147,10 @@ function selectRun(k) {
   if (pref) sourceSel.value = pref;
   // Plot strip: the joints, or (nothing to pose) any column of the run.
   S.plotColumns = S.d.joints.length ? null : run.columns.filter((c) => c !== 'time');
-  const opts = S.plotColumns
+  const choices = S.plotColumns
     ? S.plotColumns.map((c, i) => el('option', { value: String(i), text: c }))
     : S.d.joints.map((j, i) => el('option', { value: String(i), text: `${j.i} ${j.name}` }));
-  jointSel.replaceChildren(...opts);
+  jointSel.replaceChildren(...choices);
   S.joint = Math.min(S.joint, Math.max(0, (S.plotColumns || S.d.joints).length - 1));
   jointSel.value = String(S.joint);
   const list = [...S.d.notes];
