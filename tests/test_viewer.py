@@ -668,6 +668,8 @@ def test_view_serves_a_result_and_rejects_bad_input(pages, tmp_path):
     assert r.returncode == 2 and "missing.csv: no such file or folder" in r.stderr
     r = subprocess.run([sys.executable, str(ROOT / "scripts" / "view"), str(out / "not_a_run")], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "no CSV with a 'time' column" in r.stderr
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "view"), "--live", "99999", "--duration", "1"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "cannot serve on 127.0.0.1 port 99999" in r.stderr
     port = free_port()
     server = subprocess.Popen(
         [sys.executable, str(ROOT / "scripts" / "view"), str(out / "synth_leg_walk"), "--port", str(port), "--duration", "30"],
