@@ -116,4 +116,5 @@ setup_all() {
     stage "debian packages" ensure_apt_packages
     stage "rust components" ensure_rust_components
     stage "python venv" ensure_venv
+    stage "viewer (node, chromium, bundle)" bash "$REPO_ROOT/viewer/setup.sh"
 }
