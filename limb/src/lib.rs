@@ -71,3 +71,8 @@ pub use kinematics::{
     Pose,
 };
 pub use workspace::Workspace;
+
+/// The examples of `README.md`, compiled and run as doc-tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
