@@ -196,32 +196,39 @@ fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
             let pp = p.norm_squared();
             let outer = m * (p * p.transpose()) + hr * p.transpose() + p * hr.transpose();
             let ip = ir + Matrix3::from_diagonal_element(m * pp + 2.0 * hp) - outer;
+            ws.ic_i[k] += ip;
             ws.ic_m[k] += m;
             ws.ic_h[k] += hr + m * p;
-            ws.ic_i[k] += ip;
         }
     }
+    // Off-diagonal entries: the spatial force (I_i z, z x h_i) of every composite i is carried
+    // inward one frame at a time, all composites together (independent transforms, so they
+    // pipeline), and read off at each ancestor j: M_ij = z . n_i (in frame j). The entries of
+    // joints on different branches stay zero.
     let mm = &mut ws.mass_matrix;
-    // Entries of joints on different branches stay zero.
     mm.fill(0.0);
-    for i in 0..N {
-        let mut n = ws.ic_i[i].column(2).into_owned();
-        let h = ws.ic_h[i];
-        let mut f = Vector3::new(-h.y, h.x, 0.0);
-        mm[(i, i)] = n.z;
-        let mut j = i;
-        loop {
-            let k = chain.bodies[j].parent;
-            if k == NO_PARENT {
-                break;
+    let mut cur = [NO_PARENT; N];
+    for j in (0..N).rev() {
+        let h = ws.ic_h[j];
+        ws.f_ang[j] = ws.ic_i[j].column(2).into_owned();
+        ws.f_lin[j] = Vector3::new(-h.y, h.x, 0.0);
+        cur[j] = j;
+        let k = chain.bodies[j].parent;
+        let r = ws.rot_rel[j];
+        let p = chain.bodies[j].pos_tree;
+        for i in j..N {
+            if cur[i] != j {
+                continue;
             }
-            let r = ws.rot_rel[j];
-            let fr = r * f;
-            n = r * n + chain.bodies[j].pos_tree.cross(&fr);
-            f = fr;
-            j = k;
+            let n = ws.f_ang[i];
             mm[(i, j)] = n.z;
             mm[(j, i)] = n.z;
+            if k != NO_PARENT {
+                let fr = r * ws.f_lin[i];
+                ws.f_ang[i] = r * n + p.cross(&fr);
+                ws.f_lin[i] = fr;
+                cur[i] = k;
+            }
         }
     }
 }
