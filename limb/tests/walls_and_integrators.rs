@@ -563,3 +563,97 @@ fn spring_damper_and_damping_ratio() {
     assert!((bstar / wall_damping_critical(k, mi).unwrap() - (1.0 - wn * h / 4.0)).abs() < 1e-12);
     assert!(wall_damping_discrete(k, mi, 5.0 / wn).unwrap_err().field == "sample_time");
 }
+
+/// The first-order quasi-static hand of section II-B (inertia neglected):
+/// `D qd = tau_user + J^T f_tendon - K (q - q_rest)` on the 22-joint test tree, a 22-state ODE.
+struct QuasiStaticHand {
+    chain: Chain<22>,
+    ws: Workspace<22>,
+    stiffness: f64,
+    damping: f64,
+    tendon: Vector3<f64>,
+}
+
+impl OdeSystem<22> for QuasiStaticHand {
+    fn derivative(
+        &mut self,
+        _t: f64,
+        q: &SVector<f64, 22>,
+        dq: &mut SVector<f64, 22>,
+    ) -> Result<(), &'static str> {
+        forward_kinematics(&self.chain, &mut self.ws, q);
+        let mut tau = -self.stiffness * q;
+        // A pull on the middle fingertip.
+        point_force_to_joint_torques(
+            &self.chain,
+            &self.ws,
+            12,
+            &Vector3::new(0.0257, 0.0, 0.0),
+            &self.tendon,
+            &mut tau,
+        )
+        .ok_or("bad link")?;
+        *dq = tau / self.damping;
+        Ok(())
+    }
+}
+
+#[test]
+fn integrators_run_the_22_state_quasi_static_hand() {
+    let chain = common::hand_tree();
+    let mut sys = QuasiStaticHand {
+        chain,
+        ws: Workspace::new(),
+        stiffness: 3.0,
+        damping: 1.0,
+        tendon: Vector3::zeros(),
+    };
+    // Without the tendon the system is linear and decoupled: q(t) = q0 exp(-K t / D).
+    let q0 = SVector::<f64, 22>::from_fn(|i, _| 0.01 * i as f64);
+    let mut q_rk = q0;
+    for i in 0..1000 {
+        rk4_step(&mut sys, i as f64 * 1e-3, &mut q_rk, 1e-3).unwrap();
+    }
+    let exact = q0 * (-3.0f64).exp();
+    assert!(
+        (q_rk - exact).amax() < 1e-12,
+        "RK4 {:e}",
+        (q_rk - exact).amax()
+    );
+    let mut dp = Dopri5::new(Dopri5Options {
+        rtol: 1e-10,
+        atol: 1e-12,
+        ..Default::default()
+    })
+    .unwrap();
+    let (mut t, mut q) = (0.0, q0);
+    assert_eq!(
+        dp.integrate(&mut sys, &mut t, &mut q, 1.0).unwrap(),
+        Dopri5Outcome::Reached
+    );
+    assert!((q - exact).amax() < 1e-9);
+    // With the tendon pull both integrators reach the same equilibrium, where the spring
+    // torque balances J^T f (only the middle finger's joints move).
+    sys.tendon = Vector3::new(0.0, 0.0, -2.0);
+    let (mut t, mut q) = (0.0, SVector::<f64, 22>::zeros());
+    dp.integrate(&mut sys, &mut t, &mut q, 10.0).unwrap();
+    let mut q_rk = SVector::<f64, 22>::zeros();
+    for i in 0..10000 {
+        rk4_step(&mut sys, i as f64 * 1e-3, &mut q_rk, 1e-3).unwrap();
+    }
+    assert!((q - q_rk).amax() < 1e-8);
+    let mut rate = SVector::<f64, 22>::zeros();
+    sys.derivative(0.0, &q, &mut rate).unwrap();
+    assert!(rate.amax() < 1e-9, "not at equilibrium: {:e}", rate.amax());
+    for i in 0..22 {
+        if !(9..13).contains(&i) {
+            assert_eq!(q[i], 0.0, "joint {i} off the middle finger moved");
+        }
+    }
+    // A pull along the palm normal bends MCP3.2, PIP3, DIP3 but has no moment about the
+    // ab/adduction axis MCP3.1 (which is the palm normal at the start).
+    assert!(q[9].abs() < 1e-12);
+    for i in 10..13 {
+        assert!(q[i].abs() > 1e-3, "joint {i}: {}", q[i]);
+    }
+}
