@@ -13,7 +13,9 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import pytest
+import roboticstoolbox as rtb
 
 ROOT = Path(__file__).resolve().parents[1]
 ORACLE = ROOT / "target" / "release" / "limb-oracle"
@@ -99,7 +101,6 @@ def limb_out(configs):
 
 
 def pinocchio_leg():
-    pin = pytest.importorskip("pinocchio")
     model = pin.Model()
     parent = 0
     for i, (alpha, a, theta, d) in enumerate(TABLE_I):
@@ -112,11 +113,10 @@ def pinocchio_leg():
         model.appendBodyToJoint(jid, pin.Inertia(m, com, inertia), pin.SE3.Identity())
         parent = jid
     model.gravity.linear = GRAVITY
-    return pin, model, model.createData()
+    return model, model.createData()
 
 
 def rtb_leg():
-    rtb = pytest.importorskip("roboticstoolbox")
     links = []
     for i, (alpha, a, theta, d) in enumerate(TABLE_I):
         m, com, inertia = LINKS[i]
@@ -130,7 +130,7 @@ def rtb_leg():
 
 
 def test_pinocchio_poses_mass_matrix_rnea(configs, limb_out):
-    pin, model, data = pinocchio_leg()
+    model, data = pinocchio_leg()
     worst = {"pose": 0.0, "M": 0.0, "rnea": 0.0}
     for (q, qd, qdd), res in zip(configs, limb_out):
         pin.forwardKinematics(model, data, q)
@@ -194,7 +194,6 @@ def test_oracle_rejects_bad_input():
 def test_pinocchio_tree_hand(configs):
     """The 22-joint five-finger test tree (five branches off the palm): limb's description of
     its placements and inertias, rebuilt in Pinocchio, gives the same poses, M and RNEA."""
-    pin = pytest.importorskip("pinocchio")
     rng = np.random.default_rng(7)
     cfgs = [(rng.uniform(-1.5, 1.5, 22), rng.uniform(-2, 2, 22), rng.uniform(-5, 5, 22)) for _ in range(20)]
     req = {"chain": "hand_tree", "gravity": GRAVITY.tolist(),
