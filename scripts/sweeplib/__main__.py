@@ -1,0 +1,83 @@
+"""``scripts/sweep``: runs a parameter study (``python -m sweeplib --help``)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_STUDY = REPO_ROOT / "scripts" / "studies" / "leg_safety.toml"
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="scripts/sweep",
+        description="Run a parameter study: one fmpy co-simulation per case, as Dask tasks. "
+        "Writes results.parquet, results.csv, timing.csv, run.json (and the study's report) "
+        "into --out.",
+    )
+    p.add_argument("study", nargs="?", type=Path, default=DEFAULT_STUDY,
+                   help="study file (TOML); default: scripts/studies/leg_safety.toml")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default: out/sweep/<study name>)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--workers", type=int, default=2,
+                   help="worker processes of a LocalCluster bound to 127.0.0.1 (default 2; 0 = serial, in this process)")
+    g.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                   help="use an existing Dask cluster instead of a LocalCluster")
+    p.add_argument("--cases", type=int, default=None,
+                   help="number of cases (Latin hypercube / Monte Carlo: the sample size; grid: a seeded subset)")
+    p.add_argument("--seed", type=int, default=None, help="seed of the design (default: the study file's)")
+    p.add_argument("--transfer", choices=("upload", "shared"), default="upload",
+                   help="upload: FMU bytes are scattered to the workers (default); "
+                   "shared: workers read the FMU at the same absolute path")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-report", action="store_true", help="skip the study's plots and summary")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    from .reports import report
+    from .runner import execute, write
+    from .study import StudyError, load
+
+    if args.workers < 0:
+        print("scripts/sweep: --workers must be >= 0 (0 = serial)", file=sys.stderr)
+        return 2
+    if args.cases is not None and args.cases < 1:
+        print("scripts/sweep: --cases must be >= 1", file=sys.stderr)
+        return 2
+    if args.seed is not None and args.seed < 0:
+        print("scripts/sweep: --seed must be >= 0", file=sys.stderr)
+        return 2
+    try:
+        study = load(args.study)
+    except StudyError as e:
+        print(f"scripts/sweep: {e}", file=sys.stderr)
+        return 2
+    out = args.out or REPO_ROOT / "out" / "sweep" / study.name
+    try:
+        df, metas, info = execute(
+            study, REPO_ROOT, cases=args.cases, seed=args.seed, workers=args.workers,
+            scheduler=args.scheduler, transfer=args.transfer, progress=not args.no_progress,
+        )
+    except (FileNotFoundError, StudyError) as e:
+        print(f"scripts/sweep: {e}", file=sys.stderr)
+        return 2
+    files = write(out, df, metas, info)
+    if not args.no_report:
+        files += report(study, df, out)
+    print(
+        f"{study.name}: {info['cases']} cases ({info['ok']} ok, {info['failed']} failed) in "
+        f"{info['seconds_cases']:.2f} s on {info['mode']}: {info['cases_per_second']:.2f} cases/s"
+    )
+    for e in df.loc[df["status"] != "ok", ["case", "error"]].itertuples(index=False):
+        print(f"  case {e.case} failed: {e.error}", file=sys.stderr)
+    for f in files:
+        print(f"  wrote {f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,442 @@
+"""One case of a study: an fmpy co-simulation of the study's FMU instances.
+
+:func:`run_case` is what every Dask task runs (and what a serial run calls directly). It
+takes only plain data: the study's ``spec`` (see :meth:`sweeplib.study.Study.spec`), the
+case's factor values, and one :class:`FmuRef` per instance, which carries either the FMU's
+bytes (uploaded with the task graph) or a path on a file system the worker shares. Each
+worker process unzips every distinct FMU once (keyed by its SHA-256) into a private
+temporary folder and reuses it for every later case.
+
+The loop is the fixed-step Jacobi scheme fmpy and libcosim use: at each communication point
+``t`` every connection copies the source's output (from the previous step) to its target,
+every input expression is evaluated at ``t``, then every instance does ``doStep(t, h)``.
+Recorded are the variables the study's signals and outputs read, at ``t0`` (after
+initialization) and after every step. A case never raises: any failure (bad start value,
+an FMU's error status, a non-finite result) comes back as ``status = "error"`` with the
+message, including the FMU's own log lines.
+"""
+
+from __future__ import annotations
+
+import atexit
+import hashlib
+import os
+import shutil
+import socket
+import sys
+import tempfile
+import time
+import types
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .expr import Expr
+
+
+#: Where a worker gets an FMU: ``{"sha256": hex, "data": bytes}`` (uploaded) or
+#: ``{"sha256": hex, "path": absolute path}`` (shared file system). Plain dicts, so that
+#: they unpickle on a worker that has no copy of this package.
+FmuRef = dict
+
+
+def upload_ref(path: Path) -> FmuRef:
+    """An uploaded FMU: its bytes travel with the tasks."""
+    data = Path(path).read_bytes()
+    return {"sha256": hashlib.sha256(data).hexdigest(), "data": data}
+
+
+def shared_ref(path: Path) -> FmuRef:
+    """A shared FMU: workers read it at this absolute path (checked against the hash)."""
+    data = Path(path).read_bytes()
+    return {"sha256": hashlib.sha256(data).hexdigest(), "path": str(Path(path).resolve())}
+
+
+def _cache() -> types.ModuleType:
+    """A per-process cache that survives tasks whose code was pickled by value."""
+    mod = sys.modules.get("_stamas_sweep_cache")
+    if mod is None:
+        mod = types.ModuleType("_stamas_sweep_cache")
+        mod.dir = None
+        mod.fmus = {}
+        sys.modules["_stamas_sweep_cache"] = mod
+    return mod
+
+
+def _cleanup(d: str) -> None:
+    shutil.rmtree(d, ignore_errors=True)
+
+
+def _unpacked(ref: FmuRef) -> tuple[str, Any]:
+    """(unzip directory, model description) of an FMU, unpacked once per process."""
+    from fmpy import extract, read_model_description
+
+    c = _cache()
+    sha = ref["sha256"]
+    hit = c.fmus.get(sha)
+    if hit is not None:
+        return hit
+    if c.dir is None:
+        c.dir = tempfile.mkdtemp(prefix=f"stamas-sweep-{os.getpid()}-")
+        atexit.register(_cleanup, c.dir)
+    if ref.get("data") is not None:
+        fmu_file = os.path.join(c.dir, sha + ".fmu")
+        with open(fmu_file, "wb") as f:
+            f.write(ref["data"])
+    else:
+        fmu_file = ref["path"]
+        with open(fmu_file, "rb") as f:
+            got = hashlib.sha256(f.read()).hexdigest()
+        if got != sha:
+            raise RuntimeError(
+                f"{fmu_file}: the shared FMU on this worker differs from the client's "
+                f"(sha256 {got[:12]} != {sha[:12]})"
+            )
+    unzip = extract(fmu_file, unzipdir=os.path.join(c.dir, sha))
+    md = read_model_description(fmu_file)
+    c.fmus[sha] = (unzip, md)
+    return unzip, md
+
+
+class _Vars:
+    """Name lookups of one model description."""
+
+    def __init__(self, md):
+        self.by_name = {v.name: v for v in md.modelVariables}
+        self.arrays: dict[str, list[tuple[tuple[int, ...], Any]]] = {}
+        for v in md.modelVariables:
+            base, br, rest = v.name.partition("[")
+            if br and rest.endswith("]"):
+                try:
+                    idx = tuple(int(x) for x in rest[:-1].split(","))
+                except ValueError:
+                    continue
+                self.arrays.setdefault(base, []).append((idx, v))
+        for lst in self.arrays.values():
+            lst.sort(key=lambda e: e[0])
+
+    def members(self, inst: str, name: str) -> tuple[list[Any], tuple[int, ...]]:
+        """Variables of ``name`` (one, or an array's members in index order) and the shape."""
+        if name in self.by_name:
+            return [self.by_name[name]], ()
+        if name in self.arrays:
+            lst = self.arrays[name]
+            dims = len(lst[0][0])
+            shape = tuple(max(i[k] for i, _ in lst) for k in range(dims))
+            return [v for _, v in lst], shape
+        close = sorted(n for n in self.by_name if n.split("[")[0].startswith(name.split("[")[0][:3]))[:8]
+        raise KeyError(f"{inst} has no variable {name!r}" + (f" (similar: {', '.join(close)})" if close else ""))
+
+
+def _logger(sink: list[str]):
+    from fmpy.fmi2 import fmi2CallbackLoggerTYPE
+
+    def log(env, instance, status, category, message):
+        try:
+            msg = message.decode(errors="replace").replace("%%", "%")
+            cat = category.decode(errors="replace") if category else ""
+        except Exception:  # noqa: BLE001 (a logger must never raise into the FMU)
+            return
+        if status >= 2 or len(sink) < 200:
+            sink.append(f"[{cat}] {msg}" if cat else msg)
+
+    return fmi2CallbackLoggerTYPE(log)
+
+
+class _Instance:
+    def __init__(self, name: str, ref: FmuRef, log: list[str]):
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (
+            FMU2Slave,
+            fmi2CallbackAllocateMemoryTYPE,
+            fmi2CallbackFreeMemoryTYPE,
+            fmi2CallbackFunctions,
+        )
+
+        unzip, md = _unpacked(ref)
+        self.name = name
+        self.md = md
+        self.vars = _Vars(md)
+        self.fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzip,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self._log = log
+        cb = fmi2CallbackFunctions()
+        cb.logger = _logger(log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self._callbacks = cb
+        self.fmu.instantiate(callbacks=cb, loggingOn=False)
+        self.alive = True
+
+    def set(self, var, value: Any, where: str) -> None:
+        t = var.type
+        if t == "Real":
+            x = float(value)
+            self.fmu.setReal([var.valueReference], [x])
+        elif t in ("Integer", "Enumeration"):
+            x = float(value)
+            if x != round(x):
+                raise ValueError(f"{where}: {self.name}.{var.name} is an Integer, got {value!r}")
+            self.fmu.setInteger([var.valueReference], [int(round(x))])
+        elif t == "Boolean":
+            self.fmu.setBoolean([var.valueReference], [bool(value)])
+        elif t == "String":
+            self.fmu.setString([var.valueReference], [str(value)])
+        else:
+            raise ValueError(f"{where}: {self.name}.{var.name} has unsupported type {t}")
+
+    def close(self) -> None:
+        if self.alive:
+            self.alive = False
+            try:
+                self.fmu.terminate()
+            except Exception:  # noqa: BLE001 (terminate may be refused after an error)
+                pass
+            try:
+                self.fmu.freeInstance()
+            except Exception:  # noqa: BLE001
+                pass
+
+
+def _as_values(x: Any, n: int, where: str) -> list[Any]:
+    arr = np.asarray(x, dtype=object).ravel() if not np.isscalar(x) else None
+    if arr is None:
+        return [x] * n
+    if arr.size != n:
+        raise ValueError(f"{where}: {arr.size} values for {n} variables")
+    return list(arr)
+
+
+def _set_key(insts: dict[str, _Instance], key: str, value: Any, where: str) -> None:
+    inst, _, var = key.partition(".")
+    members, shape = insts[inst].vars.members(inst, var)
+    if isinstance(value, list):
+        flat = list(np.asarray(value, dtype=object).ravel())
+        if len(flat) != len(members):
+            raise ValueError(f"{where}: {len(flat)} values for the {len(members)} variables of {key}")
+        vals = flat
+    else:
+        vals = _as_values(value, len(members), where)
+    for m, v in zip(members, vals, strict=True):
+        try:
+            insts[inst].set(m, v, where)
+        except Exception as ex:  # noqa: BLE001 (names the key, the variable and the value)
+            raise ValueError(f"{where}: {inst}.{m.name} = {v!r} refused: {ex}") from None
+
+
+def _set_value(v: Any, factors: dict[str, float], where: str) -> Any:
+    if isinstance(v, str):
+        return Expr(v, where=where).eval(factors)
+    if isinstance(v, list):
+        return [_set_value(x, factors, f"{where}[{i + 1}]") for i, x in enumerate(v)]
+    return v
+
+
+def _plain(x: Any) -> Any:
+    if isinstance(x, (np.bool_, bool)):
+        return bool(x)
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (np.floating, float, int)):
+        return float(x)
+    return x
+
+
+def _flatten(name: str, value: Any, row: dict[str, Any]) -> None:
+    a = np.asarray(value)
+    if a.ndim == 0:
+        row[name] = _plain(a[()])
+    elif a.ndim == 1:
+        for i, x in enumerate(a, start=1):
+            row[f"{name}[{i}]"] = _plain(x)
+    elif a.ndim == 2:
+        for i in range(a.shape[0]):
+            for k in range(a.shape[1]):
+                row[f"{name}[{i + 1},{k + 1}]"] = _plain(a[i, k])
+    else:
+        raise ValueError(f"outputs.{name}: evaluates to a {a.ndim}-d array; scalars, vectors or matrices only")
+
+
+def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, FmuRef], log: list[str]) -> dict[str, Any]:
+    """Runs one case and returns its extracted quantities (raises on failure)."""
+    instances = set(spec["instances"])
+    signals = {k: Expr(v, where=f"signals.{k}", instances=instances) for k, v in spec["signals"].items()}
+    outputs = {k: Expr(v, where=f"outputs.{k}", instances=instances) for k, v in spec["outputs"].items()}
+    inputs = {k: Expr(v, where=f"inputs.{k}") for k, v in spec["inputs"].items()}
+    t0, t1, h = spec["start_time"], spec["stop_time"], spec["step_size"]
+    n = int(round((t1 - t0) / h))
+
+    insts: dict[str, _Instance] = {}
+    try:
+        for name in spec["instances"]:
+            insts[name] = _Instance(name, fmus[name], log)
+        for it in insts.values():
+            it.fmu.setupExperiment(startTime=t0, stopTime=t1)
+        for key, v in spec["set"].items():
+            _set_key(insts, key, _set_value(v, factors, f"set.{key}"), f"set.{key}")
+        for it in insts.values():
+            it.fmu.enterInitializationMode()
+
+        # Connections: (target instance, target var, source instance, source var), grouped.
+        conns = []
+        for to, frm in spec["connections"].items():
+            ti, _, tv = to.partition(".")
+            si, _, sv = frm.partition(".")
+            tm, _ = insts[ti].vars.members(ti, tv)
+            sm, _ = insts[si].vars.members(si, sv)
+            if len(tm) != len(sm):
+                raise ValueError(f"connections.{to}: {len(sm)} source variables for {len(tm)} targets")
+            for a, b in zip(tm, sm, strict=True):
+                if a.type != b.type:
+                    raise ValueError(f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}")
+                conns.append((insts[ti], a, insts[si], b))
+
+        # One get and one set call per (source, target, type) group.
+        groups: dict[tuple[str, str, str], tuple[Any, Any, list[int], list[int]]] = {}
+        for ti_, a, si_, b in conns:
+            kind = "Real" if a.type == "Real" else ("Boolean" if a.type == "Boolean" else "Integer")
+            g = groups.setdefault((si_.name, ti_.name, kind), (si_, ti_, [], []))
+            g[2].append(b.valueReference)
+            g[3].append(a.valueReference)
+        links = []
+        for (_, _, kind), (si_, ti_, src, dst) in groups.items():
+            f, g = si_.fmu, ti_.fmu
+            get = {"Real": f.getReal, "Boolean": f.getBoolean, "Integer": f.getInteger}[kind]
+            put = {"Real": g.setReal, "Boolean": g.setBoolean, "Integer": g.setInteger}[kind]
+            links.append((get, put, src, dst))
+
+        def propagate():
+            for get, put, src, dst in links:
+                put(dst, get(src))
+
+        drives = []
+        for key, e in inputs.items():
+            ii, _, iv = key.partition(".")
+            members, _ = insts[ii].vars.members(ii, iv)
+            if any(m.causality not in ("input", "parameter") for m in members):
+                raise ValueError(f"inputs.{key}: {ii}.{iv} is not an input or tunable parameter")
+            drives.append((key, e, insts[ii], members))
+
+        def drive(t: float):
+            names = dict(factors, t=t)
+            for key, e, it, members in drives:
+                where = f"inputs.{key}"
+                for m, v in zip(members, _as_values(e.eval(names), len(members), where), strict=True):
+                    try:
+                        it.set(m, v, where)
+                    except Exception as ex:  # noqa: BLE001 (names the input and the time)
+                        raise ValueError(f"{where} = {v!r} at t = {t:.6g} s refused by {it.name}: {ex}") from None
+
+        # Connected inputs get the sources' initial values, and inputs their t0 values,
+        # before initialization ends.
+        drive(t0)
+        propagate()
+        for it in insts.values():
+            it.fmu.exitInitializationMode()
+
+        # What to record: every variable the signals and outputs read.
+        refs: list[tuple[str, str]] = []
+        for e in [*signals.values(), *outputs.values()]:
+            for r in e.refs:
+                if r not in refs:
+                    refs.append(r)
+        plan: dict[str, dict[str, list]] = {}
+        where: dict[tuple[str, str], tuple[str, list[int], tuple[int, ...]]] = {}
+        for inst, var in refs:
+            members, shape = insts[inst].vars.members(inst, var)
+            cols = []
+            for m in members:
+                kind = "Boolean" if m.type == "Boolean" else ("Integer" if m.type in ("Integer", "Enumeration") else "Real")
+                if m.type == "String":
+                    raise ValueError(f"{inst}.{m.name} is a String: only numbers and booleans can be recorded")
+                lst = plan.setdefault(inst, {}).setdefault(kind, [])
+                if m.valueReference not in [x.valueReference for x in lst]:
+                    lst.append(m)
+                cols.append((kind, [x.valueReference for x in lst].index(m.valueReference)))
+            where[(inst, var)] = (inst, cols, shape)
+        rec = {
+            (inst, kind): np.empty((n + 1, len(lst)), dtype=bool if kind == "Boolean" else float)
+            for inst, kinds in plan.items()
+            for kind, lst in kinds.items()
+        }
+        vrs = {(inst, kind): [m.valueReference for m in lst] for inst, kinds in plan.items() for kind, lst in kinds.items()}
+
+        def sample(k: int):
+            for (inst, kind), arr in rec.items():
+                f = insts[inst].fmu
+                get = f.getReal if kind == "Real" else (f.getBoolean if kind == "Boolean" else f.getInteger)
+                arr[k, :] = get(vrs[(inst, kind)])
+
+        sample(0)
+        t = t0
+        for k in range(n):
+            propagate()
+            drive(t)
+            for it in insts.values():
+                try:
+                    it.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                except Exception as e:  # noqa: BLE001 (re-raised with the time and instance)
+                    raise RuntimeError(f"{it.name}: doStep at t = {t:.6g} s failed: {e}") from None
+            t = t0 + (k + 1) * h
+            sample(k + 1)
+
+        time_axis = t0 + h * np.arange(n + 1)
+
+        def resolve(inst: str, var: str):
+            _, cols, shape = where[(inst, var)]
+            series = [rec[(inst, kind)][:, c] for kind, c in cols]
+            if not shape:
+                return series[0]
+            return np.stack(series, axis=-1).reshape((n + 1, *shape))
+
+        names: dict[str, Any] = dict(factors, t=time_axis)
+        for k, e in signals.items():
+            names[k] = e.eval(names, resolve)
+        row: dict[str, Any] = {}
+        for k, e in outputs.items():
+            _flatten(k, e.eval(names, resolve), row)
+        return row
+    finally:
+        for it in insts.values():
+            it.close()
+
+
+def warm_up(fmus: dict[str, FmuRef]) -> str:
+    """Imports fmpy and unpacks every FMU on this worker (once per process); returns its id."""
+    import fmpy.fmi2  # noqa: F401
+
+    for ref in fmus.values():
+        _unpacked(ref)
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def run_case(spec: dict[str, Any], index: int, factors: dict[str, float], fmus: dict[str, FmuRef]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """One case as a table row plus timing: ``({case, factors..., outputs..., status, error}, meta)``.
+
+    Never raises: a failure is ``status = "error"`` and the message (with the FMUs' log lines).
+    """
+    start = time.perf_counter()
+    log: list[str] = []
+    row: dict[str, Any] = {"case": index, **factors}
+    try:
+        row.update(simulate(spec, factors, fmus, log))
+        row["status"] = "ok"
+        row["error"] = ""
+    except Exception as e:  # noqa: BLE001 (a failing case is recorded, not raised)
+        msg = f"{type(e).__name__}: {e}"
+        tail = [m for m in log if m][-5:]
+        if tail:
+            msg += " | FMU log: " + " / ".join(tail)
+        row["status"] = "error"
+        row["error"] = msg
+    meta = {
+        "case": index,
+        "seconds": time.perf_counter() - start,
+        "worker": f"{socket.gethostname()}:{os.getpid()}",
+    }
+    return row, meta

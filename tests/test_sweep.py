@@ -1,0 +1,200 @@
+"""scripts/sweep: study files, designs, and Dask runs equal to serial runs.
+
+The machinery is tested on Oscillator.fmu (``scripts/studies/oscillator.toml``); the leg
+study is checked the same way when ``dist/Leg.fmu`` is built. One 2-worker LocalCluster
+(bound to 127.0.0.1) is shared by the tests of this module.
+"""
+
+from __future__ import annotations
+
+import copy
+import doctest
+import os
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "scripts"))
+
+from sweeplib import expr as expr_mod  # noqa: E402
+from sweeplib import runner, study as study_mod  # noqa: E402
+from sweeplib.study import StudyError  # noqa: E402
+
+OSC_STUDY = REPO / "scripts" / "studies" / "oscillator.toml"
+
+
+@pytest.fixture(scope="module")
+def client(dist_dir):
+    with runner.local_cluster(2) as c:
+        yield c
+
+
+def osc_raw() -> dict:
+    return tomllib.loads(OSC_STUDY.read_text())
+
+
+def run(study, client=None, transfer="upload", **kw):
+    cases = study.generate(**kw)
+    refs = runner.fmu_refs(study, REPO, transfer)
+    if client is None:
+        rows, _, _ = runner.run_serial(study, cases, refs, REPO)
+    else:
+        rows, _, _ = runner.run_dask(client, study, cases, refs, REPO, transfer)
+    return runner.table(study, rows)
+
+
+def test_expression_doctests():
+    assert doctest.testmod(expr_mod).failed == 0
+
+
+def test_lhs_is_stratified_and_seeded():
+    s = study_mod.parse(osc_raw())
+    a = pd.DataFrame(s.generate(cases=16, seed=7))
+    # each uniform factor has exactly one sample in each of the 16 equal strata
+    for name in ("amplitude", "frequency"):
+        f = next(f for f in s.factors if f.name == name)
+        strata = np.floor((a[name] - f.low) / (f.high - f.low) * 16).astype(int)
+        assert sorted(strata) == list(range(16)), name
+    d = next(f for f in s.factors if f.name == "damping")
+    strata = np.floor(np.log(a["damping"] / d.low) / np.log(d.high / d.low) * 16).astype(int)
+    assert sorted(strata) == list(range(16))
+    pd.testing.assert_frame_equal(a, pd.DataFrame(s.generate(cases=16, seed=7)))
+    assert not a.equals(pd.DataFrame(s.generate(cases=16, seed=8)))
+
+
+def test_grid_and_montecarlo():
+    raw = osc_raw()
+    raw["study"]["design"] = "grid"
+    raw["factors"] = {
+        "damping": {"values": [0.1, 0.5]},
+        "amplitude": {"low": 0.0, "high": 2.0, "levels": 3},
+        "frequency": {"values": [0.5]},
+    }
+    s = study_mod.parse(raw)
+    full = s.generate()
+    assert len(full) == 6
+    assert [c["amplitude"] for c in full] == [0.0, 1.0, 2.0, 0.0, 1.0, 2.0]
+    sub = s.generate(cases=4, seed=3)
+    assert len(sub) == 4 and all(c in full for c in sub) and sub == s.generate(cases=4, seed=3)
+    raw = osc_raw()
+    raw["study"]["design"] = "montecarlo"
+    raw["factors"]["amplitude"] = {"distribution": "normal", "mean": 1.0, "sd": 0.1, "low": 0.9}
+    s = study_mod.parse(raw)
+    amp = np.array([c["amplitude"] for c in s.generate(cases=400, seed=1)])
+    assert amp.min() >= 0.9 and abs(np.median(amp) - 1.0) < 0.03
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda r: r["study"].update(design="sobol"), "study.design: 'sobol' is not one of grid, lhs, montecarlo"),
+        (lambda r: r["factors"]["damping"].update(low=3.0), "factors.damping: low (3.0) must not exceed high (2.0)"),
+        (lambda r: r["factors"]["damping"].pop("high"), "factors.damping: needs low and high"),
+        (lambda r: r["set"].update({"osc.mass": "2 * weight"}), "set.osc.mass: unknown name(s) weight"),
+        (lambda r: r["set"].update({"pend.mass": 1.0}), "set.pend.mass: instance 'pend'"),
+        (lambda r: r["outputs"].update(bad="osc.x.__class__"), "outputs.bad"),
+        (lambda r: r["outputs"].update(bad="open('f')"), "function 'open' is not allowed"),
+        (lambda r: r["simulation"].update(step_size=0.0), "simulation.step_size: must be > 0"),
+        (lambda r: r.update(extra={}), "study file: unknown key(s) extra"),
+        (lambda r: r["study"].update(cases=0), "study.cases: must be an integer >= 1"),
+    ],
+)
+def test_bad_study_is_refused_naming_the_key(edit, message):
+    raw = osc_raw()
+    edit(raw)
+    with pytest.raises((StudyError, expr_mod.ExprError)) as e:
+        study_mod.parse(raw)
+    assert message in str(e.value)
+
+
+def test_dask_equals_serial_and_reruns_are_identical(client):
+    s = study_mod.load(OSC_STUDY)
+    serial = run(s)
+    assert len(serial) == 8 and (serial["status"] == "ok").all(), serial["error"].tolist()
+    # the outputs vary from case to case (the table is not trivially equal)
+    assert serial["x_peak"].nunique() == 8
+    on_dask = run(s, client)
+    pd.testing.assert_frame_equal(serial, on_dask, check_exact=True)
+    pd.testing.assert_frame_equal(serial, run(s, client, transfer="shared"), check_exact=True)
+    pd.testing.assert_frame_equal(serial, run(s), check_exact=True)
+    other = run(s, client, seed=2027)
+    assert not np.array_equal(other["x_peak"].to_numpy(), serial["x_peak"].to_numpy())
+
+
+def test_results_match_a_direct_fmpy_run():
+    """One case of the sweep against fmpy's own simulate_fmu with the same input table."""
+    from fmpy import simulate_fmu
+
+    s = study_mod.load(OSC_STUDY)
+    case = s.generate()[3]
+    row = run(s, cases=None).iloc[3]
+    t = np.arange(0.0, 5.0 + 0.005, 0.01)
+    sig = np.zeros(len(t), dtype=[("time", float), ("force", float)])
+    sig["time"] = t
+    sig["force"] = case["amplitude"] * np.sin(2 * np.pi * case["frequency"] * t)
+    r = simulate_fmu(
+        str(REPO / "dist" / "Oscillator.fmu"),
+        start_values={"damping": case["damping"], "mass": 1.0, "substeps": 4},
+        input=sig,
+        output=["x", "energy"],
+        step_size=0.01,
+        stop_time=5.0,
+    )
+    # fmpy interpolates the input table linearly inside a step; the sweep holds it at the
+    # communication point, as fmpy does at the table's sample points: same samples here.
+    assert row["x_peak"] == pytest.approx(float(np.max(np.abs(r["x"]))), rel=1e-9)
+    assert row["energy_final"] == pytest.approx(float(r["energy"][-1]), rel=1e-9)
+
+
+def test_failing_case_is_recorded_and_the_rest_run(client):
+    raw = osc_raw()
+    raw["study"].update(design="grid")
+    # damping -1 is outside the FMU's range [0, 1e6]; a mass of 0 is outside [1e-6, 1e6]
+    raw["factors"] = {"damping": {"values": [0.5, -1.0, 1.0]}, "amplitude": {"values": [1.0]},
+                      "frequency": {"values": [0.5]}}
+    raw["set"]["osc.mass"] = "1.0 if damping < 0.9 else 0.0"
+    s = study_mod.parse(raw)
+    for df in (run(s), run(s, client)):
+        assert df["status"].tolist() == ["ok", "error", "error"]
+        assert "damping" in df["error"][1] and "-1" in df["error"][1]
+        assert "mass" in df["error"][2]
+        assert np.isfinite(df["x_peak"][0]) and np.isnan(df["x_peak"][1]) and np.isnan(df["x_peak"][2])
+
+
+def test_an_fmu_that_fails_mid_run_is_an_error_row(client):
+    raw = copy.deepcopy(osc_raw())
+    raw["study"].update(design="grid")
+    raw["factors"] = {"damping": {"values": [0.5]}, "amplitude": {"values": [1.0, 2e6]},
+                      "frequency": {"values": [0.5]}}
+    # amplitude 2e6 drives the force input past its maximum 1e6 after a few steps
+    s = study_mod.parse(raw)
+    df = run(s, client)
+    assert df["status"].tolist() == ["ok", "error"]
+    assert "inputs.osc.force" in df["error"][1] or "force" in df["error"][1]
+
+
+def test_command_line_writes_parquet_and_csv(tmp_path, dist_dir):
+    out = tmp_path / "osc"
+    r = subprocess.run(
+        [str(REPO / "scripts" / "sweep"), str(OSC_STUDY), "--workers", "2", "--out", str(out), "--no-progress"],
+        capture_output=True, text=True, timeout=120, env={**os.environ, "PYTHON": sys.executable},
+    )
+    assert r.returncode == 0, r.stderr
+    assert "8 cases (8 ok, 0 failed)" in r.stdout
+    pq = pd.read_parquet(out / "results.parquet")
+    csv = pd.read_csv(out / "results.csv", keep_default_na=False)
+    assert list(pq.columns) == list(csv.columns)
+    np.testing.assert_array_equal(pq["x_peak"].to_numpy(), csv["x_peak"].to_numpy())
+    for f in ("timing.csv", "run.json", "summary.md"):
+        assert (out / f).is_file()
+    bad = subprocess.run(
+        [str(REPO / "scripts" / "sweep"), str(OSC_STUDY), "--workers", "-1"],
+        capture_output=True, text=True, timeout=60, env={**os.environ, "PYTHON": sys.executable},
+    )
+    assert bad.returncode == 2 and "--workers must be >= 0" in bad.stderr
