@@ -140,7 +140,7 @@ def test_results_match_a_direct_fmpy_run():
     sig["force"] = case["amplitude"] * np.sin(2 * np.pi * case["frequency"] * t)
     r = simulate_fmu(
         str(REPO / "dist" / "Oscillator.fmu"),
-        start_values={"damping": case["damping"], "mass": 1.0, "substeps": 4},
+        start_values={"damping": case["damping"], "mass": 1.0, "x_start": 0.0, "substeps": 4},
         input=sig,
         output=["x", "energy"],
         step_size=0.01,
@@ -198,3 +198,34 @@ def test_command_line_writes_parquet_and_csv(tmp_path, dist_dir):
         capture_output=True, text=True, timeout=60, env={**os.environ, "PYTHON": sys.executable},
     )
     assert bad.returncode == 2 and "--workers must be >= 0" in bad.stderr
+
+
+LEG_STUDY = REPO / "scripts" / "studies" / "leg_safety.toml"
+
+
+def test_leg_study_on_dask_equals_serial(client, dist_dir):
+    """8 cases of the leg safety study (shortened to 1.5 s of walking each) on 2 workers."""
+    missing = [f for f in ("Leg", "Astronaut", "LegCCU") if not (dist_dir / f"{f}.fmu").is_file()]
+    if missing:
+        pytest.skip(f"dist has no {', '.join(missing)}.fmu yet")
+    raw = tomllib.loads(LEG_STUDY.read_text())
+    raw["simulation"]["stop_time"] = 1.5
+    s = study_mod.parse(raw)
+    serial = run(s, cases=8, seed=1)
+    assert (serial["status"] == "ok").all(), serial["error"].tolist()
+    assert len(serial) == 8 and serial["band_force"].nunique() > 1
+    pd.testing.assert_frame_equal(serial, run(s, client, cases=8, seed=1), check_exact=True)
+    # the band force reaches the leg through the CCU: its peak follows the factor
+    # (SMA lag: below the command, never above it)
+    assert (serial["peak_band_force"] <= serial["band_force"] + 1e-9).all()
+    loaded = serial["band_force"] > 0
+    assert (serial.loc[loaded, "peak_band_force"] > 0.3 * serial.loc[loaded, "band_force"]).all()
+    # margins are the FMU's break torque minus the peak wall torque, per joint
+    from fmpy import read_model_description
+
+    md = read_model_description(str(dist_dir / "Leg.fmu"))
+    brk = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("break_torque[")}
+    for j in range(1, 9):
+        np.testing.assert_allclose(
+            serial[f"break_margin[{j}]"] + serial[f"peak_tau_wall[{j}]"], brk[f"break_torque[{j}]"], rtol=1e-12
+        )

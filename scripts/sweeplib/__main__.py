@@ -31,6 +31,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--transfer", choices=("upload", "shared"), default="upload",
                    help="upload: FMU bytes are scattered to the workers (default); "
                    "shared: workers read the FMU at the same absolute path")
+    p.add_argument("--root", type=Path, default=REPO_ROOT,
+                   help="folder the study's relative FMU paths start from (default: the repository root)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-report", action="store_true", help="skip the study's plots and summary")
     return p
@@ -59,7 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or REPO_ROOT / "out" / "sweep" / study.name
     try:
         df, metas, info = execute(
-            study, REPO_ROOT, cases=args.cases, seed=args.seed, workers=args.workers,
+            study, args.root, cases=args.cases, seed=args.seed, workers=args.workers,
             scheduler=args.scheduler, transfer=args.transfer, progress=not args.no_progress,
         )
     except (FileNotFoundError, StudyError) as e:

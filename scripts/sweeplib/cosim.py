@@ -334,8 +334,12 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
 
         # Connected inputs get the sources' initial values, and inputs their t0 values,
         # before initialization ends.
+        # One pass per instance (plus one): an output that depends on a connected input
+        # (recomputed when read back in initialization mode) reaches its targets along any
+        # chain of the coupling, so every instance starts from consistent inputs.
         drive(t0)
-        propagate()
+        for _ in range(len(insts) + 1):
+            propagate()
         for it in insts.values():
             it.fmu.exitInitializationMode()
 

@@ -135,6 +135,8 @@ def _ref_of(node: ast.AST, instances: set[str]) -> tuple[str, str] | None:
         n = n.value
     if not (isinstance(n, ast.Name) and n.id in instances and parts):
         return None
+    if any(p.startswith("_") for p in parts):
+        raise ExprError(f"variable name {'.'.join(reversed(parts))!r} of {n.id!r}: a part starts with '_'")
     name = ".".join(reversed(parts))
     if subs:
         name += "[" + ",".join(subs) + "]"
@@ -149,10 +151,10 @@ class Expr:
     [('osc', 'x')]
     >>> float(e.eval({"a": 1.5}, lambda inst, var: 4.0))
     7.0
-    >>> Expr("__import__('os')", where="set.z")
+    >>> Expr("x.__class__", where="set.z")
     Traceback (most recent call last):
     ...
-    sweeplib.expr.ExprError: set.z: name '__import__' is not allowed in '__import__('os')'
+    sweeplib.expr.ExprError: set.z: attribute access 'x.__class__' is not a variable reference of an instance (none) in 'x.__class__'
     """
 
     def __init__(self, text: str, *, where: str, instances: set[str] | frozenset[str] = frozenset()):
@@ -189,13 +191,13 @@ class Expr:
 
         class T(ast.NodeTransformer):
             def visit_Subscript(self, node):
-                r = _ref_of(node, instances)
+                r = _ref(node)
                 if r is None:
                     return self.generic_visit(node)
                 return self._name(r, node)
 
             def visit_Attribute(self, node):
-                r = _ref_of(node, instances)
+                r = _ref(node)
                 if r is None:
                     raise ExprError(
                         f"{self_where}: attribute access {ast.unparse(node)!r} is not a variable "
@@ -217,6 +219,12 @@ class Expr:
                 return ast.copy_location(ast.Name(id=f"_ref{refs.index(r)}", ctx=ast.Load()), node)
 
         self_where, self_text = self.where, self.text
+
+        def _ref(node):
+            try:
+                return _ref_of(node, instances)
+            except ExprError as e:
+                raise ExprError(f"{self_where}: {e} in {self_text!r}") from None
         return ast.fix_missing_locations(T().visit(tree))
 
     def eval(self, names: dict[str, Any], resolve: Callable[[str, str], Any] | None = None) -> Any:

@@ -96,3 +96,119 @@ def _plt():
 
 
 _ = np  # numpy is used by the study reports below
+
+
+def _heat(ax, data: pd.DataFrame, title: str, fmt: str = "{:.2f}", cmap: str = "RdYlGn", vmin=None, vmax=None,
+          marks: pd.DataFrame | None = None):
+    """A heat-map of ``data`` (rows = y, columns = x) with the values written in the cells."""
+    arr = data.to_numpy(dtype=float)
+    im = ax.imshow(arr, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax)
+    ax.set_xticks(range(data.shape[1]), [f"{c:g}" if isinstance(c, float) else str(c) for c in data.columns])
+    ax.set_yticks(range(data.shape[0]), [f"{r:g}" if isinstance(r, float) else str(r) for r in data.index])
+    for i in range(arr.shape[0]):
+        for j in range(arr.shape[1]):
+            if np.isfinite(arr[i, j]):
+                label = fmt.format(arr[i, j])
+                if marks is not None and isinstance(marks.iat[i, j], str) and marks.iat[i, j]:
+                    label += "\n" + marks.iat[i, j]
+                ax.text(j, i, label, ha="center", va="center", fontsize=7)
+    ax.set_title(title, fontsize=9)
+    return im
+
+
+@_register("leg_safety")
+def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[Path]]:
+    """Safety envelope of the leg: margins to the break torque, limits, breaks; heat-maps."""
+    plt = _plt()
+    ok = df[df["status"] == "ok"].copy()
+    files: list[Path] = []
+    lines = ["## Safety envelope", ""]
+    if ok.empty:
+        return lines + ["No case succeeded: nothing to report.", ""], files
+    joints = sorted(int(c.split("[")[1][:-1]) for c in ok.columns if c.startswith("break_margin["))
+    names = ["hip ab/adduction", "hip rotation", "hip flexion", "knee", "ankle ab/adduction",
+             "ankle flexion", "ankle rotation", "toes"]
+
+    # per joint, over all cases
+    per_joint = []
+    for j in joints:
+        m = ok[f"break_margin[{j}]"]
+        brk = m + ok[f"peak_tau_wall[{j}]"]
+        per_joint.append({
+            "joint": j,
+            "name": names[j - 1] if j <= len(names) else "",
+            "break_torque": float(brk.iloc[0]),
+            "max_peak_tau_wall": float(ok[f"peak_tau_wall[{j}]"].max()),
+            "max_peak_tau_device": float(ok[f"peak_tau_device[{j}]"].max()),
+            "max_peak_tau_human": float(ok[f"peak_tau_human[{j}]"].max()),
+            "max_peak_tau_passive": float(ok[f"peak_tau_passive[{j}]"].max()),
+            "min_break_margin": float(m.min()),
+            "cases_limit_reached": int(ok[f"limit_reached[{j}]"].astype(bool).sum()),
+            "cases_broken": int(ok[f"broken[{j}]"].astype(bool).sum()),
+        })
+    pj = pd.DataFrame(per_joint)
+    pj.to_csv(out / "peaks_by_joint.csv", index=False, float_format="%.6g")
+    files.append(out / "peaks_by_joint.csv")
+
+    # envelope over the two leading factors, worst over the rest
+    margin_cols = [f"break_margin[{j}]" for j in joints]
+    ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / pj.set_index("joint").at[j, "break_torque"] for j in joints})
+    ok["worst_joint"] = ratio.idxmin(axis=1).astype(int)
+    x, y = (study.factors[0].name, study.factors[1].name) if len(study.factors) >= 2 else (study.factors[0].name, None)
+    keys = [x] + ([y] if y else [])
+    env = ok.groupby(keys).agg(
+        min_margin_ratio=("min_margin_ratio", "min"),
+        any_limit=("any_limit", "max"),
+        any_broken=("any_broken", "max"),
+        ccu_would_stop=("ccu_would_stop", "max"),
+        cases=("case", "count"),
+    ).reset_index()
+    env.to_csv(out / "envelope.csv", index=False, float_format="%.6g")
+    files.append(out / "envelope.csv")
+
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    if y:
+        grid = env.pivot(index=y, columns=x, values="min_margin_ratio")
+        marks = env.assign(m=np.where(env["any_broken"].astype(bool), "BROKEN",
+                                      np.where(env["any_limit"].astype(bool), "limit", ""))).pivot(
+            index=y, columns=x, values="m")
+        im = _heat(axes[0], grid, f"min over joints and other factors of\n(break torque - peak wall torque) / break torque",
+                   vmin=0.0, vmax=1.0, marks=marks)
+        axes[0].set_xlabel(f"{x} [{study.factors[0].unit}]")
+        axes[0].set_ylabel(f"{y} [{study.factors[1].unit}]")
+        fig.colorbar(im, ax=axes[0], label="margin ratio (0 = breaks)")
+    per = pd.DataFrame({x: ok[x], **{j: ratio[j] for j in joints}}).groupby(x).min().T
+    per.index = [f"{j} {names[j - 1]}" for j in per.index]
+    im2 = _heat(axes[1], per, f"min margin ratio per joint (over the other factors)", vmin=0.0, vmax=1.0)
+    axes[1].set_xlabel(f"{x} [{study.factors[0].unit}]")
+    fig.colorbar(im2, ax=axes[1], label="margin ratio")
+    fig.suptitle(f"{study.name}: {len(ok)} cases; 'limit' = a range-of-motion wall was reached", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "envelope.png", dpi=120)
+    plt.close(fig)
+    files.append(out / "envelope.png")
+
+    worst = ok.loc[ok["min_margin_ratio"].idxmin()]
+    wj = int(worst["worst_joint"])
+    fac = ", ".join(f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors)
+    lines += [
+        f"Worst case: case {int(worst['case'])} ({fac}): joint {wj} ({names[wj - 1]}) keeps a margin of "
+        f"{worst[f'break_margin[{wj}]']:.1f} N.m to its break torque "
+        f"({worst['min_margin_ratio'] * 100:.1f} % of it); peak wall torque {worst[f'peak_tau_wall[{wj}]']:.1f} N.m.",
+        "",
+        f"- cases with a range-of-motion limit reached: {int(ok['any_limit'].astype(bool).sum())} of {len(ok)}",
+        f"- cases with a broken joint: {int(ok['any_broken'].astype(bool).sum())} of {len(ok)}",
+        f"- cases where the CCU's safety stop would latch (torque threshold or limit): "
+        f"{int(ok['ccu_would_stop'].astype(bool).sum())} of {len(ok)}",
+        "",
+        "Per joint over all cases (`peaks_by_joint.csv`, N.m):",
+        "",
+        *_md_table(pj, max_rows=len(pj)),
+        "",
+        f"Envelope over {x}" + (f" and {y}" if y else "") + " (worst over the other factors; `envelope.csv`, "
+        "`envelope.png`):",
+        "",
+        *_md_table(env, max_rows=40),
+        "",
+    ]
+    return lines, files

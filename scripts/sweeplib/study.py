@@ -291,17 +291,7 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
     for k, v in sets.items():
         where = f"set.{k}"
         _split_ref(k, fmus, where)
-        if isinstance(v, str):
-            e = Expr(v, where=where)
-            _check_names(e, fnames, where)
-        elif isinstance(v, list):
-            for i, x in enumerate(v):
-                if isinstance(x, str):
-                    _check_names(Expr(x, where=f"{where}[{i + 1}]"), fnames, f"{where}[{i + 1}]")
-                elif isinstance(x, list) or isinstance(x, dict):
-                    raise StudyError(f"{where}[{i + 1}]: must be a number, boolean or expression")
-        elif not isinstance(v, (int, float, bool)):
-            raise StudyError(f"{where}: must be a number, boolean, expression string or list")
+        _check_set_value(v, fnames, where, depth=0)
     inputs = _table(data, "inputs", "inputs")
     for k, v in inputs.items():
         where = f"inputs.{k}"
@@ -358,6 +348,21 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         source=source,
         raw=data,
     )
+
+
+def _check_set_value(v: Any, fnames: set[str], where: str, depth: int) -> None:
+    """A start value: number, boolean, expression of the factors, or a (nested) list of them."""
+    if isinstance(v, str):
+        _check_names(Expr(v, where=where), fnames, where)
+    elif isinstance(v, list):
+        if depth >= 2:
+            raise StudyError(f"{where}: lists nest at most two deep (a matrix)")
+        for i, x in enumerate(v):
+            _check_set_value(x, fnames, f"{where}[{i + 1}]", depth + 1)
+    elif isinstance(v, float) and not math.isfinite(v):
+        raise StudyError(f"{where}: must be finite (got {v})")
+    elif not isinstance(v, (int, float, bool)):
+        raise StudyError(f"{where}: must be a number, boolean, expression string or list (got {type(v).__name__})")
 
 
 def _check_names(e: Expr, known: set[str], where: str) -> None:
