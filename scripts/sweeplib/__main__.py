@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
             study, args.root, cases=args.cases, seed=args.seed, workers=args.workers,
             scheduler=args.scheduler, transfer=args.transfer, progress=not args.no_progress,
         )
-    except (FileNotFoundError, StudyError) as e:
+    except (FileNotFoundError, StudyError, RuntimeError) as e:
         print(f"scripts/sweep: {e}", file=sys.stderr)
         return 2
     files = write(out, df, metas, info)

@@ -44,13 +44,13 @@ FmuRef = dict
 def upload_ref(path: Path) -> FmuRef:
     """An uploaded FMU: its bytes travel with the tasks."""
     data = Path(path).read_bytes()
-    return {"sha256": hashlib.sha256(data).hexdigest(), "data": data}
+    return {"sha256": hashlib.sha256(data).hexdigest(), "data": data, "file": Path(path).name}
 
 
 def shared_ref(path: Path) -> FmuRef:
     """A shared FMU: workers read it at this absolute path (checked against the hash)."""
     data = Path(path).read_bytes()
-    return {"sha256": hashlib.sha256(data).hexdigest(), "path": str(Path(path).resolve())}
+    return {"sha256": hashlib.sha256(data).hexdigest(), "path": str(Path(path).resolve()), "file": Path(path).name}
 
 
 def _cache() -> types.ModuleType:
@@ -229,6 +229,32 @@ def _set_key(insts: dict[str, _Instance], key: str, value: Any, where: str) -> N
             raise ValueError(f"{where}: {inst}.{m.name} = {v!r} refused: {ex}") from None
 
 
+def _scale_key(insts: dict[str, _Instance], key: str, factor: Any, where: str) -> None:
+    """Multiplies the current value of every Real variable ``key`` names by ``factor``.
+
+    ``key`` is ``inst.name`` (a variable or an array's base name) or ``inst.prefix*`` (every
+    variable whose name starts with the prefix).
+    """
+    inst, _, pat = key.partition(".")
+    it = insts[inst]
+    if pat.endswith("*"):
+        members = [v for n, v in it.vars.by_name.items() if n.startswith(pat[:-1])]
+        if not members:
+            raise KeyError(f"{where}: no variable of {inst} starts with {pat[:-1]!r}")
+    else:
+        members, _ = it.vars.members(inst, pat)
+    bad = [m.name for m in members if m.type != "Real"]
+    if bad:
+        raise ValueError(f"{where}: only Real variables scale ({', '.join(bad[:5])} are not)")
+    f = float(factor)
+    vrs = [m.valueReference for m in members]
+    old = it.fmu.getReal(vrs)
+    try:
+        it.fmu.setReal(vrs, [x * f for x in old])
+    except Exception as ex:  # noqa: BLE001 (names the key and the factor)
+        raise ValueError(f"{where}: scaling {len(vrs)} variables of {inst} by {f!r} refused: {ex}") from None
+
+
 def _set_value(v: Any, factors: dict[str, float], where: str) -> Any:
     if isinstance(v, str):
         return Expr(v, where=where).eval(factors)
@@ -281,6 +307,9 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
             _set_key(insts, key, _set_value(v, factors, f"set.{key}"), f"set.{key}")
         for it in insts.values():
             it.fmu.enterInitializationMode()
+        # Scaling reads the current values: allowed from initialization mode on.
+        for key, v in spec.get("scale", {}).items():
+            _scale_key(insts, key, Expr(v, where=f"scale.{key}").eval(factors), f"scale.{key}")
 
         # Connections: (target instance, target var, source instance, source var), grouped.
         conns = []
@@ -414,8 +443,11 @@ def warm_up(fmus: dict[str, FmuRef]) -> str:
     """Imports fmpy and unpacks every FMU on this worker (once per process); returns its id."""
     import fmpy.fmi2  # noqa: F401
 
-    for ref in fmus.values():
-        _unpacked(ref)
+    for inst, ref in fmus.items():
+        try:
+            _unpacked(ref)
+        except Exception as e:  # noqa: BLE001 (names the instance and the file)
+            raise RuntimeError(f"fmus.{inst}: cannot load {ref.get('file', '?')}: {type(e).__name__}: {e}") from None
     return f"{socket.gethostname()}:{os.getpid()}"
 
 

@@ -212,3 +212,97 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
         "",
     ]
     return lines, files
+
+
+FINGERS = ["thumb", "index", "middle", "ring", "little"]
+
+
+@_register("hand_sizing")
+def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[Path]]:
+    """Required tendon force per finger against the factors; the worst case named."""
+    plt = _plt()
+    ok = df[df["status"] == "ok"].copy()
+    files: list[Path] = []
+    lines = ["## Required tendon force for 90 % closure", ""]
+    if ok.empty:
+        return lines + ["No case succeeded: nothing to report.", ""], files
+    fnames = [f.name for f in study.factors]
+    cols = {f"required_force[{i + 1}]": FINGERS[i] for i in range(5)}
+    tab = ok[["case", *fnames, *cols]].rename(columns=cols)
+    tab.to_csv(out / "required_force.csv", index=False, float_format="%.6g")
+    files.append(out / "required_force.csv")
+    ramp_end = float(ok["ramp_end_force"].min())
+
+    stats = []
+    for name in FINGERS:
+        v = tab[name]
+        r = v.dropna()
+        stats.append({
+            "finger": name,
+            "cases_reaching_90%": f"{len(r)} of {len(v)}",
+            "min_N": float(r.min()) if len(r) else np.nan,
+            "median_N": float(r.median()) if len(r) else np.nan,
+            "max_N": float(r.max()) if len(r) else np.nan,
+        })
+    st = pd.DataFrame(stats)
+
+    fig, axes = plt.subplots(1, len(fnames), figsize=(5 * len(fnames), 4.5), sharey=True)
+    axes = np.atleast_1d(axes)
+    for ax, f in zip(axes, study.factors, strict=True):
+        for i, name in enumerate(FINGERS):
+            ax.plot(tab[f.name], tab[name], "o", ms=4, label=name, color=f"C{i}")
+            miss = tab[name].isna()
+            if miss.any():
+                ax.plot(tab.loc[miss, f.name], np.full(int(miss.sum()), ramp_end), "x", color=f"C{i}", ms=7)
+        ax.set_xlabel(f"{f.name}" + (f" [{f.unit}]" if f.unit and f.unit != "1" else ""))
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("tendon force for 90 % closure [N]")
+    axes[0].axhline(ramp_end, color="k", ls=":", lw=0.8)
+    axes[-1].legend(fontsize=8)
+    fig.suptitle(f"{study.name}: required tendon force per finger ({len(ok)} cases; x at the dotted line: "
+                 f"not reached by {ramp_end:.0f} N)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "required_force.png", dpi=120)
+    plt.close(fig)
+    files.append(out / "required_force.png")
+
+    def describe(row) -> str:
+        return ", ".join(
+            f"{f.name} = {row[f.name]:.4g}" + (f" {f.unit}" if f.unit and f.unit != "1" else "") for f in study.factors
+        )
+
+    long = tab.melt(id_vars=["case", *fnames], value_vars=FINGERS, var_name="finger", value_name="force")
+    missing = long[long["force"].isna()]
+    reached = long.dropna(subset=["force"])
+    if not reached.empty:
+        w = reached.loc[reached["force"].idxmax()]
+        lines.append(
+            f"Worst case reached: the **{w['finger']}** in case {int(w['case'])} ({describe(w)}) needs "
+            f"**{w['force']:.0f} N**."
+        )
+    if not missing.empty:
+        lines.append("")
+        lines.append(
+            f"Not reached within the ramp (more than {ramp_end:.0f} N needed, or the finger's geometry "
+            f"cannot close that far): {len(missing)} finger-cases; by finger: "
+            + ", ".join(f"{k} {v}" for k, v in missing["finger"].value_counts().reindex(FINGERS).dropna().astype(int).items())
+            + "."
+        )
+        m = missing.sort_values(fnames).iloc[0]
+        lines.append(f"For example the {m['finger']} in case {int(m['case'])} ({describe(m)}).")
+    lines += ["", "Per finger over the cases (`required_force.csv`, `required_force.png`):", "",
+              *_md_table(st, max_rows=5), ""]
+    # sensitivities: least-squares slope of force on each factor (standardised), fingers that reach
+    sens = []
+    for name in FINGERS:
+        sub = tab.dropna(subset=[name])
+        if len(sub) < len(fnames) + 2:
+            continue
+        X = np.column_stack([np.ones(len(sub))] + [(sub[f] - sub[f].mean()) / sub[f].std() for f in fnames])
+        coef, *_ = np.linalg.lstsq(X, sub[name].to_numpy(), rcond=None)
+        sens.append({"finger": name, **{f"{f} (N per sd)": float(c) for f, c in zip(fnames, coef[1:], strict=True)}})
+    if sens:
+        lines += ["Linear sensitivity of the required force (least squares on the cases that reach 90 %; "
+                  "N per standard deviation of the factor in the sample):", "",
+                  *_md_table(pd.DataFrame(sens), max_rows=5), ""]
+    return lines, files

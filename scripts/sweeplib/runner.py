@@ -126,7 +126,8 @@ def run_dask(client: Any, study: Study, cases: list[dict[str, float]], refs: dic
     if transfer == "upload":
         distinct = {r["sha256"]: r["data"] for r in refs.values()}
         scattered = client.scatter(distinct, broadcast=True, hash=False)
-        fmus = {inst: {"sha256": r["sha256"], "data": scattered[r["sha256"]]} for inst, r in refs.items()}
+        fmus = {inst: {"sha256": r["sha256"], "data": scattered[r["sha256"]], "file": r["file"]}
+                for inst, r in refs.items()}
     else:
         fmus = refs
     # Every worker imports fmpy and unpacks the FMUs before the clock of the cases starts.

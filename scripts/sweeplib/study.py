@@ -27,7 +27,7 @@ class StudyError(ValueError):
 
 DESIGNS = ("grid", "lhs", "montecarlo")
 DISTRIBUTIONS = ("uniform", "loguniform", "normal")
-_TOP_KEYS = {"study", "fmus", "simulation", "factors", "set", "inputs", "connections", "signals", "outputs"}
+_TOP_KEYS = {"study", "fmus", "simulation", "factors", "set", "scale", "inputs", "connections", "signals", "outputs"}
 _STUDY_KEYS = {"name", "description", "design", "cases", "seed", "report"}
 _SIM_KEYS = {"start_time", "stop_time", "step_size"}
 _FACTOR_KEYS = {"low", "high", "values", "levels", "distribution", "mean", "sd", "description", "unit"}
@@ -91,6 +91,7 @@ class Study:
     step_size: float
     factors: list[Factor]
     set: dict[str, Any]
+    scale: dict[str, str]
     inputs: dict[str, str]
     connections: dict[str, str]
     signals: dict[str, str]
@@ -107,6 +108,7 @@ class Study:
             "stop_time": self.stop_time,
             "step_size": self.step_size,
             "set": self.set,
+            "scale": self.scale,
             "inputs": self.inputs,
             "connections": self.connections,
             "signals": self.signals,
@@ -292,6 +294,17 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         where = f"set.{k}"
         _split_ref(k, fmus, where)
         _check_set_value(v, fnames, where, depth=0)
+    scale = _table(data, "scale", "scale")
+    for k, v in scale.items():
+        where = f"scale.{k}"
+        _split_ref(k, fmus, where)
+        if "*" in k[:-1]:
+            raise StudyError(f"{where}: '*' may only end the name (a prefix pattern)")
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            v = scale[k] = repr(float(v))
+        if not isinstance(v, str):
+            raise StudyError(f"{where}: must be a factor expression (the multiplier)")
+        _check_names(Expr(v, where=where), fnames, where)
     inputs = _table(data, "inputs", "inputs")
     for k, v in inputs.items():
         where = f"inputs.{k}"
@@ -341,6 +354,7 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         step_size=h,
         factors=factors,
         set=dict(sets),
+        scale=dict(scale),
         inputs=dict(inputs),
         connections=dict(conns),
         signals=dict(signals),
