@@ -123,6 +123,10 @@ def test_dask_equals_serial_and_reruns_are_identical(client):
     pd.testing.assert_frame_equal(serial, on_dask, check_exact=True)
     pd.testing.assert_frame_equal(serial, run(s, client, transfer="shared"), check_exact=True)
     pd.testing.assert_frame_equal(serial, run(s), check_exact=True)
+    # --scheduler: a second client of the same (already running) cluster, through execute()
+    remote, _, info = runner.execute(s, REPO, scheduler=client.scheduler.address)
+    assert info["mode"].startswith("dask tcp://127.0.0.1:")
+    pd.testing.assert_frame_equal(serial, remote, check_exact=True)
     other = run(s, client, seed=2027)
     assert not np.array_equal(other["x_peak"].to_numpy(), serial["x_peak"].to_numpy())
 
@@ -167,6 +171,27 @@ def test_failing_case_is_recorded_and_the_rest_run(client):
         assert np.isfinite(df["x_peak"][0]) and np.isnan(df["x_peak"][1]) and np.isnan(df["x_peak"][2])
 
 
+def test_scale_multiplies_current_values_and_refuses_what_does_not_exist():
+    raw = osc_raw()
+    raw["study"].update(design="grid")
+    raw["factors"] = {"damping": {"values": [0.5]}, "amplitude": {"values": [0.0]},
+                      "frequency": {"values": [0.5]}}
+    raw["set"].update({"osc.stiffness": 4.0})
+    raw["scale"] = {"osc.stiffness": "2 * damping", "osc.mass": 3.0}
+    raw["outputs"] = {"k": "first(osc.stiffness)", "m": "first(osc.mass)"}
+    df = run(study_mod.parse(raw))
+    assert df["status"][0] == "ok", df["error"][0]
+    assert df["k"][0] == 4.0 and df["m"][0] == 3.0
+    raw["scale"] = {"osc.stif*": "damping"}
+    assert run(study_mod.parse(raw))["k"][0] == 2.0
+    raw["scale"] = {"osc.nothing*": "damping"}
+    df = run(study_mod.parse(raw))
+    assert df["status"][0] == "error" and "no variable of osc starts with 'nothing'" in df["error"][0]
+    raw["scale"] = {"osc.substeps": "damping"}
+    df = run(study_mod.parse(raw))
+    assert df["status"][0] == "error" and "only Real variables scale" in df["error"][0]
+
+
 def test_an_fmu_that_fails_mid_run_is_an_error_row(client):
     raw = copy.deepcopy(osc_raw())
     raw["study"].update(design="grid")
@@ -176,7 +201,7 @@ def test_an_fmu_that_fails_mid_run_is_an_error_row(client):
     s = study_mod.parse(raw)
     df = run(s, client)
     assert df["status"].tolist() == ["ok", "error"]
-    assert "inputs.osc.force" in df["error"][1] or "force" in df["error"][1]
+    assert "inputs.osc.force = " in df["error"][1] and "outside the allowed range" in df["error"][1]
 
 
 def test_command_line_writes_parquet_and_csv(tmp_path, dist_dir):
@@ -226,6 +251,44 @@ def test_leg_study_on_dask_equals_serial(client, dist_dir):
     md = read_model_description(str(dist_dir / "Leg.fmu"))
     brk = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("break_torque[")}
     for j in range(1, 9):
+        intact = ~serial[f"broken[{j}]"].astype(bool)
         np.testing.assert_allclose(
-            serial[f"break_margin[{j}]"] + serial[f"peak_tau_wall[{j}]"], brk[f"break_torque[{j}]"], rtol=1e-12
+            (serial[f"break_margin[{j}]"] + serial[f"peak_tau_wall[{j}]"])[intact], brk[f"break_torque[{j}]"],
+            rtol=1e-12,
         )
+        assert (serial[f"break_margin[{j}]"][~intact] == 0.0).all()
+
+
+HAND_STUDY = REPO / "scripts" / "studies" / "hand_sizing.toml"
+
+
+def test_hand_study_scales_the_geometry_and_ramps_the_tendons(dist_dir):
+    """The hand study's [scale] and [inputs] reach Hand.fmu (two short cases, serial)."""
+    if not (dist_dir / "Hand.fmu").is_file():
+        pytest.skip("dist has no Hand.fmu yet")
+    from fmpy import read_model_description
+
+    raw = tomllib.loads(HAND_STUDY.read_text())
+    raw["simulation"]["stop_time"] = 0.5
+    raw["study"].update(design="grid")
+    raw["factors"] = {"size": {"values": [0.93, 1.07]}, "suit_pressure": {"values": [29600.0]},
+                      "glove": {"values": [1.5]}}
+    raw["outputs"] = {
+        "pp3": "first(hand.length.PP3)",
+        "anchor_2_2": "first(hand.tendon.anchor[2,2])",
+        "k_pip3": "first(hand.glove_stiffness[12])",
+        "command_end": "last(hand.tendon_force_command[3])",
+        "force_end": "last(hand.tendon_force)",
+    }
+    s = study_mod.parse(raw)
+    df = run(s)
+    assert (df["status"] == "ok").all(), df["error"].tolist()
+    md = read_model_description(str(dist_dir / "Hand.fmu"))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
+    np.testing.assert_allclose(df["pp3"], start["length.PP3"] * df["size"], rtol=1e-12)
+    np.testing.assert_allclose(df["anchor_2_2"], start["tendon.anchor[2,2]"] * df["size"], rtol=1e-12)
+    np.testing.assert_allclose(df["k_pip3"], start["glove_stiffness[12]"] * 1.5, rtol=1e-12)
+    # the command is sampled at the start of the last step (30 N/s), the force lags behind it
+    np.testing.assert_allclose(df["command_end"], 30.0 * 0.49, rtol=1e-9)
+    for i in range(1, 6):
+        assert (df[f"force_end[{i}]"] > 0).all() and (df[f"force_end[{i}]"] < 30.0 * 0.5).all()

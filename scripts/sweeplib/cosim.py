@@ -226,7 +226,7 @@ def _set_key(insts: dict[str, _Instance], key: str, value: Any, where: str) -> N
         try:
             insts[inst].set(m, v, where)
         except Exception as ex:  # noqa: BLE001 (names the key, the variable and the value)
-            raise ValueError(f"{where}: {inst}.{m.name} = {v!r} refused: {ex}") from None
+            raise ValueError(f"{where}: {inst}.{m.name} = {_plain(v)!r} refused: {ex}") from None
 
 
 def _scale_key(insts: dict[str, _Instance], key: str, factor: Any, where: str) -> None:
@@ -286,6 +286,9 @@ def _flatten(name: str, value: Any, row: dict[str, Any]) -> None:
                 row[f"{name}[{i + 1},{k + 1}]"] = _plain(a[i, k])
     else:
         raise ValueError(f"outputs.{name}: evaluates to a {a.ndim}-d array; scalars, vectors or matrices only")
+
+
+_CLOSING = "\x00closing"
 
 
 def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, FmuRef], log: list[str]) -> dict[str, Any]:
@@ -359,7 +362,7 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
                     try:
                         it.set(m, v, where)
                     except Exception as ex:  # noqa: BLE001 (names the input and the time)
-                        raise ValueError(f"{where} = {v!r} at t = {t:.6g} s refused by {it.name}: {ex}") from None
+                        raise ValueError(f"{where} = {_plain(v)!r} at t = {t:.6g} s refused by {it.name}: {ex}") from None
 
         # Connected inputs get the sources' initial values, and inputs their t0 values,
         # before initialization ends.
@@ -435,6 +438,8 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
             _flatten(k, e.eval(names, resolve), row)
         return row
     finally:
+        # What the FMUs log while being terminated after an error is not the error.
+        log.append(_CLOSING)
         for it in insts.values():
             it.close()
 
@@ -465,7 +470,8 @@ def run_case(spec: dict[str, Any], index: int, factors: dict[str, float], fmus: 
         row["error"] = ""
     except Exception as e:  # noqa: BLE001 (a failing case is recorded, not raised)
         msg = f"{type(e).__name__}: {e}"
-        tail = [m for m in log if m][-5:]
+        before = log[: log.index(_CLOSING)] if _CLOSING in log else log
+        tail = [m for m in before if m][-5:]
         if tail:
             msg += " | FMU log: " + " / ".join(tail)
         row["status"] = "error"

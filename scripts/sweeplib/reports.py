@@ -131,13 +131,14 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
 
     # per joint, over all cases
     per_joint = []
+    brk_of = {}
     for j in joints:
         m = ok[f"break_margin[{j}]"]
-        brk = m + ok[f"peak_tau_wall[{j}]"]
+        brk_of[j] = float(ok[f"break_torque[{j}]"].max())
         per_joint.append({
             "joint": j,
             "name": names[j - 1] if j <= len(names) else "",
-            "break_torque": float(brk.iloc[0]),
+            "break_torque": brk_of[j],
             "max_peak_tau_wall": float(ok[f"peak_tau_wall[{j}]"].max()),
             "max_peak_tau_device": float(ok[f"peak_tau_device[{j}]"].max()),
             "max_peak_tau_human": float(ok[f"peak_tau_human[{j}]"].max()),
@@ -151,8 +152,7 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
     files.append(out / "peaks_by_joint.csv")
 
     # envelope over the two leading factors, worst over the rest
-    margin_cols = [f"break_margin[{j}]" for j in joints]
-    ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / pj.set_index("joint").at[j, "break_torque"] for j in joints})
+    ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / ok[f"break_torque[{j}]"] for j in joints})
     ok["worst_joint"] = ratio.idxmin(axis=1).astype(int)
     x, y = (study.factors[0].name, study.factors[1].name) if len(study.factors) >= 2 else (study.factors[0].name, None)
     keys = [x] + ([y] if y else [])
@@ -243,6 +243,9 @@ def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], l
             "min_N": float(r.min()) if len(r) else np.nan,
             "median_N": float(r.median()) if len(r) else np.nan,
             "max_N": float(r.max()) if len(r) else np.nan,
+            "median_N_for_80%": float(ok[f"force_80[{FINGERS.index(name) + 1}]"].median())
+            if f"force_80[{FINGERS.index(name) + 1}]" in ok else np.nan,
+            "median_closure_at_ramp_end": float(ok[f"closure_final[{FINGERS.index(name) + 1}]"].median()),
         })
     st = pd.DataFrame(stats)
 
