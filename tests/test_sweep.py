@@ -93,8 +93,14 @@ def test_grid_and_montecarlo():
 @pytest.mark.parametrize(
     "edit, message",
     [
-        (lambda r: r["study"].update(design="sobol"), "study.design: 'sobol' is not one of grid, lhs, montecarlo"),
-        (lambda r: r["factors"]["damping"].update(low=3.0), "factors.damping: low (3.0) must not exceed high (2.0)"),
+        (
+            lambda r: r["study"].update(design="sobol"),
+            "study.design: 'sobol' is not one of grid, lhs, montecarlo",
+        ),
+        (
+            lambda r: r["factors"]["damping"].update(low=3.0),
+            "factors.damping: low (3.0) must not exceed high (2.0)",
+        ),
         (lambda r: r["factors"]["damping"].pop("high"), "factors.damping: needs low and high"),
         (lambda r: r["set"].update({"osc.mass": "2 * weight"}), "set.osc.mass: unknown name(s) weight"),
         (lambda r: r["set"].update({"pend.mass": 1.0}), "set.pend.mass: instance 'pend'"),
@@ -160,8 +166,11 @@ def test_failing_case_is_recorded_and_the_rest_run(client):
     raw = osc_raw()
     raw["study"].update(design="grid")
     # damping -1 is outside the FMU's range [0, 1e6]; a mass of 0 is outside [1e-6, 1e6]
-    raw["factors"] = {"damping": {"values": [0.5, -1.0, 1.0]}, "amplitude": {"values": [1.0]},
-                      "frequency": {"values": [0.5]}}
+    raw["factors"] = {
+        "damping": {"values": [0.5, -1.0, 1.0]},
+        "amplitude": {"values": [1.0]},
+        "frequency": {"values": [0.5]},
+    }
     raw["set"]["osc.mass"] = "1.0 if damping < 0.9 else 0.0"
     s = study_mod.parse(raw)
     for df in (run(s), run(s, client)):
@@ -174,8 +183,11 @@ def test_failing_case_is_recorded_and_the_rest_run(client):
 def test_scale_multiplies_current_values_and_refuses_what_does_not_exist():
     raw = osc_raw()
     raw["study"].update(design="grid")
-    raw["factors"] = {"damping": {"values": [0.5]}, "amplitude": {"values": [0.0]},
-                      "frequency": {"values": [0.5]}}
+    raw["factors"] = {
+        "damping": {"values": [0.5]},
+        "amplitude": {"values": [0.0]},
+        "frequency": {"values": [0.5]},
+    }
     raw["set"].update({"osc.stiffness": 4.0})
     raw["scale"] = {"osc.stiffness": "2 * damping", "osc.mass": 3.0}
     raw["outputs"] = {"k": "first(osc.stiffness)", "m": "first(osc.mass)"}
@@ -195,8 +207,11 @@ def test_scale_multiplies_current_values_and_refuses_what_does_not_exist():
 def test_an_fmu_that_fails_mid_run_is_an_error_row(client):
     raw = copy.deepcopy(osc_raw())
     raw["study"].update(design="grid")
-    raw["factors"] = {"damping": {"values": [0.5]}, "amplitude": {"values": [1.0, 2e6]},
-                      "frequency": {"values": [0.5]}}
+    raw["factors"] = {
+        "damping": {"values": [0.5]},
+        "amplitude": {"values": [1.0, 2e6]},
+        "frequency": {"values": [0.5]},
+    }
     # amplitude 2e6 drives the force input past its maximum 1e6 after a few steps
     s = study_mod.parse(raw)
     df = run(s, client)
@@ -207,8 +222,19 @@ def test_an_fmu_that_fails_mid_run_is_an_error_row(client):
 def test_command_line_writes_parquet_and_csv(tmp_path, dist_dir):
     out = tmp_path / "osc"
     r = subprocess.run(
-        [str(REPO / "scripts" / "sweep"), str(OSC_STUDY), "--workers", "2", "--out", str(out), "--no-progress"],
-        capture_output=True, text=True, timeout=120, env={**os.environ, "PYTHON": sys.executable},
+        [
+            str(REPO / "scripts" / "sweep"),
+            str(OSC_STUDY),
+            "--workers",
+            "2",
+            "--out",
+            str(out),
+            "--no-progress",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ, "PYTHON": sys.executable},
     )
     assert r.returncode == 0, r.stderr
     assert "8 cases (8 ok, 0 failed)" in r.stdout
@@ -220,7 +246,10 @@ def test_command_line_writes_parquet_and_csv(tmp_path, dist_dir):
         assert (out / f).is_file()
     bad = subprocess.run(
         [str(REPO / "scripts" / "sweep"), str(OSC_STUDY), "--workers", "-1"],
-        capture_output=True, text=True, timeout=60, env={**os.environ, "PYTHON": sys.executable},
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env={**os.environ, "PYTHON": sys.executable},
     )
     assert bad.returncode == 2 and "--workers must be >= 0" in bad.stderr
 
@@ -253,7 +282,8 @@ def test_leg_study_on_dask_equals_serial(client, dist_dir):
     for j in range(1, 9):
         intact = ~serial[f"broken[{j}]"].astype(bool)
         np.testing.assert_allclose(
-            (serial[f"break_margin[{j}]"] + serial[f"peak_tau_wall[{j}]"])[intact], brk[f"break_torque[{j}]"],
+            (serial[f"break_margin[{j}]"] + serial[f"peak_tau_wall[{j}]"])[intact],
+            brk[f"break_torque[{j}]"],
             rtol=1e-12,
         )
         assert (serial[f"break_margin[{j}]"][~intact] == 0.0).all()
@@ -271,8 +301,11 @@ def test_hand_study_scales_the_geometry_and_ramps_the_tendons(dist_dir):
     raw = tomllib.loads(HAND_STUDY.read_text())
     raw["simulation"]["stop_time"] = 0.5
     raw["study"].update(design="grid")
-    raw["factors"] = {"size": {"values": [0.93, 1.07]}, "suit_pressure": {"values": [29600.0]},
-                      "glove": {"values": [1.5]}}
+    raw["factors"] = {
+        "size": {"values": [0.93, 1.07]},
+        "suit_pressure": {"values": [29600.0]},
+        "glove": {"values": [1.5]},
+    }
     raw["outputs"] = {
         "pp3": "first(hand.length.PP3)",
         "anchor_2_2": "first(hand.tendon.anchor[2,2])",

@@ -56,17 +56,30 @@ def leg(lines: list[str]) -> None:
 def ramp_check(lines: list[str]) -> None:
     raw = tomllib.loads((REPO / "scripts" / "studies" / "hand_sizing.toml").read_text())
     raw["study"].update(design="grid")
-    raw["factors"] = {"size": {"values": [1.0]}, "suit_pressure": {"values": [29600.0]},
-                      "glove": {"values": [1.0]}}
+    raw["factors"] = {
+        "size": {"values": [1.0]},
+        "suit_pressure": {"values": [29600.0]},
+        "glove": {"values": [1.0]},
+    }
     rows = []
     for rate, stop in ((30.0, 66.0), (15.0, 132.0)):
-        r = dict(raw, simulation=dict(raw["simulation"], stop_time=stop),
-                 inputs={"hand.tendon_force_command": f"{rate} * t"})
+        r = dict(
+            raw,
+            simulation=dict(raw["simulation"], stop_time=stop),
+            inputs={"hand.tendon_force_command": f"{rate} * t"},
+        )
         s = study.parse(r)
         df, _, _ = runner.execute(s, REPO, workers=0)
         assert (df["status"] == "ok").all(), df["error"].tolist()
-        rows.append({"ramp_N_per_s": rate, **{f: float(df[f"required_force[{i + 1}]"].iloc[0])
-                                              for i, f in enumerate(["thumb", "index", "middle", "ring", "little"])}})
+        rows.append(
+            {
+                "ramp_N_per_s": rate,
+                **{
+                    f: float(df[f"required_force[{i + 1}]"].iloc[0])
+                    for i, f in enumerate(["thumb", "index", "middle", "ring", "little"])
+                },
+            }
+        )
     tab = pd.DataFrame(rows)
     tab.to_csv(OUT / "ramp_check.csv", index=False, float_format="%.6g")
     diff = (tab.iloc[0, 1:] - tab.iloc[1, 1:]).abs()
@@ -78,8 +91,10 @@ def ramp_check(lines: list[str]) -> None:
         "",
         "| ramp [N/s] | thumb | index | middle | ring | little |",
         "|---:|---:|---:|---:|---:|---:|",
-        *[f"| {r.ramp_N_per_s:g} | {r.thumb:.1f} | {r.index:.1f} | {r.middle:.1f} | {r.ring:.1f} | {r.little:.1f} |"
-          for r in tab.itertuples()],
+        *[
+            f"| {r.ramp_N_per_s:g} | {r.thumb:.1f} | {r.index:.1f} | {r.middle:.1f} | {r.ring:.1f} | {r.little:.1f} |"
+            for r in tab.itertuples()
+        ],
         "",
         f"Largest difference between the two ramps: {diff.max():.2f} N.",
         "",
@@ -89,7 +104,9 @@ def ramp_check(lines: list[str]) -> None:
 def main() -> int:
     for f in ("Leg", "Astronaut", "LegCCU", "Hand"):
         if not (REPO / "dist" / f"{f}.fmu").is_file():
-            print(f"dist/{f}.fmu not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
+            print(
+                f"dist/{f}.fmu not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr
+            )
             return 1
     OUT.mkdir(parents=True, exist_ok=True)
     lines = ["# Parameter studies on Dask: a quick look", ""]

@@ -17,22 +17,47 @@ def parser() -> argparse.ArgumentParser:
         "Writes results.parquet, results.csv, timing.csv, run.json (and the study's report) "
         "into --out.",
     )
-    p.add_argument("study", nargs="?", type=Path, default=DEFAULT_STUDY,
-                   help="study file (TOML); default: scripts/studies/leg_safety.toml")
+    p.add_argument(
+        "study",
+        nargs="?",
+        type=Path,
+        default=DEFAULT_STUDY,
+        help="study file (TOML); default: scripts/studies/leg_safety.toml",
+    )
     p.add_argument("--out", type=Path, default=None, help="output folder (default: out/sweep/<study name>)")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, default=2,
-                   help="worker processes of a LocalCluster bound to 127.0.0.1 (default 2; 0 = serial, in this process)")
-    g.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
-                   help="use an existing Dask cluster instead of a LocalCluster")
-    p.add_argument("--cases", type=int, default=None,
-                   help="number of cases (Latin hypercube / Monte Carlo: the sample size; grid: a seeded subset)")
+    g.add_argument(
+        "--workers",
+        type=int,
+        default=2,
+        help="worker processes of a LocalCluster bound to 127.0.0.1 (default 2; 0 = serial, in this process)",
+    )
+    g.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="tcp://HOST:PORT",
+        help="use an existing Dask cluster instead of a LocalCluster",
+    )
+    p.add_argument(
+        "--cases",
+        type=int,
+        default=None,
+        help="number of cases (Latin hypercube / Monte Carlo: the sample size; grid: a seeded subset)",
+    )
     p.add_argument("--seed", type=int, default=None, help="seed of the design (default: the study file's)")
-    p.add_argument("--transfer", choices=("upload", "shared"), default="upload",
-                   help="upload: FMU bytes are scattered to the workers (default); "
-                   "shared: workers read the FMU at the same absolute path")
-    p.add_argument("--root", type=Path, default=REPO_ROOT,
-                   help="folder the study's relative FMU paths start from (default: the repository root)")
+    p.add_argument(
+        "--transfer",
+        choices=("upload", "shared"),
+        default="upload",
+        help="upload: FMU bytes are scattered to the workers (default); "
+        "shared: workers read the FMU at the same absolute path",
+    )
+    p.add_argument(
+        "--root",
+        type=Path,
+        default=REPO_ROOT,
+        help="folder the study's relative FMU paths start from (default: the repository root)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-report", action="store_true", help="skip the study's plots and summary")
     return p
@@ -61,8 +86,14 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or REPO_ROOT / "out" / "sweep" / study.name
     try:
         df, metas, info = execute(
-            study, args.root, cases=args.cases, seed=args.seed, workers=args.workers,
-            scheduler=args.scheduler, transfer=args.transfer, progress=not args.no_progress,
+            study,
+            args.root,
+            cases=args.cases,
+            seed=args.seed,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            transfer=args.transfer,
+            progress=not args.no_progress,
         )
     except (FileNotFoundError, StudyError, RuntimeError) as e:
         print(f"scripts/sweep: {e}", file=sys.stderr)

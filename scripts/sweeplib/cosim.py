@@ -50,7 +50,11 @@ def upload_ref(path: Path) -> FmuRef:
 def shared_ref(path: Path) -> FmuRef:
     """A shared FMU: workers read it at this absolute path (checked against the hash)."""
     data = Path(path).read_bytes()
-    return {"sha256": hashlib.sha256(data).hexdigest(), "path": str(Path(path).resolve()), "file": Path(path).name}
+    return {
+        "sha256": hashlib.sha256(data).hexdigest(),
+        "path": str(Path(path).resolve()),
+        "file": Path(path).name,
+    }
 
 
 def _cache() -> types.ModuleType:
@@ -126,7 +130,9 @@ class _Vars:
             shape = tuple(max(i[k] for i, _ in lst) for k in range(dims))
             return [v for _, v in lst], shape
         close = sorted(n for n in self.by_name if n.split("[")[0].startswith(name.split("[")[0][:3]))[:8]
-        raise KeyError(f"{inst} has no variable {name!r}" + (f" (similar: {', '.join(close)})" if close else ""))
+        raise KeyError(
+            f"{inst} has no variable {name!r}" + (f" (similar: {', '.join(close)})" if close else "")
+        )
 
 
 def _logger(sink: list[str]):
@@ -285,13 +291,17 @@ def _flatten(name: str, value: Any, row: dict[str, Any]) -> None:
             for k in range(a.shape[1]):
                 row[f"{name}[{i + 1},{k + 1}]"] = _plain(a[i, k])
     else:
-        raise ValueError(f"outputs.{name}: evaluates to a {a.ndim}-d array; scalars, vectors or matrices only")
+        raise ValueError(
+            f"outputs.{name}: evaluates to a {a.ndim}-d array; scalars, vectors or matrices only"
+        )
 
 
 _CLOSING = "\x00closing"
 
 
-def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, FmuRef], log: list[str]) -> dict[str, Any]:
+def simulate(
+    spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, FmuRef], log: list[str]
+) -> dict[str, Any]:
     """Runs one case and returns its extracted quantities (raises on failure)."""
     instances = set(spec["instances"])
     signals = {k: Expr(v, where=f"signals.{k}", instances=instances) for k, v in spec["signals"].items()}
@@ -325,7 +335,9 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
                 raise ValueError(f"connections.{to}: {len(sm)} source variables for {len(tm)} targets")
             for a, b in zip(tm, sm, strict=True):
                 if a.type != b.type:
-                    raise ValueError(f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}")
+                    raise ValueError(
+                        f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}"
+                    )
                 conns.append((insts[ti], a, insts[si], b))
 
         # One get and one set call per (source, target, type) group.
@@ -362,7 +374,9 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
                     try:
                         it.set(m, v, where)
                     except Exception as ex:  # noqa: BLE001 (names the input and the time)
-                        raise ValueError(f"{where} = {_plain(v)!r} at t = {t:.6g} s refused by {it.name}: {ex}") from None
+                        raise ValueError(
+                            f"{where} = {_plain(v)!r} at t = {t:.6g} s refused by {it.name}: {ex}"
+                        ) from None
 
         # Connected inputs get the sources' initial values, and inputs their t0 values,
         # before initialization ends.
@@ -387,9 +401,15 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
             members, shape = insts[inst].vars.members(inst, var)
             cols = []
             for m in members:
-                kind = "Boolean" if m.type == "Boolean" else ("Integer" if m.type in ("Integer", "Enumeration") else "Real")
+                kind = (
+                    "Boolean"
+                    if m.type == "Boolean"
+                    else ("Integer" if m.type in ("Integer", "Enumeration") else "Real")
+                )
                 if m.type == "String":
-                    raise ValueError(f"{inst}.{m.name} is a String: only numbers and booleans can be recorded")
+                    raise ValueError(
+                        f"{inst}.{m.name} is a String: only numbers and booleans can be recorded"
+                    )
                 lst = plan.setdefault(inst, {}).setdefault(kind, [])
                 if m.valueReference not in [x.valueReference for x in lst]:
                     lst.append(m)
@@ -400,7 +420,11 @@ def simulate(spec: dict[str, Any], factors: dict[str, float], fmus: dict[str, Fm
             for inst, kinds in plan.items()
             for kind, lst in kinds.items()
         }
-        vrs = {(inst, kind): [m.valueReference for m in lst] for inst, kinds in plan.items() for kind, lst in kinds.items()}
+        vrs = {
+            (inst, kind): [m.valueReference for m in lst]
+            for inst, kinds in plan.items()
+            for kind, lst in kinds.items()
+        }
 
         def sample(k: int):
             for (inst, kind), arr in rec.items():
@@ -452,11 +476,15 @@ def warm_up(fmus: dict[str, FmuRef]) -> str:
         try:
             _unpacked(ref)
         except Exception as e:  # noqa: BLE001 (names the instance and the file)
-            raise RuntimeError(f"fmus.{inst}: cannot load {ref.get('file', '?')}: {type(e).__name__}: {e}") from None
+            raise RuntimeError(
+                f"fmus.{inst}: cannot load {ref.get('file', '?')}: {type(e).__name__}: {e}"
+            ) from None
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def run_case(spec: dict[str, Any], index: int, factors: dict[str, float], fmus: dict[str, FmuRef]) -> tuple[dict[str, Any], dict[str, Any]]:
+def run_case(
+    spec: dict[str, Any], index: int, factors: dict[str, float], fmus: dict[str, FmuRef]
+) -> tuple[dict[str, Any], dict[str, Any]]:
     """One case as a table row plus timing: ``({case, factors..., outputs..., status, error}, meta)``.
 
     Never raises: a failure is ``status = "error"`` and the message (with the FMUs' log lines).

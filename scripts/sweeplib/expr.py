@@ -151,10 +151,10 @@ class Expr:
     [('osc', 'x')]
     >>> float(e.eval({"a": 1.5}, lambda inst, var: 4.0))
     7.0
-    >>> Expr("x.__class__", where="set.z")
+    >>> Expr("x.__class__", where="set.z")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    sweeplib.expr.ExprError: set.z: attribute access 'x.__class__' is not a variable reference of an instance (none) in 'x.__class__'
+    sweeplib.expr.ExprError: set.z: attribute access 'x.__class__' is not a variable reference ...
     """
 
     def __init__(self, text: str, *, where: str, instances: set[str] | frozenset[str] = frozenset()):
@@ -225,6 +225,7 @@ class Expr:
                 return _ref_of(node, instances)
             except ExprError as e:
                 raise ExprError(f"{self_where}: {e} in {self_text!r}") from None
+
         return ast.fix_missing_locations(T().visit(tree))
 
     def eval(self, names: dict[str, Any], resolve: Callable[[str, str], Any] | None = None) -> Any:

@@ -43,8 +43,11 @@ def generic(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[
         "Table: `results.parquet` / `results.csv` (one row per case); per-case run time: `timing.csv`; "
         "the run (mode, cases per second): `run.json`.",
         "",
-        "Factors: " + ", ".join(
-            f"`{f.name}`" + (f" [{f.unit}]" if f.unit else "") + (f" ({f.description})" if f.description else "")
+        "Factors: "
+        + ", ".join(
+            f"`{f.name}`"
+            + (f" [{f.unit}]" if f.unit else "")
+            + (f" ({f.description})" if f.description else "")
             for f in study.factors
         ),
         "",
@@ -98,8 +101,16 @@ def _plt():
 _ = np  # numpy is used by the study reports below
 
 
-def _heat(ax, data: pd.DataFrame, title: str, fmt: str = "{:.2f}", cmap: str = "RdYlGn", vmin=None, vmax=None,
-          marks: pd.DataFrame | None = None):
+def _heat(
+    ax,
+    data: pd.DataFrame,
+    title: str,
+    fmt: str = "{:.2f}",
+    cmap: str = "RdYlGn",
+    vmin=None,
+    vmax=None,
+    marks: pd.DataFrame | None = None,
+):
     """A heat-map of ``data`` (rows = y, columns = x) with the values written in the cells."""
     arr = data.to_numpy(dtype=float)
     im = ax.imshow(arr, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax)
@@ -126,8 +137,16 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
     if ok.empty:
         return lines + ["No case succeeded: nothing to report.", ""], files
     joints = sorted(int(c.split("[")[1][:-1]) for c in ok.columns if c.startswith("break_margin["))
-    names = ["hip ab/adduction", "hip rotation", "hip flexion", "knee", "ankle ab/adduction",
-             "ankle flexion", "ankle rotation", "toes"]
+    names = [
+        "hip ab/adduction",
+        "hip rotation",
+        "hip flexion",
+        "knee",
+        "ankle ab/adduction",
+        "ankle flexion",
+        "ankle rotation",
+        "toes",
+    ]
 
     # per joint, over all cases
     per_joint = []
@@ -135,18 +154,20 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
     for j in joints:
         m = ok[f"break_margin[{j}]"]
         brk_of[j] = float(ok[f"break_torque[{j}]"].max())
-        per_joint.append({
-            "joint": j,
-            "name": names[j - 1] if j <= len(names) else "",
-            "break_torque": brk_of[j],
-            "max_peak_tau_wall": float(ok[f"peak_tau_wall[{j}]"].max()),
-            "max_peak_tau_device": float(ok[f"peak_tau_device[{j}]"].max()),
-            "max_peak_tau_human": float(ok[f"peak_tau_human[{j}]"].max()),
-            "max_peak_tau_passive": float(ok[f"peak_tau_passive[{j}]"].max()),
-            "min_break_margin": float(m.min()),
-            "cases_limit_reached": int(ok[f"limit_reached[{j}]"].astype(bool).sum()),
-            "cases_broken": int(ok[f"broken[{j}]"].astype(bool).sum()),
-        })
+        per_joint.append(
+            {
+                "joint": j,
+                "name": names[j - 1] if j <= len(names) else "",
+                "break_torque": brk_of[j],
+                "max_peak_tau_wall": float(ok[f"peak_tau_wall[{j}]"].max()),
+                "max_peak_tau_device": float(ok[f"peak_tau_device[{j}]"].max()),
+                "max_peak_tau_human": float(ok[f"peak_tau_human[{j}]"].max()),
+                "max_peak_tau_passive": float(ok[f"peak_tau_passive[{j}]"].max()),
+                "min_break_margin": float(m.min()),
+                "cases_limit_reached": int(ok[f"limit_reached[{j}]"].astype(bool).sum()),
+                "cases_broken": int(ok[f"broken[{j}]"].astype(bool).sum()),
+            }
+        )
     pj = pd.DataFrame(per_joint)
     pj.to_csv(out / "peaks_by_joint.csv", index=False, float_format="%.6g")
     files.append(out / "peaks_by_joint.csv")
@@ -154,32 +175,48 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
     # envelope over the two leading factors, worst over the rest
     ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / ok[f"break_torque[{j}]"] for j in joints})
     ok["worst_joint"] = ratio.idxmin(axis=1).astype(int)
-    x, y = (study.factors[0].name, study.factors[1].name) if len(study.factors) >= 2 else (study.factors[0].name, None)
+    x, y = (
+        (study.factors[0].name, study.factors[1].name)
+        if len(study.factors) >= 2
+        else (study.factors[0].name, None)
+    )
     keys = [x] + ([y] if y else [])
-    env = ok.groupby(keys).agg(
-        min_margin_ratio=("min_margin_ratio", "min"),
-        any_limit=("any_limit", "max"),
-        any_broken=("any_broken", "max"),
-        ccu_would_stop=("ccu_would_stop", "max"),
-        cases=("case", "count"),
-    ).reset_index()
+    env = (
+        ok.groupby(keys)
+        .agg(
+            min_margin_ratio=("min_margin_ratio", "min"),
+            any_limit=("any_limit", "max"),
+            any_broken=("any_broken", "max"),
+            ccu_would_stop=("ccu_would_stop", "max"),
+            cases=("case", "count"),
+        )
+        .reset_index()
+    )
     env.to_csv(out / "envelope.csv", index=False, float_format="%.6g")
     files.append(out / "envelope.csv")
 
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
     if y:
         grid = env.pivot(index=y, columns=x, values="min_margin_ratio")
-        marks = env.assign(m=np.where(env["any_broken"].astype(bool), "BROKEN",
-                                      np.where(env["any_limit"].astype(bool), "limit", ""))).pivot(
-            index=y, columns=x, values="m")
-        im = _heat(axes[0], grid, f"min over joints and other factors of\n(break torque - peak wall torque) / break torque",
-                   vmin=0.0, vmax=1.0, marks=marks)
+        marks = env.assign(
+            m=np.where(
+                env["any_broken"].astype(bool), "BROKEN", np.where(env["any_limit"].astype(bool), "limit", "")
+            )
+        ).pivot(index=y, columns=x, values="m")
+        im = _heat(
+            axes[0],
+            grid,
+            "min over joints and other factors of\n(break torque - peak wall torque) / break torque",
+            vmin=0.0,
+            vmax=1.0,
+            marks=marks,
+        )
         axes[0].set_xlabel(f"{x} [{study.factors[0].unit}]")
         axes[0].set_ylabel(f"{y} [{study.factors[1].unit}]")
         fig.colorbar(im, ax=axes[0], label="margin ratio (0 = breaks)")
     per = pd.DataFrame({x: ok[x], **{j: ratio[j] for j in joints}}).groupby(x).min().T
     per.index = [f"{j} {names[j - 1]}" for j in per.index]
-    im2 = _heat(axes[1], per, f"min margin ratio per joint (over the other factors)", vmin=0.0, vmax=1.0)
+    im2 = _heat(axes[1], per, "min margin ratio per joint (over the other factors)", vmin=0.0, vmax=1.0)
     axes[1].set_xlabel(f"{x} [{study.factors[0].unit}]")
     fig.colorbar(im2, ax=axes[1], label="margin ratio")
     fig.suptitle(f"{study.name}: {len(ok)} cases; 'limit' = a range-of-motion wall was reached", fontsize=10)
@@ -190,7 +227,9 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
 
     worst = ok.loc[ok["min_margin_ratio"].idxmin()]
     wj = int(worst["worst_joint"])
-    fac = ", ".join(f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors)
+    fac = ", ".join(
+        f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors
+    )
     lines += [
         f"Worst case: case {int(worst['case'])} ({fac}): joint {wj} ({names[wj - 1]}) keeps a margin of "
         f"{worst[f'break_margin[{wj}]']:.1f} N.m to its break torque "
@@ -237,16 +276,19 @@ def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], l
     for name in FINGERS:
         v = tab[name]
         r = v.dropna()
-        stats.append({
-            "finger": name,
-            "cases_reaching_90%": f"{len(r)} of {len(v)}",
-            "min_N": float(r.min()) if len(r) else np.nan,
-            "median_N": float(r.median()) if len(r) else np.nan,
-            "max_N": float(r.max()) if len(r) else np.nan,
-            "median_N_for_80%": float(ok[f"force_80[{FINGERS.index(name) + 1}]"].median())
-            if f"force_80[{FINGERS.index(name) + 1}]" in ok else np.nan,
-            "median_closure_at_ramp_end": float(ok[f"closure_final[{FINGERS.index(name) + 1}]"].median()),
-        })
+        stats.append(
+            {
+                "finger": name,
+                "cases_reaching_90%": f"{len(r)} of {len(v)}",
+                "min_N": float(r.min()) if len(r) else np.nan,
+                "median_N": float(r.median()) if len(r) else np.nan,
+                "max_N": float(r.max()) if len(r) else np.nan,
+                "median_N_for_80%": float(ok[f"force_80[{FINGERS.index(name) + 1}]"].median())
+                if f"force_80[{FINGERS.index(name) + 1}]" in ok
+                else np.nan,
+                "median_closure_at_ramp_end": float(ok[f"closure_final[{FINGERS.index(name) + 1}]"].median()),
+            }
+        )
     st = pd.DataFrame(stats)
 
     fig, axes = plt.subplots(1, len(fnames), figsize=(5 * len(fnames), 4.5), sharey=True)
@@ -262,8 +304,11 @@ def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], l
     axes[0].set_ylabel("tendon force for 90 % closure [N]")
     axes[0].axhline(ramp_end, color="k", ls=":", lw=0.8)
     axes[-1].legend(fontsize=8)
-    fig.suptitle(f"{study.name}: required tendon force per finger ({len(ok)} cases; x at the dotted line: "
-                 f"not reached by {ramp_end:.0f} N)", fontsize=10)
+    fig.suptitle(
+        f"{study.name}: required tendon force per finger ({len(ok)} cases; x at the dotted line: "
+        f"not reached by {ramp_end:.0f} N)",
+        fontsize=10,
+    )
     fig.tight_layout()
     fig.savefig(out / "required_force.png", dpi=120)
     plt.close(fig)
@@ -271,7 +316,8 @@ def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], l
 
     def describe(row) -> str:
         return ", ".join(
-            f"{f.name} = {row[f.name]:.4g}" + (f" {f.unit}" if f.unit and f.unit != "1" else "") for f in study.factors
+            f"{f.name} = {row[f.name]:.4g}" + (f" {f.unit}" if f.unit and f.unit != "1" else "")
+            for f in study.factors
         )
 
     long = tab.melt(id_vars=["case", *fnames], value_vars=FINGERS, var_name="finger", value_name="force")
@@ -288,13 +334,21 @@ def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], l
         lines.append(
             f"Not reached within the ramp (more than {ramp_end:.0f} N needed, or the finger's geometry "
             f"cannot close that far): {len(missing)} finger-cases; by finger: "
-            + ", ".join(f"{k} {v}" for k, v in missing["finger"].value_counts().reindex(FINGERS).dropna().astype(int).items())
+            + ", ".join(
+                f"{k} {v}"
+                for k, v in missing["finger"].value_counts().reindex(FINGERS).dropna().astype(int).items()
+            )
             + "."
         )
         m = missing.sort_values(fnames).iloc[0]
         lines.append(f"For example the {m['finger']} in case {int(m['case'])} ({describe(m)}).")
-    lines += ["", "Per finger over the cases (`required_force.csv`, `required_force.png`):", "",
-              *_md_table(st, max_rows=5), ""]
+    lines += [
+        "",
+        "Per finger over the cases (`required_force.csv`, `required_force.png`):",
+        "",
+        *_md_table(st, max_rows=5),
+        "",
+    ]
     # sensitivities: least-squares slope of force on each factor (standardised), fingers that reach
     sens = []
     for name in FINGERS:
@@ -303,9 +357,15 @@ def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], l
             continue
         X = np.column_stack([np.ones(len(sub))] + [(sub[f] - sub[f].mean()) / sub[f].std() for f in fnames])
         coef, *_ = np.linalg.lstsq(X, sub[name].to_numpy(), rcond=None)
-        sens.append({"finger": name, **{f"{f} (N per sd)": float(c) for f, c in zip(fnames, coef[1:], strict=True)}})
+        sens.append(
+            {"finger": name, **{f"{f} (N per sd)": float(c) for f, c in zip(fnames, coef[1:], strict=True)}}
+        )
     if sens:
-        lines += ["Linear sensitivity of the required force (least squares on the cases that reach 90 %; "
-                  "N per standard deviation of the factor in the sample):", "",
-                  *_md_table(pd.DataFrame(sens), max_rows=5), ""]
+        lines += [
+            "Linear sensitivity of the required force (least squares on the cases that reach 90 %; "
+            "N per standard deviation of the factor in the sample):",
+            "",
+            *_md_table(pd.DataFrame(sens), max_rows=5),
+            "",
+        ]
     return lines, files

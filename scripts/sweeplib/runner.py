@@ -36,9 +36,7 @@ def fmu_refs(study: Study, root: Path, transfer: str) -> dict[str, FmuRef]:
     by_path: dict[Path, FmuRef] = {}
     for inst, path in study.fmu_paths(root).items():
         if not path.is_file():
-            raise FileNotFoundError(
-                f"fmus.{inst}: {path} not found (build it with `cargo xtask dist`)"
-            )
+            raise FileNotFoundError(f"fmus.{inst}: {path} not found (build it with `cargo xtask dist`)")
         if path not in by_path:
             by_path[path] = upload_ref(path) if transfer == "upload" else shared_ref(path)
         refs[inst] = by_path[path]
@@ -60,7 +58,10 @@ def local_cluster(workers: int) -> Iterator[Any]:
     from distributed import Client, LocalCluster
 
     # A case that kills its worker (a crash inside an FMU) is retried once, then recorded.
-    with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+    # The workers' statistical profiler (a thread taking the GIL every 10 ms) is off: the
+    # cases are pure-Python loops around C calls and nobody reads its profiles.
+    cfg = {"distributed.scheduler.allowed-failures": 1, "distributed.worker.profile.enabled": False}
+    with dask.config.set(cfg):
         cluster = LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
@@ -90,8 +91,9 @@ def remote_cluster(address: str) -> Iterator[Any]:
         client.close()
 
 
-def run_serial(study: Study, cases: list[dict[str, float]], refs: dict[str, FmuRef], root: Path,
-               progress: bool = False) -> tuple[list[dict], list[dict], float]:
+def run_serial(
+    study: Study, cases: list[dict[str, float]], refs: dict[str, FmuRef], root: Path, progress: bool = False
+) -> tuple[list[dict], list[dict], float]:
     """Every case in this process, in order; also the seconds the cases took (after warm-up)."""
     spec = study.spec(root)
     rows, metas = [], []
@@ -107,8 +109,15 @@ def run_serial(study: Study, cases: list[dict[str, float]], refs: dict[str, FmuR
     return rows, metas, time.perf_counter() - t_cases
 
 
-def run_dask(client: Any, study: Study, cases: list[dict[str, float]], refs: dict[str, FmuRef],
-             root: Path, transfer: str = "upload", progress: bool = False) -> tuple[list[dict], list[dict], float]:
+def run_dask(
+    client: Any,
+    study: Study,
+    cases: list[dict[str, float]],
+    refs: dict[str, FmuRef],
+    root: Path,
+    transfer: str = "upload",
+    progress: bool = False,
+) -> tuple[list[dict], list[dict], float]:
     """Every case as one task on ``client``'s cluster: rows and timings in case order, and the
     seconds the cases took (after every worker has imported fmpy and unpacked the FMUs).
 
@@ -126,13 +135,17 @@ def run_dask(client: Any, study: Study, cases: list[dict[str, float]], refs: dic
     if transfer == "upload":
         distinct = {r["sha256"]: r["data"] for r in refs.values()}
         scattered = client.scatter(distinct, broadcast=True, hash=False)
-        fmus = {inst: {"sha256": r["sha256"], "data": scattered[r["sha256"]], "file": r["file"]}
-                for inst, r in refs.items()}
+        fmus = {
+            inst: {"sha256": r["sha256"], "data": scattered[r["sha256"]], "file": r["file"]}
+            for inst, r in refs.items()
+        }
     else:
         fmus = refs
     # Every worker imports fmpy and unpacks the FMUs before the clock of the cases starts.
-    warm = [client.submit(warm_up, fmus, pure=False, workers=[w], allow_other_workers=False)
-            for w in client.scheduler_info()["workers"]]
+    warm = [
+        client.submit(warm_up, fmus, pure=False, workers=[w], allow_other_workers=False)
+        for w in client.scheduler_info()["workers"]
+    ]
     client.gather(warm)
     t_cases = time.perf_counter()
     futures = {}
@@ -197,9 +210,17 @@ def write(out: Path, df: pd.DataFrame, metas: list[dict], info: dict[str, Any]) 
     return files
 
 
-def execute(study: Study, root: Path, *, cases: int | None = None, seed: int | None = None,
-            workers: int = 2, scheduler: str | None = None, transfer: str = "upload",
-            progress: bool = False) -> tuple[pd.DataFrame, list[dict], dict[str, Any]]:
+def execute(
+    study: Study,
+    root: Path,
+    *,
+    cases: int | None = None,
+    seed: int | None = None,
+    workers: int = 2,
+    scheduler: str | None = None,
+    transfer: str = "upload",
+    progress: bool = False,
+) -> tuple[pd.DataFrame, list[dict], dict[str, Any]]:
     """Generates the cases and runs them: ``workers = 0`` serially, else on a cluster."""
     case_list = study.generate(cases=cases, seed=seed)
     refs = fmu_refs(study, root, transfer)

@@ -27,7 +27,18 @@ class StudyError(ValueError):
 
 DESIGNS = ("grid", "lhs", "montecarlo")
 DISTRIBUTIONS = ("uniform", "loguniform", "normal")
-_TOP_KEYS = {"study", "fmus", "simulation", "factors", "set", "scale", "inputs", "connections", "signals", "outputs"}
+_TOP_KEYS = {
+    "study",
+    "fmus",
+    "simulation",
+    "factors",
+    "set",
+    "scale",
+    "inputs",
+    "connections",
+    "signals",
+    "outputs",
+}
 _STUDY_KEYS = {"name", "description", "design", "cases", "seed", "report"}
 _SIM_KEYS = {"start_time", "stop_time", "step_size"}
 _FACTOR_KEYS = {"low", "high", "values", "levels", "distribution", "mean", "sd", "description", "unit"}
@@ -135,8 +146,10 @@ class Study:
         s = self.seed if seed is None else seed
         names = [f.name for f in self.factors]
         if self.design == "grid":
-            full = [dict(zip(names, map(float, combo), strict=True))
-                    for combo in itertools.product(*(f.grid_values() for f in self.factors))]
+            full = [
+                dict(zip(names, map(float, combo), strict=True))
+                for combo in itertools.product(*(f.grid_values() for f in self.factors))
+            ]
             if n is None or n >= len(full):
                 return full
             rng = np.random.default_rng(0 if s is None else s)
@@ -251,7 +264,7 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
 
     fmus = _table(data, "fmus", "fmus")
     if not fmus:
-        raise StudyError("fmus: at least one INSTANCE = \"path/to/Model.fmu\" is required")
+        raise StudyError('fmus: at least one INSTANCE = "path/to/Model.fmu" is required')
     for inst, p in fmus.items():
         if not inst.isidentifier() or inst.startswith("_"):
             raise StudyError(f"fmus.{inst}: an instance name must be an identifier not starting with _")
@@ -317,7 +330,7 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         where = f"connections.{k}"
         _split_ref(k, fmus, where)
         if not isinstance(v, str):
-            raise StudyError(f"{where}: must be the source \"INSTANCE.VARIABLE\"")
+            raise StudyError(f'{where}: must be the source "INSTANCE.VARIABLE"')
         _split_ref(v, fmus, where)
         if k in inputs:
             raise StudyError(f"{where}: {k} is also driven by inputs.{k}")
@@ -376,14 +389,17 @@ def _check_set_value(v: Any, fnames: set[str], where: str, depth: int) -> None:
     elif isinstance(v, float) and not math.isfinite(v):
         raise StudyError(f"{where}: must be finite (got {v})")
     elif not isinstance(v, (int, float, bool)):
-        raise StudyError(f"{where}: must be a number, boolean, expression string or list (got {type(v).__name__})")
+        raise StudyError(
+            f"{where}: must be a number, boolean, expression string or list (got {type(v).__name__})"
+        )
 
 
 def _check_names(e: Expr, known: set[str], where: str) -> None:
     bad = [n for n in e.names if n not in known]
     if bad:
         raise StudyError(
-            f"{where}: unknown name(s) {', '.join(bad)} in {e.text!r} (known here: {', '.join(sorted(known)) or 'none'})"
+            f"{where}: unknown name(s) {', '.join(bad)} in {e.text!r} "
+            f"(known here: {', '.join(sorted(known)) or 'none'})"
         )
 
 
