@@ -50,8 +50,8 @@
 use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use limb::{
     crba, forward_dynamics, forward_kinematics, kinetic_energy, point_force_to_joint_torques,
-    potential_energy, rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits,
-    JointSpec, JointWall, LinkInertia, OdeSystem, Workspace,
+    rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits, JointSpec, JointWall,
+    LinkInertia, OdeSystem, Workspace,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, UnitQuaternion, Vector3};
 
@@ -81,8 +81,13 @@ pub type JointVector = SVector<f64, N>;
 pub type State = SVector<f64, S>;
 
 /// Value references of the variables (bases of arrays; matrices are row-major).
+///
+/// Each field is the value reference of the variable of the same name (of element 1 for an
+/// array, of element `[1,1]` for a matrix; `sebs_*`, `alas_*` and `eapb_*` parameter fields
+/// name the `sebs.*`, `alas.*`, `eapb.*` parameters, `e_kin` and `e_pot` the outputs `E_kin`
+/// and `E_pot`); the Integer and Boolean fields index those stores. See [`layout`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[allow(missing_docs)]
+#[allow(missing_docs)] // one field per variable, documented in the variable table
 pub struct Vrs {
     // Real parameters.
     pub dh_alpha: usize,
@@ -663,6 +668,7 @@ fn chain_error(e: &ChainError) -> String {
 #[derive(Clone, Debug)]
 struct Params {
     gravity: Vector3<f64>,
+    mass_com: [(f64, Vector3<f64>); N],
     stiffness: JointVector,
     q_relaxed: JointVector,
     damping: JointVector,
@@ -939,6 +945,7 @@ impl Leg {
         .map_err(|e| format!("eapb: {e}"))?;
         let p = Params {
             gravity: v3(v, vr.gravity),
+            mass_com: core::array::from_fn(|i| (specs[i].inertia.mass, specs[i].inertia.com)),
             stiffness: jv(v, vr.stiffness),
             q_relaxed: jv(v, vr.q_relaxed),
             damping,
@@ -1075,7 +1082,7 @@ impl Leg {
             re[r.f_ext_position + k] = parts.ext_point[k];
         }
 
-        let (e_kin, e_pot) = self.energies();
+        let (e_kin, e_pot) = self.energies_at_poses();
         v.real[r.e_kin] = e_kin;
         v.real[r.e_pot] = e_pot;
         for i in 0..N {
@@ -1088,9 +1095,24 @@ impl Leg {
     /// gravity (zero at the hip origin) plus the joint springs plus the unbroken walls' springs.
     pub fn energies(&mut self) -> (f64, f64) {
         let q: JointVector = self.x.fixed_rows::<N>(0).into_owned();
+        forward_kinematics(&self.chain, &mut self.ws, &q);
+        self.energies_at_poses()
+    }
+
+    /// [`Leg::energies`] using the link poses already in the workspace (those of the current
+    /// `q`): `E_pot` gravity part `-sum_i m_i g . c_i` with `c_i` the centre of mass in the
+    /// hip frame.
+    fn energies_at_poses(&mut self) -> (f64, f64) {
+        let q: JointVector = self.x.fixed_rows::<N>(0).into_owned();
         let qd: JointVector = self.x.fixed_rows::<N>(N).into_owned();
+        let mut e = 0.0;
+        for (i, (m, com)) in self.p.mass_com.iter().enumerate() {
+            if let Some(c) = self.ws.point_position(i, com) {
+                e -= m * self.p.gravity.dot(&c);
+            }
+        }
+        // (kinetic_energy writes only velocity scratch, not the poses used above.)
         let k = kinetic_energy(&self.chain, &mut self.ws, &q, &qd);
-        let mut e = potential_energy(&self.chain, &mut self.ws, &q, &self.p.gravity);
         for i in 0..N {
             e += 0.5 * self.p.stiffness[i] * (q[i] - self.p.q_relaxed[i]).powi(2);
             if self.p.limits_enabled && !self.walls[i].is_broken() {
@@ -1114,7 +1136,7 @@ impl Model for Leg {
         parameter_file: Some("leg.toml"),
         start_time: 0.0,
         stop_time: 10.0,
-        step_size: 0.001,
+        step_size: 0.01,
         tolerance: 1e-6,
     };
     const PARAMETERS: &'static str = include_str!("../resources/leg.toml");
