@@ -119,6 +119,16 @@ def test_bad_study_is_refused_naming_the_key(edit, message):
     assert message in str(e.value)
 
 
+def test_local_cluster_binds_to_loopback_only(client):
+    info = client.scheduler_info()
+    assert client.scheduler.address.startswith("tcp://127.0.0.1:")
+    assert len(info["workers"]) == 2
+    for addr, w in info["workers"].items():
+        assert addr.startswith("tcp://127.0.0.1:"), addr
+        assert w["nthreads"] == 1
+        assert w.get("nanny", "tcp://127.0.0.1:").startswith("tcp://127.0.0.1:")
+
+
 def test_dask_equals_serial_and_reruns_are_identical(client):
     s = study_mod.load(OSC_STUDY)
     serial = run(s)

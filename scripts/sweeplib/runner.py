@@ -67,7 +67,7 @@ def local_cluster(workers: int) -> Iterator[Any]:
             threads_per_worker=1,
             processes=True,
             host="127.0.0.1",
-            dashboard_address=None,
+            dashboard_address="127.0.0.1:0",  # HTTP endpoints on loopback, any free port
             silence_logs=logging.ERROR,
             worker_dashboard_address=None,
         )
