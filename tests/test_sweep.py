@@ -335,3 +335,90 @@ def test_hand_study_scales_the_geometry_and_ramps_the_tendons(dist_dir):
     np.testing.assert_allclose(df["command_end"], 30.0 * 0.49, rtol=1e-9)
     for i in range(1, 6):
         assert (df[f"force_end[{i}]"] > 0).all() and (df[f"force_end[{i}]"] < 30.0 * 0.5).all()
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_existing_cluster_without_this_package(tmp_path, dist_dir):
+    """--scheduler: a `dask scheduler` and `dask worker` started from the venv, in a folder
+    where `sweeplib` cannot be imported, run the study (code and FMUs travel with the tasks),
+    with uploaded and with shared FMUs, and give the serial table."""
+    import time
+
+    dask_cli = Path(sys.executable).parent / "dask"
+    if not dask_cli.is_file():
+        pytest.skip(f"{dask_cli} not found")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    port = _free_port()
+    addr = f"tcp://127.0.0.1:{port}"
+    procs = []
+    try:
+        procs.append(
+            subprocess.Popen(
+                [
+                    str(dask_cli),
+                    "scheduler",
+                    "--host",
+                    "127.0.0.1",
+                    "--port",
+                    str(port),
+                    "--dashboard-address",
+                    "127.0.0.1:0",
+                    "--no-show",
+                ],
+                cwd=tmp_path,
+                env=env,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+        )
+        procs.append(
+            subprocess.Popen(
+                [
+                    str(dask_cli),
+                    "worker",
+                    addr,
+                    "--nthreads",
+                    "1",
+                    "--nworkers",
+                    "2",
+                    "--host",
+                    "127.0.0.1",
+                    "--no-dashboard",
+                ],
+                cwd=tmp_path,
+                env=env,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+        )
+        from distributed import Client
+
+        deadline = time.monotonic() + 60
+        with Client(addr, timeout="30s") as c:
+            while len(c.scheduler_info()["workers"]) < 2:
+                assert time.monotonic() < deadline, "the dask workers did not start within 60 s"
+                time.sleep(0.2)
+            assert c.run(lambda: __import__("importlib").util.find_spec("sweeplib") is None) == {
+                w: True for w in c.scheduler_info()["workers"]
+            }
+        s = study_mod.load(OSC_STUDY)
+        serial = run(s)
+        for transfer in ("upload", "shared"):
+            remote, _, info = runner.execute(s, REPO, scheduler=addr, transfer=transfer)
+            assert info["ok"] == 8, remote["error"].tolist()
+            pd.testing.assert_frame_equal(serial, remote, check_exact=True)
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in reversed(procs):
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()

@@ -131,6 +131,15 @@ def run_dask(
 
     for m in (cosim, expr, study_mod):
         cloudpickle.register_pickle_by_value(m)
+
+    # Local functions: plain pickle refuses them, so Dask serializes the tasks with
+    # cloudpickle, which sends them and the registered modules' code by value. The scheduler
+    # and the workers of an existing cluster then need no copy of this package.
+    def case_task(spec, index, factors, fmus):
+        return run_case(spec, index, factors, fmus)
+
+    def warm_task(fmus):
+        return warm_up(fmus)
     spec = study.spec(root)
     if transfer == "upload":
         distinct = {r["sha256"]: r["data"] for r in refs.values()}
@@ -143,14 +152,14 @@ def run_dask(
         fmus = refs
     # Every worker imports fmpy and unpacks the FMUs before the clock of the cases starts.
     warm = [
-        client.submit(warm_up, fmus, pure=False, workers=[w], allow_other_workers=False)
+        client.submit(warm_task, fmus, pure=False, workers=[w], allow_other_workers=False)
         for w in client.scheduler_info()["workers"]
     ]
     client.gather(warm)
     t_cases = time.perf_counter()
     futures = {}
     for i, c in enumerate(cases):
-        fut = client.submit(run_case, spec, i, c, fmus, pure=False, key=f"{study.name}-case-{i}")
+        fut = client.submit(case_task, spec, i, c, fmus, pure=False, key=f"{study.name}-case-{i}")
         futures[fut] = i
     rows: dict[int, dict] = {}
     metas: dict[int, dict] = {}
