@@ -422,3 +422,32 @@ def test_existing_cluster_without_this_package(tmp_path, dist_dir):
                 p.wait(timeout=20)
             except subprocess.TimeoutExpired:
                 p.kill()
+
+
+def test_hand_ramp_force_holds_the_finger_at_90_percent(dist_dir):
+    """The ramp's required force, applied as a constant command, settles each finger at 90 %
+    closure (within 0.005; nominal hand, the four fingers that reach 90 %)."""
+    if not (dist_dir / "Hand.fmu").is_file():
+        pytest.skip("dist has no Hand.fmu yet")
+    raw = tomllib.loads(HAND_STUDY.read_text())
+    raw["study"].update(design="grid")
+    raw["factors"] = {
+        "size": {"values": [1.0]},
+        "suit_pressure": {"values": [29600.0]},
+        "glove": {"values": [1.0]},
+    }
+    ramp = run(study_mod.parse(raw))
+    assert ramp["status"][0] == "ok", ramp["error"][0]
+    forces = [float(ramp[f"required_force[{i}]"][0]) for i in range(1, 5)]
+    assert all(100.0 < f < 1500.0 for f in forces), forces
+    hold = copy.deepcopy(raw)
+    hold["simulation"]["stop_time"] = 3.0
+    hold["inputs"] = {"hand.tendon_force_command": f"array([{', '.join(map(repr, forces))}, 0.0])"}
+    hold["outputs"] = {"closure_final": "last(closure)", "force_final": "last(hand.tendon_force)"}
+    held = run(study_mod.parse(hold))
+    assert held["status"][0] == "ok", held["error"][0]
+    for i, f in enumerate(forces, start=1):
+        assert held[f"force_final[{i}]"][0] == pytest.approx(f, rel=1e-3)
+        # measured: 0.8970 (middle) to 0.9028 (thumb); the pose at a given tendon force
+        # depends slightly on the path that led there (ramp vs step from the relaxed pose)
+        assert held[f"closure_final[{i}]"][0] == pytest.approx(0.9, abs=0.005)
