@@ -47,7 +47,7 @@ def generic(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[
         + ", ".join(
             f"`{f.name}`"
             + (f" [{f.unit}]" if f.unit else "")
-            + (f" ({f.description})" if f.description else "")
+            + (f" ({' '.join(f.description.split())})" if f.description else "")
             for f in study.factors
         ),
         "",
