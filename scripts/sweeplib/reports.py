@@ -62,6 +62,7 @@ def generic(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[
 
 def report(study: Study, df: pd.DataFrame, out: Path) -> list[Path]:
     """Writes ``summary.md`` and the study's report files; returns the paths written."""
+    out.mkdir(parents=True, exist_ok=True)
     lines, files = generic(study, df, out)
     if study.report:
         fn = REPORTS.get(study.report)
@@ -72,7 +73,6 @@ def report(study: Study, df: pd.DataFrame, out: Path) -> list[Path]:
         files += mfiles
     else:
         lines += ["## Results (first rows)", "", *_md_table(df.drop(columns=["error"])), ""]
-    out.mkdir(parents=True, exist_ok=True)
     summary = out / "summary.md"
     summary.write_text("\n".join(lines) + "\n")
     return [*files, summary]
