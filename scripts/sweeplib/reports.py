@@ -1,0 +1,371 @@
+"""Plots and summaries of a finished study (``[study] report = "<name>"``).
+
+Every study gets ``summary.md`` (design, counts, failures, the table's first rows); a study
+naming a report here also gets that report's plots and tables.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from .study import Study
+
+
+def _md_table(df: pd.DataFrame, max_rows: int = 20, floatfmt: str = "{:.4g}") -> list[str]:
+    cols = list(df.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "|".join("---:" for _ in cols) + "|"]
+    for row in df.head(max_rows).itertuples(index=False):
+        cells = []
+        for v in row:
+            if isinstance(v, float):
+                cells.append(floatfmt.format(v))
+            else:
+                cells.append(str(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    if len(df) > max_rows:
+        lines.append(f"| ... {len(df) - max_rows} more rows in results.csv |" + " |" * (len(cols) - 1))
+    return lines
+
+
+def generic(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[Path]]:
+    """The summary every study gets."""
+    ok = df["status"] == "ok"
+    lines = [
+        f"# Study `{study.name}`",
+        "",
+        study.description.strip(),
+        "",
+        f"Design `{study.design}`, {len(df)} cases, {int(ok.sum())} ok, {int((~ok).sum())} failed. "
+        "Table: `results.parquet` / `results.csv` (one row per case); per-case run time: `timing.csv`; "
+        "the run (mode, cases per second): `run.json`.",
+        "",
+        "Factors: "
+        + ", ".join(
+            f"`{f.name}`"
+            + (f" [{f.unit}]" if f.unit else "")
+            + (f" ({' '.join(f.description.split())})" if f.description else "")
+            for f in study.factors
+        ),
+        "",
+    ]
+    if (~ok).any():
+        lines += ["## Failed cases", ""]
+        for r in df.loc[~ok, ["case", "error"]].itertuples(index=False):
+            lines.append(f"- case {r.case}: {r.error}")
+        lines.append("")
+    return lines, []
+
+
+def report(study: Study, df: pd.DataFrame, out: Path) -> list[Path]:
+    """Writes ``summary.md`` and the study's report files; returns the paths written."""
+    out.mkdir(parents=True, exist_ok=True)
+    lines, files = generic(study, df, out)
+    if study.report:
+        fn = REPORTS.get(study.report)
+        if fn is None:
+            raise ValueError(f"study.report: unknown report {study.report!r} (known: {', '.join(REPORTS)})")
+        more, mfiles = fn(study, df, out)
+        lines += more
+        files += mfiles
+    else:
+        lines += ["## Results (first rows)", "", *_md_table(df.drop(columns=["error"])), ""]
+    summary = out / "summary.md"
+    summary.write_text("\n".join(lines) + "\n")
+    return [*files, summary]
+
+
+REPORTS: dict[str, Callable[[Study, pd.DataFrame, Path], tuple[list[str], list[Path]]]] = {}
+
+
+def _register(name: str):
+    def deco(fn):
+        REPORTS[name] = fn
+        return fn
+
+    return deco
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+_ = np  # numpy is used by the study reports below
+
+
+def _heat(
+    ax,
+    data: pd.DataFrame,
+    title: str,
+    fmt: str = "{:.2f}",
+    cmap: str = "RdYlGn",
+    vmin=None,
+    vmax=None,
+    marks: pd.DataFrame | None = None,
+):
+    """A heat-map of ``data`` (rows = y, columns = x) with the values written in the cells."""
+    arr = data.to_numpy(dtype=float)
+    im = ax.imshow(arr, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax)
+    ax.set_xticks(range(data.shape[1]), [f"{c:g}" if isinstance(c, float) else str(c) for c in data.columns])
+    ax.set_yticks(range(data.shape[0]), [f"{r:g}" if isinstance(r, float) else str(r) for r in data.index])
+    for i in range(arr.shape[0]):
+        for j in range(arr.shape[1]):
+            if np.isfinite(arr[i, j]):
+                label = fmt.format(arr[i, j])
+                if marks is not None and isinstance(marks.iat[i, j], str) and marks.iat[i, j]:
+                    label += "\n" + marks.iat[i, j]
+                ax.text(j, i, label, ha="center", va="center", fontsize=7)
+    ax.set_title(title, fontsize=9)
+    return im
+
+
+@_register("leg_safety")
+def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[Path]]:
+    """Safety envelope of the leg: margins to the break torque, limits, breaks; heat-maps."""
+    plt = _plt()
+    ok = df[df["status"] == "ok"].copy()
+    files: list[Path] = []
+    lines = ["## Safety envelope", ""]
+    if ok.empty:
+        return lines + ["No case succeeded: nothing to report.", ""], files
+    joints = sorted(int(c.split("[")[1][:-1]) for c in ok.columns if c.startswith("break_margin["))
+    names = [
+        "hip ab/adduction",
+        "hip rotation",
+        "hip flexion",
+        "knee",
+        "ankle ab/adduction",
+        "ankle flexion",
+        "ankle rotation",
+        "toes",
+    ]
+
+    # per joint, over all cases
+    per_joint = []
+    brk_of = {}
+    for j in joints:
+        m = ok[f"break_margin[{j}]"]
+        brk_of[j] = float(ok[f"break_torque[{j}]"].max())
+        per_joint.append(
+            {
+                "joint": j,
+                "name": names[j - 1] if j <= len(names) else "",
+                "break_torque": brk_of[j],
+                "max_peak_tau_wall": float(ok[f"peak_tau_wall[{j}]"].max()),
+                "max_peak_tau_device": float(ok[f"peak_tau_device[{j}]"].max()),
+                "max_peak_tau_human": float(ok[f"peak_tau_human[{j}]"].max()),
+                "max_peak_tau_passive": float(ok[f"peak_tau_passive[{j}]"].max()),
+                "min_break_margin": float(m.min()),
+                "cases_limit_reached": int(ok[f"limit_reached[{j}]"].astype(bool).sum()),
+                "cases_broken": int(ok[f"broken[{j}]"].astype(bool).sum()),
+            }
+        )
+    pj = pd.DataFrame(per_joint)
+    pj.to_csv(out / "peaks_by_joint.csv", index=False, float_format="%.6g")
+    files.append(out / "peaks_by_joint.csv")
+
+    # envelope over the two leading factors, worst over the rest
+    ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / ok[f"break_torque[{j}]"] for j in joints})
+    ok["worst_joint"] = ratio.idxmin(axis=1).astype(int)
+    x, y = (
+        (study.factors[0].name, study.factors[1].name)
+        if len(study.factors) >= 2
+        else (study.factors[0].name, None)
+    )
+    keys = [x] + ([y] if y else [])
+    env = (
+        ok.groupby(keys)
+        .agg(
+            min_margin_ratio=("min_margin_ratio", "min"),
+            any_limit=("any_limit", "max"),
+            any_broken=("any_broken", "max"),
+            ccu_would_stop=("ccu_would_stop", "max"),
+            cases=("case", "count"),
+        )
+        .reset_index()
+    )
+    env.to_csv(out / "envelope.csv", index=False, float_format="%.6g")
+    files.append(out / "envelope.csv")
+
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    if y:
+        grid = env.pivot(index=y, columns=x, values="min_margin_ratio")
+        marks = env.assign(
+            m=np.where(
+                env["any_broken"].astype(bool), "BROKEN", np.where(env["any_limit"].astype(bool), "limit", "")
+            )
+        ).pivot(index=y, columns=x, values="m")
+        im = _heat(
+            axes[0],
+            grid,
+            "min over joints and other factors of\n(break torque - peak wall torque) / break torque",
+            vmin=0.0,
+            vmax=1.0,
+            marks=marks,
+        )
+        axes[0].set_xlabel(f"{x} [{study.factors[0].unit}]")
+        axes[0].set_ylabel(f"{y} [{study.factors[1].unit}]")
+        fig.colorbar(im, ax=axes[0], label="margin ratio (0 = breaks)")
+    per = pd.DataFrame({x: ok[x], **{j: ratio[j] for j in joints}}).groupby(x).min().T
+    per.index = [f"{j} {names[j - 1]}" for j in per.index]
+    im2 = _heat(axes[1], per, "min margin ratio per joint (over the other factors)", vmin=0.0, vmax=1.0)
+    axes[1].set_xlabel(f"{x} [{study.factors[0].unit}]")
+    fig.colorbar(im2, ax=axes[1], label="margin ratio")
+    fig.suptitle(f"{study.name}: {len(ok)} cases; 'limit' = a range-of-motion wall was reached", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "envelope.png", dpi=120)
+    plt.close(fig)
+    files.append(out / "envelope.png")
+
+    worst = ok.loc[ok["min_margin_ratio"].idxmin()]
+    wj = int(worst["worst_joint"])
+    fac = ", ".join(
+        f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors
+    )
+    lines += [
+        f"Worst case: case {int(worst['case'])} ({fac}): joint {wj} ({names[wj - 1]}) keeps a margin of "
+        f"{worst[f'break_margin[{wj}]']:.1f} N.m to its break torque "
+        f"({worst['min_margin_ratio'] * 100:.1f} % of it); peak wall torque {worst[f'peak_tau_wall[{wj}]']:.1f} N.m.",
+        "",
+        f"- cases with a range-of-motion limit reached: {int(ok['any_limit'].astype(bool).sum())} of {len(ok)}",
+        f"- cases with a broken joint: {int(ok['any_broken'].astype(bool).sum())} of {len(ok)}",
+        f"- cases where the CCU's safety stop would latch (torque threshold or limit): "
+        f"{int(ok['ccu_would_stop'].astype(bool).sum())} of {len(ok)}",
+        "",
+        "Per joint over all cases (`peaks_by_joint.csv`, N.m):",
+        "",
+        *_md_table(pj, max_rows=len(pj)),
+        "",
+        f"Envelope over {x}" + (f" and {y}" if y else "") + " (worst over the other factors; `envelope.csv`, "
+        "`envelope.png`):",
+        "",
+        *_md_table(env, max_rows=40),
+        "",
+    ]
+    return lines, files
+
+
+FINGERS = ["thumb", "index", "middle", "ring", "little"]
+
+
+@_register("hand_sizing")
+def hand_sizing(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[Path]]:
+    """Required tendon force per finger against the factors; the worst case named."""
+    plt = _plt()
+    ok = df[df["status"] == "ok"].copy()
+    files: list[Path] = []
+    lines = ["## Required tendon force for 90 % closure", ""]
+    if ok.empty:
+        return lines + ["No case succeeded: nothing to report.", ""], files
+    fnames = [f.name for f in study.factors]
+    cols = {f"required_force[{i + 1}]": FINGERS[i] for i in range(5)}
+    tab = ok[["case", *fnames, *cols]].rename(columns=cols)
+    tab.to_csv(out / "required_force.csv", index=False, float_format="%.6g")
+    files.append(out / "required_force.csv")
+    ramp_end = float(ok["ramp_end_force"].min())
+
+    stats = []
+    for name in FINGERS:
+        v = tab[name]
+        r = v.dropna()
+        stats.append(
+            {
+                "finger": name,
+                "cases_reaching_90%": f"{len(r)} of {len(v)}",
+                "min_N": float(r.min()) if len(r) else np.nan,
+                "median_N": float(r.median()) if len(r) else np.nan,
+                "max_N": float(r.max()) if len(r) else np.nan,
+                "median_N_for_80%": float(ok[f"force_80[{FINGERS.index(name) + 1}]"].median())
+                if f"force_80[{FINGERS.index(name) + 1}]" in ok
+                else np.nan,
+                "median_closure_at_ramp_end": float(ok[f"closure_final[{FINGERS.index(name) + 1}]"].median()),
+            }
+        )
+    st = pd.DataFrame(stats)
+
+    fig, axes = plt.subplots(1, len(fnames), figsize=(5 * len(fnames), 4.5), sharey=True)
+    axes = np.atleast_1d(axes)
+    for ax, f in zip(axes, study.factors, strict=True):
+        for i, name in enumerate(FINGERS):
+            ax.plot(tab[f.name], tab[name], "o", ms=4, label=name, color=f"C{i}")
+            miss = tab[name].isna()
+            if miss.any():
+                ax.plot(tab.loc[miss, f.name], np.full(int(miss.sum()), ramp_end), "x", color=f"C{i}", ms=7)
+        ax.set_xlabel(f"{f.name}" + (f" [{f.unit}]" if f.unit and f.unit != "1" else ""))
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("tendon force for 90 % closure [N]")
+    axes[0].axhline(ramp_end, color="k", ls=":", lw=0.8)
+    axes[-1].legend(fontsize=8)
+    fig.suptitle(
+        f"{study.name}: required tendon force per finger ({len(ok)} cases; x at the dotted line: "
+        f"not reached by {ramp_end:.0f} N)",
+        fontsize=10,
+    )
+    fig.tight_layout()
+    fig.savefig(out / "required_force.png", dpi=120)
+    plt.close(fig)
+    files.append(out / "required_force.png")
+
+    def describe(row) -> str:
+        return ", ".join(
+            f"{f.name} = {row[f.name]:.4g}" + (f" {f.unit}" if f.unit and f.unit != "1" else "")
+            for f in study.factors
+        )
+
+    long = tab.melt(id_vars=["case", *fnames], value_vars=FINGERS, var_name="finger", value_name="force")
+    missing = long[long["force"].isna()]
+    reached = long.dropna(subset=["force"])
+    if not reached.empty:
+        w = reached.loc[reached["force"].idxmax()]
+        lines.append(
+            f"Worst case reached: the **{w['finger']}** in case {int(w['case'])} ({describe(w)}) needs "
+            f"**{w['force']:.0f} N**."
+        )
+    if not missing.empty:
+        lines.append("")
+        lines.append(
+            f"Not reached within the ramp (more than {ramp_end:.0f} N needed, or the finger's geometry "
+            f"cannot close that far): {len(missing)} finger-cases; by finger: "
+            + ", ".join(
+                f"{k} {v}"
+                for k, v in missing["finger"].value_counts().reindex(FINGERS).dropna().astype(int).items()
+            )
+            + "."
+        )
+        m = missing.sort_values(fnames).iloc[0]
+        lines.append(f"For example the {m['finger']} in case {int(m['case'])} ({describe(m)}).")
+    lines += [
+        "",
+        "Per finger over the cases (`required_force.csv`, `required_force.png`):",
+        "",
+        *_md_table(st, max_rows=5),
+        "",
+    ]
+    # sensitivities: least-squares slope of force on each factor (standardised), fingers that reach
+    sens = []
+    for name in FINGERS:
+        sub = tab.dropna(subset=[name])
+        if len(sub) < len(fnames) + 2:
+            continue
+        X = np.column_stack([np.ones(len(sub))] + [(sub[f] - sub[f].mean()) / sub[f].std() for f in fnames])
+        coef, *_ = np.linalg.lstsq(X, sub[name].to_numpy(), rcond=None)
+        sens.append(
+            {"finger": name, **{f"{f} (N per sd)": float(c) for f, c in zip(fnames, coef[1:], strict=True)}}
+        )
+    if sens:
+        lines += [
+            "Linear sensitivity of the required force (least squares on the cases that reach 90 %; "
+            "N per standard deviation of the factor in the sample):",
+            "",
+            *_md_table(pd.DataFrame(sens), max_rows=5),
+            "",
+        ]
+    return lines, files
