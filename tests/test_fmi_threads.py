@@ -25,6 +25,8 @@ def test_one_instance_from_two_threads_does_not_crash(unpacked):
     r = run_in_child(fmi2c.sc_one_instance_two_threads, str(unpacked.dir), 5000)
     for c in r["counts"]:
         assert c["other"] == 0 and c["torn"] == 0, c
-        assert c["ok"] > 0
+    # A call that finds the instance free succeeds, so some do (which thread wins is the
+    # scheduler's business: one thread may lose every race).
+    assert sum(c["ok"] for c in r["counts"]) > 0
     assert r["after"] == [fmi2c.OK, fmi2c.OK], "the instance is unusable after concurrent calls"
     assert r["violations"] == []
