@@ -48,7 +48,7 @@ macro_rules! export_fmi2 {
             use super::*;
             use $crate::ffi::{self as f, *};
             type M = $model;
-            static META: f::MetaCell = f::MetaCell::new();
+            static META: f::MetaCell = f::MetaCell::new(::std::sync::Weak::new());
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
@@ -87,7 +87,7 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                f::free_instance::<M>(c)
+                f::free_instance::<M>(&META, c)
             }
             #[no_mangle]
             pub extern "C" fn fmi2SetupExperiment(
@@ -371,6 +371,27 @@ macro_rules! export_fmi2 {
             const _: f::sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
             const _: f::sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
             const _: f::sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+
+            #[cfg(test)]
+            #[test]
+            fn random_fmi_call_sequences_never_crash() {
+                let res = ::std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
+                // STAMAS_RANDOM_CALLS and STAMAS_RANDOM_SEED scale the run up (scripts, fuzzing).
+                let env = |k: &str, d: u64| {
+                    ::std::env::var(k)
+                        .ok()
+                        .and_then(|v| v.parse().ok())
+                        .unwrap_or(d)
+                };
+                let (n, seed) = (
+                    env("STAMAS_RANDOM_CALLS", 20_000),
+                    env("STAMAS_RANDOM_SEED", 1),
+                );
+                let r = $crate::testing::random_calls::<M>(&META, &res, seed, n as usize)
+                    .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+                eprintln!("random FMI calls, seed {seed}: {r:?}");
+                assert!(r.by_status[0] > 1000 && r.by_status[3] > 1000, "{r:?}");
+            }
 
             #[cfg(test)]
             #[test]
