@@ -2,9 +2,10 @@
 #
 # Makes a fresh Debian machine of the project's kind ready, and does nothing that is
 # already done (idempotent):
-#   - Debian packages the build needs (libclang-dev for fmi-sys's bindgen, a C compiler,
-#     binutils for `nm`), installed only when `dpkg -s` says they are missing; `apt-get
-#     update` only runs when something is to be installed;
+#   - Debian packages the build and the tests need (libclang-dev for fmi-sys's bindgen, a C
+#     compiler, binutils for `nm`, valgrind for the hardening tests), installed only when
+#     `dpkg -s` says they are missing; `apt-get update` only runs when something is to be
+#     installed;
 #   - the rustfmt and clippy components (a warning, not a failure, when rustup can't fetch);
 #   - `.venv` from `tests/requirements.txt`, rebuilt only when it is missing or the file's
 #     hash (stored in `.venv/requirements.sha256`) has changed.
