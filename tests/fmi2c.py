@@ -730,6 +730,9 @@ def sc_unknown_vr(d: str, type_: str, op: str) -> dict:
 def sc_set_output(d: str) -> dict:
     inst = Instance(d)
     v = picks(inst.md)["real_out"]
+    if v is None:
+        inst.free()
+        return {"applicable": False}
     to_state(inst, "StepComplete")
     _, before = inst.get_real([v.vr])
     inst.cb.take()
@@ -742,6 +745,9 @@ def sc_set_output(d: str) -> dict:
 def sc_bad_real(d: str, kind: str, state: str) -> dict:
     inst = Instance(d)
     v = picks(inst.md)["real_in"]
+    if v is None:
+        inst.free()
+        return {"applicable": False}
     to_state(inst, state)
     _, before = inst.get_real([v.vr]) if state != "Instantiated" else (OK, [float("nan")])
     lo, hi = v.min, v.max
@@ -1046,7 +1052,7 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
     if fname == "fmi2GetRealOutputDerivatives":
         v = p["real_out"]
         return lib.fmi2GetRealOutputDerivatives(
-            c, _vr_array([v.vr]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)()
+            c, _vr_array([v.vr if v else 0]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)()
         )
     if fname == "fmi2DoStep":
         return lib.fmi2DoStep(c, inst.time, md.step_size, 0)
@@ -1092,7 +1098,7 @@ def sc_error_state(d: str, steps: int) -> dict:
     inst.cb.take()
     p = picks(md)
     calls = {
-        "fmi2GetReal": inst.get_real([p["real_out"].vr])[0],
+        "fmi2GetReal": inst.get_real([0])[0],
         "fmi2DoStep": inst.lib.fmi2DoStep(inst.c, inst.time, md.step_size, 0),
         "fmi2SetReal": inst.set_real([p["real_in"].vr], [input_value(p["real_in"], 0)])
         if p["real_in"]
@@ -1125,6 +1131,8 @@ def sc_error_state(d: str, steps: int) -> dict:
 def sc_fixed_param(d: str) -> dict:
     md = parse_model_description(Path(d) / "modelDescription.xml")
     v = picks(md)["fixed"]
+    if v is None:
+        return {"applicable": False}
     inst = Instance(d, md=md)
     to_state(inst, "StepComplete")
     _, before = inst.get(v.type, [v.vr])
@@ -1506,23 +1514,33 @@ def sc_resource_uri(d: str, work: str) -> dict:
             if var.type == "Real" and var.causality == "parameter":
                 key = k
                 break
-    if key is None:
-        return {"applicable": False, "why": "no top-level Real parameter in " + pfile.name}
-    var = md.var(key)
-    base = float(data[key])
+    # Without a top-level Real parameter to vary, the cases still prove the decoding: a
+    # wrongly decoded path names a folder that does not exist, and instantiation fails.
+    var = md.var(key) if key is not None else None
+    base = float(data[key]) if key is not None else 0.0
     lines = pfile.read_text().splitlines()
-    line_re = re.compile(rf"^\s*{re.escape(key)}\s*=")
+    line_re = re.compile(rf"^\s*{re.escape(key)}\s*=") if key is not None else None
 
-    def copy_with(folder: Path, value: float):
+    def edited(value: float) -> str:
+        out, top = [], True
+        for line in lines:
+            if line.lstrip().startswith("["):
+                top = False  # keys after a table header belong to that table
+            out.append(f"{key} = {value!r}" if top and line_re.match(line) else line)
+        return "\n".join(out) + "\n"
+
+    def copy_with(folder: Path, value: float | None):
         res = folder / "resources"
         if res.exists():
             shutil.rmtree(res)
         shutil.copytree(src, res)
-        text = "\n".join(f"{key} = {value!r}" if line_re.match(line) else line for line in lines) + "\n"
-        (res / pfile.name).write_text(text)
+        if value is not None:
+            (res / pfile.name).write_text(edited(value))
         return res
 
-    def value_for(i: int) -> float:
+    def value_for(i: int) -> float | None:
+        if var is None:
+            return None
         lo = var.min if var.min is not None else -1e300
         hi = var.max if var.max is not None else 1e300
         x = base * (1.0 + 0.01 * (i + 1)) + 0.001 * (i + 1)
@@ -1554,7 +1572,7 @@ def sc_resource_uri(d: str, work: str) -> dict:
     for label, uri, expect in cases:
         inst = Instance(d, md=md, resource_location=uri)
         got = None
-        if inst.ok:
+        if inst.ok and var is not None:
             inst.setup()
             inst.enter_init()
             s, vals = inst.get_real([var.vr])
@@ -1570,7 +1588,14 @@ def sc_resource_uri(d: str, work: str) -> dict:
             }
         )
         inst.free()
-    return {"applicable": True, "key": key, "file": pfile.name, "cases": out}
+    # The URI of a folder without the parameter file is refused: the file really is read
+    # from where the URI points.
+    empty = w / "no parameters" / "resources"
+    empty.mkdir(parents=True, exist_ok=True)
+    inst = Instance(d, md=md, resource_location="file://" + _uri_quote(empty) + "/")
+    refused = not inst.ok
+    inst.free()
+    return {"applicable": True, "key": key, "file": pfile.name, "cases": out, "refused_without_file": refused}
 
 
 # two masters

@@ -104,6 +104,9 @@ def test_unknown_value_reference_names_the_valid_range(fmu_path, unpack_fmu):
 
 def test_set_an_output(d, unpacked):
     r = run_in_child(fmi2c.sc_set_output, d)
+    if r.get("applicable") is False:
+        assert not unpacked.md.of("Real", "output")
+        return
     assert r["status"] == ERROR
     assert_error_logged(r, f"fmi2SetReal: {r['name']} is an output and cannot be set")
     assert r["after"] == r["before"]
@@ -114,6 +117,9 @@ def test_set_an_output(d, unpacked):
 @pytest.mark.parametrize("state", ["Instantiated", "InitializationMode", "StepComplete"])
 def test_bad_real_input(d, unpacked, kind, state):
     r = run_in_child(fmi2c.sc_bad_real, d, kind, state)
+    if r.get("applicable") is False:
+        assert not unpacked.md.of("Real", "input")
+        return
     assert r["status"] == ERROR, r
     name = r["name"]
     if kind in ("nan", "inf", "-inf"):
@@ -136,6 +142,11 @@ def test_bad_real_messages_of_the_oscillator(fmu_path, unpack_fmu):
 
 def test_fixed_parameter_after_initialization(d, unpacked):
     r = run_in_child(fmi2c.sc_fixed_param, d)
+    if r.get("applicable") is False:
+        assert not [
+            v for v in unpacked.md.variables if v.causality == "parameter" and v.variability == "fixed"
+        ]
+        return
     assert r["status"] == ERROR
     assert_error_logged(r, f"{r['name']} is a fixed parameter and cannot be set in state StepComplete")
     assert r["after"] == r["before"]

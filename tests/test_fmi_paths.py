@@ -39,10 +39,16 @@ def test_error_naming_a_percent_path_through_fmpys_printf_logger(fmu, unpack_fmu
 def test_resource_location_uri_forms(fmu, unpack_fmu, tmp_path):
     u = unpack_fmu(fmu)
     r = run_in_child(fmi2c.sc_resource_uri, str(u.dir), str(tmp_path))
-    assert r["applicable"], r.get("why")
+    if not r["applicable"]:
+        # No parameter file: the FMU reads nothing from resources/.
+        assert not list((u.dir / "resources").glob("*.toml")), r["why"]
+        return
+    assert r["refused_without_file"], "instantiated from a folder without the parameter file"
     for case in r["cases"]:
         assert case["violations"] == []
         assert case["instantiated"], f"{case['label']}: {case['uri']} refused: {case['records']}"
+        if r["key"] is None:
+            continue  # no parameter to vary: existence of the decoded folder is the check
         assert case["got"] == case["expect"], (
             f"{case['label']}: {case['uri']} read {r['key']} = {case['got']}, expected {case['expect']} "
             f"from the copy of {r['file']} in the folder the URI names"
