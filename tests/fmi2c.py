@@ -992,8 +992,8 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
         return lib[fname](c)
     if fname.startswith("fmi2Get") and fname[7:] in ("Real", "Integer", "Boolean", "String"):
         t = fname[7:]
-        if md.max_vr(t) < 0:
-            return -1
+        # With no variable of this type, reference 0 is unknown: an allowed call is refused
+        # for that (not as illegal), a forbidden one as illegal: the state check comes first.
         return inst.get(t, [0])[0]
     if fname.startswith("fmi2Set") and fname[7:] in ("Real", "Integer", "Boolean", "String"):
         t = fname[7:]
@@ -1003,7 +1003,8 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
             or [v for v in md.of(t) if v.causality == "parameter"]
         )
         if not cands:
-            return -1
+            # No variable of this type: reference 0 with a neutral value (see Get above).
+            return inst.set(t, [0], [{"Real": 0.0, "Integer": 0, "Boolean": 0, "String": ""}[t]])
         v = cands[0]
         if t == "Real":
             value = input_value(v, 0, 0.0)
@@ -1360,6 +1361,7 @@ def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict
     inst.initialize()
     run_steps(inst, 0, n1)
     s_get, held = inst.get_state()
+    t_held = inst.time
     before = state_hash(inst)
     accepted, not_error, pointer_set, silent = [], [], [], []
     count = 0
@@ -1386,7 +1388,7 @@ def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict
     )
     after = state_hash(inst)
     s_set = inst.set_state(held)
-    inst.time = md.start_time + n1 * md.step_size
+    inst.time = t_held
     cont = run_steps(inst, n1, n2)
     inst.free_state(held)
     inst.free()
@@ -1521,10 +1523,13 @@ def sc_resource_uri(d: str, work: str) -> dict:
     lines = pfile.read_text().splitlines()
     line_re = re.compile(rf"^\s*{re.escape(key)}\s*=") if key is not None else None
 
+    # A table header ([sebs], [[x]]), not a row of a nested array ([0.0, 1.0],).
+    table_re = re.compile(r"^\s*\[\[?\s*[A-Za-z_\"][^\],]*\]\]?\s*(#.*)?$")
+
     def edited(value: float) -> str:
         out, top = [], True
         for line in lines:
-            if line.lstrip().startswith("["):
+            if table_re.match(line):
                 top = False  # keys after a table header belong to that table
             out.append(f"{key} = {value!r}" if top and line_re.match(line) else line)
         return "\n".join(out) + "\n"
