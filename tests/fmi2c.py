@@ -1725,3 +1725,30 @@ def sc_one_instance_two_threads(d: str, calls: int) -> dict:
     after = [inst.get_real(list(range(n)))[0], inst.do_step()]
     inst.free()
     return {"counts": counts, "after": after, "violations": inst.cb.violations}
+
+
+def sc_stale_and_foreign_component(d: str) -> dict:
+    """A component that was freed, freed twice, or never came from this FMU (the address
+    of some other memory): refused with fmi2Error, never dereferenced."""
+    md = parse_model_description(Path(d) / "modelDescription.xml")
+    lib = Fmi2Lib(Path(d) / "binaries" / "linux64" / f"{md.model_identifier}.so")
+    inst = Instance(d, md=md, lib=lib)
+    inst.initialize()
+    stale = inst.c
+    lib.fmi2FreeInstance(stale)
+    inst.c = None
+    junk = ctypes.create_string_buffer(b"\xff" * 4096)
+    out = {}
+    for label, comp in (("freed", stale), ("foreign", ctypes.addressof(junk))):
+        print("component", label, flush=True)
+        out[label] = {
+            "fmi2DoStep": lib.fmi2DoStep(comp, 0.0, md.step_size, 0),
+            "fmi2GetReal": lib.fmi2GetReal(comp, _vr_array([0]), 1, (fmi2Real * 1)()),
+            "fmi2Reset": lib.fmi2Reset(comp),
+            "fmi2Terminate": lib.fmi2Terminate(comp),
+        }
+        lib.fmi2FreeInstance(comp)  # a second free, and a free of foreign memory
+    again = Instance(d, md=md, lib=lib)
+    works = [again.initialize(), again.do_step()]
+    again.free()
+    return {"calls": out, "again": works, "records": [r.as_list() for r in inst.cb.records]}

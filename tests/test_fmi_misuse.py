@@ -366,3 +366,11 @@ def test_string_null_and_percent(d, unpacked):
     assert r["after"] == r["before"]
     assert r["percent_status"] == OK and r["percent_back"] == ["100% %s%n"]
     assert_clean(r, unpacked.md)
+
+
+def test_freed_and_foreign_components(d):
+    r = run_in_child(fmi2c.sc_stale_and_foreign_component, d)
+    for label, calls in r["calls"].items():
+        for f, s in calls.items():
+            assert s == ERROR, f"{f} on a {label} component returned {s}"
+    assert r["again"] == [OK, OK]
