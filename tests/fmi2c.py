@@ -1035,20 +1035,22 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
         n = size.value or 1
         return lib.fmi2SerializeFMUstate(c, held_state, ctypes.create_string_buffer(n), n)
     if fname == "fmi2DeSerializeFMUstate":
-        return -2  # done separately with a real blob (needs a serialized state)
+        blob = inst.blob  # serialized before, on another instance of the same FMU
+        st = c_void_p()
+        s = lib.fmi2DeSerializeFMUstate(c, ctypes.create_string_buffer(blob, len(blob)), len(blob), byref(st))
+        if st:
+            lib.fmi2FreeFMUstate(c, byref(st))
+        return s
     if fname == "fmi2GetDirectionalDerivative":
-        out_v, in_v = p["real_out"], p["real_in"]
-        if out_v is None or in_v is None:
-            return -1
+        out_vr = p["real_out"].vr if p["real_out"] else 0
+        in_vr = p["real_in"].vr if p["real_in"] else 0
         dv = (fmi2Real * 1)(1.0)
         res = (fmi2Real * 1)()
-        return lib.fmi2GetDirectionalDerivative(c, _vr_array([out_v.vr]), 1, _vr_array([in_v.vr]), 1, dv, res)
+        return lib.fmi2GetDirectionalDerivative(c, _vr_array([out_vr]), 1, _vr_array([in_vr]), 1, dv, res)
     if fname == "fmi2SetRealInputDerivatives":
         v = p["real_in"]
-        if v is None:
-            return -1
         return lib.fmi2SetRealInputDerivatives(
-            c, _vr_array([v.vr]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)(0.0)
+            c, _vr_array([v.vr if v else 0]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)(0.0)
         )
     if fname == "fmi2GetRealOutputDerivatives":
         v = p["real_out"]
@@ -1071,15 +1073,21 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
 
 
 def sc_state_table(d: str, state: str) -> dict:
-    """Every function (but FreeInstance and DeSerialize) called with good arguments on a
-    fresh instance in ``state``."""
+    """Every function but FreeInstance called with good arguments on a fresh instance in
+    ``state``."""
     md = parse_model_description(Path(d) / "modelDescription.xml")
     lib = Fmi2Lib(Path(d) / "binaries" / "linux64" / f"{md.model_identifier}.so")
+    src = Instance(d, md=md, lib=lib)
+    _, st = src.get_state()
+    _, blob = src.serialize(st)
+    src.free_state(st)
+    src.free()
     out = {}
     for fname in COMPONENT_FUNCTIONS:
-        if fname in ("fmi2FreeInstance", "fmi2DeSerializeFMUstate"):
+        if fname == "fmi2FreeInstance":
             continue
         inst = Instance(d, md=md, lib=lib)
+        inst.blob = blob
         held = c_void_p()
         lib.fmi2GetFMUstate(inst.c, byref(held))  # allowed in Instantiated
         reached = to_state(inst, state)

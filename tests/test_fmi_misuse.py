@@ -35,6 +35,7 @@ ALLOWED = {
     "fmi2FreeFMUstate": {I, N, C, T, E},
     "fmi2SerializedFMUstateSize": {I, N, C, T, E},
     "fmi2SerializeFMUstate": {I, N, C, T, E},
+    "fmi2DeSerializeFMUstate": {I, N, C, T, E},
     "fmi2GetDirectionalDerivative": {N, C, T, E},
     "fmi2SetRealInputDerivatives": {I, N, C},
     "fmi2GetRealOutputDerivatives": {C, T, E},
