@@ -445,7 +445,8 @@ impl<const N: usize> Chain<N> {
             let com = post_r * li.com + post_p;
             let ic = post_r * li.inertia * post_r.transpose();
             let m = li.mass;
-            let inertia_o = ic + m * (Matrix3::identity() * com.norm_squared() - com * com.transpose());
+            let inertia_o =
+                ic + m * (Matrix3::identity() * com.norm_squared() - com * com.transpose());
             let inertia_o = 0.5 * (inertia_o + inertia_o.transpose());
             bodies[i] = Body {
                 parent,
@@ -496,9 +497,13 @@ impl<const N: usize> Chain<N> {
 
     /// Parent of joint `i`: `Some(None)` for the base, `None` when `i` is out of range.
     pub fn parent(&self, i: usize) -> Option<Option<usize>> {
-        self.bodies
-            .get(i)
-            .map(|b| if b.parent == NO_PARENT { None } else { Some(b.parent) })
+        self.bodies.get(i).map(|b| {
+            if b.parent == NO_PARENT {
+                None
+            } else {
+                Some(b.parent)
+            }
+        })
     }
 
     /// Limits of joint `i`.
@@ -531,6 +536,27 @@ impl<const N: usize> Chain<N> {
             k = self.bodies[k].parent;
         }
         false
+    }
+
+    /// Fixed transform from the parent's *joint* frame (or the base) to joint frame `i` at
+    /// `q_i = 0`, the constant angle offset included: `J_i(q) = J_p(i) * placement * RotZ(q_i)`.
+    /// This is what a Pinocchio `addJoint(parent, JointModelRZ(), placement)` takes.
+    pub fn joint_placement(&self, i: usize) -> Option<crate::Pose> {
+        self.bodies.get(i).map(|b| crate::Pose {
+            rotation: crate::kinematics::rot_mul_z(&b.rot_tree, b.offset),
+            translation: b.pos_tree,
+        })
+    }
+
+    /// Mass properties of link `i` expressed in its *joint* frame (centre of mass and inertia
+    /// about it); equal to the spec's except for standard-DH joints.
+    pub fn joint_frame_inertia(&self, i: usize) -> Option<LinkInertia> {
+        self.bodies.get(i).map(|b| {
+            let c = b.com;
+            let ic =
+                b.inertia_o - b.mass * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
+            LinkInertia::new(b.mass, c, 0.5 * (ic + ic.transpose()))
+        })
     }
 
     /// Fixed pose of link frame `i` relative to its own joint frame (identity for modified DH
@@ -600,7 +626,12 @@ fn validate(i: usize, s: &JointSpec) -> Result<(), ChainError> {
     let asym = (li.inertia - li.inertia.transpose()).amax();
     let scale = li.inertia.amax().max(f64::MIN_POSITIVE);
     if asym > 1e-12 * scale {
-        return Err(err(i, s, "inertia", ChainErrorKind::InertiaNotSymmetric(asym)));
+        return Err(err(
+            i,
+            s,
+            "inertia",
+            ChainErrorKind::InertiaNotSymmetric(asym),
+        ));
     }
     let eig = li.inertia.symmetric_eigenvalues();
     let mut p = [eig[0], eig[1], eig[2]];
