@@ -39,11 +39,11 @@ stage() {
     set -e
     t1=$(date +%s.%N)
     if [ "$rc" -ne 0 ]; then
-        printf '[%s] -- %-28s FAILED (exit %d) after %6.1f s\n' "$(basename "$0")" "$name" "$rc" \
+        printf '[%s] -- %-34s FAILED (exit %d) after %6.1f s\n' "$(basename "$0")" "$name" "$rc" \
             "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
         return "$rc"
     fi
-    printf '[%s] -- %-28s ok in %6.1f s\n' "$(basename "$0")" "$name" \
+    printf '[%s] -- %-34s ok in %6.1f s\n' "$(basename "$0")" "$name" \
         "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
 }
 
