@@ -730,6 +730,9 @@ def sc_unknown_vr(d: str, type_: str, op: str) -> dict:
 def sc_set_output(d: str) -> dict:
     inst = Instance(d)
     v = picks(inst.md)["real_out"]
+    if v is None:
+        inst.free()
+        return {"applicable": False}
     to_state(inst, "StepComplete")
     _, before = inst.get_real([v.vr])
     inst.cb.take()
@@ -742,6 +745,9 @@ def sc_set_output(d: str) -> dict:
 def sc_bad_real(d: str, kind: str, state: str) -> dict:
     inst = Instance(d)
     v = picks(inst.md)["real_in"]
+    if v is None:
+        inst.free()
+        return {"applicable": False}
     to_state(inst, state)
     _, before = inst.get_real([v.vr]) if state != "Instantiated" else (OK, [float("nan")])
     lo, hi = v.min, v.max
@@ -986,8 +992,8 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
         return lib[fname](c)
     if fname.startswith("fmi2Get") and fname[7:] in ("Real", "Integer", "Boolean", "String"):
         t = fname[7:]
-        if md.max_vr(t) < 0:
-            return -1
+        # With no variable of this type, reference 0 is unknown: an allowed call is refused
+        # for that (not as illegal), a forbidden one as illegal: the state check comes first.
         return inst.get(t, [0])[0]
     if fname.startswith("fmi2Set") and fname[7:] in ("Real", "Integer", "Boolean", "String"):
         t = fname[7:]
@@ -997,7 +1003,8 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
             or [v for v in md.of(t) if v.causality == "parameter"]
         )
         if not cands:
-            return -1
+            # No variable of this type: reference 0 with a neutral value (see Get above).
+            return inst.set(t, [0], [{"Real": 0.0, "Integer": 0, "Boolean": 0, "String": ""}[t]])
         v = cands[0]
         if t == "Real":
             value = input_value(v, 0, 0.0)
@@ -1028,25 +1035,27 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
         n = size.value or 1
         return lib.fmi2SerializeFMUstate(c, held_state, ctypes.create_string_buffer(n), n)
     if fname == "fmi2DeSerializeFMUstate":
-        return -2  # done separately with a real blob (needs a serialized state)
+        blob = inst.blob  # serialized before, on another instance of the same FMU
+        st = c_void_p()
+        s = lib.fmi2DeSerializeFMUstate(c, ctypes.create_string_buffer(blob, len(blob)), len(blob), byref(st))
+        if st:
+            lib.fmi2FreeFMUstate(c, byref(st))
+        return s
     if fname == "fmi2GetDirectionalDerivative":
-        out_v, in_v = p["real_out"], p["real_in"]
-        if out_v is None or in_v is None:
-            return -1
+        out_vr = p["real_out"].vr if p["real_out"] else 0
+        in_vr = p["real_in"].vr if p["real_in"] else 0
         dv = (fmi2Real * 1)(1.0)
         res = (fmi2Real * 1)()
-        return lib.fmi2GetDirectionalDerivative(c, _vr_array([out_v.vr]), 1, _vr_array([in_v.vr]), 1, dv, res)
+        return lib.fmi2GetDirectionalDerivative(c, _vr_array([out_vr]), 1, _vr_array([in_vr]), 1, dv, res)
     if fname == "fmi2SetRealInputDerivatives":
         v = p["real_in"]
-        if v is None:
-            return -1
         return lib.fmi2SetRealInputDerivatives(
-            c, _vr_array([v.vr]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)(0.0)
+            c, _vr_array([v.vr if v else 0]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)(0.0)
         )
     if fname == "fmi2GetRealOutputDerivatives":
         v = p["real_out"]
         return lib.fmi2GetRealOutputDerivatives(
-            c, _vr_array([v.vr]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)()
+            c, _vr_array([v.vr if v else 0]), 1, (fmi2Integer * 1)(1), (fmi2Real * 1)()
         )
     if fname == "fmi2DoStep":
         return lib.fmi2DoStep(c, inst.time, md.step_size, 0)
@@ -1064,15 +1073,21 @@ def _good_call(inst: Instance, fname: str, state: str, held_state: c_void_p) -> 
 
 
 def sc_state_table(d: str, state: str) -> dict:
-    """Every function (but FreeInstance and DeSerialize) called with good arguments on a
-    fresh instance in ``state``."""
+    """Every function but FreeInstance called with good arguments on a fresh instance in
+    ``state``."""
     md = parse_model_description(Path(d) / "modelDescription.xml")
     lib = Fmi2Lib(Path(d) / "binaries" / "linux64" / f"{md.model_identifier}.so")
+    src = Instance(d, md=md, lib=lib)
+    _, st = src.get_state()
+    _, blob = src.serialize(st)
+    src.free_state(st)
+    src.free()
     out = {}
     for fname in COMPONENT_FUNCTIONS:
-        if fname in ("fmi2FreeInstance", "fmi2DeSerializeFMUstate"):
+        if fname == "fmi2FreeInstance":
             continue
         inst = Instance(d, md=md, lib=lib)
+        inst.blob = blob
         held = c_void_p()
         lib.fmi2GetFMUstate(inst.c, byref(held))  # allowed in Instantiated
         reached = to_state(inst, state)
@@ -1092,7 +1107,7 @@ def sc_error_state(d: str, steps: int) -> dict:
     inst.cb.take()
     p = picks(md)
     calls = {
-        "fmi2GetReal": inst.get_real([p["real_out"].vr])[0],
+        "fmi2GetReal": inst.get_real([0])[0],
         "fmi2DoStep": inst.lib.fmi2DoStep(inst.c, inst.time, md.step_size, 0),
         "fmi2SetReal": inst.set_real([p["real_in"].vr], [input_value(p["real_in"], 0)])
         if p["real_in"]
@@ -1125,6 +1140,8 @@ def sc_error_state(d: str, steps: int) -> dict:
 def sc_fixed_param(d: str) -> dict:
     md = parse_model_description(Path(d) / "modelDescription.xml")
     v = picks(md)["fixed"]
+    if v is None:
+        return {"applicable": False}
     inst = Instance(d, md=md)
     to_state(inst, "StepComplete")
     _, before = inst.get(v.type, [v.vr])
@@ -1352,6 +1369,7 @@ def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict
     inst.initialize()
     run_steps(inst, 0, n1)
     s_get, held = inst.get_state()
+    t_held = inst.time
     before = state_hash(inst)
     accepted, not_error, pointer_set, silent = [], [], [], []
     count = 0
@@ -1378,7 +1396,7 @@ def sc_corrupt_blobs(d: str, blob_hex: str, n1: int, n2: int, seed: int) -> dict
     )
     after = state_hash(inst)
     s_set = inst.set_state(held)
-    inst.time = md.start_time + n1 * md.step_size
+    inst.time = t_held
     cont = run_steps(inst, n1, n2)
     inst.free_state(held)
     inst.free()
@@ -1506,23 +1524,36 @@ def sc_resource_uri(d: str, work: str) -> dict:
             if var.type == "Real" and var.causality == "parameter":
                 key = k
                 break
-    if key is None:
-        return {"applicable": False, "why": "no top-level Real parameter in " + pfile.name}
-    var = md.var(key)
-    base = float(data[key])
+    # Without a top-level Real parameter to vary, the cases still prove the decoding: a
+    # wrongly decoded path names a folder that does not exist, and instantiation fails.
+    var = md.var(key) if key is not None else None
+    base = float(data[key]) if key is not None else 0.0
     lines = pfile.read_text().splitlines()
-    line_re = re.compile(rf"^\s*{re.escape(key)}\s*=")
+    line_re = re.compile(rf"^\s*{re.escape(key)}\s*=") if key is not None else None
 
-    def copy_with(folder: Path, value: float):
+    # A table header ([sebs], [[x]]), not a row of a nested array ([0.0, 1.0],).
+    table_re = re.compile(r"^\s*\[\[?\s*[A-Za-z_\"][^\],]*\]\]?\s*(#.*)?$")
+
+    def edited(value: float) -> str:
+        out, top = [], True
+        for line in lines:
+            if table_re.match(line):
+                top = False  # keys after a table header belong to that table
+            out.append(f"{key} = {value!r}" if top and line_re.match(line) else line)
+        return "\n".join(out) + "\n"
+
+    def copy_with(folder: Path, value: float | None):
         res = folder / "resources"
         if res.exists():
             shutil.rmtree(res)
         shutil.copytree(src, res)
-        text = "\n".join(f"{key} = {value!r}" if line_re.match(line) else line for line in lines) + "\n"
-        (res / pfile.name).write_text(text)
+        if value is not None:
+            (res / pfile.name).write_text(edited(value))
         return res
 
-    def value_for(i: int) -> float:
+    def value_for(i: int) -> float | None:
+        if var is None:
+            return None
         lo = var.min if var.min is not None else -1e300
         hi = var.max if var.max is not None else 1e300
         x = base * (1.0 + 0.01 * (i + 1)) + 0.001 * (i + 1)
@@ -1554,7 +1585,7 @@ def sc_resource_uri(d: str, work: str) -> dict:
     for label, uri, expect in cases:
         inst = Instance(d, md=md, resource_location=uri)
         got = None
-        if inst.ok:
+        if inst.ok and var is not None:
             inst.setup()
             inst.enter_init()
             s, vals = inst.get_real([var.vr])
@@ -1570,7 +1601,14 @@ def sc_resource_uri(d: str, work: str) -> dict:
             }
         )
         inst.free()
-    return {"applicable": True, "key": key, "file": pfile.name, "cases": out}
+    # The URI of a folder without the parameter file is refused: the file really is read
+    # from where the URI points.
+    empty = w / "no parameters" / "resources"
+    empty.mkdir(parents=True, exist_ok=True)
+    inst = Instance(d, md=md, resource_location="file://" + _uri_quote(empty) + "/")
+    refused = not inst.ok
+    inst.free()
+    return {"applicable": True, "key": key, "file": pfile.name, "cases": out, "refused_without_file": refused}
 
 
 # two masters
@@ -1695,3 +1733,30 @@ def sc_one_instance_two_threads(d: str, calls: int) -> dict:
     after = [inst.get_real(list(range(n)))[0], inst.do_step()]
     inst.free()
     return {"counts": counts, "after": after, "violations": inst.cb.violations}
+
+
+def sc_stale_and_foreign_component(d: str) -> dict:
+    """A component that was freed, freed twice, or never came from this FMU (the address
+    of some other memory): refused with fmi2Error, never dereferenced."""
+    md = parse_model_description(Path(d) / "modelDescription.xml")
+    lib = Fmi2Lib(Path(d) / "binaries" / "linux64" / f"{md.model_identifier}.so")
+    inst = Instance(d, md=md, lib=lib)
+    inst.initialize()
+    stale = inst.c
+    lib.fmi2FreeInstance(stale)
+    inst.c = None
+    junk = ctypes.create_string_buffer(b"\xff" * 4096)
+    out = {}
+    for label, comp in (("freed", stale), ("foreign", ctypes.addressof(junk))):
+        print("component", label, flush=True)
+        out[label] = {
+            "fmi2DoStep": lib.fmi2DoStep(comp, 0.0, md.step_size, 0),
+            "fmi2GetReal": lib.fmi2GetReal(comp, _vr_array([0]), 1, (fmi2Real * 1)()),
+            "fmi2Reset": lib.fmi2Reset(comp),
+            "fmi2Terminate": lib.fmi2Terminate(comp),
+        }
+        lib.fmi2FreeInstance(comp)  # a second free, and a free of foreign memory
+    again = Instance(d, md=md, lib=lib)
+    works = [again.initialize(), again.do_step()]
+    again.free()
+    return {"calls": out, "again": works, "records": [r.as_list() for r in inst.cb.records]}

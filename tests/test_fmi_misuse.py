@@ -35,6 +35,7 @@ ALLOWED = {
     "fmi2FreeFMUstate": {I, N, C, T, E},
     "fmi2SerializedFMUstateSize": {I, N, C, T, E},
     "fmi2SerializeFMUstate": {I, N, C, T, E},
+    "fmi2DeSerializeFMUstate": {I, N, C, T, E},
     "fmi2GetDirectionalDerivative": {N, C, T, E},
     "fmi2SetRealInputDerivatives": {I, N, C},
     "fmi2GetRealOutputDerivatives": {C, T, E},
@@ -104,6 +105,9 @@ def test_unknown_value_reference_names_the_valid_range(fmu_path, unpack_fmu):
 
 def test_set_an_output(d, unpacked):
     r = run_in_child(fmi2c.sc_set_output, d)
+    if r.get("applicable") is False:
+        assert not unpacked.md.of("Real", "output")
+        return
     assert r["status"] == ERROR
     assert_error_logged(r, f"fmi2SetReal: {r['name']} is an output and cannot be set")
     assert r["after"] == r["before"]
@@ -114,6 +118,9 @@ def test_set_an_output(d, unpacked):
 @pytest.mark.parametrize("state", ["Instantiated", "InitializationMode", "StepComplete"])
 def test_bad_real_input(d, unpacked, kind, state):
     r = run_in_child(fmi2c.sc_bad_real, d, kind, state)
+    if r.get("applicable") is False:
+        assert not unpacked.md.of("Real", "input")
+        return
     assert r["status"] == ERROR, r
     name = r["name"]
     if kind in ("nan", "inf", "-inf"):
@@ -136,6 +143,11 @@ def test_bad_real_messages_of_the_oscillator(fmu_path, unpack_fmu):
 
 def test_fixed_parameter_after_initialization(d, unpacked):
     r = run_in_child(fmi2c.sc_fixed_param, d)
+    if r.get("applicable") is False:
+        assert not [
+            v for v in unpacked.md.variables if v.causality == "parameter" and v.variability == "fixed"
+        ]
+        return
     assert r["status"] == ERROR
     assert_error_logged(r, f"{r['name']} is a fixed parameter and cannot be set in state StepComplete")
     assert r["after"] == r["before"]
@@ -355,3 +367,11 @@ def test_string_null_and_percent(d, unpacked):
     assert r["after"] == r["before"]
     assert r["percent_status"] == OK and r["percent_back"] == ["100% %s%n"]
     assert_clean(r, unpacked.md)
+
+
+def test_freed_and_foreign_components(d):
+    r = run_in_child(fmi2c.sc_stale_and_foreign_component, d)
+    for label, calls in r["calls"].items():
+        for f, s in calls.items():
+            assert s == ERROR, f"{f} on a {label} component returned {s}"
+    assert r["again"] == [OK, OK]

@@ -2,9 +2,10 @@
 #
 # Makes a fresh Debian machine of the project's kind ready, and does nothing that is
 # already done (idempotent):
-#   - Debian packages the build needs (libclang-dev for fmi-sys's bindgen, a C compiler,
-#     binutils for `nm`), installed only when `dpkg -s` says they are missing; `apt-get
-#     update` only runs when something is to be installed;
+#   - Debian packages the build and the tests need (libclang-dev for fmi-sys's bindgen, a C
+#     compiler, binutils for `nm`, valgrind for the hardening tests), installed only when
+#     `dpkg -s` says they are missing; `apt-get update` only runs when something is to be
+#     installed;
 #   - the rustfmt and clippy components (a warning, not a failure, when rustup can't fetch);
 #   - `.venv` from `tests/requirements.txt`, rebuilt only when it is missing or the file's
 #     hash (stored in `.venv/requirements.sha256`) has changed.
@@ -38,11 +39,11 @@ stage() {
     set -e
     t1=$(date +%s.%N)
     if [ "$rc" -ne 0 ]; then
-        printf '[%s] -- %-28s FAILED (exit %d) after %6.1f s\n' "$(basename "$0")" "$name" "$rc" \
+        printf '[%s] -- %-34s FAILED (exit %d) after %6.1f s\n' "$(basename "$0")" "$name" "$rc" \
             "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
         return "$rc"
     fi
-    printf '[%s] -- %-28s ok in %6.1f s\n' "$(basename "$0")" "$name" \
+    printf '[%s] -- %-34s ok in %6.1f s\n' "$(basename "$0")" "$name" \
         "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')"
 }
 
