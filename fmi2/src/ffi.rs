@@ -70,6 +70,7 @@ fn status(s: Status) -> fmi2Status {
 const ERROR: fmi2Status = c::fmi2Status_fmi2Error;
 
 /// The master's logger callback as a [`Sink`].
+#[derive(Clone)]
 struct CallbackSink {
     logger: unsafe extern "C" fn(
         c::fmi2ComponentEnvironment,
@@ -113,6 +114,9 @@ impl Sink for CallbackSink {
 /// An instance as the master holds it.
 struct Slot<M: Model> {
     busy: AtomicBool,
+    /// A second handle on the master's logger, outside the instance, to report a call that
+    /// finds the instance inside another call.
+    refusal: CallbackSink,
     inst: UnsafeCell<Instance<M>>,
     /// Keeps the strings of the last `fmi2GetString` alive, as the standard requires.
     strings: UnsafeCell<Vec<CString>>,
@@ -186,6 +190,15 @@ fn with<M: Model>(
     // and not yet freed (free removes it from the registry before dropping it).
     let slot = unsafe { &*(comp as *const Slot<M>) };
     if slot.busy.swap(true, Ordering::Acquire) {
+        let msg = format!(
+            "{}: refused: another call on this instance is still running (FMI forbids \
+             concurrent calls on one instance; the instance is unchanged)",
+            f.c_name()
+        );
+        // Logging must not unwind into the master either.
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            slot.refusal.send(Status::Error, "logStatusError", &msg)
+        }));
         return ERROR;
     }
     IN_FMU.with(|x| x.set(true));
@@ -366,6 +379,7 @@ fn instantiate_safe<M: Model>(
         }
         None => return fail(&sink, "fmuGUID is NULL".into()),
     }
+    let refusal = sink.clone();
     let logger = Logger::new(Box::new(sink), logging_on);
     let mut text = None;
     let file = M::INFO.parameter_file;
@@ -407,6 +421,7 @@ fn instantiate_safe<M: Model>(
     match Instance::<M>::new(meta, name, logger, params) {
         Ok(inst) => Some(Box::new(Slot {
             busy: AtomicBool::new(false),
+            refusal,
             inst: UnsafeCell::new(inst),
             strings: UnsafeCell::new(Vec::new()),
         })),

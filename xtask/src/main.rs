@@ -148,11 +148,10 @@ fn dist() -> Result<(), String> {
     if fmus.is_empty() {
         return Err("no workspace package declares [package.metadata.fmu] model".into());
     }
+    // The same command as the test command's release stage, so that features resolve the
+    // same way and the second of the two builds finds everything up to date.
     let mut build = cargo();
-    build.args(["build", "--release", "--lib"]);
-    for f in &fmus {
-        build.args(["-p", &f.package]);
-    }
+    build.args(["build", "--release", "--workspace"]);
     let status = build
         .status()
         .map_err(|e| format!("cannot run cargo build: {e}"))?;
