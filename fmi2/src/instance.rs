@@ -158,6 +158,9 @@ pub struct Meta {
     pub xml: String,
     /// The GUID in the XML.
     pub guid: String,
+    /// The parameters the shipped parameter file sets: an instance's file must set them all
+    /// (a file that lost some, e.g. truncated, is refused rather than half-applied).
+    pub file_parameters: Vec<String>,
 }
 
 impl Meta {
@@ -167,8 +170,10 @@ impl Meta {
         let mut table = Table::new();
         M::declare(&mut table);
         let mut defaults = Values::from_table(&table);
+        let mut file_parameters = Vec::new();
         if let Some(file) = M::INFO.parameter_file {
-            crate::params::apply(&table, &mut defaults, M::PARAMETERS, file)?;
+            file_parameters =
+                crate::params::apply_listing(&table, &mut defaults, M::PARAMETERS, file)?;
         }
         for var in &mut table.vars {
             if var.decl.causality == Causality::Parameter {
@@ -190,6 +195,7 @@ impl Meta {
             defaults,
             xml,
             guid,
+            file_parameters,
         })
     }
 
@@ -275,8 +281,27 @@ impl<M: Model> Instance<M> {
     ) -> Result<Self, (Logger, String)> {
         let mut values = meta.defaults.clone();
         if let Some((file, text)) = parameter_text {
-            if let Err(e) = crate::params::apply(&meta.table, &mut values, text, file) {
-                return Err((logger, e));
+            match crate::params::apply_listing(&meta.table, &mut values, text, file) {
+                Err(e) => return Err((logger, e)),
+                Ok(set) => {
+                    let set: std::collections::HashSet<&str> =
+                        set.iter().map(String::as_str).collect();
+                    let missing: Vec<&str> = meta
+                        .file_parameters
+                        .iter()
+                        .filter(|n| !set.contains(n.as_str()))
+                        .map(String::as_str)
+                        .collect();
+                    if let Some(first) = missing.first() {
+                        let e = format!(
+                            "{file}: {first}: missing ({} of the {} parameters of the shipped \
+                             file are not set: is the file truncated?)",
+                            missing.len(),
+                            meta.file_parameters.len()
+                        );
+                        return Err((logger, e));
+                    }
+                }
             }
         }
         let model = match M::new(&values) {

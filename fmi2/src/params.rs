@@ -17,13 +17,24 @@ use toml::Value;
 
 /// Applies a parameter file's text to `values`. On error `values` is unchanged.
 pub fn apply(table: &Table, values: &mut Values, text: &str, file: &str) -> Result<(), String> {
+    apply_listing(table, values, text, file).map(|_| ())
+}
+
+/// As [`apply`]; returns the names of the variables the file set, in file order.
+pub fn apply_listing(
+    table: &Table,
+    values: &mut Values,
+    text: &str,
+    file: &str,
+) -> Result<Vec<String>, String> {
     let doc: toml::Table = text.parse().map_err(|e: toml::de::Error| {
         format!("{file}: not valid TOML: {}", one_line(&e.to_string()))
     })?;
     let mut out = values.clone();
-    apply_table(table, &mut out, &doc, "", file)?;
+    let mut set = Vec::new();
+    apply_table(table, &mut out, &doc, "", file, &mut set)?;
     *values = out;
-    Ok(())
+    Ok(set)
 }
 
 fn one_line(s: &str) -> String {
@@ -36,11 +47,12 @@ fn apply_table(
     doc: &toml::Table,
     prefix: &str,
     file: &str,
+    set: &mut Vec<String>,
 ) -> Result<(), String> {
     for (key, value) in doc {
         let name = format!("{prefix}{key}");
         match value {
-            Value::Table(t) => apply_table(table, out, t, &format!("{name}."), file)?,
+            Value::Table(t) => apply_table(table, out, t, &format!("{name}."), file, set)?,
             Value::Array(items) => {
                 let nested = items.iter().any(|x| matches!(x, Value::Array(_)));
                 let expected = table
@@ -58,7 +70,14 @@ fn apply_table(
                             return Err(format!("{file}: {name}: row {} is not an array", i + 1));
                         };
                         for (k, x) in row.iter().enumerate() {
-                            set_one(table, out, &format!("{name}[{},{}]", i + 1, k + 1), x, file)?;
+                            set_one(
+                                table,
+                                out,
+                                &format!("{name}[{},{}]", i + 1, k + 1),
+                                x,
+                                file,
+                                set,
+                            )?;
                             count += 1;
                         }
                     }
@@ -75,11 +94,11 @@ fn apply_table(
                         ));
                     }
                     for (i, x) in items.iter().enumerate() {
-                        set_one(table, out, &format!("{name}[{}]", i + 1), x, file)?;
+                        set_one(table, out, &format!("{name}[{}]", i + 1), x, file, set)?;
                     }
                 }
             }
-            x => set_one(table, out, &name, x, file)?,
+            x => set_one(table, out, &name, x, file, set)?,
         }
     }
     Ok(())
@@ -91,7 +110,9 @@ fn set_one(
     name: &str,
     x: &Value,
     file: &str,
+    set: &mut Vec<String>,
 ) -> Result<(), String> {
+    set.push(name.to_string());
     let Some(var) = table.by_name(name) else {
         return Err(format!("{file}: {name}: no such parameter"));
     };
