@@ -1010,3 +1010,165 @@ pub unsafe fn get_string_status<M: Model>(
         Ok(Status::Discard)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{c_logger, capture_logs, last_logged};
+    use crate::{Ctx, Decl, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
+
+    /// A model that discards or panics on demand: `mode` 1 discards the step, 2 panics.
+    #[derive(Clone, Debug, Default)]
+    struct Bomb;
+
+    impl Model for Bomb {
+        const INFO: ModelInfo = ModelInfo {
+            model_name: "Bomb",
+            model_identifier: "Bomb",
+            description: "discards or panics on demand",
+            version: "1",
+            author: "t",
+            parameter_file: None,
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 0.1,
+            tolerance: 1e-6,
+        };
+        fn declare(t: &mut Table) {
+            t.real(
+                "mode",
+                Decl::input(0.0)
+                    .range(0.0, 2.0)
+                    .desc("0 step, 1 discard, 2 panic"),
+            );
+            t.real("y", Decl::output().desc("time after the step"));
+        }
+        fn new(_: &Values) -> Result<Self, String> {
+            Ok(Bomb)
+        }
+        fn initialize(&mut self, v: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
+            v.real[1] = 0.0;
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            v: &mut Values,
+            t: f64,
+            h: f64,
+            _: &mut dyn Ctx,
+        ) -> Result<(), StepError> {
+            match v.real[0] as i32 {
+                1 => Err(StepError::Discard("asked to discard".into())),
+                2 => panic!("asked to panic at t = {t}"),
+                _ => {
+                    v.real[1] = t + h;
+                    Ok(())
+                }
+            }
+        }
+        fn save(&self, _: &mut StateWriter) {}
+        fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
+            Ok(())
+        }
+    }
+
+    static CELL: MetaCell = Mutex::new(Weak::new());
+
+    fn start(name: &std::ffi::CStr, cb: &fmi2CallbackFunctions) -> fmi2Component {
+        let guid = CString::new(meta_for::<Bomb>(&CELL).unwrap().guid.clone()).unwrap();
+        // SAFETY: valid strings and callbacks; the component is checked before use.
+        unsafe {
+            let c = instantiate::<Bomb>(
+                &CELL,
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                std::ptr::null(),
+                cb,
+                0,
+                1,
+            );
+            assert!(!c.is_null());
+            assert_eq!(
+                setup_experiment::<Bomb>(c, 0, 0.0, 0.0, 0, 0.0),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(enter_initialization_mode::<Bomb>(c), c::fmi2Status_fmi2OK);
+            assert_eq!(exit_initialization_mode::<Bomb>(c), c::fmi2Status_fmi2OK);
+            c
+        }
+    }
+
+    #[test]
+    fn a_panic_becomes_fatal_with_its_message_logged_and_the_instance_can_still_be_freed() {
+        assert!(capture_logs(), "another log logger is installed");
+        let cb = c_logger();
+        let c = start(c"bomb-panic", &cb);
+        let (vr, two) = ([0u32], [2.0]);
+        // SAFETY: arrays of the stated length; `c` is live until freed.
+        unsafe {
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, two.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2Fatal);
+            let (_, msg) = last_logged("bomb-panic");
+            assert!(
+                msg.contains("fmi2DoStep: internal error (panic at")
+                    && msg.contains("asked to panic at t = 0"),
+                "{msg}"
+            );
+            // Fatal: nothing but fmi2FreeInstance is allowed any more.
+            assert_eq!(do_step::<Bomb>(c, 0.1, 0.1, 0), c::fmi2Status_fmi2Error);
+            assert_eq!(reset::<Bomb>(c), c::fmi2Status_fmi2Error);
+            free_instance::<Bomb>(&CELL, c);
+            assert_eq!(
+                reset::<Bomb>(c),
+                c::fmi2Status_fmi2Error,
+                "a freed component is refused"
+            );
+        }
+    }
+
+    #[test]
+    fn a_discarded_step_leaves_the_instance_in_step_failed() {
+        assert!(capture_logs(), "another log logger is installed");
+        let cb = c_logger();
+        let c = start(c"bomb-discard", &cb);
+        let (vr, one, zero) = ([0u32], [1.0], [0.0]);
+        // SAFETY: arrays and out-pointers of the stated length; `c` is live until freed.
+        unsafe {
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2OK);
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, one.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.1, 0.1, 0), c::fmi2Status_fmi2Discard);
+            assert!(last_logged("bomb-discard").1.contains("asked to discard"));
+            let mut terminated = 0;
+            let s =
+                get_boolean_status::<Bomb>(c, c::fmi2StatusKind_fmi2Terminated, &mut terminated);
+            assert_eq!((s, terminated), (c::fmi2Status_fmi2OK, 1));
+            let mut t = 0.0;
+            let s = get_real_status::<Bomb>(c, c::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t);
+            assert_eq!((s, t), (c::fmi2Status_fmi2OK, 0.1));
+            // StepFailed: no further step, and no sets; terminate is allowed.
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, zero.as_ptr()),
+                c::fmi2Status_fmi2Error
+            );
+            free_instance::<Bomb>(&CELL, c);
+            let c = start(c"bomb-discard-2", &cb);
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, one.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2Discard);
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2Error);
+            assert!(last_logged("bomb-discard-2")
+                .1
+                .contains("illegal call in state StepFailed"));
+            free_instance::<Bomb>(&CELL, c);
+        }
+    }
+}

@@ -84,10 +84,10 @@ impl Rng {
     }
 }
 
-/// Messages the master's logger received, per instance name (filled through fmi-sys's C
-/// logger handler and the `log` crate).
-static LOGGED: std::sync::Mutex<Option<std::collections::HashMap<String, usize>>> =
-    std::sync::Mutex::new(None);
+/// Messages the master's logger received, per instance name: how many, and the last one
+/// (filled through fmi-sys's C logger handler and the `log` crate).
+type Logged = std::collections::HashMap<String, (usize, String)>;
+static LOGGED: std::sync::Mutex<Option<Logged>> = std::sync::Mutex::new(None);
 
 struct CountingLog;
 
@@ -97,16 +97,56 @@ impl log::Log for CountingLog {
     }
     fn log(&self, record: &log::Record) {
         let mut g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
-        *g.get_or_insert_with(Default::default)
+        let e = g
+            .get_or_insert_with(Default::default)
             .entry(record.target().to_string())
-            .or_insert(0) += 1;
+            .or_insert((0, String::new()));
+        e.0 += 1;
+        e.1 = record.args().to_string();
     }
     fn flush(&self) {}
 }
 
 fn logged(name: &str) -> Option<usize> {
     let g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
-    g.as_ref().map(|m| m.get(name).copied().unwrap_or(0))
+    g.as_ref().map(|m| m.get(name).map(|x| x.0).unwrap_or(0))
+}
+
+/// Routes what instances log through fmi-sys's C logger handler (the callback to pass is
+/// [`c_logger`]) into a per-instance-name record; returns false if another `log` logger was
+/// installed first.
+pub fn capture_logs() -> bool {
+    static OURS: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ours = *OURS.get_or_init(|| {
+        let ok = log::set_logger(&CountingLog).is_ok();
+        if ok {
+            log::set_max_level(log::LevelFilter::Trace);
+        }
+        ok
+    });
+    let mut g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
+    g.get_or_insert_with(Default::default);
+    ours
+}
+
+/// The number of messages an instance of this name logged, and the last one.
+pub fn last_logged(name: &str) -> (usize, String) {
+    let g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
+    g.as_ref()
+        .and_then(|m| m.get(name).cloned())
+        .unwrap_or_default()
+}
+
+/// Callbacks whose logger is fmi-sys's C handler (a C variadic function: Rust cannot define
+/// one), which forwards to [`capture_logs`]' record.
+pub fn c_logger() -> crate::ffi::sys::fmi2CallbackFunctions {
+    crate::ffi::sys::fmi2CallbackFunctions {
+        logger: Some(crate::ffi::sys::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
 }
 
 /// What [`random_calls`] did.
@@ -138,11 +178,7 @@ pub fn random_calls<M: Model>(
     use crate::ffi as f;
     use crate::ffi::sys as c;
     use std::ffi::CString;
-    let _ = log::set_logger(&CountingLog).map(|()| log::set_max_level(log::LevelFilter::Trace));
-    {
-        let mut g = LOGGED.lock().unwrap_or_else(|e| e.into_inner());
-        g.get_or_insert_with(Default::default);
-    }
+    capture_logs();
     let meta = crate::ffi::meta_for::<M>(meta_cell)?;
     let guid = CString::new(meta.guid.clone()).map_err(|e| e.to_string())?;
     let bad_guid =
@@ -150,13 +186,7 @@ pub fn random_calls<M: Model>(
     let uri =
         CString::new(format!("file://{}/", resources.display())).map_err(|e| e.to_string())?;
     let bad_uri = CString::new("file:///no/such/dir/").map_err(|e| e.to_string())?;
-    let callbacks = c::fmi2CallbackFunctions {
-        logger: Some(c::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = c_logger();
     let counts = [
         meta.table.count(crate::Store::Real),
         meta.table.count(crate::Store::Integer),
