@@ -110,6 +110,25 @@ class Scenario:
     every: int = 1
 
 
+def viewer_record(record: list[tuple[str, str]], inst: str = "leg") -> list[tuple[str, str]]:
+    """``record`` plus what the viewer draws the leg from (joint origins and orientations,
+    limit and break flags, torques by source, device attachment points and force vectors),
+    without duplicates."""
+    extra = [(inst, f"origin[{i},{k}]") for i in range(1, N + 1) for k in range(1, 4)]
+    extra += [(inst, f"orientation[{i},{k}]") for i in range(1, N + 1) for k in range(1, 5)]
+    for i in range(1, N + 1):
+        extra += [(inst, f"limit_active[{i}]"), (inst, f"broken[{i}]")]
+        extra += [(inst, f"tau_{s}[{i}]") for s in ("device", "passive", "wall")]
+    for group in ("sebs_waist", "sebs_foot", "sebs_force_vector", "eapb_thigh", "eapb_shank", "eapb_force_vector"):
+        extra += [(inst, f"{group}[{k}]") for k in range(1, 4)]
+    out, seen = [], set()
+    for r in record + extra:
+        if r not in seen:
+            seen.add(r)
+            out.append(r)
+    return out
+
+
 def _kind(md, name):
     for v in md.modelVariables:
         if v.name == name:
@@ -343,9 +362,16 @@ def run_libcosim(sc: Scenario, dist: Path = DIST) -> dict[str, np.ndarray]:
 
 
 def write_csv(path: Path, res: dict[str, np.ndarray]) -> None:
+    """One column per recorded variable; names with a comma (``origin[2,1]``) are quoted, as
+    CSV requires."""
+    import csv
+    import io
+
     cols = ["time"] + [k for k in res if k != "time"]
     data = np.column_stack([res[c] for c in cols])
-    np.savetxt(path, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+    head = io.StringIO()
+    csv.writer(head, lineterminator="").writerow(cols)
+    np.savetxt(path, data, delimiter=",", header=head.getvalue(), comments="", fmt="%.10g")
 
 
 if __name__ == "__main__":

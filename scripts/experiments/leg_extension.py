@@ -75,7 +75,7 @@ def scenario(t_end: float = T_END, every: int = 10) -> lc.Scenario:
             "ccu": {"level_force[1]": 40.0, "level_force[2]": 60.0, "level_force[3]": 80.0},
         },
         schedule=[(t, "ccu", "exercise_level", lvl) for t, lvl in PHASES if t < t_end],
-        record=rec,
+        record=lc.viewer_record(rec),
         every=every,
     )
 

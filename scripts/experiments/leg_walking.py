@@ -65,7 +65,7 @@ def scenario(level: int, t_end: float = T_END, every: int = 5) -> lc.Scenario:
             },
         },
         schedule=[(0.0, "ccu", "exercise_level", level)],
-        record=rec,
+        record=lc.viewer_record(rec),
         every=every,
     )
 
