@@ -635,23 +635,24 @@ pub unsafe fn get_string<M: Model>(
     })
 }
 
-/// `fmi2SetReal`.
+/// The body of every `fmi2Set*`: checks both arrays, then hands the slices to `apply`.
 ///
 /// # Safety
 /// `vr` and `value` are NULL or point to `nvr` elements.
-pub unsafe fn set_real<M: Model>(
+unsafe fn set_with<M: Model, T>(
     comp: fmi2Component,
+    f: Func,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *const fmi2Real,
+    value: *const T,
+    apply: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> Result<(), Status>,
 ) -> fmi2Status {
-    let f = Func::SetReal;
     with::<M>(comp, f, |inst, _| {
         // SAFETY: the FMI contract: NULL or nvr elements.
         let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
             return null_arg_pair(inst, f, vr.is_null(), nvr);
         };
-        ok(inst.set_real(vrs, xs))
+        ok(apply(inst, vrs, xs))
     })
 }
 
@@ -669,6 +670,24 @@ fn null_arg_pair<M: Model>(
     }
 }
 
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements.
+pub unsafe fn set_real<M: Model>(
+    comp: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded; `set_with` checks the pointers.
+    unsafe {
+        set_with::<M, _>(comp, Func::SetReal, vr, nvr, value, |i, v, x| {
+            i.set_real(v, x)
+        })
+    }
+}
+
 /// `fmi2SetInteger`.
 ///
 /// # Safety
@@ -679,14 +698,12 @@ pub unsafe fn set_integer<M: Model>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    let f = Func::SetInteger;
-    with::<M>(comp, f, |inst, _| {
-        // SAFETY: the FMI contract: NULL or nvr elements.
-        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
-            return null_arg_pair(inst, f, vr.is_null(), nvr);
-        };
-        ok(inst.set_integer(vrs, xs))
-    })
+    // SAFETY: forwarded; `set_with` checks the pointers.
+    unsafe {
+        set_with::<M, _>(comp, Func::SetInteger, vr, nvr, value, |i, v, x| {
+            i.set_integer(v, x)
+        })
+    }
 }
 
 /// `fmi2SetBoolean`: any non-zero value is true.
@@ -699,15 +716,13 @@ pub unsafe fn set_boolean<M: Model>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    let f = Func::SetBoolean;
-    with::<M>(comp, f, |inst, _| {
-        // SAFETY: the FMI contract: NULL or nvr elements.
-        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
-            return null_arg_pair(inst, f, vr.is_null(), nvr);
-        };
-        let bools: Vec<bool> = xs.iter().map(|&b| b != 0).collect();
-        ok(inst.set_boolean(vrs, &bools))
-    })
+    // SAFETY: forwarded; `set_with` checks the pointers.
+    unsafe {
+        set_with::<M, _>(comp, Func::SetBoolean, vr, nvr, value, |i, v, x| {
+            let bools: Vec<bool> = x.iter().map(|&b| b != 0).collect();
+            i.set_boolean(v, &bools)
+        })
+    }
 }
 
 /// `fmi2SetString`: a NULL element or one that is not UTF-8 is refused.
@@ -720,16 +735,13 @@ pub unsafe fn set_string<M: Model>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    let f = Func::SetString;
-    with::<M>(comp, f, |inst, _| {
-        // SAFETY: the FMI contract: NULL or nvr elements.
-        let (Some(vrs), Some(xs)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
-            return null_arg_pair(inst, f, vr.is_null(), nvr);
-        };
-        // SAFETY: each element NULL or NUL-terminated.
-        let strs: Vec<Option<&str>> = xs.iter().map(|&p| unsafe { str_arg(p) }).collect();
-        ok(inst.set_string(vrs, &strs))
-    })
+    let apply = |i: &mut Instance<M>, v: &[u32], x: &[fmi2String]| {
+        // SAFETY: each element is NULL or NUL-terminated (the FMI contract).
+        let strs: Vec<Option<&str>> = x.iter().map(|&p| unsafe { str_arg(p) }).collect();
+        i.set_string(v, &strs)
+    };
+    // SAFETY: forwarded; `set_with` checks the pointers.
+    unsafe { set_with::<M, _>(comp, Func::SetString, vr, nvr, value, apply) }
 }
 
 /// `fmi2DoStep`.
