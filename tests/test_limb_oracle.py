@@ -142,6 +142,13 @@ def test_pinocchio_poses_mass_matrix_rnea(configs, limb_out):
         worst["M"] = max(worst["M"], np.abs(m - np.array(res["mass_matrix"])).max())
         tau = pin.rnea(model, data, q, qd, qdd)
         worst["rnea"] = max(worst["rnea"], np.abs(tau - np.array(res["rnea"])).max())
+        # Forward dynamics as the FMUs run it, against Pinocchio's ABA on the same torques, and
+        # the mass matrix that path builds. Relative to the largest acceleration: the 0.01 kg
+        # placeholder links make M ill-conditioned, so qdd reaches 1e4 rad/s2 at some poses.
+        qdd_aba = pin.aba(model, data, q, qd, np.array(res["rnea"]))
+        rel = np.abs(qdd_aba - np.array(res["forward_dynamics"])).max() / (1.0 + np.abs(qdd_aba).max())
+        worst["aba"] = max(worst.get("aba", 0.0), rel)
+        worst["M_fd"] = max(worst.get("M_fd", 0.0), np.abs(m - np.array(res["mass_matrix_fd"])).max())
         # Energies as a bonus check.
         assert abs(pin.computeKineticEnergy(model, data, q, qd) - res["kinetic_energy"]) < TOL
         assert abs(pin.computePotentialEnergy(model, data, q) - res["potential_energy"]) < TOL
@@ -219,3 +226,6 @@ def test_pinocchio_tree_hand(configs):
         m = np.triu(m) + np.triu(m, 1).T
         assert np.abs(m - np.array(r["mass_matrix"])).max() < TOL
         assert np.abs(pin.rnea(model, data, q, qd, qdd) - np.array(r["rnea"])).max() < TOL
+        assert np.abs(m - np.array(r["mass_matrix_fd"])).max() < TOL
+        qdd_aba = pin.aba(model, data, q, qd, np.array(r["rnea"]))
+        assert np.abs(qdd_aba - np.array(r["forward_dynamics"])).max() < TOL * (1.0 + np.abs(qdd_aba).max())

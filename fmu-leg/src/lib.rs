@@ -49,9 +49,9 @@
 
 use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use limb::{
-    crba, forward_dynamics, forward_kinematics, kinetic_energy, point_force_to_joint_torques,
-    rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag, JointLimits, JointSpec, JointWall,
-    LinkInertia, OdeSystem, Workspace,
+    crba, forward_dynamics_at_poses, forward_kinematics, kinetic_energy_at_poses,
+    point_force_to_joint_torques, rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag,
+    JointLimits, JointSpec, JointWall, LinkForce, LinkInertia, OdeSystem, Workspace,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, UnitQuaternion, Vector3};
 
@@ -730,15 +730,26 @@ struct Rhs<'a> {
     parts: Parts,
 }
 
+/// The forces the leg's environment applies to its links at one state: the SEBS band on the
+/// foot, the EAPB band on shank and thigh (equal and opposite), the external force.
+#[derive(Clone, Copy, Debug, Default)]
+struct LinkLoads {
+    /// `[sebs, eapb on the shank, eapb on the thigh, external]`; the last is used only when
+    /// `count == 4`.
+    forces: [LinkForce; 4],
+    count: usize,
+}
+
 impl Rhs<'_> {
-    /// Kinematics and every torque at state `x` (into `self.parts`); returns the sum.
-    fn torques(&mut self, x: &State) -> JointVector {
+    /// Kinematics (into `self.ws`), the joint-space torques (human, ALAS, passive, wall) and
+    /// the forces on links at state `x`; records the device geometry in `self.parts` (its
+    /// `device` and `ext` joint torques are filled in by [`Rhs::torques`] only).
+    fn loads(&mut self, x: &State) -> (JointVector, LinkLoads) {
         let (p, u) = (self.p, self.u);
         let q: JointVector = x.fixed_rows::<N>(0).into_owned();
         let qd: JointVector = x.fixed_rows::<N>(N).into_owned();
         forward_kinematics(self.chain, self.ws, &q);
         let ws = &*self.ws;
-        let mut device = JointVector::zeros();
         // SEBS band: tension F along the line waist -> foot, pulling the foot to the waist.
         let foot = ws
             .point_position(p.foot_link, &p.foot_anchor)
@@ -752,16 +763,6 @@ impl Rhs<'_> {
         } else {
             Vector3::zeros()
         };
-        point_force_to_joint_torques(
-            self.chain,
-            ws,
-            p.foot_link,
-            &p.foot_anchor,
-            &band_vector,
-            &mut device,
-        );
-        // ALAS: torque across the ankle ab/adduction joint.
-        device[p.alas_joint] += x[I_ALAS];
         // EAPB: tension along thigh point -> shank point.
         let thigh = ws
             .point_position(p.thigh_link, &p.thigh_anchor)
@@ -776,28 +777,37 @@ impl Rhs<'_> {
         } else {
             Vector3::zeros()
         };
-        point_force_to_joint_torques(
-            self.chain,
-            ws,
-            p.shank_link,
-            &p.shank_anchor,
-            &eap_vector,
-            &mut device,
-        );
-        point_force_to_joint_torques(
-            self.chain,
-            ws,
-            p.thigh_link,
-            &p.thigh_anchor,
-            &(-eap_vector),
-            &mut device,
-        );
+        let mut loads = LinkLoads {
+            forces: [
+                LinkForce {
+                    link: p.foot_link,
+                    point: p.foot_anchor,
+                    force: band_vector,
+                },
+                LinkForce {
+                    link: p.shank_link,
+                    point: p.shank_anchor,
+                    force: eap_vector,
+                },
+                LinkForce {
+                    link: p.thigh_link,
+                    point: p.thigh_anchor,
+                    force: -eap_vector,
+                },
+                LinkForce::default(),
+            ],
+            count: 3,
+        };
         // External force.
-        let mut ext_t = JointVector::zeros();
         let mut ext_point = Vector3::zeros();
         if let Some(l) = u.f_ext_link {
             ext_point = ws.point_position(l, &u.f_ext_point).unwrap_or_default();
-            point_force_to_joint_torques(self.chain, ws, l, &u.f_ext_point, &u.f_ext, &mut ext_t);
+            loads.forces[3] = LinkForce {
+                link: l,
+                point: u.f_ext_point,
+                force: u.f_ext,
+            };
+            loads.count = 4;
         }
         // Passive joints and walls.
         let passive = -p.stiffness.component_mul(&(q - p.q_relaxed)) - p.damping.component_mul(&qd);
@@ -807,11 +817,14 @@ impl Rhs<'_> {
                 wall[i] = self.walls[i].torque(q[i], qd[i]);
             }
         }
+        // ALAS: torque across the ankle ab/adduction joint.
+        let mut alas = JointVector::zeros();
+        alas[p.alas_joint] = x[I_ALAS];
         self.parts = Parts {
-            device,
+            device: alas,
             passive,
             wall,
-            ext: ext_t,
+            ext: JointVector::zeros(),
             band_length: len,
             band_extension: ext,
             band_force: force,
@@ -822,17 +835,45 @@ impl Rhs<'_> {
             eap_vector,
             ext_point,
         };
-        u.tau_human + device + passive + wall + ext_t
+        (u.tau_human + alas + passive + wall, loads)
+    }
+
+    /// [`Rhs::loads`] with the link forces mapped to joint torques (`J^T f`, into
+    /// `self.parts.device` and `self.parts.ext`); returns the total joint torque.
+    fn torques(&mut self, x: &State) -> JointVector {
+        let (tau, loads) = self.loads(x);
+        let ws = &*self.ws;
+        let mut device = self.parts.device;
+        for f in &loads.forces[..3] {
+            point_force_to_joint_torques(self.chain, ws, f.link, &f.point, &f.force, &mut device);
+        }
+        let mut ext = JointVector::zeros();
+        if loads.count == 4 {
+            let f = &loads.forces[3];
+            point_force_to_joint_torques(self.chain, ws, f.link, &f.point, &f.force, &mut ext);
+        }
+        let total = tau - self.parts.device + device + ext;
+        self.parts.device = device;
+        self.parts.ext = ext;
+        total
     }
 }
 
 impl OdeSystem<S> for Rhs<'_> {
+    /// `qdd` by [`forward_dynamics_at_poses`] with the link forces entering the RNEA directly
+    /// (the same as `M^-1 (tau_total - C qd - g)` with [`Rhs::torques`]; a unit test checks it).
     fn derivative(&mut self, _t: f64, x: &State, dx: &mut State) -> Result<(), &'static str> {
-        let tau = self.torques(x);
-        let q: JointVector = x.fixed_rows::<N>(0).into_owned();
+        let (tau, loads) = self.loads(x);
         let qd: JointVector = x.fixed_rows::<N>(N).into_owned();
-        let qdd = forward_dynamics(self.chain, self.ws, &q, &qd, &tau, &self.p.gravity)
-            .ok_or("mass matrix not positive-definite or accelerations not finite")?;
+        let qdd = forward_dynamics_at_poses(
+            self.chain,
+            self.ws,
+            &qd,
+            &tau,
+            &loads.forces[..loads.count],
+            &self.p.gravity,
+        )
+        .ok_or("mass matrix not positive-definite or accelerations not finite")?;
         dx.fixed_rows_mut::<N>(0).copy_from(&qd);
         dx.fixed_rows_mut::<N>(N).copy_from(&qdd);
         let (p, u) = (self.p, self.u);
@@ -1111,8 +1152,8 @@ impl Leg {
                 e -= m * self.p.gravity.dot(&c);
             }
         }
-        // (kinetic_energy writes only velocity scratch, not the poses used above.)
-        let k = kinetic_energy(&self.chain, &mut self.ws, &q, &qd);
+        // (kinetic_energy_at_poses writes only velocity scratch, not the poses used above.)
+        let k = kinetic_energy_at_poses(&self.chain, &mut self.ws, &qd);
         for i in 0..N {
             e += 0.5 * self.p.stiffness[i] * (q[i] - self.p.q_relaxed[i]).powi(2);
             if self.p.limits_enabled && !self.walls[i].is_broken() {

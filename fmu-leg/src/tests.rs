@@ -1,6 +1,7 @@
 //! Unit tests of the leg model through the `fmi2::Model` trait.
 use super::*;
 use fmi2::CollectCtx;
+use limb::forward_dynamics;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -372,4 +373,37 @@ fn state_round_trips() {
     assert_eq!(v1, v2);
     let e = other.load(&mut StateReader::new(&w.buf[..20])).unwrap_err();
     assert!(e.contains("state"), "{e}");
+}
+
+#[test]
+fn derivative_with_link_forces_in_the_rnea_equals_jacobian_transpose_torques() {
+    // Every load active: gravity, human torques, SEBS at 80 N, ALAS, EAPB, an external force
+    // on the lower leg, walls in contact; a bent, moving leg.
+    let (t, mut v) = setup();
+    v.real[vr(&t, "gravity[2]")] = -9.81;
+    let (mut leg, _ctx) = start(&mut v);
+    leg.inputs.tau_human = JointVector::from_fn(|i, _| 3.0 - i as f64);
+    leg.inputs.f_ext_link = Some(3);
+    leg.inputs.f_ext = Vector3::new(4.0, -2.0, 7.0);
+    leg.inputs.f_ext_point = Vector3::new(0.2, 0.03, -0.01);
+    let mut x = *leg.state();
+    for i in 0..N {
+        x[i] = [0.1, -0.2, 0.9, -1.1, 0.3, -0.2, -0.4, 0.6][i];
+        x[N + i] = 0.3 * (i as f64 - 3.5);
+    }
+    x[I_SEBS] = 80.0;
+    x[I_ALAS] = 4.0;
+    x[I_EAP] = 12.0;
+    let mut rhs = leg.rhs();
+    let tau = rhs.torques(&x);
+    assert!(rhs.parts.wall.norm() > 0.0, "some wall in contact");
+    assert!(rhs.parts.ext.norm() > 0.0 && rhs.parts.device.norm() > 0.0);
+    let q: JointVector = x.fixed_rows::<N>(0).into_owned();
+    let qd: JointVector = x.fixed_rows::<N>(N).into_owned();
+    let want = forward_dynamics(rhs.chain, rhs.ws, &q, &qd, &tau, &rhs.p.gravity).unwrap();
+    let mut dx = State::zeros();
+    rhs.derivative(0.0, &x, &mut dx).unwrap();
+    let got = dx.fixed_rows::<N>(N).into_owned();
+    assert!((got - want).norm() < 1e-12 * want.norm(), "{got} vs {want}");
+    assert_eq!(dx.fixed_rows::<N>(0).into_owned(), qd);
 }

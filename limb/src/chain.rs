@@ -336,12 +336,20 @@ pub(crate) struct Body {
     pub com: Vector3<f64>,
     /// Rotational inertia about the joint-frame origin (joint frame).
     pub inertia_o: Matrix3<f64>,
+    /// Rotational inertia about the centre of mass (joint-frame axes).
+    pub inertia_c: Matrix3<f64>,
+    /// `true` when `inertia_c` is a multiple of the identity (a sphere): it is then the same
+    /// in every frame and the algorithms skip rotating it.
+    pub isotropic: bool,
     /// Link frame in joint frame: rotation.
     pub link_rot: Matrix3<f64>,
     /// Link frame in joint frame: origin.
     pub link_pos: Vector3<f64>,
     /// `true` when the link frame is the joint frame.
     pub link_identity: bool,
+    /// `false` when `pos_tree` is exactly zero (concurrent axes): the algorithms then skip
+    /// the lever-arm terms.
+    pub has_offset: bool,
 }
 
 pub(crate) const NO_PARENT: usize = usize::MAX;
@@ -406,9 +414,12 @@ impl<const N: usize> Chain<N> {
             h: Vector3::zeros(),
             com: Vector3::zeros(),
             inertia_o: Matrix3::zeros(),
+            inertia_c: Matrix3::zeros(),
+            isotropic: true,
             link_rot: Matrix3::identity(),
             link_pos: Vector3::zeros(),
             link_identity: true,
+            has_offset: false,
         }; N];
         for (i, s) in specs.iter().enumerate() {
             let (pre_r, pre_p, post_r, post_p, dh_theta, ident) = match s.placement {
@@ -457,9 +468,12 @@ impl<const N: usize> Chain<N> {
                 h: m * com,
                 com,
                 inertia_o,
+                inertia_c: 0.5 * (ic + ic.transpose()),
+                isotropic: li.inertia == Matrix3::from_diagonal_element(li.inertia[(0, 0)]),
                 link_rot: post_r,
                 link_pos: post_p,
                 link_identity: ident,
+                has_offset: pos_tree != Vector3::zeros(),
             };
         }
         let limits = core::array::from_fn(|i| specs[i].limits);

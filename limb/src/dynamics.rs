@@ -24,7 +24,7 @@
 //! `gravity` is the gravitational acceleration in base coordinates (e.g. `(0, 0, -9.81)`
 //! m/s², zero in microgravity). All functions are allocation-free.
 use crate::chain::{skew, Chain, NO_PARENT};
-use crate::kinematics::{forward_kinematics, rot_mul_z};
+use crate::kinematics::{forward_kinematics, mat3_mul, mat3_vec, rot_mul_z};
 use crate::workspace::Workspace;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
@@ -76,6 +76,20 @@ fn rnea_core<const N: usize>(
     qdd: Option<&SVector<f64, N>>,
     gravity: &Vector3<f64>,
 ) -> SVector<f64, N> {
+    rnea_outward(chain, ws, qd, qdd, gravity);
+    rnea_inward(chain, ws)
+}
+
+/// Outward RNEA pass: velocities, accelerations and the link forces `(f_i, n_i)` (joint frame
+/// `i`, about its origin) that produce them, into `ws`.
+#[inline]
+fn rnea_outward<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    qd: &SVector<f64, N>,
+    qdd: Option<&SVector<f64, N>>,
+    gravity: &Vector3<f64>,
+) {
     let a0 = -gravity;
     for i in 0..N {
         let b = &chain.bodies[i];
@@ -98,7 +112,11 @@ fn rnea_core<const N: usize>(
             let wr = rt * wp;
             let w = Vector3::new(wr.x, wr.y, wr.z + qd[i]);
             let dw = rt * dwp + Vector3::new(0.0, 0.0, qdd_i) - z_cross(qd[i], &wr);
-            let a = rt * (ap + dwp.cross(&p) + wp.cross(&wp.cross(&p)));
+            let a = if b.has_offset {
+                rt * (ap + dwp.cross(&p) + wp.cross(&wp.cross(&p)))
+            } else {
+                rt * ap
+            };
             (w, dw, a)
         };
         let h = b.h;
@@ -110,15 +128,26 @@ fn rnea_core<const N: usize>(
         ws.f_lin[i] = f;
         ws.f_ang[i] = n;
     }
+}
+
+/// Inward RNEA pass: accumulates the link forces in `ws` towards the base and returns the
+/// joint torques `tau_i = n_i . z`.
+#[inline]
+fn rnea_inward<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) -> SVector<f64, N> {
     let mut tau = SVector::<f64, N>::zeros();
     for i in (0..N).rev() {
         let n = ws.f_ang[i];
         tau[i] = n.z;
-        let k = chain.bodies[i].parent;
+        let b = &chain.bodies[i];
+        let k = b.parent;
         if k != NO_PARENT {
             let r = ws.rot_rel[i];
             let fr = r * ws.f_lin[i];
-            let nr = r * n + chain.bodies[i].pos_tree.cross(&fr);
+            let nr = if b.has_offset {
+                r * n + b.pos_tree.cross(&fr)
+            } else {
+                r * n
+            };
             ws.f_lin[k] += fr;
             ws.f_ang[k] += nr;
         }
@@ -188,17 +217,21 @@ fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
         let k = chain.bodies[i].parent;
         if k != NO_PARENT {
             let r = ws.rot_rel[i];
-            let p = chain.bodies[i].pos_tree;
             let m = ws.ic_m[i];
             let hr = r * ws.ic_h[i];
             let ir = r * ws.ic_i[i] * r.transpose();
-            let hp = hr.dot(&p);
-            let pp = p.norm_squared();
-            let outer = m * (p * p.transpose()) + hr * p.transpose() + p * hr.transpose();
-            let ip = ir + Matrix3::from_diagonal_element(m * pp + 2.0 * hp) - outer;
-            ws.ic_i[k] += ip;
             ws.ic_m[k] += m;
-            ws.ic_h[k] += hr + m * p;
+            if chain.bodies[i].has_offset {
+                let p = chain.bodies[i].pos_tree;
+                let hp = hr.dot(&p);
+                let pp = p.norm_squared();
+                let outer = m * (p * p.transpose()) + hr * p.transpose() + p * hr.transpose();
+                ws.ic_i[k] += ir + Matrix3::from_diagonal_element(m * pp + 2.0 * hp) - outer;
+                ws.ic_h[k] += hr + m * p;
+            } else {
+                ws.ic_i[k] += ir;
+                ws.ic_h[k] += hr;
+            }
         }
     }
     // Off-diagonal entries: the spatial force (I_i z, z x h_i) of every composite i is carried
@@ -216,6 +249,7 @@ fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
         let k = chain.bodies[j].parent;
         let r = ws.rot_rel[j];
         let p = chain.bodies[j].pos_tree;
+        let lever = chain.bodies[j].has_offset;
         for i in j..N {
             if cur[i] != j {
                 continue;
@@ -225,7 +259,7 @@ fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
             mm[(j, i)] = n.z;
             if k != NO_PARENT {
                 let fr = r * ws.f_lin[i];
-                ws.f_ang[i] = r * n + p.cross(&fr);
+                ws.f_ang[i] = if lever { r * n + p.cross(&fr) } else { r * n };
                 ws.f_lin[i] = fr;
                 cur[i] = k;
             }
@@ -298,6 +332,188 @@ pub fn forward_dynamics<const N: usize>(
     rhs.iter().all(|x| x.is_finite()).then_some(rhs)
 }
 
+/// A force acting on a link: `force` (N, base coordinates) applied at `point` (m, link-frame
+/// coordinates) of link `link`, as an elastic band or a hand pushing on the limb. Its joint
+/// torques are `J_p^T force` ([`crate::point_force_to_joint_torques`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LinkForce {
+    /// Index of the link the force acts on (`< N`).
+    pub link: usize,
+    /// Point of attack in the link frame (m).
+    pub point: Vector3<f64>,
+    /// Force in base coordinates (N).
+    pub force: Vector3<f64>,
+}
+
+/// Forward dynamics with forces on the links, at the poses of the last
+/// [`forward_kinematics`] call (which must be of the same `q`: the poses are not recomputed):
+///
+/// ```text
+/// qdd = M(q)^-1 (tau + sum_f J_f^T f - C(q, qd) qd - g(q))
+/// ```
+///
+/// Same result as [`forward_dynamics`] with the forces mapped by
+/// [`crate::point_force_to_joint_torques`], computed differently: RNEA and CRBA run together
+/// in base coordinates on the poses the kinematics already holds (no frame-to-frame
+/// transforms, no sines and cosines), and the forces enter the RNEA's link forces directly,
+/// so no Jacobian is formed. Returns `None` if a force names a link `>= N`, the mass matrix is not
+/// positive-definite or a result is not finite. Leaves `M` in [`Workspace::mass_matrix`].
+///
+/// ```
+/// use limb::{forward_dynamics, forward_dynamics_at_poses, forward_kinematics, leg,
+///            point_force_to_joint_torques, LinkForce, Workspace};
+/// use nalgebra::{SVector, Vector3};
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let q = SVector::<f64, 8>::from_fn(|i, _| 0.1 * i as f64);
+/// let qd = SVector::<f64, 8>::from_element(0.5);
+/// let tau = SVector::<f64, 8>::from_element(1.0);
+/// let g = Vector3::new(0.0, -9.81, 0.0);
+/// let push = LinkForce { link: 3, point: Vector3::new(0.2, 0.0, 0.0), force: Vector3::new(5.0, 0.0, 1.0) };
+/// forward_kinematics(&chain, &mut ws, &q);
+/// let a = forward_dynamics_at_poses(&chain, &mut ws, &qd, &tau, &[push], &g).unwrap();
+/// let mut tau_push = tau;
+/// point_force_to_joint_torques(&chain, &ws, push.link, &push.point, &push.force, &mut tau_push);
+/// let b = forward_dynamics(&chain, &mut ws, &q, &qd, &tau_push, &g).unwrap();
+/// assert!((a - b).norm() < 1e-12 * b.norm());
+/// ```
+pub fn forward_dynamics_at_poses<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    qd: &SVector<f64, N>,
+    tau: &SVector<f64, N>,
+    forces: &[LinkForce],
+    gravity: &Vector3<f64>,
+) -> Option<SVector<f64, N>> {
+    let nle = rnea_crba_base(chain, ws, qd, forces, gravity)?;
+    let mut rhs = tau - nle;
+    if !cholesky_into(&ws.mass_matrix, &mut ws.chol) {
+        return None;
+    }
+    cholesky_solve(&ws.chol, &mut rhs);
+    rhs.iter().all(|x| x.is_finite()).then_some(rhs)
+}
+
+/// Spatial inertia `(m, h, I_O)` applied to a spatial motion `(w, v)` (angular; linear at
+/// the base origin): the momentum `(I_O w + h x v, m v - h x w)`.
+#[inline(always)]
+fn inertia_mul(
+    m: f64,
+    h: &Vector3<f64>,
+    i_o: &Matrix3<f64>,
+    w: &Vector3<f64>,
+    v: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    (i_o * w + h.cross(v), m * v - h.cross(w))
+}
+
+/// RNEA (with `qdd = 0` and the given link forces) and CRBA together, in base coordinates
+/// on the poses of the last [`forward_kinematics`]: returns `C qd + g - sum J^T f` and writes
+/// `M` into `ws.mass_matrix`; `None` if a force names a link `>= N`.
+///
+/// Spatial vectors are (angular; linear at the base origin). With the joint axis
+/// `S_i = (z_i, o_i x z_i)` and body inertia `I_i = (m_i, m_i c_i, R I_c R^T + m_i (|c|² 1 -
+/// c c^T))` about the base origin (Featherstone 2008, sec. 5.3 and 6.2): outward
+/// `v_i = v_p + S_i qd_i`, `a_i = a_p + v_i x S_i qd_i` (`a_0 = (0, -gravity)`),
+/// `f_i = I_i a_i + v_i x* I_i v_i - f_ext`; inward `tau_i = S_i . f_i`, `f_p += f_i`,
+/// composite `Ic_p += Ic_i`; then `M_ij = S_j . (Ic_i S_i)` for `j` on the path from `i` to
+/// the base. No transform between frames is needed: the kinematics already holds them.
+#[inline]
+fn rnea_crba_base<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    qd: &SVector<f64, N>,
+    forces: &[LinkForce],
+    gravity: &Vector3<f64>,
+) -> Option<SVector<f64, N>> {
+    // Outward: axes, body inertias in base coordinates, velocities, bias accelerations, forces.
+    let mut sw = [Vector3::<f64>::zeros(); N];
+    let mut sv = [Vector3::<f64>::zeros(); N];
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        let r = ws.joint_rot[i];
+        let o = ws.joint_pos[i];
+        let z: Vector3<f64> = r.column(2).into_owned();
+        let oz = o.cross(&z);
+        sw[i] = z;
+        sv[i] = oz;
+        let m = b.mass;
+        let c = mat3_vec(&r, &b.com) + o;
+        let ir = if b.isotropic {
+            b.inertia_c
+        } else {
+            mat3_mul(&mat3_mul(&r, &b.inertia_c), &r.transpose())
+        };
+        let i_o =
+            ir + Matrix3::from_diagonal_element(m * c.norm_squared()) - m * (c * c.transpose());
+        let h = m * c;
+        let (wp, vp, awp, avp) = if b.parent == NO_PARENT {
+            (
+                Vector3::zeros(),
+                Vector3::zeros(),
+                Vector3::zeros(),
+                -gravity,
+            )
+        } else {
+            let k = b.parent;
+            (ws.omega[k], ws.vel[k], ws.domega[k], ws.dvel[k])
+        };
+        let (zq, ozq) = (z * qd[i], oz * qd[i]);
+        let w = wp + zq;
+        let v = vp + ozq;
+        // a_i = a_p + v_i x (S_i qd_i)  (spatial motion cross product)
+        let aw = awp + w.cross(&zq);
+        let av = avp + w.cross(&ozq) + v.cross(&zq);
+        let (pw, pv) = inertia_mul(m, &h, &i_o, &w, &v);
+        let (fw, fv) = inertia_mul(m, &h, &i_o, &aw, &av);
+        // f = I a + v x* (I v)
+        ws.f_ang[i] = fw + w.cross(&pw) + v.cross(&pv);
+        ws.f_lin[i] = fv + w.cross(&pv);
+        ws.omega[i] = w;
+        ws.vel[i] = v;
+        ws.domega[i] = aw;
+        ws.dvel[i] = av;
+        ws.ic_m[i] = m;
+        ws.ic_h[i] = h;
+        ws.ic_i[i] = i_o;
+    }
+    // Forces from the environment, as spatial forces (x x F, F) at the base origin.
+    for f in forces {
+        let x = ws.point_position(f.link, &f.point)?;
+        ws.f_ang[f.link] -= x.cross(&f.force);
+        ws.f_lin[f.link] -= f.force;
+    }
+    // Inward: joint torques and composite inertias.
+    let mut tau = SVector::<f64, N>::zeros();
+    for i in (0..N).rev() {
+        tau[i] = sw[i].dot(&ws.f_ang[i]) + sv[i].dot(&ws.f_lin[i]);
+        let k = chain.bodies[i].parent;
+        if k != NO_PARENT {
+            let (fa, fl) = (ws.f_ang[i], ws.f_lin[i]);
+            ws.f_ang[k] += fa;
+            ws.f_lin[k] += fl;
+            let (m, h, i_o) = (ws.ic_m[i], ws.ic_h[i], ws.ic_i[i]);
+            ws.ic_m[k] += m;
+            ws.ic_h[k] += h;
+            ws.ic_i[k] += i_o;
+        }
+    }
+    // Mass matrix: M_ij = S_j . (Ic_i S_i) along the path to the base.
+    let mm = &mut ws.mass_matrix;
+    mm.fill(0.0);
+    for i in 0..N {
+        let (fw, fv) = inertia_mul(ws.ic_m[i], &ws.ic_h[i], &ws.ic_i[i], &sw[i], &sv[i]);
+        let mut j = i;
+        while j != NO_PARENT {
+            let mij = sw[j].dot(&fw) + sv[j].dot(&fv);
+            mm[(i, j)] = mij;
+            mm[(j, i)] = mij;
+            j = chain.bodies[j].parent;
+        }
+    }
+    Some(tau)
+}
+
 /// Kinetic energy `T = 1/2 qd^T M(q) qd` (J), summed over the links.
 pub fn kinetic_energy<const N: usize>(
     chain: &Chain<N>,
@@ -305,10 +521,33 @@ pub fn kinetic_energy<const N: usize>(
     q: &SVector<f64, N>,
     qd: &SVector<f64, N>,
 ) -> f64 {
+    update_rot_rel(chain, ws, q);
+    kinetic_energy_at_poses(chain, ws, qd)
+}
+
+/// [`kinetic_energy`] at the poses of the last [`forward_kinematics`] call (which must be of
+/// the same `q`), without recomputing them.
+///
+/// ```
+/// use limb::{forward_kinematics, kinetic_energy, kinetic_energy_at_poses, leg, Workspace};
+/// use nalgebra::SVector;
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let q = SVector::<f64, 8>::from_element(0.3);
+/// let qd = SVector::<f64, 8>::from_element(-1.0);
+/// forward_kinematics(&chain, &mut ws, &q);
+/// let t = kinetic_energy_at_poses(&chain, &mut ws, &qd);
+/// assert_eq!(t, kinetic_energy(&chain, &mut ws, &q, &qd));
+/// ```
+pub fn kinetic_energy_at_poses<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    qd: &SVector<f64, N>,
+) -> f64 {
     let mut t = 0.0;
     for i in 0..N {
         let b = &chain.bodies[i];
-        let r = rot_mul_z(&b.rot_tree, q[i] + b.offset);
+        let r = ws.rot_rel[i];
         let (wp, vp) = if b.parent == NO_PARENT {
             (Vector3::zeros(), Vector3::zeros())
         } else {

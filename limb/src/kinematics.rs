@@ -98,6 +98,23 @@ pub(crate) fn rot_mul_z(r: &Matrix3<f64>, theta: f64) -> Matrix3<f64> {
     Matrix3::from_columns(&[a, b, r.column(2).into_owned()])
 }
 
+/// `a v` as a combination of the columns of `a` (vectorises better than the generic
+/// product for 3x3).
+#[inline(always)]
+pub(crate) fn mat3_vec(a: &Matrix3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    a.column(0) * v.x + a.column(1) * v.y + a.column(2) * v.z
+}
+
+/// `a b`, column by column with [`mat3_vec`].
+#[inline(always)]
+pub(crate) fn mat3_mul(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::from_columns(&[
+        mat3_vec(a, &b.column(0).into_owned()),
+        mat3_vec(a, &b.column(1).into_owned()),
+        mat3_vec(a, &b.column(2).into_owned()),
+    ])
+}
+
 /// Computes the pose of every joint frame and link frame for joint angles `q` and stores them
 /// in `ws` (read back with [`Workspace::link_pose`], [`Workspace::joint_pose`],
 /// [`Workspace::point_position`], ...). Allocation-free.
@@ -123,8 +140,13 @@ pub fn forward_kinematics<const N: usize>(
         let (r, o) = if b.parent == crate::chain::NO_PARENT {
             (rel, b.pos_tree)
         } else {
-            let pr = ws.joint_rot[b.parent];
-            (pr * rel, ws.joint_pos[b.parent] + pr * b.pos_tree)
+            let pr = &ws.joint_rot[b.parent];
+            let o = if b.has_offset {
+                ws.joint_pos[b.parent] + mat3_vec(pr, &b.pos_tree)
+            } else {
+                ws.joint_pos[b.parent]
+            };
+            (mat3_mul(pr, &rel), o)
         };
         ws.joint_rot[i] = r;
         ws.joint_pos[i] = o;

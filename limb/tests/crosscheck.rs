@@ -52,6 +52,32 @@ fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
         let d = (back - qdd).amax();
         worst[1] = worst[1].max(d);
         assert!(d < 1e-10, "forward dynamics returned qdd off by {d:e}");
+        // The base-frame RNEA+CRBA with link forces (forward_dynamics_at_poses) agrees with
+        // forward_dynamics on the J^T-mapped forces, and leaves the same M.
+        let forces: [LinkForce; 3] = core::array::from_fn(|_| LinkForce {
+            link: (rng.uniform(0.0, N as f64) as usize).min(N - 1),
+            point: rng.vec3(-0.2, 0.2),
+            force: rng.vec3(-20.0, 20.0),
+        });
+        forward_kinematics(chain, &mut ws, &q);
+        let mut tau_f = tau;
+        for f in &forces {
+            point_force_to_joint_torques(chain, &ws, f.link, &f.point, &f.force, &mut tau_f)
+                .unwrap();
+        }
+        let fast = forward_dynamics_at_poses(chain, &mut ws, &qd, &tau, &forces, &G).unwrap();
+        let m_fast = *ws.mass_matrix();
+        let want = forward_dynamics(chain, &mut ws, &q, &qd, &tau_f, &G).unwrap();
+        // Relative to the largest acceleration: the placeholder links make M ill-conditioned
+        // (cond ~1e6 for the leg), which amplifies rounding differences between the two orders
+        // of evaluation.
+        let d = (fast - want).amax() / (1.0 + want.amax());
+        worst[6] = worst[6].max(d);
+        assert!(d < 1e-10, "at_poses qdd off by {d:e} (relative)");
+        assert!((m_fast - m).amax() < 1e-12 * m.amax(), "at_poses M differs");
+        forward_kinematics(chain, &mut ws, &q);
+        let t_p = kinetic_energy_at_poses(chain, &mut ws, &qd);
+        assert_eq!(t_p, kinetic_energy(chain, &mut ws, &q, &qd));
         // Split of RNEA into M qdd + C qd + g.
         let g = gravity_torques(chain, &mut ws, &q, &G);
         let c = coriolis_matrix(chain, &mut ws, &q, &qd);
@@ -186,8 +212,8 @@ fn all_checks<const N: usize>(chain: &Chain<N>, seed: u64) {
         }
     }
     eprintln!(
-        "worst: crba {:e}, fd {:e}, split {:e}, skew {:e}, jac {:e}, work {:e}",
-        worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]
+        "worst: crba {:e}, fd {:e}, split {:e}, skew {:e}, jac {:e}, work {:e}, at_poses {:e}",
+        worst[0], worst[1], worst[2], worst[3], worst[4], worst[5], worst[6]
     );
 }
 

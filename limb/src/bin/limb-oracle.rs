@@ -25,8 +25,8 @@
 //! enough to rebuild the chain in another library. On bad input: a message on stderr naming
 //! the field, exit status 2.
 use limb::{
-    crba, forward_kinematics, kinetic_energy, leg, potential_energy, rnea, Chain, DhRow, JointSpec,
-    LinkInertia, Placement, Workspace,
+    crba, forward_dynamics_at_poses, forward_kinematics, kinetic_energy, leg, potential_energy,
+    rnea, Chain, DhRow, JointSpec, LinkInertia, Placement, Workspace,
 };
 use nalgebra::{Matrix3, SVector, Vector3};
 use serde_json::{json, Value};
@@ -185,6 +185,12 @@ fn run<const N: usize>(chain: &Chain<N>, req: &Value) -> Result<Value, String> {
             .collect();
         let m = crba(chain, &mut ws, &q);
         let tau = rnea(chain, &mut ws, &q, &qd, &qdd, &g);
+        // Forward dynamics as the FMUs run it (base-frame RNEA+CRBA on the kinematics' poses),
+        // for the torques of this configuration: the oracle's ABA must give back qdd.
+        forward_kinematics(chain, &mut ws, &q);
+        let fd = forward_dynamics_at_poses(chain, &mut ws, &qd, &tau, &[], &g)
+            .ok_or("forward dynamics failed: mass matrix not positive-definite")?;
+        let m_fd = *ws.mass_matrix();
         let t = kinetic_energy(chain, &mut ws, &q, &qd);
         let v = potential_energy(chain, &mut ws, &q, &g);
         results.push(json!({
@@ -192,6 +198,8 @@ fn run<const N: usize>(chain: &Chain<N>, req: &Value) -> Result<Value, String> {
             "joint_poses": joint_poses,
             "mass_matrix": (0..N).map(|r| (0..N).map(|c| m[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "rnea": tau.iter().copied().collect::<Vec<_>>(),
+            "forward_dynamics": fd.iter().copied().collect::<Vec<_>>(),
+            "mass_matrix_fd": (0..N).map(|r| (0..N).map(|c| m_fd[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "kinetic_energy": t,
             "potential_energy": v,
         }));
