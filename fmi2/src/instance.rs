@@ -485,6 +485,15 @@ impl<M: Model> Instance<M> {
     }
 
     fn non_finite_output(&self, values: &Values) -> Option<String> {
+        // A branch-free scan first (vectorised): most steps have nothing to report.
+        const EXP: u64 = 0x7ff0_0000_0000_0000;
+        if !values
+            .real
+            .iter()
+            .fold(false, |bad, x| bad | (x.to_bits() & EXP == EXP))
+        {
+            return None;
+        }
         values.real.iter().position(|x| !x.is_finite()).map(|i| {
             let name = self
                 .meta

@@ -49,9 +49,9 @@
 
 use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use limb::{
-    crba, forward_dynamics_at_poses, forward_kinematics, kinetic_energy_at_poses,
-    point_force_to_joint_torques, rk4_step, Chain, ChainError, DhRow, Eap, FirstOrderLag,
-    JointLimits, JointSpec, JointWall, LinkForce, LinkInertia, OdeSystem, Workspace,
+    crba, forward_dynamics_at_poses, forward_kinematics, forward_kinematics_if_changed,
+    kinetic_energy_at_poses, point_force_to_joint_torques, rk4_step, Chain, ChainError, DhRow, Eap,
+    FirstOrderLag, JointLimits, JointSpec, JointWall, LinkForce, LinkInertia, OdeSystem, Workspace,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, UnitQuaternion, Vector3};
 
@@ -748,7 +748,9 @@ impl Rhs<'_> {
         let (p, u) = (self.p, self.u);
         let q: JointVector = x.fixed_rows::<N>(0).into_owned();
         let qd: JointVector = x.fixed_rows::<N>(N).into_owned();
-        forward_kinematics(self.chain, self.ws, &q);
+        // (The first RK4 stage is the state the last outputs were computed at: its poses are
+        // still in the workspace.)
+        forward_kinematics_if_changed(self.chain, self.ws, &q);
         let ws = &*self.ws;
         // SEBS band: tension F along the line waist -> foot, pulling the foot to the waist.
         let foot = ws
@@ -1243,7 +1245,7 @@ impl Model for Leg {
                     (self.x, self.walls, self.contact) = (x0, walls0, contact0);
                     return Err(StepError::Error(format!("integration failed: {e}")));
                 }
-                if !x.iter().all(|c| c.is_finite()) {
+                if !x.as_slice().iter().all(|c| c.is_finite()) {
                     (self.x, self.walls, self.contact) = (x0, walls0, contact0);
                     return Err(StepError::Error(format!(
                         "state became NaN or infinite at t = {}",

@@ -360,7 +360,13 @@ pub struct Chain<const N: usize> {
     pub(crate) bodies: [Body; N],
     limits: [JointLimits; N],
     specs: Vec<JointSpec>,
+    /// Unique per [`Chain::new`] call (clones share it: they are equal), so a workspace can
+    /// tell whose poses it holds.
+    pub(crate) id: u64,
 }
+
+/// Source of [`Chain`] ids; 0 is never handed out (a fresh workspace holds no poses).
+static NEXT_CHAIN_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 fn rot_x(a: f64) -> Matrix3<f64> {
     let (s, c) = a.sin_cos();
@@ -481,6 +487,7 @@ impl<const N: usize> Chain<N> {
             bodies,
             limits,
             specs: specs.to_vec(),
+            id: NEXT_CHAIN_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
     }
 

@@ -28,6 +28,15 @@ use crate::kinematics::{forward_kinematics, mat3_mul, mat3_vec, rot_mul_z};
 use crate::workspace::Workspace;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
+/// `true` if no element is NaN or infinite. Branch-free over the whole slice (an OR of
+/// exponent tests, which the compiler vectorises), unlike an early-exit `all`.
+#[inline]
+pub(crate) fn all_finite(x: &[f64]) -> bool {
+    const EXP: u64 = 0x7ff0_0000_0000_0000;
+    !x.iter()
+        .fold(false, |bad, v| bad | (v.to_bits() & EXP == EXP))
+}
+
 #[inline(always)]
 fn z_cross(s: f64, v: &Vector3<f64>) -> Vector3<f64> {
     // (0, 0, s) x v
@@ -61,6 +70,9 @@ pub fn rnea<const N: usize>(
 /// `ws.rot_rel[i] = Rtree_i RotZ(q_i + offset_i)` for every joint.
 #[inline]
 fn update_rot_rel<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>, q: &SVector<f64, N>) {
+    // The relative rotations are pose fields: the workspace no longer holds one consistent
+    // set of poses.
+    ws.poses_of.0 = 0;
     for i in 0..N {
         let b = &chain.bodies[i];
         ws.rot_rel[i] = rot_mul_z(&b.rot_tree, q[i] + b.offset);
@@ -239,7 +251,7 @@ fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
     // pipeline), and read off at each ancestor j: M_ij = z . n_i (in frame j). The entries of
     // joints on different branches stay zero.
     let mm = &mut ws.mass_matrix;
-    mm.fill(0.0);
+    *mm = SMatrix::zeros();
     let mut cur = [NO_PARENT; N];
     for j in (0..N).rev() {
         let h = ws.ic_h[j];
@@ -329,7 +341,7 @@ pub fn forward_dynamics<const N: usize>(
         return None;
     }
     cholesky_solve(&ws.chol, &mut rhs);
-    rhs.iter().all(|x| x.is_finite()).then_some(rhs)
+    all_finite(rhs.as_slice()).then_some(rhs)
 }
 
 /// A force acting on a link: `force` (N, base coordinates) applied at `point` (m, link-frame
@@ -391,7 +403,7 @@ pub fn forward_dynamics_at_poses<const N: usize>(
         return None;
     }
     cholesky_solve(&ws.chol, &mut rhs);
-    rhs.iter().all(|x| x.is_finite()).then_some(rhs)
+    all_finite(rhs.as_slice()).then_some(rhs)
 }
 
 /// Spatial inertia `(m, h, I_O)` applied to a spatial motion `(w, v)` (angular; linear at
@@ -500,7 +512,7 @@ fn rnea_crba_base<const N: usize>(
     }
     // Mass matrix: M_ij = S_j . (Ic_i S_i) along the path to the base.
     let mm = &mut ws.mass_matrix;
-    mm.fill(0.0);
+    *mm = SMatrix::zeros();
     for i in 0..N {
         let (fw, fv) = inertia_mul(ws.ic_m[i], &ws.ic_h[i], &ws.ic_i[i], &sw[i], &sv[i]);
         let mut j = i;

@@ -104,7 +104,7 @@ impl fmt::Display for IntegrateError {
 impl std::error::Error for IntegrateError {}
 
 fn finite<const S: usize>(x: &SVector<f64, S>) -> bool {
-    x.iter().all(|v| v.is_finite())
+    crate::dynamics::all_finite(x.as_slice())
 }
 
 fn eval<const S: usize, Sys: OdeSystem<S>>(

@@ -158,6 +158,37 @@ pub fn forward_kinematics<const N: usize>(
             ws.link_pos[i] = o + r * b.link_pos;
         }
     }
+    ws.poses_of = (chain.id, core::array::from_fn(|i| q[i]));
+}
+
+/// [`forward_kinematics`] unless `ws` already holds the poses of exactly this `q` (bitwise
+/// equal, so NaN always recomputes) computed for this `chain` by the last pose-writing call.
+/// Returns `true` if it computed. An integrator whose first stage evaluates the state the
+/// outputs were computed at saves one pass this way.
+///
+/// ```
+/// use limb::{forward_kinematics_if_changed, leg, rnea, Workspace};
+/// use nalgebra::{SVector, Vector3};
+/// let chain = leg::table_i_leg().unwrap();
+/// let mut ws = Workspace::<8>::new();
+/// let q = SVector::<f64, 8>::from_element(0.2);
+/// assert!(forward_kinematics_if_changed(&chain, &mut ws, &q));
+/// assert!(!forward_kinematics_if_changed(&chain, &mut ws, &q)); // already there
+/// let z = SVector::zeros();
+/// rnea(&chain, &mut ws, &z, &z, &z, &Vector3::zeros()); // rewrites the relative rotations
+/// assert!(forward_kinematics_if_changed(&chain, &mut ws, &q));
+/// ```
+pub fn forward_kinematics_if_changed<const N: usize>(
+    chain: &Chain<N>,
+    ws: &mut Workspace<N>,
+    q: &SVector<f64, N>,
+) -> bool {
+    let (id, held) = &ws.poses_of;
+    if *id == chain.id && (0..N).all(|i| held[i].to_bits() == q[i].to_bits() && !q[i].is_nan()) {
+        return false;
+    }
+    forward_kinematics(chain, ws, q);
+    true
 }
 
 /// Base coordinates of a point given in link frame `link` (after [`forward_kinematics`]);

@@ -66,9 +66,9 @@ pub use joint_models::{
     SpringDamper, WallOutput,
 };
 pub use kinematics::{
-    forward_kinematics, link_jacobian, point_force_to_joint_torques, point_jacobian,
-    point_jacobian_into, point_position, point_velocity, wrench_to_joint_torques, LinkJacobians,
-    Pose,
+    forward_kinematics, forward_kinematics_if_changed, link_jacobian, point_force_to_joint_torques,
+    point_jacobian, point_jacobian_into, point_position, point_velocity, wrench_to_joint_torques,
+    LinkJacobians, Pose,
 };
 pub use workspace::Workspace;
 

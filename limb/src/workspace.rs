@@ -34,6 +34,10 @@ pub struct Workspace<const N: usize> {
     pub(crate) mass_matrix: SMatrix<f64, N, N>,
     /// Cholesky factor (lower) of the last forward-dynamics call.
     pub(crate) chol: SMatrix<f64, N, N>,
+    /// Chain id and joint angles whose poses the pose fields hold (id 0: none), for
+    /// [`crate::forward_kinematics_if_changed`]. Every writer of a pose field updates or
+    /// clears it.
+    pub(crate) poses_of: (u64, [f64; N]),
 }
 
 impl<const N: usize> Default for Workspace<N> {
@@ -64,6 +68,7 @@ impl<const N: usize> Workspace<N> {
             ic_i: [Matrix3::zeros(); N],
             mass_matrix: SMatrix::zeros(),
             chol: SMatrix::zeros(),
+            poses_of: (0, [0.0; N]),
         }
     }
 

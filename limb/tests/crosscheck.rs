@@ -277,3 +277,57 @@ fn hand_tree_branches_are_independent() {
     }
     assert!(tau.fixed_rows::<4>(5).norm() > 0.0);
 }
+
+#[test]
+fn forward_kinematics_if_changed_recomputes_exactly_when_the_poses_are_stale() {
+    let a = leg::table_i_leg().unwrap();
+    let mut specs = a.specs().to_vec();
+    specs[3].inertia.mass *= 2.0; // same geometry, another chain
+    let b = Chain::<8>::new(&specs).unwrap();
+    let mut ws = Workspace::<8>::new();
+    let q = SVector::<f64, 8>::from_element(0.3);
+    assert!(forward_kinematics_if_changed(&a, &mut ws, &q));
+    assert!(!forward_kinematics_if_changed(&a, &mut ws, &q));
+    assert!(!forward_kinematics_if_changed(&a.clone(), &mut ws, &q)); // a clone is the same chain
+    assert!(forward_kinematics_if_changed(&b, &mut ws, &q)); // another chain
+    let mut q2 = q;
+    q2[7] = f64::from_bits(q[7].to_bits() + 1); // one ulp
+    assert!(forward_kinematics_if_changed(&b, &mut ws, &q2));
+    let nan = SVector::<f64, 8>::from_element(f64::NAN);
+    assert!(forward_kinematics_if_changed(&b, &mut ws, &nan));
+    assert!(forward_kinematics_if_changed(&b, &mut ws, &nan)); // NaN never matches
+                                                               // Every function that rewrites pose fields outside forward_kinematics invalidates.
+    let z = SVector::<f64, 8>::zeros();
+    let g = Vector3::new(0.0, -9.81, 0.0);
+    type Rewriter = fn(&Chain<8>, &mut Workspace<8>, &SVector<f64, 8>);
+    let rewriters: [Rewriter; 5] = [
+        |c, w, q| {
+            crba(c, w, q);
+        },
+        |c, w, q| {
+            rnea(c, w, q, q, q, &Vector3::zeros());
+        },
+        |c, w, q| {
+            forward_dynamics(c, w, q, q, q, &Vector3::zeros());
+        },
+        |c, w, q| {
+            kinetic_energy(c, w, q, q);
+        },
+        |c, w, q| {
+            gravity_torques(c, w, q, &Vector3::zeros());
+        },
+    ];
+    for f in rewriters {
+        forward_kinematics(&a, &mut ws, &q);
+        assert!(!forward_kinematics_if_changed(&a, &mut ws, &q));
+        f(&a, &mut ws, &z);
+        assert!(forward_kinematics_if_changed(&a, &mut ws, &q));
+        // ... and the recomputed poses are those of q.
+        let mut fresh = Workspace::<8>::new();
+        forward_kinematics(&a, &mut fresh, &q);
+        assert_eq!(ws.link_pose(7), fresh.link_pose(7));
+    }
+    // potential_energy and coriolis_matrix run forward_kinematics themselves.
+    potential_energy(&a, &mut ws, &z, &g);
+    assert!(!forward_kinematics_if_changed(&a, &mut ws, &z));
+}
