@@ -80,6 +80,11 @@ def main():
     overhead = per_call_ns(lambda: leg_data.oMi)  # a trivial binding call
     rows = [
         ("leg forward dynamics (pin.aba)", lambda: pin.aba(leg, leg_data, q, qd, tau), "leg_forward_dynamics"),
+        (
+            "leg poses + forward dynamics at them (pin.aba)",
+            lambda: pin.aba(leg, leg_data, q, qd, tau),
+            "leg_kinematics_and_forward_dynamics_at_poses",
+        ),
         ("leg RNEA (pin.rnea)", lambda: pin.rnea(leg, leg_data, q, qd, qdd), "leg_rnea"),
         ("leg CRBA (pin.crba)", lambda: pin.crba(leg, leg_data, q), "leg_crba"),
         ("leg poses (pin.forwardKinematics)", lambda: pin.forwardKinematics(leg, leg_data, q), "leg_forward_kinematics"),

@@ -77,6 +77,41 @@ fn leg<M: Measurement + 'static>(c: &mut Criterion<M>, clock: &str) {
             )
         })
     });
+    // What Leg.fmu evaluates per RK4 stage: the poses, then the dynamics on them with the
+    // three device forces (band on the foot, EAP band on shank and thigh).
+    let forces = [
+        LinkForce {
+            link: 6,
+            point: Vector3::new(0.0, 0.0, 0.06),
+            force: Vector3::new(1.0, 40.0, 2.0),
+        },
+        LinkForce {
+            link: 3,
+            point: Vector3::new(0.1, -0.05, 0.0),
+            force: Vector3::new(5.0, -3.0, 0.0),
+        },
+        LinkForce {
+            link: 2,
+            point: Vector3::new(0.3, -0.05, 0.0),
+            force: Vector3::new(-5.0, 3.0, 0.0),
+        },
+    ];
+    c.bench_function(
+        &format!("{clock}/leg/kinematics_and_forward_dynamics_at_poses"),
+        |b| {
+            b.iter(|| {
+                forward_kinematics(&chain, &mut ws, black_box(&q));
+                forward_dynamics_at_poses(
+                    &chain,
+                    &mut ws,
+                    black_box(&qd),
+                    black_box(&tau),
+                    &forces,
+                    &g,
+                )
+            })
+        },
+    );
     c.bench_function(&format!("{clock}/leg/rnea"), |b| {
         b.iter(|| {
             rnea(
