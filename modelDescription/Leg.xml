@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{08f6e4af-d709-78ac-0aff-444de688830d}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{0eb5790a-c886-f2ed-c8ab-948b6fe50b83}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -760,826 +760,832 @@
       <Real declaredType="Torque" unit="N.m" min="1E-6" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="max_step" valueReference="163" description="Largest internal RK4 step; a communication step is split equally" causality="parameter" variability="fixed">
+    <ScalarVariable name="max_step" valueReference="163" description="Largest internal step: solver 1 splits a communication step into equal RK4 steps of at most this; solver 2 never steps further" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="1E-6" max="1E-1" start="1E-3"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="sebs.waist_anchor[1]" valueReference="164" description="Elastic band&apos;s waist anchor, x in the hip base frame" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    <ScalarVariable name="solver" valueReference="0" description="Integrator inside doStep: 1 classical RK4 on a fixed grid of max_step (constant cost, for real time); 2 adaptive Dormand-Prince 5(4) with error control to solver_tolerance and located wall contacts and breaks (robust when broken joints let the leg reach stiff poses)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="sebs.waist_anchor[2]" valueReference="165" description="Elastic band&apos;s waist anchor, y in the hip base frame" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="1E-1"/>
+    <ScalarVariable name="solver_tolerance" valueReference="164" description="Relative error tolerance of solver 2 per step; the absolute tolerance is 1 % of it (in rad, rad/s, N, N.m)" causality="parameter" variability="fixed">
+      <Real min="1E-12" max="1E-3" start="1E-8"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="sebs.waist_anchor[3]" valueReference="166" description="Elastic band&apos;s waist anchor, z in the hip base frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="sebs.waist_anchor[1]" valueReference="165" description="Elastic band&apos;s waist anchor, x in the hip base frame" causality="parameter" variability="fixed">
       <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="sebs.foot_anchor[1]" valueReference="167" description="Elastic band&apos;s foot anchor, x in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    <ScalarVariable name="sebs.waist_anchor[2]" valueReference="166" description="Elastic band&apos;s waist anchor, y in the hip base frame" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="1E-1"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="sebs.foot_anchor[2]" valueReference="168" description="Elastic band&apos;s foot anchor, y in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+    <ScalarVariable name="sebs.waist_anchor[3]" valueReference="167" description="Elastic band&apos;s waist anchor, z in the hip base frame" causality="parameter" variability="fixed">
       <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="sebs.foot_anchor[3]" valueReference="169" description="Elastic band&apos;s foot anchor, z in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="6E-2"/>
+    <ScalarVariable name="sebs.foot_anchor[1]" valueReference="168" description="Elastic band&apos;s foot anchor, x in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="sebs.rest_length" valueReference="170" description="Elastic band rest length (slack below it)" causality="parameter" variability="fixed">
-      <Real declaredType="Length" unit="m" min="0.0" max="5.0" start="5E-1"/>
+    <ScalarVariable name="sebs.foot_anchor[2]" valueReference="169" description="Elastic band&apos;s foot anchor, y in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="sebs.full_length" valueReference="171" description="Elastic band length at full leg extension (commanded force reached)" causality="parameter" variability="fixed">
-      <Real declaredType="Length" unit="m" min="1E-3" max="5.0" start="9.16E-1"/>
+    <ScalarVariable name="sebs.foot_anchor[3]" valueReference="170" description="Elastic band&apos;s foot anchor, z in the frame of link sebs.foot_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="6E-2"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="sebs.heating_time" valueReference="172" description="SMA time constant while the band force rises (heating)" causality="parameter" variability="fixed">
-      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="5E-1"/>
+    <ScalarVariable name="sebs.rest_length" valueReference="171" description="Elastic band rest length (slack below it)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="0.0" max="5.0" start="5E-1"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="sebs.cooling_time" valueReference="173" description="SMA time constant while the band force falls (cooling)" causality="parameter" variability="fixed">
-      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="4.8E0"/>
+    <ScalarVariable name="sebs.full_length" valueReference="172" description="Elastic band length at full leg extension (commanded force reached)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="1E-3" max="5.0" start="9.16E-1"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="sebs.max_force" valueReference="174" description="Largest band force the SMA actuators produce" causality="parameter" variability="fixed">
-      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="150.0"/>
-    </ScalarVariable>
-    <!-- index 176 -->
-    <ScalarVariable name="alas.heating_time" valueReference="175" description="ALAS SMA time constant while its torque magnitude rises (heating)" causality="parameter" variability="fixed">
+    <ScalarVariable name="sebs.heating_time" valueReference="173" description="SMA time constant while the band force rises (heating)" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="5E-1"/>
     </ScalarVariable>
-    <!-- index 177 -->
-    <ScalarVariable name="alas.cooling_time" valueReference="176" description="ALAS SMA time constant while its torque falls (cooling)" causality="parameter" variability="fixed">
+    <!-- index 176 -->
+    <ScalarVariable name="sebs.cooling_time" valueReference="174" description="SMA time constant while the band force falls (cooling)" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="4.8E0"/>
     </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="sebs.max_force" valueReference="175" description="Largest band force the SMA actuators produce" causality="parameter" variability="fixed">
+      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="150.0"/>
+    </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="alas.max_torque" valueReference="177" description="Largest ALAS torque magnitude" causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="10.0"/>
+    <ScalarVariable name="alas.heating_time" valueReference="176" description="ALAS SMA time constant while its torque magnitude rises (heating)" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="5E-1"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="eapb.thigh_anchor[1]" valueReference="178" description="EAP band&apos;s proximal anchor, x in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="2E-1"/>
+    <ScalarVariable name="alas.cooling_time" valueReference="177" description="ALAS SMA time constant while its torque falls (cooling)" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-4" max="1000.0" start="4.8E0"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="eapb.thigh_anchor[2]" valueReference="179" description="EAP band&apos;s proximal anchor, y in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="-6E-2"/>
+    <ScalarVariable name="alas.max_torque" valueReference="178" description="Largest ALAS torque magnitude" causality="parameter" variability="fixed">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="eapb.thigh_anchor[3]" valueReference="180" description="EAP band&apos;s proximal anchor, z in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
+    <ScalarVariable name="eapb.thigh_anchor[1]" valueReference="179" description="EAP band&apos;s proximal anchor, x in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="2E-1"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="eapb.shank_anchor[1]" valueReference="181" description="EAP band&apos;s distal anchor, x in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="1.5E-1"/>
+    <ScalarVariable name="eapb.thigh_anchor[2]" valueReference="180" description="EAP band&apos;s proximal anchor, y in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="-6E-2"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="eapb.shank_anchor[2]" valueReference="182" description="EAP band&apos;s distal anchor, y in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
-      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="-5E-2"/>
-    </ScalarVariable>
-    <!-- index 184 -->
-    <ScalarVariable name="eapb.shank_anchor[3]" valueReference="183" description="EAP band&apos;s distal anchor, z in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+    <ScalarVariable name="eapb.thigh_anchor[3]" valueReference="181" description="EAP band&apos;s proximal anchor, z in the frame of link eapb.thigh_link" causality="parameter" variability="fixed">
       <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="eapb.shank_anchor[1]" valueReference="182" description="EAP band&apos;s distal anchor, x in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="1.5E-1"/>
+    </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="eapb.gain" valueReference="184" description="EAP force per squared voltage, F = gain V^2" causality="parameter" variability="fixed">
-      <Real unit="N/V2" min="1E-15" max="1.0" start="2E-6"/>
+    <ScalarVariable name="eapb.shank_anchor[2]" valueReference="183" description="EAP band&apos;s distal anchor, y in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="-5E-2"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="eapb.time_constant" valueReference="185" description="EAP first-order time constant" causality="parameter" variability="fixed">
-      <Real declaredType="Time" unit="s" min="1E-5" max="100.0" start="5E-2"/>
+    <ScalarVariable name="eapb.shank_anchor[3]" valueReference="184" description="EAP band&apos;s distal anchor, z in the frame of link eapb.shank_link" causality="parameter" variability="fixed">
+      <Real declaredType="Position" unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="eapb.max_voltage" valueReference="186" description="EAP voltage saturation" causality="parameter" variability="fixed">
-      <Real declaredType="Voltage" unit="V" min="1E-3" max="1000000.0" start="5000.0"/>
+    <ScalarVariable name="eapb.gain" valueReference="185" description="EAP force per squared voltage, F = gain V^2" causality="parameter" variability="fixed">
+      <Real unit="N/V2" min="1E-15" max="1.0" start="2E-6"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="tau_human[1]" valueReference="187" description="Human torque at joint 1 (hip_adduction)" causality="input" variability="continuous">
-      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="eapb.time_constant" valueReference="186" description="EAP first-order time constant" causality="parameter" variability="fixed">
+      <Real declaredType="Time" unit="s" min="1E-5" max="100.0" start="5E-2"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="tau_human[2]" valueReference="188" description="Human torque at joint 2 (hip_rotation)" causality="input" variability="continuous">
-      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="eapb.max_voltage" valueReference="187" description="EAP voltage saturation" causality="parameter" variability="fixed">
+      <Real declaredType="Voltage" unit="V" min="1E-3" max="1000000.0" start="5000.0"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="tau_human[3]" valueReference="189" description="Human torque at joint 3 (hip_flexion)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[1]" valueReference="188" description="Human torque at joint 1 (hip_adduction)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="tau_human[4]" valueReference="190" description="Human torque at joint 4 (knee_flexion)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[2]" valueReference="189" description="Human torque at joint 2 (hip_rotation)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="tau_human[5]" valueReference="191" description="Human torque at joint 5 (ankle_adduction)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[3]" valueReference="190" description="Human torque at joint 3 (hip_flexion)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="tau_human[6]" valueReference="192" description="Human torque at joint 6 (ankle_flexion)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[4]" valueReference="191" description="Human torque at joint 4 (knee_flexion)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="tau_human[7]" valueReference="193" description="Human torque at joint 7 (ankle_rotation)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[5]" valueReference="192" description="Human torque at joint 5 (ankle_adduction)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="tau_human[8]" valueReference="194" description="Human torque at joint 8 (toe_flexion)" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[6]" valueReference="193" description="Human torque at joint 6 (ankle_flexion)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="band_force_command" valueReference="195" description="Commanded elastic-band force (from the CCU)" causality="input" variability="continuous">
-      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
+    <ScalarVariable name="tau_human[7]" valueReference="194" description="Human torque at joint 7 (ankle_rotation)" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="alas_command" valueReference="196" description="Commanded ALAS torque on the ankle ab/adduction" causality="input" variability="continuous">
+    <ScalarVariable name="tau_human[8]" valueReference="195" description="Human torque at joint 8 (toe_flexion)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="eapb_voltage" valueReference="197" description="EAP band voltage" causality="input" variability="continuous">
-      <Real declaredType="Voltage" unit="V" min="-1000000.0" max="1000000.0" start="0.0"/>
+    <ScalarVariable name="band_force_command" valueReference="196" description="Commanded elastic-band force (from the CCU)" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="f_ext[1]" valueReference="198" description="External force on link f_ext_link, x in the hip base frame" causality="input" variability="continuous">
-      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
+    <ScalarVariable name="alas_command" valueReference="197" description="Commanded ALAS torque on the ankle ab/adduction" causality="input" variability="continuous">
+      <Real declaredType="Torque" unit="N.m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="f_ext[2]" valueReference="199" description="External force on link f_ext_link, y in the hip base frame" causality="input" variability="continuous">
-      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
+    <ScalarVariable name="eapb_voltage" valueReference="198" description="EAP band voltage" causality="input" variability="continuous">
+      <Real declaredType="Voltage" unit="V" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="f_ext[3]" valueReference="200" description="External force on link f_ext_link, z in the hip base frame" causality="input" variability="continuous">
+    <ScalarVariable name="f_ext[1]" valueReference="199" description="External force on link f_ext_link, x in the hip base frame" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="f_ext_point[1]" valueReference="201" description="Attack point of the external force, x in the frame of link f_ext_link" causality="input" variability="continuous">
-      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="f_ext[2]" valueReference="200" description="External force on link f_ext_link, y in the hip base frame" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="f_ext_point[2]" valueReference="202" description="Attack point of the external force, y in the frame of link f_ext_link" causality="input" variability="continuous">
-      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="f_ext[3]" valueReference="201" description="External force on link f_ext_link, z in the hip base frame" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="f_ext_point[3]" valueReference="203" description="Attack point of the external force, z in the frame of link f_ext_link" causality="input" variability="continuous">
+    <ScalarVariable name="f_ext_point[1]" valueReference="202" description="Attack point of the external force, x in the frame of link f_ext_link" causality="input" variability="continuous">
       <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="q[1]" valueReference="204" description="Angle of joint 1 (hip_adduction)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="f_ext_point[2]" valueReference="203" description="Attack point of the external force, y in the frame of link f_ext_link" causality="input" variability="continuous">
+      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="q[2]" valueReference="205" description="Angle of joint 2 (hip_rotation)" causality="output" variability="continuous">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="f_ext_point[3]" valueReference="204" description="Attack point of the external force, z in the frame of link f_ext_link" causality="input" variability="continuous">
+      <Real declaredType="Position" unit="m" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="q[3]" valueReference="206" description="Angle of joint 3 (hip_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="q[1]" valueReference="205" description="Angle of joint 1 (hip_adduction)" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="q[4]" valueReference="207" description="Angle of joint 4 (knee_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="q[2]" valueReference="206" description="Angle of joint 2 (hip_rotation)" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="q[5]" valueReference="208" description="Angle of joint 5 (ankle_adduction)" causality="output" variability="continuous">
+    <ScalarVariable name="q[3]" valueReference="207" description="Angle of joint 3 (hip_flexion)" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="q[6]" valueReference="209" description="Angle of joint 6 (ankle_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="q[4]" valueReference="208" description="Angle of joint 4 (knee_flexion)" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="q[7]" valueReference="210" description="Angle of joint 7 (ankle_rotation)" causality="output" variability="continuous">
+    <ScalarVariable name="q[5]" valueReference="209" description="Angle of joint 5 (ankle_adduction)" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="q[8]" valueReference="211" description="Angle of joint 8 (toe_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="q[6]" valueReference="210" description="Angle of joint 6 (ankle_flexion)" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="qd[1]" valueReference="212" description="Velocity of joint 1 (hip_adduction)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="q[7]" valueReference="211" description="Angle of joint 7 (ankle_rotation)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="qd[2]" valueReference="213" description="Velocity of joint 2 (hip_rotation)" causality="output" variability="continuous">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="q[8]" valueReference="212" description="Angle of joint 8 (toe_flexion)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="qd[3]" valueReference="214" description="Velocity of joint 3 (hip_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="qd[1]" valueReference="213" description="Velocity of joint 1 (hip_adduction)" causality="output" variability="continuous">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="qd[4]" valueReference="215" description="Velocity of joint 4 (knee_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="qd[2]" valueReference="214" description="Velocity of joint 2 (hip_rotation)" causality="output" variability="continuous">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="qd[5]" valueReference="216" description="Velocity of joint 5 (ankle_adduction)" causality="output" variability="continuous">
+    <ScalarVariable name="qd[3]" valueReference="215" description="Velocity of joint 3 (hip_flexion)" causality="output" variability="continuous">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="qd[6]" valueReference="217" description="Velocity of joint 6 (ankle_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="qd[4]" valueReference="216" description="Velocity of joint 4 (knee_flexion)" causality="output" variability="continuous">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="qd[7]" valueReference="218" description="Velocity of joint 7 (ankle_rotation)" causality="output" variability="continuous">
+    <ScalarVariable name="qd[5]" valueReference="217" description="Velocity of joint 5 (ankle_adduction)" causality="output" variability="continuous">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="qd[8]" valueReference="219" description="Velocity of joint 8 (toe_flexion)" causality="output" variability="continuous">
+    <ScalarVariable name="qd[6]" valueReference="218" description="Velocity of joint 6 (ankle_flexion)" causality="output" variability="continuous">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="tau_device[1]" valueReference="220" description="Device torque (SEBS + ALAS + EAPB) at joint 1" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="qd[7]" valueReference="219" description="Velocity of joint 7 (ankle_rotation)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="tau_device[2]" valueReference="221" description="Device torque (SEBS + ALAS + EAPB) at joint 2" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="qd[8]" valueReference="220" description="Velocity of joint 8 (toe_flexion)" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="tau_device[3]" valueReference="222" description="Device torque (SEBS + ALAS + EAPB) at joint 3" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[1]" valueReference="221" description="Device torque (SEBS + ALAS + EAPB) at joint 1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="tau_device[4]" valueReference="223" description="Device torque (SEBS + ALAS + EAPB) at joint 4" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[2]" valueReference="222" description="Device torque (SEBS + ALAS + EAPB) at joint 2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="tau_device[5]" valueReference="224" description="Device torque (SEBS + ALAS + EAPB) at joint 5" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[3]" valueReference="223" description="Device torque (SEBS + ALAS + EAPB) at joint 3" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="tau_device[6]" valueReference="225" description="Device torque (SEBS + ALAS + EAPB) at joint 6" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[4]" valueReference="224" description="Device torque (SEBS + ALAS + EAPB) at joint 4" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="tau_device[7]" valueReference="226" description="Device torque (SEBS + ALAS + EAPB) at joint 7" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[5]" valueReference="225" description="Device torque (SEBS + ALAS + EAPB) at joint 5" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="tau_device[8]" valueReference="227" description="Device torque (SEBS + ALAS + EAPB) at joint 8" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[6]" valueReference="226" description="Device torque (SEBS + ALAS + EAPB) at joint 6" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="tau_passive[1]" valueReference="228" description="Passive spring-damper torque at joint 1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[7]" valueReference="227" description="Device torque (SEBS + ALAS + EAPB) at joint 7" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="tau_passive[2]" valueReference="229" description="Passive spring-damper torque at joint 2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_device[8]" valueReference="228" description="Device torque (SEBS + ALAS + EAPB) at joint 8" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="tau_passive[3]" valueReference="230" description="Passive spring-damper torque at joint 3" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[1]" valueReference="229" description="Passive spring-damper torque at joint 1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="tau_passive[4]" valueReference="231" description="Passive spring-damper torque at joint 4" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[2]" valueReference="230" description="Passive spring-damper torque at joint 2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="tau_passive[5]" valueReference="232" description="Passive spring-damper torque at joint 5" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[3]" valueReference="231" description="Passive spring-damper torque at joint 3" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="tau_passive[6]" valueReference="233" description="Passive spring-damper torque at joint 6" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[4]" valueReference="232" description="Passive spring-damper torque at joint 4" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="tau_passive[7]" valueReference="234" description="Passive spring-damper torque at joint 7" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[5]" valueReference="233" description="Passive spring-damper torque at joint 5" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="tau_passive[8]" valueReference="235" description="Passive spring-damper torque at joint 8" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[6]" valueReference="234" description="Passive spring-damper torque at joint 6" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="tau_wall[1]" valueReference="236" description="Limit-wall torque at joint 1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[7]" valueReference="235" description="Passive spring-damper torque at joint 7" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="tau_wall[2]" valueReference="237" description="Limit-wall torque at joint 2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_passive[8]" valueReference="236" description="Passive spring-damper torque at joint 8" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="tau_wall[3]" valueReference="238" description="Limit-wall torque at joint 3" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[1]" valueReference="237" description="Limit-wall torque at joint 1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="tau_wall[4]" valueReference="239" description="Limit-wall torque at joint 4" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[2]" valueReference="238" description="Limit-wall torque at joint 2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="tau_wall[5]" valueReference="240" description="Limit-wall torque at joint 5" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[3]" valueReference="239" description="Limit-wall torque at joint 3" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="tau_wall[6]" valueReference="241" description="Limit-wall torque at joint 6" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[4]" valueReference="240" description="Limit-wall torque at joint 4" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="tau_wall[7]" valueReference="242" description="Limit-wall torque at joint 7" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[5]" valueReference="241" description="Limit-wall torque at joint 5" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="tau_wall[8]" valueReference="243" description="Limit-wall torque at joint 8" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[6]" valueReference="242" description="Limit-wall torque at joint 6" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="tau_ext[1]" valueReference="244" description="Torque of the external force at joint 1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[7]" valueReference="243" description="Limit-wall torque at joint 7" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="tau_ext[2]" valueReference="245" description="Torque of the external force at joint 2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_wall[8]" valueReference="244" description="Limit-wall torque at joint 8" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="tau_ext[3]" valueReference="246" description="Torque of the external force at joint 3" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ext[1]" valueReference="245" description="Torque of the external force at joint 1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="tau_ext[4]" valueReference="247" description="Torque of the external force at joint 4" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ext[2]" valueReference="246" description="Torque of the external force at joint 2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="tau_ext[5]" valueReference="248" description="Torque of the external force at joint 5" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ext[3]" valueReference="247" description="Torque of the external force at joint 3" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="tau_ext[6]" valueReference="249" description="Torque of the external force at joint 6" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ext[4]" valueReference="248" description="Torque of the external force at joint 4" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="tau_ext[7]" valueReference="250" description="Torque of the external force at joint 7" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ext[5]" valueReference="249" description="Torque of the external force at joint 5" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="tau_ext[8]" valueReference="251" description="Torque of the external force at joint 8" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ext[6]" valueReference="250" description="Torque of the external force at joint 6" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="damping[1]" valueReference="252" description="Passive damping of joint 1, damping_ratio[1] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    <ScalarVariable name="tau_ext[7]" valueReference="251" description="Torque of the external force at joint 7" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="damping[2]" valueReference="253" description="Passive damping of joint 2, damping_ratio[2] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
+    <ScalarVariable name="tau_ext[8]" valueReference="252" description="Torque of the external force at joint 8" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="damping[3]" valueReference="254" description="Passive damping of joint 3, damping_ratio[3] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+    <ScalarVariable name="damping[1]" valueReference="253" description="Passive damping of joint 1, damping_ratio[1] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="damping[4]" valueReference="255" description="Passive damping of joint 4, damping_ratio[4] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+    <ScalarVariable name="damping[2]" valueReference="254" description="Passive damping of joint 2, damping_ratio[2] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="damping[5]" valueReference="256" description="Passive damping of joint 5, damping_ratio[5] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+    <ScalarVariable name="damping[3]" valueReference="255" description="Passive damping of joint 3, damping_ratio[3] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="damping[6]" valueReference="257" description="Passive damping of joint 6, damping_ratio[6] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+    <ScalarVariable name="damping[4]" valueReference="256" description="Passive damping of joint 4, damping_ratio[4] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="damping[7]" valueReference="258" description="Passive damping of joint 7, damping_ratio[7] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+    <ScalarVariable name="damping[5]" valueReference="257" description="Passive damping of joint 5, damping_ratio[5] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="damping[8]" valueReference="259" description="Passive damping of joint 8, damping_ratio[8] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+    <ScalarVariable name="damping[6]" valueReference="258" description="Passive damping of joint 6, damping_ratio[6] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="band_length" valueReference="260" description="Elastic band length, waist anchor to foot anchor" causality="output" variability="continuous">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="damping[7]" valueReference="259" description="Passive damping of joint 7, damping_ratio[7] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="band_extension" valueReference="261" description="Band extension (L - rest_length) / (full_length - rest_length), in [0, 1]" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="damping[8]" valueReference="260" description="Passive damping of joint 8, damping_ratio[8] 2 sqrt(k M_ii(q_start))" causality="output" variability="continuous">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="band_force" valueReference="262" description="Elastic band tension force" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="band_length" valueReference="261" description="Elastic band length, waist anchor to foot anchor" causality="output" variability="continuous">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="sma_force" valueReference="263" description="SMA actuator state of the band: force reached at full extension" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="band_extension" valueReference="262" description="Band extension (L - rest_length) / (full_length - rest_length), in [0, 1]" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="alas_torque" valueReference="264" description="ALAS SMA actuator state: torque on the ankle ab/adduction" causality="output" variability="continuous">
-      <Real declaredType="Torque" unit="N.m"/>
+    <ScalarVariable name="band_force" valueReference="263" description="Elastic band tension force" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="eapb_force" valueReference="265" description="EAP actuator state: tension of the EAP band" causality="output" variability="continuous">
+    <ScalarVariable name="sma_force" valueReference="264" description="SMA actuator state of the band: force reached at full extension" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="origin[1,1]" valueReference="266" description="Origin of joint frame 1, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_torque" valueReference="265" description="ALAS SMA actuator state: torque on the ankle ab/adduction" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="origin[1,2]" valueReference="267" description="Origin of joint frame 1, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="eapb_force" valueReference="266" description="EAP actuator state: tension of the EAP band" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="origin[1,3]" valueReference="268" description="Origin of joint frame 1, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[1,1]" valueReference="267" description="Origin of joint frame 1, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="origin[2,1]" valueReference="269" description="Origin of joint frame 2, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[1,2]" valueReference="268" description="Origin of joint frame 1, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="origin[2,2]" valueReference="270" description="Origin of joint frame 2, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[1,3]" valueReference="269" description="Origin of joint frame 1, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="origin[2,3]" valueReference="271" description="Origin of joint frame 2, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[2,1]" valueReference="270" description="Origin of joint frame 2, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="origin[3,1]" valueReference="272" description="Origin of joint frame 3, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[2,2]" valueReference="271" description="Origin of joint frame 2, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="origin[3,2]" valueReference="273" description="Origin of joint frame 3, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[2,3]" valueReference="272" description="Origin of joint frame 2, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="origin[3,3]" valueReference="274" description="Origin of joint frame 3, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[3,1]" valueReference="273" description="Origin of joint frame 3, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="origin[4,1]" valueReference="275" description="Origin of joint frame 4, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[3,2]" valueReference="274" description="Origin of joint frame 3, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="origin[4,2]" valueReference="276" description="Origin of joint frame 4, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[3,3]" valueReference="275" description="Origin of joint frame 3, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="origin[4,3]" valueReference="277" description="Origin of joint frame 4, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[4,1]" valueReference="276" description="Origin of joint frame 4, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="origin[5,1]" valueReference="278" description="Origin of joint frame 5, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[4,2]" valueReference="277" description="Origin of joint frame 4, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="origin[5,2]" valueReference="279" description="Origin of joint frame 5, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[4,3]" valueReference="278" description="Origin of joint frame 4, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="origin[5,3]" valueReference="280" description="Origin of joint frame 5, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[5,1]" valueReference="279" description="Origin of joint frame 5, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="origin[6,1]" valueReference="281" description="Origin of joint frame 6, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[5,2]" valueReference="280" description="Origin of joint frame 5, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="origin[6,2]" valueReference="282" description="Origin of joint frame 6, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[5,3]" valueReference="281" description="Origin of joint frame 5, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="origin[6,3]" valueReference="283" description="Origin of joint frame 6, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[6,1]" valueReference="282" description="Origin of joint frame 6, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="origin[7,1]" valueReference="284" description="Origin of joint frame 7, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[6,2]" valueReference="283" description="Origin of joint frame 6, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="origin[7,2]" valueReference="285" description="Origin of joint frame 7, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[6,3]" valueReference="284" description="Origin of joint frame 6, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="origin[7,3]" valueReference="286" description="Origin of joint frame 7, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[7,1]" valueReference="285" description="Origin of joint frame 7, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="origin[8,1]" valueReference="287" description="Origin of joint frame 8, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[7,2]" valueReference="286" description="Origin of joint frame 7, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="origin[8,2]" valueReference="288" description="Origin of joint frame 8, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[7,3]" valueReference="287" description="Origin of joint frame 7, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="origin[8,3]" valueReference="289" description="Origin of joint frame 8, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="origin[8,1]" valueReference="288" description="Origin of joint frame 8, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="orientation[1,1]" valueReference="290" description="Orientation of link frame 1 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="origin[8,2]" valueReference="289" description="Origin of joint frame 8, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="orientation[1,2]" valueReference="291" description="Orientation of link frame 1 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="origin[8,3]" valueReference="290" description="Origin of joint frame 8, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="orientation[1,3]" valueReference="292" description="Orientation of link frame 1 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[1,1]" valueReference="291" description="Orientation of link frame 1 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="orientation[1,4]" valueReference="293" description="Orientation of link frame 1 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[1,2]" valueReference="292" description="Orientation of link frame 1 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="orientation[2,1]" valueReference="294" description="Orientation of link frame 2 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[1,3]" valueReference="293" description="Orientation of link frame 1 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="orientation[2,2]" valueReference="295" description="Orientation of link frame 2 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[1,4]" valueReference="294" description="Orientation of link frame 1 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="orientation[2,3]" valueReference="296" description="Orientation of link frame 2 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[2,1]" valueReference="295" description="Orientation of link frame 2 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="orientation[2,4]" valueReference="297" description="Orientation of link frame 2 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[2,2]" valueReference="296" description="Orientation of link frame 2 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="orientation[3,1]" valueReference="298" description="Orientation of link frame 3 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[2,3]" valueReference="297" description="Orientation of link frame 2 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="orientation[3,2]" valueReference="299" description="Orientation of link frame 3 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[2,4]" valueReference="298" description="Orientation of link frame 2 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="orientation[3,3]" valueReference="300" description="Orientation of link frame 3 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[3,1]" valueReference="299" description="Orientation of link frame 3 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="orientation[3,4]" valueReference="301" description="Orientation of link frame 3 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[3,2]" valueReference="300" description="Orientation of link frame 3 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="orientation[4,1]" valueReference="302" description="Orientation of link frame 4 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[3,3]" valueReference="301" description="Orientation of link frame 3 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="orientation[4,2]" valueReference="303" description="Orientation of link frame 4 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[3,4]" valueReference="302" description="Orientation of link frame 3 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="orientation[4,3]" valueReference="304" description="Orientation of link frame 4 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[4,1]" valueReference="303" description="Orientation of link frame 4 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="orientation[4,4]" valueReference="305" description="Orientation of link frame 4 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[4,2]" valueReference="304" description="Orientation of link frame 4 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="orientation[5,1]" valueReference="306" description="Orientation of link frame 5 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[4,3]" valueReference="305" description="Orientation of link frame 4 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="orientation[5,2]" valueReference="307" description="Orientation of link frame 5 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[4,4]" valueReference="306" description="Orientation of link frame 4 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="orientation[5,3]" valueReference="308" description="Orientation of link frame 5 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[5,1]" valueReference="307" description="Orientation of link frame 5 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="orientation[5,4]" valueReference="309" description="Orientation of link frame 5 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[5,2]" valueReference="308" description="Orientation of link frame 5 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="orientation[6,1]" valueReference="310" description="Orientation of link frame 6 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[5,3]" valueReference="309" description="Orientation of link frame 5 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="orientation[6,2]" valueReference="311" description="Orientation of link frame 6 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[5,4]" valueReference="310" description="Orientation of link frame 5 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="orientation[6,3]" valueReference="312" description="Orientation of link frame 6 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[6,1]" valueReference="311" description="Orientation of link frame 6 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="orientation[6,4]" valueReference="313" description="Orientation of link frame 6 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[6,2]" valueReference="312" description="Orientation of link frame 6 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="orientation[7,1]" valueReference="314" description="Orientation of link frame 7 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[6,3]" valueReference="313" description="Orientation of link frame 6 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="orientation[7,2]" valueReference="315" description="Orientation of link frame 7 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[6,4]" valueReference="314" description="Orientation of link frame 6 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="orientation[7,3]" valueReference="316" description="Orientation of link frame 7 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[7,1]" valueReference="315" description="Orientation of link frame 7 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="orientation[7,4]" valueReference="317" description="Orientation of link frame 7 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[7,2]" valueReference="316" description="Orientation of link frame 7 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="orientation[8,1]" valueReference="318" description="Orientation of link frame 8 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[7,3]" valueReference="317" description="Orientation of link frame 7 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="orientation[8,2]" valueReference="319" description="Orientation of link frame 8 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[7,4]" valueReference="318" description="Orientation of link frame 7 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="orientation[8,3]" valueReference="320" description="Orientation of link frame 8 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[8,1]" valueReference="319" description="Orientation of link frame 8 in the hip base frame, unit quaternion w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="orientation[8,4]" valueReference="321" description="Orientation of link frame 8 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+    <ScalarVariable name="orientation[8,2]" valueReference="320" description="Orientation of link frame 8 in the hip base frame, unit quaternion x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="sebs_waist[1]" valueReference="322" description="Elastic band waist attachment point, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="orientation[8,3]" valueReference="321" description="Orientation of link frame 8 in the hip base frame, unit quaternion y" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="sebs_waist[2]" valueReference="323" description="Elastic band waist attachment point, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="orientation[8,4]" valueReference="322" description="Orientation of link frame 8 in the hip base frame, unit quaternion z" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="sebs_waist[3]" valueReference="324" description="Elastic band waist attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_waist[1]" valueReference="323" description="Elastic band waist attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="sebs_foot[1]" valueReference="325" description="Elastic band foot attachment point, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_waist[2]" valueReference="324" description="Elastic band waist attachment point, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="sebs_foot[2]" valueReference="326" description="Elastic band foot attachment point, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_waist[3]" valueReference="325" description="Elastic band waist attachment point, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="sebs_foot[3]" valueReference="327" description="Elastic band foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_foot[1]" valueReference="326" description="Elastic band foot attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="sebs_force_vector[1]" valueReference="328" description="Band force on the foot attachment point, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="sebs_foot[2]" valueReference="327" description="Elastic band foot attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="sebs_force_vector[2]" valueReference="329" description="Band force on the foot attachment point, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="sebs_foot[3]" valueReference="328" description="Elastic band foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="sebs_force_vector[3]" valueReference="330" description="Band force on the foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_force_vector[1]" valueReference="329" description="Band force on the foot attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="eapb_thigh[1]" valueReference="331" description="EAP band proximal attachment point, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="sebs_force_vector[2]" valueReference="330" description="Band force on the foot attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="eapb_thigh[2]" valueReference="332" description="EAP band proximal attachment point, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="sebs_force_vector[3]" valueReference="331" description="Band force on the foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="eapb_thigh[3]" valueReference="333" description="EAP band proximal attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh[1]" valueReference="332" description="EAP band proximal attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="eapb_shank[1]" valueReference="334" description="EAP band distal attachment point, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh[2]" valueReference="333" description="EAP band proximal attachment point, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="eapb_shank[2]" valueReference="335" description="EAP band distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh[3]" valueReference="334" description="EAP band proximal attachment point, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="eapb_shank[3]" valueReference="336" description="EAP band distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank[1]" valueReference="335" description="EAP band distal attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="eapb_force_vector[1]" valueReference="337" description="EAP band force on the distal attachment point, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="eapb_shank[2]" valueReference="336" description="EAP band distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="eapb_force_vector[2]" valueReference="338" description="EAP band force on the distal attachment point, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="eapb_shank[3]" valueReference="337" description="EAP band distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="eapb_force_vector[3]" valueReference="339" description="EAP band force on the distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_force_vector[1]" valueReference="338" description="EAP band force on the distal attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="f_ext_position[1]" valueReference="340" description="Attack point of the external force, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="eapb_force_vector[2]" valueReference="339" description="EAP band force on the distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="f_ext_position[2]" valueReference="341" description="Attack point of the external force, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="eapb_force_vector[3]" valueReference="340" description="EAP band force on the distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="f_ext_position[3]" valueReference="342" description="Attack point of the external force, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="f_ext_position[1]" valueReference="341" description="Attack point of the external force, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="E_kin" valueReference="343" description="Kinetic energy of the leg, 1/2 qd^T M(q) qd" causality="output" variability="continuous">
-      <Real declaredType="Energy" unit="J"/>
+    <ScalarVariable name="f_ext_position[2]" valueReference="342" description="Attack point of the external force, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="E_pot" valueReference="344" description="Potential energy: gravity (zero at the hip) + joint springs + wall springs" causality="output" variability="continuous">
-      <Real declaredType="Energy" unit="J"/>
+    <ScalarVariable name="f_ext_position[3]" valueReference="343" description="Attack point of the external force, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="sebs.foot_link" valueReference="0" description="Link (1..8) carrying the band&apos;s foot anchor" causality="parameter" variability="fixed">
-      <Integer min="1" max="8" start="7"/>
+    <ScalarVariable name="E_kin" valueReference="344" description="Kinetic energy of the leg, 1/2 qd^T M(q) qd" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="alas.joint" valueReference="1" description="Joint (1..8) the ALAS torque acts on (ankle ab/adduction)" causality="parameter" variability="fixed">
-      <Integer min="1" max="8" start="5"/>
+    <ScalarVariable name="E_pot" valueReference="345" description="Potential energy: gravity (zero at the hip) + joint springs + wall springs" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="eapb.thigh_link" valueReference="2" description="Link (1..8) carrying the EAP band&apos;s proximal anchor" causality="parameter" variability="fixed">
-      <Integer min="1" max="8" start="3"/>
+    <ScalarVariable name="sebs.foot_link" valueReference="1" description="Link (1..8) carrying the band&apos;s foot anchor" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="7"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="eapb.shank_link" valueReference="3" description="Link (1..8) carrying the EAP band&apos;s distal anchor" causality="parameter" variability="fixed">
-      <Integer min="1" max="8" start="4"/>
+    <ScalarVariable name="alas.joint" valueReference="2" description="Joint (1..8) the ALAS torque acts on (ankle ab/adduction)" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="5"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="f_ext_link" valueReference="4" description="Link (1..8) the external force acts on; 0: no external force" causality="input" variability="discrete">
-      <Integer min="0" max="8" start="0"/>
+    <ScalarVariable name="eapb.thigh_link" valueReference="3" description="Link (1..8) carrying the EAP band&apos;s proximal anchor" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="3"/>
     </ScalarVariable>
     <!-- index 351 -->
+    <ScalarVariable name="eapb.shank_link" valueReference="4" description="Link (1..8) carrying the EAP band&apos;s distal anchor" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="4"/>
+    </ScalarVariable>
+    <!-- index 352 -->
+    <ScalarVariable name="f_ext_link" valueReference="5" description="Link (1..8) the external force acts on; 0: no external force" causality="input" variability="discrete">
+      <Integer min="0" max="8" start="0"/>
+    </ScalarVariable>
+    <!-- index 353 -->
     <ScalarVariable name="limits_enabled" valueReference="0" description="Range-of-motion walls active (false: no walls, nothing breaks)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 352 -->
+    <!-- index 354 -->
     <ScalarVariable name="limit_active[1]" valueReference="1" description="Joint 1 (hip_adduction) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 353 -->
+    <!-- index 355 -->
     <ScalarVariable name="limit_active[2]" valueReference="2" description="Joint 2 (hip_rotation) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 354 -->
+    <!-- index 356 -->
     <ScalarVariable name="limit_active[3]" valueReference="3" description="Joint 3 (hip_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 355 -->
+    <!-- index 357 -->
     <ScalarVariable name="limit_active[4]" valueReference="4" description="Joint 4 (knee_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 356 -->
+    <!-- index 358 -->
     <ScalarVariable name="limit_active[5]" valueReference="5" description="Joint 5 (ankle_adduction) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 357 -->
+    <!-- index 359 -->
     <ScalarVariable name="limit_active[6]" valueReference="6" description="Joint 6 (ankle_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 358 -->
+    <!-- index 360 -->
     <ScalarVariable name="limit_active[7]" valueReference="7" description="Joint 7 (ankle_rotation) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 359 -->
+    <!-- index 361 -->
     <ScalarVariable name="limit_active[8]" valueReference="8" description="Joint 8 (toe_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 360 -->
+    <!-- index 362 -->
     <ScalarVariable name="broken[1]" valueReference="9" description="Joint 1 (hip_adduction) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 361 -->
+    <!-- index 363 -->
     <ScalarVariable name="broken[2]" valueReference="10" description="Joint 2 (hip_rotation) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 362 -->
+    <!-- index 364 -->
     <ScalarVariable name="broken[3]" valueReference="11" description="Joint 3 (hip_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 363 -->
+    <!-- index 365 -->
     <ScalarVariable name="broken[4]" valueReference="12" description="Joint 4 (knee_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 364 -->
+    <!-- index 366 -->
     <ScalarVariable name="broken[5]" valueReference="13" description="Joint 5 (ankle_adduction) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 365 -->
+    <!-- index 367 -->
     <ScalarVariable name="broken[6]" valueReference="14" description="Joint 6 (ankle_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 366 -->
+    <!-- index 368 -->
     <ScalarVariable name="broken[7]" valueReference="15" description="Joint 7 (ankle_rotation) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 367 -->
+    <!-- index 369 -->
     <ScalarVariable name="broken[8]" valueReference="16" description="Joint 8 (toe_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
       <Unknown index="207" dependencies=""/>
       <Unknown index="208" dependencies=""/>
       <Unknown index="209" dependencies=""/>
@@ -1719,8 +1725,8 @@
       <Unknown index="343" dependencies=""/>
       <Unknown index="344" dependencies=""/>
       <Unknown index="345" dependencies=""/>
-      <Unknown index="352" dependencies=""/>
-      <Unknown index="353" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
       <Unknown index="354" dependencies=""/>
       <Unknown index="355" dependencies=""/>
       <Unknown index="356" dependencies=""/>
@@ -1735,10 +1741,10 @@
       <Unknown index="365" dependencies=""/>
       <Unknown index="366" dependencies=""/>
       <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
@@ -1878,8 +1884,8 @@
       <Unknown index="343"/>
       <Unknown index="344"/>
       <Unknown index="345"/>
-      <Unknown index="352"/>
-      <Unknown index="353"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
       <Unknown index="354"/>
       <Unknown index="355"/>
       <Unknown index="356"/>
@@ -1894,6 +1900,8 @@
       <Unknown index="365"/>
       <Unknown index="366"/>
       <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -204,3 +204,42 @@ def test_one_and_ten_millisecond_steps_agree(leg):
         inst.free()
     assert np.max(np.abs(out[0] - out[1])) < 1e-6
     assert abs(out[0][2]) > 0.1  # the hip moved
+
+
+def test_adaptive_solver_through_the_c_abi(leg):
+    """solver = 2 (adaptive Dormand-Prince with located wall events) through the C ABI: it
+    agrees with solver 1 at a tenth of the step where the motion is smooth, its 1 ms and 10 ms
+    runs agree, and the leg with breaking walls under random 60 N.m torques finishes."""
+    params = {"gravity[2]": -9.81}
+    inputs = {"tau_human[3]": 20.0, "tau_human[4]": -3.0, "band_force_command": 60.0,
+              "alas_command": 2.0, "eapb_voltage": 3000.0}
+
+    def run(h, integers, extra=None, booleans=None):
+        inst = start(leg, {**params, **(extra or {})}, booleans=booleans, integers=integers)
+        for n, v in inputs.items():
+            assert inst.set_real([inst.md.var(n).vr], [v]) == fmi2c.OK
+        for _ in range(int(round(0.5 / h))):
+            assert inst.do_step(h) == fmi2c.OK
+        q = np.array(get(inst, *(f"q[{i + 1}]" for i in range(N))))
+        inst.free()
+        return q
+
+    smooth = {"limits_enabled": False}
+    rk4_fine = run(0.001, {}, {"max_step": 1e-4}, smooth)
+    a = run(0.001, {"solver": 2}, {"solver_tolerance": 1e-9}, smooth)
+    b = run(0.01, {"solver": 2}, {"solver_tolerance": 1e-9}, smooth)
+    assert abs(rk4_fine[2]) > 0.1
+    assert np.max(np.abs(a - rk4_fine)) < 1e-7
+    assert np.max(np.abs(a - b)) < 1e-6
+
+    rng = np.random.default_rng(3)
+    inst = start(leg, params, integers={"solver": 2})
+    vrs = [inst.md.var(f"tau_human[{i + 1}]").vr for i in range(N)]
+    for k in range(1000):
+        if k % 200 == 0:
+            assert inst.set_real(vrs, list(rng.uniform(-60.0, 60.0, N))) == fmi2c.OK
+        assert inst.do_step(0.001) == fmi2c.OK, f"step {k}"
+    assert all(math.isfinite(x) for x in get(inst, "E_kin", "E_pot"))
+    broke = [r.message for r in inst.cb.records if r.category == "logEvents" and "broke" in r.message]
+    assert broke, "the scenario breaks joints"
+    inst.free()

@@ -25,9 +25,13 @@
 //! * `tau_ext = J_p^T f_ext` for the external force `f_ext` at a point of link `f_ext_link`.
 //!
 //! The state `x = [q; qd; F_sma; tau_alas; F_eap]` (19) is integrated inside `doStep` by
-//! [`limb::rk4_step`] on a fixed grid: a communication step `h` is split into
-//! `ceil(h / max_step)` equal steps, so communication steps that are multiples of `max_step`
-//! give the same result. Walls are checked for breaking after every internal step.
+//! the integrator the parameter `solver` names. 1 (default): [`limb::rk4_step`] on a fixed
+//! grid: a communication step `h` is split into `ceil(h / max_step)` equal steps, so
+//! communication steps that are multiples of `max_step` give the same result; walls are
+//! checked for breaking after every internal step. 2: [`limb::Dopri5`], adaptive, relative
+//! tolerance `solver_tolerance`, steps up to `max_step`, with each wall's break
+//! (`break_torque_i - |tau_wall_i|`), contact and release (`q_i - q_lower_i`,
+//! `q_upper_i - q_i`) located as events at which the walls are updated.
 //!
 //! ```
 //! use fmi2::{CollectCtx, Model, Table, Values};
@@ -50,8 +54,9 @@
 use fmi2::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use limb::{
     crba, forward_dynamics_at_poses, forward_kinematics, forward_kinematics_if_changed,
-    kinetic_energy_at_poses, point_force_to_joint_torques, rk4_step, Chain, ChainError, DhRow, Eap,
-    FirstOrderLag, JointLimits, JointSpec, JointWall, LinkForce, LinkInertia, OdeSystem, Workspace,
+    kinetic_energy_at_poses, point_force_to_joint_torques, rk4_step, Chain, ChainError, DhRow,
+    Dopri5, Dopri5Options, Dopri5Outcome, Eap, FirstOrderLag, JointLimits, JointSpec, JointWall,
+    LinkForce, LinkInertia, OdeSystem, Workspace,
 };
 use nalgebra::{Matrix3, Rotation3, SVector, UnitQuaternion, Vector3};
 
@@ -108,6 +113,8 @@ pub struct Vrs {
     pub wall_stiffness: usize,
     pub break_torque: usize,
     pub max_step: usize,
+    pub solver: usize,
+    pub solver_tolerance: usize,
     pub sebs_waist_anchor: usize,
     pub sebs_foot_anchor: usize,
     pub sebs_rest_length: usize,
@@ -280,7 +287,21 @@ pub fn layout(t: &mut Table) -> Vrs {
             par()
                 .typ("Time")
                 .range(1e-6, 0.1)
-                .desc("Largest internal RK4 step; a communication step is split equally"),
+                .desc("Largest internal step: solver 1 splits a communication step into equal RK4 steps of at most this; solver 2 never steps further"),
+        ) as usize,
+        solver: t.integer(
+            "solver",
+            par().range(1.0, 2.0).desc(
+                "Integrator inside doStep: 1 classical RK4 on a fixed grid of max_step (constant cost, for real time); \
+                 2 adaptive Dormand-Prince 5(4) with error control to solver_tolerance and located wall contacts and breaks \
+                 (robust when broken joints let the leg reach stiff poses)",
+            ),
+        ) as usize,
+        solver_tolerance: t.real(
+            "solver_tolerance",
+            par().range(1e-12, 1e-3).desc(
+                "Relative error tolerance of solver 2 per step; the absolute tolerance is 1 % of it (in rad, rad/s, N, N.m)",
+            ),
         ) as usize,
         sebs_waist_anchor: t.real_array("sebs.waist_anchor", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
@@ -675,6 +696,7 @@ struct Params {
     limits_enabled: bool,
     walls: [JointWall; N],
     max_step: f64,
+    solver: Solver,
     waist: Vector3<f64>,
     foot_link: usize,
     foot_anchor: Vector3<f64>,
@@ -689,6 +711,20 @@ struct Params {
     shank_anchor: Vector3<f64>,
     eap: Eap,
 }
+
+/// The integrator inside `doStep` (parameter `solver`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Solver {
+    /// 1: classical RK4 on the fixed grid of `max_step`.
+    Rk4,
+    /// 2: adaptive Dormand–Prince 5(4), relative tolerance given, steps up to `max_step`, wall
+    /// contacts and breaks located as events.
+    Dopri5(f64),
+}
+
+/// Most wall events (contacts, releases, breaks) solver 2 stops at within one communication
+/// step before it gives up (a chattering contact).
+const MAX_EVENTS_PER_STEP: usize = 100_000;
 
 /// Inputs held over a communication step.
 #[derive(Clone, Copy, Debug, Default)]
@@ -862,6 +898,29 @@ impl Rhs<'_> {
 }
 
 impl OdeSystem<S> for Rhs<'_> {
+    /// Solver 2's events, three per joint while its wall stands: `break_torque - |tau_wall|`
+    /// (the wall breaks), `q - q_lower` and `q_upper - q` (contact begins or ends).
+    fn event_count(&self) -> usize {
+        if self.p.limits_enabled {
+            3 * N
+        } else {
+            0
+        }
+    }
+
+    fn events(&mut self, _t: f64, x: &State, g: &mut [f64; limb::MAX_EVENTS]) {
+        for (i, w) in self.walls.iter().enumerate() {
+            let (q, qd) = (x[i], x[N + i]);
+            if w.is_broken() {
+                (g[3 * i], g[3 * i + 1], g[3 * i + 2]) = (1.0, 1.0, 1.0);
+            } else {
+                g[3 * i] = w.break_torque - w.torque(q, qd).abs();
+                g[3 * i + 1] = q - w.lower;
+                g[3 * i + 2] = w.upper - q;
+            }
+        }
+    }
+
     /// `qdd` by [`forward_dynamics_at_poses`] with the link forces entering the RNEA directly
     /// (the same as `M^-1 (tau_total - C qd - g)` with [`Rhs::torques`]; a unit test checks it).
     fn derivative(&mut self, _t: f64, x: &State, dx: &mut State) -> Result<(), &'static str> {
@@ -995,6 +1054,11 @@ impl Leg {
             limits_enabled: v.boolean[vr.limits_enabled],
             walls,
             max_step: re[vr.max_step],
+            solver: if v.integer[vr.solver] == 2 {
+                Solver::Dopri5(re[vr.solver_tolerance])
+            } else {
+                Solver::Rk4
+            },
             waist: v3(v, vr.sebs_waist_anchor),
             foot_link: link("sebs.foot_link", vr.sebs_foot_link)?,
             foot_anchor: v3(v, vr.sebs_foot_anchor),
@@ -1066,6 +1130,51 @@ impl Leg {
             }
             self.contact[i] = out.in_contact;
         }
+    }
+
+    /// Solver 2 over `[t, t + h]`: Dormand–Prince 5(4) from a fresh step-size estimate (no
+    /// hidden integrator state carries over between steps), stopping at every wall event to
+    /// update the walls (breaks, contact messages) and going on. On failure the state is left
+    /// as it was at `t`.
+    fn step_adaptive(
+        &mut self,
+        t: f64,
+        h: f64,
+        rtol: f64,
+        ctx: &mut dyn Ctx,
+    ) -> Result<(), StepError> {
+        let opts = Dopri5Options {
+            rtol,
+            atol: 0.01 * rtol,
+            h_init: 0.0,
+            h_max: self.p.max_step,
+            h_min: 0.0,
+            max_steps: 10_000_000,
+            event_tol: 1e-9,
+        };
+        let mut dp = Dopri5::new(opts).map_err(|e| StepError::Error(format!("solver 2: {e}")))?;
+        let (x0, walls0, contact0) = (self.x, self.walls, self.contact);
+        let t_end = t + h;
+        let (mut tt, mut x) = (t, self.x);
+        for _ in 0..MAX_EVENTS_PER_STEP {
+            match dp.integrate(&mut self.rhs(), &mut tt, &mut x, t_end) {
+                Err(e) => {
+                    (self.x, self.walls, self.contact) = (x0, walls0, contact0);
+                    return Err(StepError::Error(format!("integration failed: {e}")));
+                }
+                Ok(out) => {
+                    self.x = x;
+                    self.supervise(ctx);
+                    if out == Dopri5Outcome::Reached {
+                        return Ok(());
+                    }
+                }
+            }
+        }
+        (self.x, self.walls, self.contact) = (x0, walls0, contact0);
+        Err(StepError::Error(format!(
+            "solver 2 stopped at more than {MAX_EVENTS_PER_STEP} wall events in the step from {t} by {h}"
+        )))
     }
 
     fn rhs(&mut self) -> Rhs<'_> {
@@ -1227,7 +1336,9 @@ impl Model for Leg {
         ctx: &mut dyn Ctx,
     ) -> Result<(), StepError> {
         self.read_inputs(v);
-        if h > 0.0 {
+        if let (Solver::Dopri5(rtol), true) = (self.p.solver, h > 0.0) {
+            self.step_adaptive(t, h, rtol, ctx)?;
+        } else if h > 0.0 {
             let n = (h / self.p.max_step - 1e-9).ceil().max(1.0);
             if n > 1e7 {
                 return Err(StepError::Error(format!(

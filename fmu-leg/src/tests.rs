@@ -407,3 +407,159 @@ fn derivative_with_link_forces_in_the_rnea_equals_jacobian_transpose_torques() {
     assert!((got - want).norm() < 1e-12 * want.norm(), "{got} vs {want}");
     assert_eq!(dx.fixed_rows::<N>(0).into_owned(), qd);
 }
+
+/// Sets the solver parameter (2: adaptive Dormand–Prince) with its tolerance.
+fn adaptive(t: &Table, v: &mut Values, rtol: f64) {
+    v.integer[vr(t, "solver")] = 2;
+    v.real[vr(t, "solver_tolerance")] = rtol;
+}
+
+/// The loads of `one_and_ten_millisecond_steps_agree`: the hip flexes under gravity and the
+/// knee is pushed into its extension wall, which it hits hard enough to break.
+fn loaded(t: &Table, v: &mut Values) {
+    v.real[vr(t, "gravity[2]")] = -9.81;
+    v.real[vr(t, "tau_human[3]")] = 50.0;
+    v.real[vr(t, "tau_human[4]")] = 5.0;
+    v.real[vr(t, "band_force_command")] = 60.0;
+    v.real[vr(t, "alas_command")] = 2.0;
+    v.real[vr(t, "eapb_voltage")] = 3000.0;
+}
+
+#[test]
+fn adaptive_solver_agrees_with_fine_rk4_where_the_motion_is_smooth() {
+    let (t, mut v) = setup();
+    loaded(&t, &mut v);
+    v.boolean[vr(&t, "limits_enabled")] = false;
+    let mut fine = v.clone();
+    fine.real[vr(&t, "max_step")] = 1e-4;
+    let (reference, _) = run(&fine, 0.001, 0.5);
+    adaptive(&t, &mut v, 1e-9);
+    let (a, _) = run(&v, 0.001, 0.5);
+    let (b, _) = run(&v, 0.01, 0.5);
+    assert!(reference[2] > 0.3, "the hip moved: {}", reference[2]);
+    let d_ref = (a - reference).fixed_rows::<N>(0).amax();
+    let d_h = (a - b).fixed_rows::<N>(0).amax();
+    assert!(d_ref < 1e-7, "solver 2 vs RK4 at 0.1 ms: {d_ref} rad");
+    assert!(d_h < 1e-6, "solver 2 at 1 ms vs 10 ms: {d_h} rad");
+}
+
+#[test]
+fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
+    // The knee hits its extension wall at speed and the wall breaks at impact. RK4 checks the
+    // walls after each internal step, so the over-threshold wall torque acts for up to one
+    // step; solver 2 stops at the break. Solver 2's answer is the same at every tolerance and
+    // communication step, and RK4's approaches it as max_step shrinks.
+    let (t, mut v) = setup();
+    loaded(&t, &mut v);
+    let knee = |x: &State| x[3];
+    let mut w = v.clone();
+    adaptive(&t, &mut w, 1e-9);
+    let (exact, msgs) = run(&w, 0.001, 0.5);
+    assert!(
+        msgs.iter()
+            .any(|(_, m)| m.contains("joint 4 (knee_flexion) broke")),
+        "{msgs:?}"
+    );
+    adaptive(&t, &mut w, 1e-7);
+    let (loose, _) = run(&w, 0.01, 0.5);
+    assert!((knee(&exact) - knee(&loose)).abs() < 1e-6);
+    let mut last = f64::INFINITY;
+    for max_step in [1e-3, 1e-4, 1e-5] {
+        let mut r = v.clone();
+        r.real[vr(&t, "max_step")] = max_step;
+        let (x, _) = run(&r, 0.001, 0.5);
+        let d = (knee(&x) - knee(&exact)).abs();
+        assert!(
+            d < last / 5.0,
+            "RK4 at {max_step} s: knee off by {d} rad (before: {last})"
+        );
+        last = d;
+    }
+    assert!(last < 1e-3, "RK4 at 0.01 ms still off by {last} rad");
+}
+
+#[test]
+fn adaptive_solver_breaks_a_wall_at_its_break_torque_located_in_time() {
+    // The knee starts 1e-5 rad inside its +2 deg extension limit at rest and is pushed into the
+    // wall with 12 N.m: it arrives slowly (the wall's damping adds about 1 N.m), the wall
+    // torque rises towards 12 N.m and passes the 10 N.m break torque inside the step.
+    let (t, mut v) = setup();
+    v.real[vr(&t, "q_start[4]")] = 2f64.to_radians() - 1e-5;
+    v.real[vr(&t, "tau_human[4]")] = 12.0;
+    v.real[vr(&t, "break_torque[4]")] = 10.0;
+    adaptive(&t, &mut v, 1e-8);
+    let mut leg = Leg::new(&v).unwrap();
+    let mut ctx = CollectCtx::default();
+    leg.initialize(&mut v, &mut ctx).unwrap();
+    // One 0.3 s communication step: the contact and the break happen inside it.
+    leg.do_step(&mut v, 0.0, 0.3, &mut ctx).unwrap();
+    assert!(v.boolean[vr(&t, "broken[4]")]);
+    let msgs: Vec<&String> = ctx.messages.iter().map(|(_, m)| m).collect();
+    let reached = msgs
+        .iter()
+        .position(|m| m.contains("joint 4 (knee_flexion) reached its upper limit"));
+    let broke = msgs
+        .iter()
+        .position(|m| m.contains("joint 4 (knee_flexion) broke"));
+    assert!(
+        matches!((reached, broke), (Some(r), Some(b)) if r < b),
+        "{msgs:?}"
+    );
+    // The event stops the integration where |tau_wall| reaches 10 N.m: the torque the message
+    // reports is the break torque itself.
+    let m = msgs[broke.unwrap()];
+    let torque: f64 = m
+        .split("wall torque ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no torque in {m}"));
+    assert!((torque.abs() - 10.0).abs() < 1e-3, "{m}");
+}
+
+/// A deterministic uniform generator in [-1, 1) (SplitMix64).
+fn splitmix(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+#[test]
+fn adaptive_solver_survives_a_leg_with_broken_joints_under_random_torques() {
+    // Up to 60 N.m on every joint (the toe's wall breaks at 30), changed every 0.2 s, under
+    // earth gravity for 2 s: walls break and the leg flails through poses where the ankle's
+    // axes line up. Solver 1 (RK4 at 1 ms) goes unstable there in most such runs; solver 2
+    // must finish every run with a finite state and energies.
+    let (t, mut v) = setup();
+    v.real[vr(&t, "gravity[2]")] = -9.81;
+    adaptive(&t, &mut v, 1e-7);
+    let tau0 = vr(&t, "tau_human[1]");
+    let mut broken_runs = 0;
+    for run_index in 0..5u64 {
+        let mut v = v.clone();
+        let (mut leg, mut ctx) = start(&mut v);
+        let mut rng = run_index + 1;
+        for k in 0..2000 {
+            if k % 200 == 0 {
+                for i in 0..N {
+                    v.real[tau0 + i] = 60.0 * splitmix(&mut rng);
+                }
+            }
+            leg.do_step(&mut v, k as f64 * 0.001, 0.001, &mut ctx)
+                .unwrap_or_else(|e| panic!("run {run_index} failed at step {k}: {e:?}"));
+        }
+        assert!(leg.state().as_slice().iter().all(|x| x.is_finite()));
+        let (ek, ep) = leg.energies();
+        assert!(ek.is_finite() && ep.is_finite());
+        if leg.walls.iter().any(|w| w.is_broken()) {
+            broken_runs += 1;
+        }
+    }
+    assert!(
+        broken_runs >= 4,
+        "the scenario broke joints in {broken_runs} of 5 runs"
+    );
+}
