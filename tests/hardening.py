@@ -8,6 +8,7 @@ through ctypes. Each function returns plain data; the callers assert.
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -70,20 +71,27 @@ def memcheck(u: fmi2c.Unpacked, steps: int, h: float, timeout: float = 600) -> d
     }
 
 
-def rss_over_cycles(u: fmi2c.Unpacked, cycles: int, timeout: float = 600) -> list[tuple[int, int]]:
-    """Resident memory (KiB) after every tenth of ``cycles`` instantiate/free cycles."""
+def rss_over_cycles(u: fmi2c.Unpacked, cycles: int, timeout: float = 600) -> list[tuple[int, int, int]]:
+    """``(cycle, resident KiB, heap bytes in use)`` after every tenth of ``cycles``
+    instantiate/free cycles (heap bytes: glibc's ``mallinfo2``, allocated and not freed).
+
+    The driver runs with glibc's per-thread cache off: ``mallinfo2`` counts chunks parked in
+    that cache as in use, so with it the count creeps up by a few KB, in steps, as the cache
+    fills, and a flat count would not mean "nothing leaked"."""
+    env = dict(os.environ, GLIBC_TUNABLES="glibc.malloc.tcache_count=0")
     p = subprocess.run(
         [str(driver()), "cycles", *_args(u), str(cycles)],
         capture_output=True,
         text=True,
         timeout=timeout,
+        env=env,
     )
     assert p.returncode == 0, p.stderr[-2000:]
     out = []
     for line in p.stdout.splitlines():
-        m = re.match(r"cycle (\d+) rss_kib (\d+)", line)
+        m = re.match(r"cycle (\d+) rss_kib (\d+) heap_bytes (\d+)", line)
         if m:
-            out.append((int(m.group(1)), int(m.group(2))))
+            out.append((int(m.group(1)), int(m.group(2)), int(m.group(3))))
     return out
 
 

@@ -20,14 +20,20 @@ def test_memcheck_short_run_is_clean(unpacked):
     assert "0 failures" in r["stdout"], r
 
 
-def test_resident_memory_flat_over_instantiate_free_cycles(unpacked):
+def test_memory_flat_over_instantiate_free_cycles(unpacked):
     rows = hardening.rss_over_cycles(unpacked, cycles=2000)
     assert len(rows) == 10, rows
-    # The first cycles warm the allocator up (pages touched once); over the second half
-    # nothing may grow: a leak of even one small allocation per cycle would show as KiBs.
+    # The first cycles warm the allocator up (and the driver's first printf allocates its
+    # stdout buffer); over the second half the bytes in use must not move at all: a leak of
+    # one allocation per cycle would add >= 24,000 B. The resident set moves with malloc's arena
+    # trimming and growth (by a few hundred KiB, up and down, depending on how the instance's
+    # allocations fall against its thresholds), so it gets a loose bound that catches only
+    # leaks outside malloc.
     half = rows[len(rows) // 2 - 1]
-    growth = rows[-1][1] - half[1]
-    assert growth <= 8, f"RSS grew by {growth} KiB over cycles {half[0]}..{rows[-1][0]}: {rows}"
+    heap = [r[2] for r in rows[len(rows) // 2 - 1:]]
+    assert len(set(heap)) == 1, f"heap in use changed over cycles {half[0]}..{rows[-1][0]}: {rows}"
+    rss_growth = rows[-1][1] - half[1]
+    assert rss_growth <= 1024, f"RSS grew by {rss_growth} KiB over cycles {half[0]}..{rows[-1][0]}: {rows}"
 
 
 def test_eight_threads_give_the_sequential_results(unpacked):

@@ -1149,7 +1149,9 @@ impl Leg {
             h_init: 0.0,
             h_max: self.p.max_step,
             h_min: 0.0,
-            max_steps: 10_000_000,
+            // At most 100 steps per max_step on average (a tenth of a percent of it), so an
+            // absurdly stiff parameter set fails with a message instead of running for minutes.
+            max_steps: (100.0 * (h / self.p.max_step).ceil()).min(1e7) as usize + 1000,
             event_tol: 1e-9,
         };
         let mut dp = Dopri5::new(opts).map_err(|e| StepError::Error(format!("solver 2: {e}")))?;

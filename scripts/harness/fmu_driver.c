@@ -15,6 +15,7 @@
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdarg.h>
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -90,6 +91,14 @@ static long rss_kib(void) {
     if (fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = -1;
     fclose(f);
     return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+/* Bytes the C allocator has handed out and not taken back (heap and mmapped chunks): unlike
+ * the resident set it does not move when malloc trims or grows its arenas, so a leak of one
+ * allocation per cycle shows exactly. */
+static long heap_bytes(void) {
+    struct mallinfo2 mi = mallinfo2();
+    return (long)(mi.uordblks + mi.hblkhd);
 }
 
 static fmi2Component start(const char *guid, const char *uri, double t0) {
@@ -172,7 +181,8 @@ int main(int argc, char **argv) {
                 return 1;
             }
             fmi2FreeInstance(c);
-            if (k % (n / 10 > 0 ? n / 10 : 1) == 0) printf("cycle %ld rss_kib %ld\n", k, rss_kib());
+            if (k % (n / 10 > 0 ? n / 10 : 1) == 0)
+                printf("cycle %ld rss_kib %ld heap_bytes %ld\n", k, rss_kib(), heap_bytes());
         }
     } else if (strcmp(mode, "long") == 0) {
         int nv = argc - 7;

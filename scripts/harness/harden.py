@@ -42,11 +42,12 @@ def main(out: Path) -> int:
         )
         cyc = hardening.rss_over_cycles(u, cycles=10000)
         half = cyc[len(cyc) // 2 - 1]
-        growth = cyc[-1][1] - half[1]
+        growth = max(r[2] for r in cyc[len(cyc) // 2:]) - min(r[2] for r in cyc[len(cyc) // 2 - 1:])
         check(
-            "RSS over 10,000 instantiate/free",
-            growth <= 8,
-            f"{cyc[0][1]} KiB at cycle {cyc[0][0]}, {half[1]} at {half[0]}, {cyc[-1][1]} at {cyc[-1][0]}",
+            "heap in use over 10,000 instantiate/free",
+            growth == 0,
+            f"{cyc[0][2]} B at cycle {cyc[0][0]}, {half[2]} at {half[0]}, {cyc[-1][2]} at {cyc[-1][0]}"
+            f" (RSS {cyc[0][1]}, {half[1]}, {cyc[-1][1]} KiB)",
         )
         try:
             par, seq = hardening.threaded_runs(u, threads=8, seconds=10.0, h=h)
