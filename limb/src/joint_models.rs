@@ -29,7 +29,7 @@
 //!   decay without overshoot is a double real pole at `z = 1 - omega_n T`,
 //!   `omega_n = sqrt(K / m)`, which gives `B* = 2 sqrt(K m) - K T / 2`
 //!   (`zeta* = 1 - omega_n T / 4`, [`wall_damping_discrete`]). This formula was derived for
-//!   this project and checked by simulation (see the tests); the paper's reference [10]
+//!   this project and checked by simulation (see the tests); the paper's reference \[10\]
 //!   (Hulin et al.) could not be consulted to confirm it.
 //!
 //! When the magnitude of the wall torque exceeds the joint's maximum torque the wall breaks:

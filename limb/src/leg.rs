@@ -3,7 +3,7 @@
 //! # Kinematics (Table I)
 //!
 //! Table I's columns `alpha, a, theta, d` are Craig's *modified* DH parameters
-//! (`alpha_{i-1}, a_{i-1}, theta_i, d_i`; Craig is the paper's reference [5]):
+//! (`alpha_{i-1}, a_{i-1}, theta_i, d_i`; Craig is the paper's reference \[5\]):
 //!
 //! | joint | name                  | alpha (deg) | a (m)  | theta (deg) | d (m) |
 //! |-------|-----------------------|-------------|--------|-------------|-------|
