@@ -881,19 +881,19 @@ impl Rhs<'_> {
     fn torques(&mut self, x: &State) -> JointVector {
         let (tau, loads) = self.loads(x);
         let ws = &*self.ws;
-        let mut device = self.parts.device;
+        let mut bands = JointVector::zeros();
         for f in &loads.forces[..3] {
-            point_force_to_joint_torques(self.chain, ws, f.link, &f.point, &f.force, &mut device);
+            point_force_to_joint_torques(self.chain, ws, f.link, &f.point, &f.force, &mut bands);
         }
         let mut ext = JointVector::zeros();
         if loads.count == 4 {
             let f = &loads.forces[3];
             point_force_to_joint_torques(self.chain, ws, f.link, &f.point, &f.force, &mut ext);
         }
-        let total = tau - self.parts.device + device + ext;
-        self.parts.device = device;
+        // `tau` holds ALAS already, as `parts.device` does.
+        self.parts.device += bands;
         self.parts.ext = ext;
-        total
+        tau + bands + ext
     }
 }
 
@@ -1132,10 +1132,32 @@ impl Leg {
         }
     }
 
+    /// Solver 1 over `[t, t + h]`: `ceil(h / max_step)` equal RK4 steps (`rk4_step` refuses a
+    /// non-finite result), the walls updated after each. On `Err` the caller restores the state.
+    fn step_rk4(&mut self, t: f64, h: f64, ctx: &mut dyn Ctx) -> Result<(), StepError> {
+        let n = (h / self.p.max_step - 1e-9).ceil().max(1.0);
+        if n > 1e7 {
+            return Err(StepError::Error(format!(
+                "communication step {h} s needs {n} internal steps of max_step {} s (at most 1e7)",
+                self.p.max_step
+            )));
+        }
+        let n = n as usize;
+        let dt = h / n as f64;
+        for k in 0..n {
+            let mut x = self.x;
+            rk4_step(&mut self.rhs(), t + k as f64 * dt, &mut x, dt)
+                .map_err(|e| StepError::Error(format!("integration failed: {e}")))?;
+            self.x = x;
+            self.supervise(ctx);
+        }
+        Ok(())
+    }
+
     /// Solver 2 over `[t, t + h]`: Dormand–Prince 5(4) from a fresh step-size estimate (no
     /// hidden integrator state carries over between steps), stopping at every wall event to
-    /// update the walls (breaks, contact messages) and going on. On failure the state is left
-    /// as it was at `t`.
+    /// update the walls (breaks, contact messages) and going on. On `Err` the caller restores
+    /// the state.
     fn step_adaptive(
         &mut self,
         t: f64,
@@ -1155,25 +1177,18 @@ impl Leg {
             event_tol: 1e-9,
         };
         let mut dp = Dopri5::new(opts).map_err(|e| StepError::Error(format!("solver 2: {e}")))?;
-        let (x0, walls0, contact0) = (self.x, self.walls, self.contact);
         let t_end = t + h;
         let (mut tt, mut x) = (t, self.x);
         for _ in 0..MAX_EVENTS_PER_STEP {
-            match dp.integrate(&mut self.rhs(), &mut tt, &mut x, t_end) {
-                Err(e) => {
-                    (self.x, self.walls, self.contact) = (x0, walls0, contact0);
-                    return Err(StepError::Error(format!("integration failed: {e}")));
-                }
-                Ok(out) => {
-                    self.x = x;
-                    self.supervise(ctx);
-                    if out == Dopri5Outcome::Reached {
-                        return Ok(());
-                    }
-                }
+            let out = dp
+                .integrate(&mut self.rhs(), &mut tt, &mut x, t_end)
+                .map_err(|e| StepError::Error(format!("integration failed: {e}")))?;
+            self.x = x;
+            self.supervise(ctx);
+            if out == Dopri5Outcome::Reached {
+                return Ok(());
             }
         }
-        (self.x, self.walls, self.contact) = (x0, walls0, contact0);
         Err(StepError::Error(format!(
             "solver 2 stopped at more than {MAX_EVENTS_PER_STEP} wall events in the step from {t} by {h}"
         )))
@@ -1338,35 +1353,16 @@ impl Model for Leg {
         ctx: &mut dyn Ctx,
     ) -> Result<(), StepError> {
         self.read_inputs(v);
-        if let (Solver::Dopri5(rtol), true) = (self.p.solver, h > 0.0) {
-            self.step_adaptive(t, h, rtol, ctx)?;
-        } else if h > 0.0 {
-            let n = (h / self.p.max_step - 1e-9).ceil().max(1.0);
-            if n > 1e7 {
-                return Err(StepError::Error(format!(
-                    "communication step {h} s needs {n} internal steps of max_step {} s (at most 1e7)",
-                    self.p.max_step
-                )));
-            }
-            let n = n as usize;
-            let dt = h / n as f64;
-            let (x0, walls0, contact0) = (self.x, self.walls, self.contact);
-            for k in 0..n {
-                let mut x = self.x;
-                let res = rk4_step(&mut self.rhs(), t + k as f64 * dt, &mut x, dt);
-                if let Err(e) = res {
-                    (self.x, self.walls, self.contact) = (x0, walls0, contact0);
-                    return Err(StepError::Error(format!("integration failed: {e}")));
-                }
-                if !x.as_slice().iter().all(|c| c.is_finite()) {
-                    (self.x, self.walls, self.contact) = (x0, walls0, contact0);
-                    return Err(StepError::Error(format!(
-                        "state became NaN or infinite at t = {}",
-                        t + (k + 1) as f64 * dt
-                    )));
-                }
-                self.x = x;
-                self.supervise(ctx);
+        if h > 0.0 {
+            // Either integrator leaves the state where it was at `t` if it fails.
+            let saved = (self.x, self.walls, self.contact);
+            let res = match self.p.solver {
+                Solver::Rk4 => self.step_rk4(t, h, ctx),
+                Solver::Dopri5(rtol) => self.step_adaptive(t, h, rtol, ctx),
+            };
+            if let Err(e) = res {
+                (self.x, self.walls, self.contact) = saved;
+                return Err(e);
             }
         }
         self.outputs(v);
