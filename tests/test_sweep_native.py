@@ -391,3 +391,92 @@ def test_bulk_stepping_gives_the_per_step_recording_bit_for_bit(dist_dir, monkey
     o = study_mod.parse(_raw("oscillator"))
     [(row, meta)] = native.run_batch(o.spec(REPO), [(0, o.generate(cases=1)[0])], runner.fmu_refs(o, REPO, "upload"))
     assert row["status"] == "ok" and meta["stepping"] == "per step"
+
+
+def test_the_study_view_lists_only_the_named_variables_and_stays_valid(dist_dir, tmp_path):
+    """native.study_view: the model description libcosim loads keeps the named variables
+    with their own value references, in order; Outputs and InitialUnknowns point at the
+    same variables after re-indexing; ModelExchange and its Derivatives are gone; fmpy's
+    validation accepts the FMU; a name the FMU lacks is refused by name."""
+    _need(dist_dir, "Leg")
+    import zipfile
+
+    from fmpy import read_model_description
+    from fmpy.validation import validate_fmu
+
+    from sweeplib import native
+
+    src = dist_dir / "Leg.fmu"
+    full = read_model_description(str(src))
+    keep = frozenset({"q[1]", "qd[4]", "tau_human[1]", "broken[4]", "mass[3]", "tau_wall_elastic[4]"})
+    with zipfile.ZipFile(src) as z:
+        xml = z.read("modelDescription.xml")
+        view = native.study_view(xml, keep)
+        out = tmp_path / "Leg.fmu"
+        with zipfile.ZipFile(out, "w") as w:
+            for it in z.infolist():
+                w.writestr(it.filename, view if it.filename == "modelDescription.xml" else z.read(it.filename))
+    assert validate_fmu(str(out)) == []
+    md = read_model_description(str(out))
+    want = [(v.name, v.valueReference, v.causality) for v in full.modelVariables if v.name in keep]
+    assert [(v.name, v.valueReference, v.causality) for v in md.modelVariables] == want
+    full_outputs = {o.variable.name for o in full.outputs}
+    assert {o.variable.name for o in md.outputs} == full_outputs & keep
+    full_init = {u.variable.name for u in full.initialUnknowns}
+    assert {u.variable.name for u in md.initialUnknowns} == full_init & keep
+    assert full.modelExchange is not None and md.modelExchange is None
+    assert md.derivatives == [] and md.coSimulation.modelIdentifier == "Leg"
+    with pytest.raises(KeyError, match="q\\[9\\]"):
+        native.study_view(xml, keep | {"q[9]"})
+
+
+def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch):
+    """native.VIEW and native.PIN are speed only: leg_safety (shortened, a batch of 2) and
+    the oscillator (inputs through the override manipulator) give the same rows and every
+    recorded sample bit for bit with both off and both on; the thread's CPU mask is the same
+    after a pinned batch as before, and pin_cpu picks an allowed CPU."""
+    _need(dist_dir, "Leg", "LegCCU", "Astronaut", "Oscillator")
+    from sweeplib import native
+
+    for raw, n in ((_short("leg_safety"), 2), (_raw("oscillator"), 2)):
+        s = study_mod.parse(raw)
+        spec = s.spec(REPO)
+        refs = runner.fmu_refs(s, REPO, "upload")
+        items = list(enumerate(s.generate(cases=n)))
+        got = {}
+        for on in (False, True):
+            monkeypatch.setattr(native, "VIEW", on)
+            monkeypatch.setattr(native, "PIN", on)
+            before = os.sched_getaffinity(0)
+            got[on] = native.run_batch(spec, items, refs, series=True)
+            assert os.sched_getaffinity(0) == before
+        for (row_a, meta_a), (row_b, meta_b) in zip(got[False], got[True], strict=True):
+            assert row_a["status"] == "ok", row_a["error"]
+            pd.testing.assert_frame_equal(pd.DataFrame([row_a]), pd.DataFrame([row_b]), check_exact=True)
+            assert meta_a["series"].keys() == meta_b["series"].keys()
+            for k in meta_a["series"]:
+                a, b = np.asarray(meta_a["series"][k]), np.asarray(meta_b["series"][k])
+                assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), k
+    allowed = os.sched_getaffinity(0)
+    assert native.pin_cpu(allowed) in allowed
+    assert native.pin_cpu({min(allowed)}) == min(allowed)
+    import distributed
+
+    class Worker:
+        name = 3
+
+    monkeypatch.setattr(distributed, "get_worker", lambda: Worker())
+    assert native.pin_cpu({4, 6}) == 6  # LocalCluster worker 3 of CPUs 4 and 6: the second
+    monkeypatch.undo()
+    if len(allowed) > 1:  # the execution runs on one CPU (its pool thread inherits the mask)
+        seen = []
+        real = native._simulate_batch
+
+        def spy(*a, **k):
+            seen.append(os.sched_getaffinity(0))
+            return real(*a, **k)
+
+        monkeypatch.setattr(native, "_simulate_batch", spy)
+        native.run_batch(spec, items[:1], refs)
+        assert len(seen) == 1 and len(seen[0]) == 1 and seen[0] <= allowed
+        assert os.sched_getaffinity(0) == allowed

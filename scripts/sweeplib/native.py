@@ -21,6 +21,11 @@ the source's value from the previous step to its target, then every slave steps.
   :data:`BULK` instead runs a batch without inputs in one ``cosim_execution_step`` call and
   reads every sample back from those two observers afterwards (same table, slower).
 
+Two measures keep libcosim's own work per step small (docs/sweep.md, "Speed"); neither
+changes a number (tests/test_sweep_native.py::test_the_view_and_the_pinned_cpu_change_no_number):
+:data:`VIEW` loads each FMU with a model description that lists only the variables the study
+uses (:func:`study_view`), and :data:`PIN` runs the execution on one CPU.
+
 A batch whose execution fails is rerun case by case; a case that fails alone is rerun on
 fmpy's loop (:func:`sweeplib.cosim.run_case`) for its error row, which then carries the FMU's
 own log lines (libcosim keeps them in its log).
@@ -66,6 +71,64 @@ _REAL, _INTEGER, _STRING, _BOOLEAN = 0, 1, 2, 3
 #: reading back, freeing) costs more than the Python loop it saves. Hence off by default;
 #: a batch with inputs always steps from Python (the inputs are set before every step).
 BULK = False
+
+#: ``True``: libcosim loads a copy of each FMU whose model description lists only the
+#: variables the study uses (:func:`study_view`), so that its observers do not read the
+#: others after every step.
+VIEW = True
+
+
+#: ``True``: the thread that runs a libcosim execution is pinned to one CPU for the
+#: execution's lifetime (and with it the worker thread libcosim's fixed-step algorithm
+#: starts, which inherits the mask). libcosim 0.11 sizes that algorithm's thread pool as
+#: ``hardware_concurrency() - 1`` (libcosimc has no parameter for it: one thread on 2 cores)
+#: and hands every step's slaves to it, waiting on a condition variable: on an idle machine
+#: each hand-over to the other core costs tens of microseconds (4,000 steps of the leg
+#: safety case: about 310 ms against 80 ms pinned, docs/sweep.md "Speed"). On one CPU the
+#: hand-over is a context switch on that CPU. Which CPU: a LocalCluster worker's number
+#: (its name) picks one of the allowed CPUs, so that workers do not share one; otherwise the
+#: CPU the thread runs on.
+PIN = True
+
+
+def _current_cpu() -> int:
+    """The CPU the calling thread last ran on (field 39 of /proc/thread-self/stat)."""
+    with open("/proc/thread-self/stat") as fh:
+        stat = fh.read()
+    return int(stat.rpartition(")")[2].split()[36])
+
+
+def pin_cpu(allowed: set[int]) -> int:
+    """The CPU a libcosim execution of this thread is pinned to (see :data:`PIN`)."""
+    cpus = sorted(allowed)
+    try:
+        from distributed import get_worker
+
+        name = get_worker().name
+    except (ImportError, ValueError):
+        name = None
+    if isinstance(name, int):
+        return cpus[name % len(cpus)]
+    cpu = _current_cpu()
+    return cpu if cpu in allowed else cpus[0]
+
+
+class _OneCpu:
+    """Pins the calling thread to one CPU while open (:data:`PIN`); restores its mask after."""
+
+    def __enter__(self):
+        self.before = None
+        if PIN and hasattr(os, "sched_setaffinity"):
+            allowed = os.sched_getaffinity(0)
+            if len(allowed) > 1:
+                self.before = allowed
+                os.sched_setaffinity(0, {pin_cpu(allowed)})
+        return self
+
+    def __exit__(self, *exc):
+        if self.before is not None:
+            os.sched_setaffinity(0, self.before)
+        return False
 
 
 class BatchError(RuntimeError):
@@ -174,13 +237,69 @@ def toml_enumerations(fmu_file: str, values: dict[str, int]) -> dict[str, str]:
     return out
 
 
-def _slim(ref: FmuRef, enums: tuple[tuple[str, int], ...]) -> str:
+def study_view(xml: bytes, keep: frozenset[str]) -> bytes:
+    """``modelDescription.xml`` reduced to the variables named in ``keep``: what libcosim
+    sees of an FMU in a study.
+
+    libcosim's last-value observer reads every variable a model description lists after
+    every step of every slave (``fmi2GetReal`` and a copy per variable: Leg lists 421), while
+    a study reads the few it sets, connects and records. The FMU's binary is unchanged and its
+    value references stay valid (they are attributes of the kept variables); ``ModelStructure``
+    is re-indexed to the kept variables (an output's ``dependencies`` are dropped, which FMI
+    2.0 reads as "depends on every known"), and ``<ModelExchange>`` with its ``Derivatives``
+    is dropped (the view is for Co-Simulation only, and states may not be kept).
+    """
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(xml)
+    mv = root.find("ModelVariables")
+    if mv is None:
+        raise ValueError("modelDescription.xml has no ModelVariables")
+    new_index: dict[int, int] = {}
+    kept = 0
+    for old, sv in enumerate(list(mv), start=1):
+        if sv.get("name") in keep:
+            kept += 1
+            new_index[old] = kept
+            for child in sv:
+                child.attrib.pop("derivative", None)
+        else:
+            mv.remove(sv)
+    missing = keep - {sv.get("name") for sv in mv}
+    if missing:
+        raise KeyError(f"not in modelDescription.xml: {', '.join(sorted(missing))}")
+    me = root.find("ModelExchange")
+    if me is not None:
+        root.remove(me)
+    root.attrib.pop("numberOfEventIndicators", None)
+    ms = root.find("ModelStructure")
+    if ms is not None:
+        for part in list(ms):
+            if part.tag == "Derivatives":
+                ms.remove(part)
+                continue
+            for u in list(part):
+                i = int(u.get("index"))
+                if i in new_index:
+                    u.set("index", str(new_index[i]))
+                    u.attrib.pop("dependencies", None)
+                    u.attrib.pop("dependenciesKind", None)
+                else:
+                    part.remove(u)
+            if len(part) == 0:
+                ms.remove(part)
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8", xml_declaration=False)
+
+
+def _slim(ref: FmuRef, enums: tuple[tuple[str, int], ...], keep: frozenset[str] | None = None) -> str:
     """A copy of the FMU for libcosim: this platform's binary, the model description and the
     resources, stored uncompressed (libcosim unpacks every FMU it imports), with ``enums``
-    written into the parameter file. Made once per worker process and (FMU, values)."""
+    written into the parameter file and, with ``keep``, the model description reduced to
+    those variables (:func:`study_view`). Made once per worker process and (FMU, values,
+    variables)."""
     c = _cache()
     slims = c.__dict__.setdefault("slim", {})
-    key = (ref["sha256"], enums)
+    key = (ref["sha256"], enums, keep)
     hit = slims.get(key)
     if hit is not None:
         return hit
@@ -196,6 +315,8 @@ def _slim(ref: FmuRef, enums: tuple[tuple[str, int], ...]) -> str:
             if n.startswith(("documentation/", "sources/")):
                 continue
             data = tomls[n].encode() if n in tomls else zin.read(n)
+            if n == "modelDescription.xml" and keep is not None:
+                data = study_view(data, keep)
             zout.writestr(n, data)
     slims[key] = dst
     return dst
@@ -317,6 +438,36 @@ def _simulate_batch(spec: dict[str, Any], items: list[tuple[int, dict[str, float
                 assigned[inst][(m.type, m.valueReference)] = (m, table[0, j] if n else 0.0)
         cases.append((index, factors, assigned, enums, drives))
 
+    # Connections (target = source), element by element.
+    links = []
+    for to, frm in spec["connections"].items():
+        ti, _, tv = to.partition(".")
+        si, _, sv = frm.partition(".")
+        tm, _ = md_vars[ti].members(ti, tv)
+        sm, _ = md_vars[si].members(si, sv)
+        if len(tm) != len(sm):
+            raise ValueError(f"connections.{to}: {len(sm)} source variables for {len(tm)} targets")
+        for a, b in zip(tm, sm, strict=True):
+            if a.type != b.type:
+                raise ValueError(f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}")
+            conn = {"Real": lib.conn_real, "Integer": lib.conn_int, "Boolean": lib.conn_bool}.get(a.type)
+            if conn is None:
+                raise BatchError(f"connections.{to}: libcosim cannot connect {a.type} variables")
+            links.append((to, conn, si, b, ti, a))
+
+    # What libcosim sees of each FMU: the variables the study sets, drives, connects and
+    # records (study_view); Enumerations go through the parameter file.
+    keep: dict[str, set[str]] = {i: set() for i in insts}
+    for _, _, assigned, _, drives in cases:
+        for inst, a in assigned.items():
+            keep[inst].update(m.name for m, _ in a.values() if m.type != "Enumeration")
+    for _, _, si, b, ti, a in links:
+        keep[si].add(b.name)
+        keep[ti].add(a.name)
+    for (inst, _), members in plan.members.items():
+        keep[inst].update(m.name for m in members)
+    views = {i: frozenset(k) if VIEW else None for i, k in keep.items()}
+
     tmp = tempfile.mkdtemp(prefix="batch-", dir=c.dir)
     ex = lv = ts = fo = man = None
     bool_cfg: list[str] = []
@@ -326,7 +477,7 @@ def _simulate_batch(spec: dict[str, Any], items: list[tuple[int, dict[str, float
         comps = []
         for j, (_, _, _, enums, _) in enumerate(cases):
             for inst in insts:
-                slim = _slim(fmus[inst], enums[inst])
+                slim = _slim(fmus[inst], enums[inst], views[inst])
                 if slim not in sources:
                     sources[slim] = f"m{len(sources)}.fmu"
                     os.symlink(slim, os.path.join(tmp, sources[slim]))
@@ -371,23 +522,10 @@ def _simulate_batch(spec: dict[str, Any], items: list[tuple[int, dict[str, float
                     if rc != 0:
                         raise _err(lib, f"initial value {inst}.{m.name} = {x!r}")
 
-        # Connections (target = source), element by element.
-        for to, frm in spec["connections"].items():
-            ti, _, tv = to.partition(".")
-            si, _, sv = frm.partition(".")
-            tm, _ = md_vars[ti].members(ti, tv)
-            sm, _ = md_vars[si].members(si, sv)
-            if len(tm) != len(sm):
-                raise ValueError(f"connections.{to}: {len(sm)} source variables for {len(tm)} targets")
-            for a, b in zip(tm, sm, strict=True):
-                if a.type != b.type:
-                    raise ValueError(f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}")
-                conn = {"Real": lib.conn_real, "Integer": lib.conn_int, "Boolean": lib.conn_bool}.get(a.type)
-                if conn is None:
-                    raise BatchError(f"connections.{to}: libcosim cannot connect {a.type} variables")
-                for j in range(len(cases)):
-                    if conn(ex, idx[f"c{j}_{si}"], b.valueReference, idx[f"c{j}_{ti}"], a.valueReference) != 0:
-                        raise _err(lib, f"connections.{to}")
+        for to, conn, si, b, ti, a in links:
+            for j in range(len(cases)):
+                if conn(ex, idx[f"c{j}_{si}"], b.valueReference, idx[f"c{j}_{ti}"], a.valueReference) != 0:
+                    raise _err(lib, f"connections.{to}")
 
         # Recording. Bulk (a batch without inputs, see BULK): all n steps in one libcosim
         # call; Reals and Integers in a time-series observer that holds all n + 1 samples,
@@ -543,7 +681,8 @@ def run_batch(
     start = time.perf_counter()
     worker = f"{socket.gethostname()}:{os.getpid()}"
     try:
-        stepping, done = _simulate_batch(spec, items, fmus)
+        with _OneCpu():
+            stepping, done = _simulate_batch(spec, items, fmus)
     except Exception as e:  # noqa: BLE001 (a failed batch is rerun case by case)
         if len(items) > 1:
             out = []
