@@ -191,13 +191,16 @@ def run_dask(
     ]
     client.gather(warm)
     t_cases = time.perf_counter()
-    futures = {}
     if master == "fmpy":
         batch = 1
-    for chunk in _chunks(cases, batch):
-        key = f"{study.name}-case-{chunk[0][0]}" + (f"-{chunk[-1][0]}" if len(chunk) > 1 else "")
-        fut = client.submit(chunk_task, master, spec, chunk, fmus, pure=False, key=key)
-        futures[fut] = chunk
+    chunks = list(_chunks(cases, batch))
+    keys = [f"{study.name}-case-{c[0][0]}" + (f"-{c[-1][0]}" if len(c) > 1 else "") for c in chunks]
+    # One map call: the task function (with the modules sent by value) and the spec are
+    # serialized once for all tasks, not once per task (about 40 ms each on this machine,
+    # client CPU that the workers of a LocalCluster would otherwise lose).
+    n = len(chunks)
+    futs = client.map(chunk_task, [master] * n, [spec] * n, chunks, [fmus] * n, pure=False, key=keys)
+    futures = dict(zip(futs, chunks, strict=True))
     rows: dict[int, dict] = {}
     metas: dict[int, dict] = {}
     with _progress(len(cases), progress) as bar:
