@@ -3,10 +3,22 @@
 - :mod:`sweeplib.study`: study files (TOML) and their designs (grid, Latin hypercube,
   Monte Carlo);
 - :mod:`sweeplib.expr`: the safe expressions study files are written in;
-- :mod:`sweeplib.cosim`: one case, an fmpy co-simulation of the study's FMU instances;
+- :mod:`sweeplib.check`: the study against the FMUs' modelDescription.xml, before any case;
+- :mod:`sweeplib.cosim`: one case, an fmpy co-simulation of the study's FMU instances (the
+  reference master, ``--master fmpy``);
+- :mod:`sweeplib.native`: batches of cases on libcosim (the default master);
 - :mod:`sweeplib.runner`: serial, LocalCluster and remote-cluster runs, the results table;
+- :mod:`sweeplib.worst`: the time series of the worst cases, for ``scripts/view``;
 - :mod:`sweeplib.reports`: summaries, tables and plots of finished studies;
-- :mod:`sweeplib.bench`: cases per second for 1 and 2 workers.
+- :mod:`sweeplib.bench`: a case's seconds over its FMUs' own doStep seconds, and cases per
+  second for 1 and 2 workers.
 
 ``docs/sweep.md`` is the user's guide.
 """
+
+#: Cases per libcosim execution (and Dask task) unless ``--batch`` says otherwise. One
+#: execution steps its cases' slaves together, so the hand-over to libcosim's worker thread
+#: and the per-step Python are shared by the batch: 4 cases a batch ran the leg population
+#: at 13.0-13.6 cases/s on 2 workers against 9.3-9.8 one by one (docs/sweep.md, "Speed");
+#: 8 and 16 gained nothing further.
+DEFAULT_BATCH = 4

@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from . import DEFAULT_BATCH
+
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_STUDY = REPO_ROOT / "scripts" / "studies" / "leg_safety.toml"
 
@@ -69,8 +71,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--batch",
         type=int,
-        default=1,
-        help="libcosim: cases per execution and task (default 1)",
+        default=DEFAULT_BATCH,
+        help=f"libcosim: cases per execution and task (default {DEFAULT_BATCH})",
     )
     p.add_argument(
         "--allow-failures",

@@ -1,7 +1,7 @@
 """How much a study's master costs on top of its FMUs, and how the cases scale over workers.
 
     PYTHONPATH=scripts .venv/bin/python -m sweeplib.bench [STUDY] [--cases N] [--repeat R]
-        [--scaling-cases M] [--out DIR] [--bulk] [--calls K]
+        [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B]
 
 1. **Per-case overhead ratio.** For each of ``--cases`` cases, in this process and
    interleaved: the case on libcosim (the default master: load, initialize, step, record,
@@ -11,6 +11,8 @@
    ``fmi2GetTypesPlatform``, is subtracted). The ratio of a case is its seconds over its
    FMUs' doStep seconds; the report gives the median over the cases for each master. Each
    master's row is checked against the others' (1e-9 relative).
+   Then the same cases again on libcosim, ``--batch`` to an execution (default: the batch
+   of ``scripts/sweep``): a batch's seconds over its cases, over their mean doStep seconds.
    With ``--bulk``, each case also runs on libcosim's bulk path (:data:`sweeplib.native.BULK`:
    all steps in one ``cosim_execution_step`` call, the recording read back afterwards),
    interleaved with the others, its row checked against fmpy's.
@@ -18,7 +20,7 @@
    timed one by one (loading, stepping, bulk reads, destroying; the timing wrapper costs
    about a microsecond per call): where a case's time goes.
 2. **Scaling.** ``--scaling-cases`` cases on a LocalCluster of 1 and of 2 single-threaded
-   workers (libcosim), ``--repeat`` interleaved times: best and median cases per second and
+   workers (libcosim, ``scripts/sweep``'s default batch), ``--repeat`` interleaved times: best and median cases per second and
    the ratio 2 / 1 (the clock starts when every worker has loaded the FMUs).
 
 Writes ``bench.json`` and ``bench.md`` into ``--out``, with the 1-minute load average before
@@ -42,7 +44,7 @@ import pandas as pd
 from .cosim import _CLOSING, run_case, simulate, warm_up
 from . import native
 from .native import run_batch, warm_up_native
-from .runner import execute, fmu_refs
+from .runner import DEFAULT_BATCH, execute, fmu_refs
 from .study import load
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -161,6 +163,33 @@ def calls(study, root: Path, cases: int) -> list[dict]:
     return out
 
 
+def batched(study, root: Path, per_case: list[dict], batch: int) -> list[dict]:
+    """The cases of :func:`overhead` again on libcosim, ``batch`` to an execution (as
+    ``scripts/sweep --batch``): per batch, its seconds over its cases and the ratio of that
+    to the mean of its cases' doStep seconds measured there; rows checked against fmpy's."""
+    spec = study.spec(root)
+    refs = fmu_refs(study, root, "upload")
+    case_list = study.generate(cases=len(per_case))
+    out = []
+    for k in range(0, len(case_list) - batch + 1, batch):
+        items = [(i, case_list[i]) for i in range(k, k + batch)]
+        load0 = os.getloadavg()[0]
+        t = time.perf_counter()
+        got = run_batch(spec, items, refs)
+        s = (time.perf_counter() - t) / batch
+        for (i, f), (row, _) in zip(items, got, strict=True):
+            if row["status"] != "ok":
+                raise RuntimeError(f"case {i} failed on libcosim (batch of {batch}): {row['error']}")
+            bad = _close(run_case(spec, i, f, refs)[0], row)
+            if bad:
+                raise RuntimeError(f"case {i}: libcosim (batch of {batch}) differs from fmpy's loop in {', '.join(bad[:5])}")
+        dostep = float(np.mean([per_case[i]["dostep_seconds"] for i, _ in items]))
+        out.append({"cases": [i for i, _ in items], "seconds_per_case": s, "dostep_seconds": dostep,
+                    "ratio": s / dostep, "load_before": load0, "load_after": os.getloadavg()[0]})
+        print(f"cases {k} to {k + batch - 1} in one execution: {s * 1e3:.1f} ms a case, ratio {s / dostep:.2f}; load {load0:.1f}", flush=True)
+    return out
+
+
 def overhead(study, root: Path, cases: int, bulk: bool = False) -> list[dict]:
     spec = study.spec(root)
     refs = fmu_refs(study, root, "upload")
@@ -268,15 +297,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=REPO_ROOT / "out" / "sweep-bench")
     p.add_argument("--bulk", action="store_true", help="also time each case on libcosim's bulk path (sweeplib.native.BULK)")
     p.add_argument("--calls", type=int, default=0, help="cases with libcosimc's calls timed, on each libcosim path")
+    p.add_argument("--batch", type=int, default=DEFAULT_BATCH,
+                   help=f"also time the cases in libcosim executions of this many (default {DEFAULT_BATCH}, scripts/sweep's; 1: skip)")
     args = p.parse_args(argv)
     study = load(args.study)
     per_case = overhead(study, args.root, args.cases, bulk=args.bulk)
+    batches = batched(study, args.root, per_case, args.batch) if args.batch > 1 else []
     scal = scaling(study, args.root, args.scaling_cases, args.repeat) if args.scaling_cases else []
     timed = calls(study, args.root, args.calls) if args.calls else []
     keys = ["ratio_libcosim", "ratio_fmpy", "libcosim_seconds", "fmpy_seconds", "dostep_seconds"]
     keys += ["ratio_libcosim_bulk", "libcosim_bulk_seconds"] if args.bulk else []
     med = {k: float(np.median([r[k] for r in per_case])) for k in keys}
-    loads = [x for r in per_case + scal + timed for x in (r["load_before"], r["load_after"])]
+    loads = [x for r in per_case + batches + scal + timed for x in (r["load_before"], r["load_after"])]
     info = {
         "study": study.name,
         "machine": f"{platform.machine()}, {os.cpu_count()} cores",
@@ -284,6 +316,7 @@ def main(argv: list[str] | None = None) -> int:
         "load_average_1min_range": [min(loads), max(loads)],
         "overhead": per_case,
         "median": med,
+        "batches": batches,
         "scaling": scal,
         "libcosim_calls": timed,
     }
@@ -306,6 +339,14 @@ def main(argv: list[str] | None = None) -> int:
             f"{med['ratio_libcosim_bulk']:.2f} | {min(r['ratio_libcosim_bulk'] for r in per_case):.2f} to "
             f"{max(r['ratio_libcosim_bulk'] for r in per_case):.2f} |"
         )
+    if batches:
+        rb = [b["ratio"] for b in batches]
+        info["median_ratio_batched"] = float(np.median(rb))
+        lines.append(
+            f"| libcosim, {args.batch} cases an execution ({len(batches)} batches) | "
+            f"{np.median([b['seconds_per_case'] for b in batches]) * 1e3:.1f} a case | "
+            f"{np.median([b['dostep_seconds'] for b in batches]) * 1e3:.1f} | {np.median(rb):.2f} | {min(rb):.2f} to {max(rb):.2f} |"
+        )
     lines.append("")
     if scal:
         by = {w: [r["cases_per_second"] for r in scal if r["workers"] == w] for w in (1, 2)}
@@ -314,7 +355,7 @@ def main(argv: list[str] | None = None) -> int:
         info["scaling_2_over_1_best"] = best[2] / best[1]
         info["scaling_2_over_1_median"] = medc[2] / medc[1]
         lines += [
-            f"Scaling ({args.scaling_cases} cases, libcosim, {args.repeat} interleaved repeats):",
+            f"Scaling ({args.scaling_cases} cases, libcosim, batches of {DEFAULT_BATCH}, {args.repeat} interleaved repeats):",
             "",
             "| workers | best cases/s | median cases/s |",
             "|---|---:|---:|",

@@ -32,9 +32,11 @@ import pandas as pd
 
 from .cosim import FmuRef, run_case, shared_ref, upload_ref, warm_up
 from .native import run_batch, warm_up_native
+from . import DEFAULT_BATCH
 from .study import Study
 
 MASTERS = ("libcosim", "fmpy")
+
 
 
 def _run_chunk(master: str, spec, items, fmus, series: bool = False) -> list[tuple[dict, dict]]:
@@ -120,7 +122,7 @@ def run_serial(
     root: Path,
     progress: bool = False,
     master: str = "libcosim",
-    batch: int = 1,
+    batch: int = DEFAULT_BATCH,
 ) -> tuple[list[dict], list[dict], float]:
     """Every case in this process, in order; also the seconds the cases took (after warm-up)."""
     spec = study.spec(root)
@@ -146,7 +148,7 @@ def run_dask(
     transfer: str = "upload",
     progress: bool = False,
     master: str = "libcosim",
-    batch: int = 1,
+    batch: int = DEFAULT_BATCH,
 ) -> tuple[list[dict], list[dict], float]:
     """Every batch of cases (fmpy: every case) as one task on ``client``'s cluster: rows and timings in case order, and the
     seconds the cases took (after every worker has imported fmpy and unpacked the FMUs).
@@ -276,7 +278,7 @@ def execute(
     transfer: str = "upload",
     progress: bool = False,
     master: str = "libcosim",
-    batch: int = 1,
+    batch: int = DEFAULT_BATCH,
     announce: bool = False,
 ) -> tuple[pd.DataFrame, list[dict], dict[str, Any]]:
     """Generates the cases and runs them: ``workers = 0`` serially, else on a cluster."""
