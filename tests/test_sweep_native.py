@@ -480,3 +480,28 @@ def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch):
         native.run_batch(spec, items[:1], refs)
         assert len(seen) == 1 and len(seen[0]) == 1 and seen[0] <= allowed
         assert os.sched_getaffinity(0) == allowed
+
+
+def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp_path):
+    """sweeplib.bench end to end on the oscillator study (inputs through the override
+    manipulator): the per-case rows, a batch of 2 (its rows checked against fmpy's inside the
+    bench), and one case with VIEW and PIN in all four combinations (rows checked equal
+    inside); bench.json and bench.md hold them."""
+    _need(dist_dir, "Oscillator")
+    from sweeplib import bench, native
+
+    out = tmp_path / "bench"
+    before = (native.VIEW, native.PIN)
+    args = [str(STUDIES / "oscillator.toml"), "--cases", "2", "--batch", "2", "--measures", "1",
+            "--scaling-cases", "0", "--out", str(out)]
+    assert bench.main(args) == 0
+    assert (native.VIEW, native.PIN) == before
+    info = json.loads((out / "bench.json").read_text())
+    assert len(info["overhead"]) == 2 and all(r["ratio_libcosim"] > 0 for r in info["overhead"])
+    [b] = info["batches"]
+    assert b["cases"] == [0, 1] and b["ratio"] > 0
+    [m] = info["measures"]
+    assert sorted(k for k in m if k.startswith("view")) == sorted(f"view={v},pin={p}" for v, p in bench._MEASURES)
+    md = (out / "bench.md").read_text()
+    assert "| libcosim, 2 cases an execution (1 batch) |" in md
+    assert "What each measure saves (1 case on" in md and md.count("| yes | yes |") == 1

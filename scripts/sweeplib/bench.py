@@ -1,7 +1,7 @@
 """How much a study's master costs on top of its FMUs, and how the cases scale over workers.
 
     PYTHONPATH=scripts .venv/bin/python -m sweeplib.bench [STUDY] [--cases N] [--repeat R]
-        [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B]
+        [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B] [--measures K]
 
 1. **Per-case overhead ratio.** For each of ``--cases`` cases, in this process and
    interleaved: the case on libcosim (the default master: load, initialize, step, record,
@@ -13,6 +13,8 @@
    master's row is checked against the others' (1e-9 relative).
    Then the same cases again on libcosim, ``--batch`` to an execution (default: the batch
    of ``scripts/sweep``): a batch's seconds over its cases, over their mean doStep seconds.
+   With ``--measures K``, K cases each with :data:`sweeplib.native.VIEW` and
+   :data:`sweeplib.native.PIN` off and on (four runs a case, interleaved): what each saves.
    With ``--bulk``, each case also runs on libcosim's bulk path (:data:`sweeplib.native.BULK`:
    all steps in one ``cosim_execution_step`` call, the recording read back afterwards),
    interleaved with the others, its row checked against fmpy's.
@@ -190,6 +192,41 @@ def batched(study, root: Path, per_case: list[dict], batch: int) -> list[dict]:
     return out
 
 
+_MEASURES = [(False, False), (True, False), (False, True), (True, True)]
+
+
+def measures(study, root: Path, cases: int) -> list[dict]:
+    """``cases`` cases on libcosim, one by one, each in the four combinations of
+    :data:`sweeplib.native.VIEW` and :data:`sweeplib.native.PIN`, interleaved: what each
+    measure saves (the rows are checked to be equal)."""
+    spec = study.spec(root)
+    refs = fmu_refs(study, root, "upload")
+    warm_up_native(refs)
+    saved = native.VIEW, native.PIN
+    out = []
+    try:
+        for i, f in enumerate(study.generate(cases=cases)):
+            r = {"case": i, "load_before": os.getloadavg()[0]}
+            first = None
+            for view, pin in _MEASURES:
+                native.VIEW, native.PIN = view, pin
+                t = time.perf_counter()
+                [(row, _)] = run_batch(spec, [(i, f)], refs)
+                r[f"view={view},pin={pin}"] = time.perf_counter() - t
+                if row["status"] != "ok":
+                    raise RuntimeError(f"case {i} failed on libcosim: {row['error']}")
+                if first is None:
+                    first = row
+                elif row != first:
+                    raise RuntimeError(f"case {i}: VIEW = {view}, PIN = {pin} changed the row")
+            r["load_after"] = os.getloadavg()[0]
+            out.append(r)
+            print(f"case {i}: " + ", ".join(f"{k} {v * 1e3:.1f} ms" for k, v in r.items() if k.startswith("view")), flush=True)
+    finally:
+        native.VIEW, native.PIN = saved
+    return out
+
+
 def overhead(study, root: Path, cases: int, bulk: bool = False) -> list[dict]:
     spec = study.spec(root)
     refs = fmu_refs(study, root, "upload")
@@ -299,16 +336,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--calls", type=int, default=0, help="cases with libcosimc's calls timed, on each libcosim path")
     p.add_argument("--batch", type=int, default=DEFAULT_BATCH,
                    help=f"also time the cases in libcosim executions of this many (default {DEFAULT_BATCH}, scripts/sweep's; 1: skip)")
+    p.add_argument("--measures", type=int, default=0,
+                   help="cases run with each combination of sweeplib.native.VIEW and PIN (what each saves)")
     args = p.parse_args(argv)
     study = load(args.study)
     per_case = overhead(study, args.root, args.cases, bulk=args.bulk)
     batches = batched(study, args.root, per_case, args.batch) if args.batch > 1 else []
+    ablation = measures(study, args.root, args.measures) if args.measures else []
     scal = scaling(study, args.root, args.scaling_cases, args.repeat) if args.scaling_cases else []
     timed = calls(study, args.root, args.calls) if args.calls else []
     keys = ["ratio_libcosim", "ratio_fmpy", "libcosim_seconds", "fmpy_seconds", "dostep_seconds"]
     keys += ["ratio_libcosim_bulk", "libcosim_bulk_seconds"] if args.bulk else []
     med = {k: float(np.median([r[k] for r in per_case])) for k in keys}
-    loads = [x for r in per_case + batches + scal + timed for x in (r["load_before"], r["load_after"])]
+    loads = [x for r in per_case + batches + ablation + scal + timed for x in (r["load_before"], r["load_after"])]
     info = {
         "study": study.name,
         "machine": f"{platform.machine()}, {os.cpu_count()} cores",
@@ -317,6 +357,7 @@ def main(argv: list[str] | None = None) -> int:
         "overhead": per_case,
         "median": med,
         "batches": batches,
+        "measures": ablation,
         "scaling": scal,
         "libcosim_calls": timed,
     }
@@ -343,7 +384,7 @@ def main(argv: list[str] | None = None) -> int:
         rb = [b["ratio"] for b in batches]
         info["median_ratio_batched"] = float(np.median(rb))
         lines.append(
-            f"| libcosim, {args.batch} cases an execution ({len(batches)} batches) | "
+            f"| libcosim, {args.batch} cases an execution ({len(batches)} {'batch' if len(batches) == 1 else 'batches'}) | "
             f"{np.median([b['seconds_per_case'] for b in batches]) * 1e3:.1f} a case | "
             f"{np.median([b['dostep_seconds'] for b in batches]) * 1e3:.1f} | {np.median(rb):.2f} | {min(rb):.2f} to {max(rb):.2f} |"
         )
@@ -364,6 +405,17 @@ def main(argv: list[str] | None = None) -> int:
             f"2 workers / 1 worker: {best[2] / best[1]:.2f} (best), {medc[2] / medc[1]:.2f} (median).",
             "",
         ]
+    if ablation:
+        lines += [
+            f"What each measure saves ({len(ablation)} {'case' if len(ablation) == 1 else 'cases'} on libcosim, one by one, the four runs of a case interleaved; median ms):",
+            "",
+            "| study view (VIEW) | one CPU (PIN) | median case ms | ratio to the median doStep |",
+            "|---|---|---:|---:|",
+        ]
+        for view, pin in _MEASURES:
+            m = float(np.median([r[f"view={view},pin={pin}"] for r in ablation]))
+            lines.append(f"| {'yes' if view else 'no'} | {'yes' if pin else 'no'} | {m * 1e3:.1f} | {m / med['dostep_seconds']:.2f} |")
+        lines.append("")
     if timed:
         lines += [
             f"Where a libcosim case's time goes ({args.calls} cases per path, libcosimc's calls timed; median ms):",
