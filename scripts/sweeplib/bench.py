@@ -195,10 +195,18 @@ def batched(study, root: Path, per_case: list[dict], batch: int) -> list[dict]:
 _MEASURES = [(False, False), (True, False), (False, True), (True, True)]
 
 
+def _same(a: dict, b: dict) -> bool:
+    """Equal rows, bit for bit (NaN equal to NaN)."""
+    def eq(x, y):
+        return x == y or (isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y))
+
+    return a.keys() == b.keys() and all(eq(a[k], b[k]) for k in a)
+
+
 def measures(study, root: Path, cases: int) -> list[dict]:
     """``cases`` cases on libcosim, one by one, each in the four combinations of
-    :data:`sweeplib.native.VIEW` and :data:`sweeplib.native.PIN`, interleaved: what each
-    measure saves (the rows are checked to be equal)."""
+    :data:`sweeplib.native.VIEW` and :data:`sweeplib.native.PIN`, interleaved (case i starts
+    with combination i mod 4): what each measure saves (the rows are checked to be equal)."""
     spec = study.spec(root)
     refs = fmu_refs(study, root, "upload")
     warm_up_native(refs)
@@ -208,7 +216,7 @@ def measures(study, root: Path, cases: int) -> list[dict]:
         for i, f in enumerate(study.generate(cases=cases)):
             r = {"case": i, "load_before": os.getloadavg()[0]}
             first = None
-            for view, pin in _MEASURES:
+            for view, pin in _MEASURES[i % 4 :] + _MEASURES[: i % 4]:  # each first in turn
                 native.VIEW, native.PIN = view, pin
                 t = time.perf_counter()
                 [(row, _)] = run_batch(spec, [(i, f)], refs)
@@ -217,7 +225,7 @@ def measures(study, root: Path, cases: int) -> list[dict]:
                     raise RuntimeError(f"case {i} failed on libcosim: {row['error']}")
                 if first is None:
                     first = row
-                elif row != first:
+                elif not _same(row, first):
                     raise RuntimeError(f"case {i}: VIEW = {view}, PIN = {pin} changed the row")
             r["load_after"] = os.getloadavg()[0]
             out.append(r)
@@ -407,14 +415,19 @@ def main(argv: list[str] | None = None) -> int:
         ]
     if ablation:
         lines += [
-            f"What each measure saves ({len(ablation)} {'case' if len(ablation) == 1 else 'cases'} on libcosim, one by one, the four runs of a case interleaved; median ms):",
+            f"What each measure saves ({len(ablation)} {'case' if len(ablation) == 1 else 'cases'} on libcosim, one by one, the four runs of a case interleaved, each first in turn; median ms):",
             "",
-            "| study view (VIEW) | one CPU (PIN) | median case ms | ratio to the median doStep |",
-            "|---|---|---:|---:|",
+            "| study view (VIEW) | one CPU (PIN) | median case ms | range ms | median of the case's time over its time with both off |",
+            "|---|---|---:|---:|---:|",
         ]
         for view, pin in _MEASURES:
-            m = float(np.median([r[f"view={view},pin={pin}"] for r in ablation]))
-            lines.append(f"| {'yes' if view else 'no'} | {'yes' if pin else 'no'} | {m * 1e3:.1f} | {m / med['dostep_seconds']:.2f} |")
+            k = f"view={view},pin={pin}"
+            xs = [r[k] for r in ablation]
+            rel = float(np.median([r[k] / r["view=False,pin=False"] for r in ablation]))
+            lines.append(
+                f"| {'yes' if view else 'no'} | {'yes' if pin else 'no'} | {np.median(xs) * 1e3:.1f} | "
+                f"{min(xs) * 1e3:.1f} to {max(xs) * 1e3:.1f} | {rel:.2f} |"
+            )
         lines.append("")
     if timed:
         lines += [
