@@ -430,7 +430,7 @@ def test_the_study_view_lists_only_the_named_variables_and_stays_valid(dist_dir,
         native.study_view(xml, keep | {"q[9]"})
 
 
-def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch):
+def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch, tmp_path):
     """native.VIEW and native.PIN are speed only: leg_safety (shortened, a batch of 2) and
     the oscillator (inputs through the override manipulator) give the same rows and every
     recorded sample bit for bit with both off and both on; the thread's CPU mask is the same
@@ -460,13 +460,39 @@ def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch):
     allowed = os.sched_getaffinity(0)
     assert native.pin_cpu(allowed) in allowed
     assert native.pin_cpu({min(allowed)}) == min(allowed)
+    import threading
+
     import distributed
 
     class Worker:
         name = 3
+        nthreads = 1
 
     monkeypatch.setattr(distributed, "get_worker", lambda: Worker())
     assert native.pin_cpu({4, 6}) == 6  # LocalCluster worker 3 of CPUs 4 and 6: the second
+    # A worker named by its address (dask worker): each thread claims a CPU of its own, and
+    # keeps it; when every CPU is claimed, the thread's current CPU.
+    Worker.name = "tcp://127.0.0.1:40000"
+    monkeypatch.setattr(native.tempfile, "gettempdir", lambda: str(tmp_path))
+    got, lock = [], threading.Lock()
+    done = threading.Barrier(3)
+
+    def claim():
+        with lock:  # one after the other, all three alive until each has claimed
+            got.append((native.pin_cpu({0, 1}), native.pin_cpu({0, 1}), native._claimed_cpu({0, 1})))
+        done.wait()
+
+    threads = [threading.Thread(target=claim) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [g[0] for g in got[:2]] == [g[1] for g in got[:2]] == [g[2] for g in got[:2]]
+    assert {got[0][0], got[1][0]} == {0, 1}
+    assert got[2][2] is None and got[2][0] in {0, 1}  # every CPU claimed: the current one
+    for cpu, fh in native._cache().cpu_claims.values():
+        fh.close()
+    native._cache().cpu_claims.clear()
     monkeypatch.undo()
     if len(allowed) > 1:  # the execution runs on one CPU (its pool thread inherits the mask)
         seen = []

@@ -85,9 +85,8 @@ VIEW = True
 #: and hands every step's slaves to it, waiting on a condition variable: on an idle machine
 #: each hand-over to the other core costs tens of microseconds (4,000 steps of the leg
 #: safety case: about 310 ms against 80 ms pinned, docs/sweep.md "Speed"). On one CPU the
-#: hand-over is a context switch on that CPU. Which CPU: a LocalCluster worker's number
-#: (its name) picks one of the allowed CPUs, so that workers do not share one; otherwise the
-#: CPU the thread runs on.
+#: hand-over is a context switch on that CPU. Which CPU: :func:`pin_cpu` (workers on one
+#: machine get different CPUs).
 PIN = True
 
 
@@ -98,17 +97,52 @@ def _current_cpu() -> int:
     return int(stat.rpartition(")")[2].split()[36])
 
 
+def _claimed_cpu(allowed: set[int]) -> int | None:
+    """A CPU of ``allowed`` that no other thread on this machine has claimed, claimed for
+    the calling thread for as long as its process lives (an exclusive ``flock`` on a file per
+    CPU in the temporary folder; the kernel drops it when the process ends); None when all
+    are taken."""
+    import fcntl
+    import threading
+
+    claims = _cache().__dict__.setdefault("cpu_claims", {})
+    me = threading.get_ident()
+    held = claims.get(me)
+    if held is not None and held[0] in allowed:
+        return held[0]
+    for cpu in sorted(allowed):
+        fh = open(os.path.join(tempfile.gettempdir(), f"stamas-sweep-cpu{cpu}.lock"), "a")
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            fh.close()
+            continue
+        if held is not None:
+            held[1].close()
+        claims[me] = (cpu, fh)
+        return cpu
+    return None
+
+
 def pin_cpu(allowed: set[int]) -> int:
-    """The CPU a libcosim execution of this thread is pinned to (see :data:`PIN`)."""
+    """The CPU a libcosim execution of this thread is pinned to (see :data:`PIN`): in a
+    single-threaded Dask worker whose name is a number (a ``LocalCluster``'s: 0, 1, ...), the
+    allowed CPU of that number; in another Dask worker (``dask worker``'s are named by their
+    address), a CPU no other worker thread on the machine has claimed; else (a serial run, or
+    every CPU claimed) the CPU the thread runs on."""
     cpus = sorted(allowed)
     try:
         from distributed import get_worker
 
-        name = get_worker().name
+        worker = get_worker()
     except (ImportError, ValueError):
-        name = None
-    if isinstance(name, int):
-        return cpus[name % len(cpus)]
+        worker = None
+    if worker is not None:
+        if isinstance(worker.name, int) and getattr(worker, "nthreads", 1) == 1:
+            return cpus[worker.name % len(cpus)]
+        cpu = _claimed_cpu(allowed)
+        if cpu is not None:
+            return cpu
     cpu = _current_cpu()
     return cpu if cpu in allowed else cpus[0]
 
