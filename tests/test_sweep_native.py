@@ -511,15 +511,16 @@ def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch, tmp
 def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp_path):
     """sweeplib.bench end to end on the oscillator study (inputs through the override
     manipulator): the per-case rows, a batch of 2 (its rows checked against fmpy's inside the
-    bench), and one case with VIEW and PIN in all four combinations (rows checked equal
-    inside); bench.json and bench.md hold them."""
-    _need(dist_dir, "Oscillator")
+    bench), one case with VIEW and PIN in all four combinations (rows checked equal inside)
+    and one run of libcosim alone on scripts/ssp/leg_coupling.ssd; bench.json and bench.md
+    hold them."""
+    _need(dist_dir, "Oscillator", "Leg", "LegCCU", "Astronaut")
     from sweeplib import bench, native
 
     out = tmp_path / "bench"
     before = (native.VIEW, native.PIN)
     args = [str(STUDIES / "oscillator.toml"), "--cases", "2", "--batch", "2", "--measures", "1",
-            "--scaling-cases", "0", "--out", str(out)]
+            "--bare", "1", "--scaling-cases", "0", "--out", str(out)]
     assert bench.main(args) == 0
     assert (native.VIEW, native.PIN) == before
     info = json.loads((out / "bench.json").read_text())
@@ -528,6 +529,9 @@ def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp
     assert b["cases"] == [0, 1] and b["ratio"] > 0
     [m] = info["measures"]
     assert sorted(k for k in m if k.startswith("view")) == sorted(f"view={v},pin={p}" for v, p in bench._MEASURES)
+    [b1] = info["bare"]
+    assert b1["as is"] > 0 and b1["pinned"] > 0
     md = (out / "bench.md").read_text()
+    assert "libcosim alone (1 run: scripts/ssp/leg_coupling.ssd, 4,000 steps in one call" in md
     assert "| libcosim, 2 cases an execution (1 batch) |" in md
     assert "What each measure saves (1 case on" in md and md.count("| yes | yes |") == 1

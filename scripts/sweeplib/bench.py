@@ -1,7 +1,7 @@
 """How much a study's master costs on top of its FMUs, and how the cases scale over workers.
 
     PYTHONPATH=scripts .venv/bin/python -m sweeplib.bench [STUDY] [--cases N] [--repeat R]
-        [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B] [--measures K]
+        [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B] [--measures K] [--bare K]
 
 1. **Per-case overhead ratio.** For each of ``--cases`` cases, in this process and
    interleaved: the case on libcosim (the default master: load, initialize, step, record,
@@ -15,6 +15,8 @@
    of ``scripts/sweep``): a batch's seconds over its cases, over their mean doStep seconds.
    With ``--measures K``, K cases each with :data:`sweeplib.native.VIEW` and
    :data:`sweeplib.native.PIN` off and on (four runs a case, interleaved): what each saves.
+   With ``--bare K``, K runs of libcosim alone (``scripts/ssp/leg_coupling.ssd``, 4,000
+   steps in one call, no observer), each as is and pinned: libcosim's own floor.
    With ``--bulk``, each case also runs on libcosim's bulk path (:data:`sweeplib.native.BULK`:
    all steps in one ``cosim_execution_step`` call, the recording read back afterwards),
    interleaved with the others, its row checked against fmpy's.
@@ -192,6 +194,40 @@ def batched(study, root: Path, per_case: list[dict], batch: int) -> list[dict]:
     return out
 
 
+def bare(root: Path, runs: int, steps: int = 4000) -> list[dict]:
+    """libcosim alone: ``runs`` times, the coupling of ``scripts/ssp/leg_coupling.ssd``
+    (Leg, LegCCU, Astronaut from ``dist/``) stepped ``steps`` 1 ms steps in one
+    ``cosim_execution_step`` call, no observer and no Python between the steps; each run
+    once on the thread as it is and once pinned to one CPU (:class:`sweeplib.native._OneCpu`),
+    interleaved. Only the stepping is timed."""
+    lib = native._lib()
+    ssd = str(root / "scripts" / "ssp" / "leg_coupling.ssd").encode()
+    out = []
+    saved = native.PIN
+    try:
+        for r in range(runs):
+            row = {"run": r, "load_before": os.getloadavg()[0]}
+            for pin in (False, True):
+                native.PIN = pin
+                with native._OneCpu():
+                    ex = lib.ssp(ssd, True, 0, 1_000_000)
+                    if not ex:
+                        raise native._err(lib, f"cannot load {ssd.decode()}")
+                    try:
+                        t = time.perf_counter()
+                        if lib.step(ex, steps) != 0:
+                            raise native._err(lib, "stepping")
+                        row["pinned" if pin else "as is"] = time.perf_counter() - t
+                    finally:
+                        lib.destroy(ex)
+            row["load_after"] = os.getloadavg()[0]
+            out.append(row)
+            print(f"libcosim alone, {steps} steps: {row['as is'] * 1e3:.1f} ms as is, {row['pinned'] * 1e3:.1f} ms pinned; load {row['load_before']:.1f}", flush=True)
+    finally:
+        native.PIN = saved
+    return out
+
+
 _MEASURES = [(False, False), (True, False), (False, True), (True, True)]
 
 
@@ -346,17 +382,20 @@ def main(argv: list[str] | None = None) -> int:
                    help=f"also time the cases in libcosim executions of this many (default {DEFAULT_BATCH}, scripts/sweep's; 1: skip)")
     p.add_argument("--measures", type=int, default=0,
                    help="cases run with each combination of sweeplib.native.VIEW and PIN (what each saves)")
+    p.add_argument("--bare", type=int, default=0,
+                   help="runs of libcosim alone stepping scripts/ssp/leg_coupling.ssd 4,000 steps (no observer), as is and pinned")
     args = p.parse_args(argv)
     study = load(args.study)
     per_case = overhead(study, args.root, args.cases, bulk=args.bulk)
     batches = batched(study, args.root, per_case, args.batch) if args.batch > 1 else []
     ablation = measures(study, args.root, args.measures) if args.measures else []
+    alone = bare(args.root, args.bare) if args.bare else []
     scal = scaling(study, args.root, args.scaling_cases, args.repeat) if args.scaling_cases else []
     timed = calls(study, args.root, args.calls) if args.calls else []
     keys = ["ratio_libcosim", "ratio_fmpy", "libcosim_seconds", "fmpy_seconds", "dostep_seconds"]
     keys += ["ratio_libcosim_bulk", "libcosim_bulk_seconds"] if args.bulk else []
     med = {k: float(np.median([r[k] for r in per_case])) for k in keys}
-    loads = [x for r in per_case + batches + ablation + scal + timed for x in (r["load_before"], r["load_after"])]
+    loads = [x for r in per_case + batches + ablation + alone + scal + timed for x in (r["load_before"], r["load_after"])]
     info = {
         "study": study.name,
         "machine": f"{platform.machine()}, {os.cpu_count()} cores",
@@ -366,6 +405,7 @@ def main(argv: list[str] | None = None) -> int:
         "median": med,
         "batches": batches,
         "measures": ablation,
+        "bare": alone,
         "scaling": scal,
         "libcosim_calls": timed,
     }
@@ -429,6 +469,14 @@ def main(argv: list[str] | None = None) -> int:
                 f"{min(xs) * 1e3:.1f} to {max(xs) * 1e3:.1f} | {rel:.2f} |"
             )
         lines.append("")
+    if alone:
+        a, b = [r["as is"] for r in alone], [r["pinned"] for r in alone]
+        lines += [
+            f"libcosim alone ({len(alone)} {'run' if len(alone) == 1 else 'runs'}: scripts/ssp/leg_coupling.ssd, 4,000 steps in one call, no observer): "
+            f"{np.median(a) * 1e3:.1f} ms as is ({min(a) * 1e3:.1f} to {max(a) * 1e3:.1f}), "
+            f"{np.median(b) * 1e3:.1f} ms pinned to one CPU ({min(b) * 1e3:.1f} to {max(b) * 1e3:.1f}).",
+            "",
+        ]
     if timed:
         lines += [
             f"Where a libcosim case's time goes ({args.calls} cases per path, libcosimc's calls timed; median ms):",

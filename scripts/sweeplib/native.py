@@ -1,7 +1,7 @@
 """Cases on libcosim, the native co-simulation master (the default of ``scripts/sweep``).
 
-:func:`run_batch` runs a batch of cases in one libcosim execution (libcosimc 0.0.6, the C
-library of libcosimpy, called through ctypes): every case's instances are slaves of the
+:func:`run_batch` runs a batch of cases in one libcosim execution (libcosimc 0.11.2, the C
+library that libcosimpy 0.0.6 ships, called through ctypes): every case's instances are slaves of the
 execution, coupled only among themselves, so the batch is a set of independent
 co-simulations that share the unpacked FMUs (libcosim's SSP loader imports each FMU file once
 and instantiates it once per case). libcosim's fixed-step algorithm is the same Jacobi scheme
@@ -83,8 +83,9 @@ VIEW = True
 #: starts, which inherits the mask). libcosim 0.11 sizes that algorithm's thread pool as
 #: ``hardware_concurrency() - 1`` (libcosimc has no parameter for it: one thread on 2 cores)
 #: and hands every step's slaves to it, waiting on a condition variable: on an idle machine
-#: each hand-over to the other core costs tens of microseconds (4,000 steps of the leg
-#: safety case: about 310 ms against 80 ms pinned, docs/sweep.md "Speed"). On one CPU the
+#: each hand-over to the other core costs tens of microseconds (libcosim alone stepping
+#: scripts/ssp/leg_coupling.ssd 4,000 steps: about 360 ms as is, 110 ms pinned; docs/sweep.md,
+#: "Speed"). On one CPU the
 #: hand-over is a context switch on that CPU. Which CPU: :func:`pin_cpu` (workers on one
 #: machine get different CPUs).
 PIN = True
@@ -450,7 +451,7 @@ def _simulate_batch(spec: dict[str, Any], items: list[tuple[int, dict[str, float
                 else:
                     raise ValueError(f"scale.{key}: {inst}.{m.name} has no start value to scale")
                 assigned[inst][(m.type, m.valueReference)] = (m, cur * f)
-        # libcosimc 0.0.6 aborts the process (an uncaught exception) when an FMU refuses a
+        # libcosimc 0.11.2 aborts the process (an uncaught exception) when an FMU refuses a
         # value during initialization: values outside their declared range never reach it
         # (the batch fails here, and fmpy's rerun of the case reports the FMU's refusal).
         for inst, a in assigned.items():
