@@ -535,3 +535,24 @@ def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp
     assert "libcosim alone (1 run: scripts/ssp/leg_coupling.ssd, 4,000 steps in one call" in md
     assert "| libcosim, 2 cases an execution (1 batch) |" in md
     assert "What each measure saves (1 case on" in md and md.count("| yes | yes |") == 1
+
+
+def test_cache_folders_of_ended_processes_are_removed(tmp_path, monkeypatch):
+    """A Dask worker terminated by its nanny skips atexit and leaves its cache folder
+    (stamas-sweep-<pid>-*, the unpacked FMUs); the next process that makes one removes those
+    of processes that no longer run, and nothing else."""
+    from sweeplib import cosim
+
+    ended = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True)
+    dead = int(ended.stdout)
+    monkeypatch.setattr(cosim.tempfile, "gettempdir", lambda: str(tmp_path))
+    orphan = tmp_path / f"stamas-sweep-{dead}-abc123"
+    (orphan / "x").mkdir(parents=True)
+    mine = tmp_path / f"stamas-sweep-{os.getpid()}-def456"
+    mine.mkdir()
+    lock = tmp_path / "stamas-sweep-cpu0.lock"
+    lock.write_text("")
+    other = tmp_path / "stamas-sweep-notapid-x"
+    other.mkdir()
+    assert cosim._remove_orphans() == [str(orphan)]
+    assert not orphan.exists() and mine.is_dir() and lock.is_file() and other.is_dir()

@@ -19,9 +19,11 @@ message, including the FMU's own log lines.
 from __future__ import annotations
 
 import atexit
+import glob
 import hashlib
 import math
 import os
+import re
 import shutil
 import socket
 import sys
@@ -73,6 +75,25 @@ def _cleanup(d: str) -> None:
     shutil.rmtree(d, ignore_errors=True)
 
 
+def _remove_orphans() -> list[str]:
+    """Removes the cache folders (``stamas-sweep-<pid>-*`` in the temporary folder) of
+    processes that no longer run, and returns them. A Dask worker that its nanny terminates
+    does not run ``atexit``, so its folder (the unpacked FMUs, some 9 MB) would stay."""
+    gone = []
+    for d in glob.glob(os.path.join(tempfile.gettempdir(), "stamas-sweep-*-*")):
+        m = re.fullmatch(r"stamas-sweep-(\d+)-[^/]+", os.path.basename(d))
+        if not m or not os.path.isdir(d):
+            continue
+        try:
+            os.kill(int(m.group(1)), 0)
+        except ProcessLookupError:
+            shutil.rmtree(d, ignore_errors=True)
+            gone.append(d)
+        except (PermissionError, OverflowError):
+            pass  # another user's process, alive
+    return gone
+
+
 def _unpacked(ref: FmuRef) -> tuple[str, Any]:
     """(unzip directory, model description) of an FMU, unpacked once per process."""
     from fmpy import extract, read_model_description
@@ -83,6 +104,7 @@ def _unpacked(ref: FmuRef) -> tuple[str, Any]:
     if hit is not None:
         return hit
     if c.dir is None:
+        _remove_orphans()
         c.dir = tempfile.mkdtemp(prefix=f"stamas-sweep-{os.getpid()}-")
         atexit.register(_cleanup, c.dir)
     if ref.get("data") is not None:
