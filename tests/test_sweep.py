@@ -371,13 +371,16 @@ def _free_port() -> int:
 def test_existing_cluster_without_this_package(tmp_path, dist_dir):
     """--scheduler: a `dask scheduler` and `dask worker` started from the venv, in a folder
     where `sweeplib` cannot be imported, run the study (code and FMUs travel with the tasks),
-    with uploaded and with shared FMUs, and give the serial table."""
+    with uploaded and with shared FMUs, and give the serial table. The two workers (named by
+    their addresses) ran their libcosim executions on different CPUs (each claimed its own)."""
     import time
 
     dask_cli = Path(sys.executable).parent / "dask"
     if not dask_cli.is_file():
         pytest.skip(f"{dask_cli} not found")
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    (tmp_path / "tmp").mkdir()
+    env["TMPDIR"] = str(tmp_path / "tmp")  # the workers' CPU claims, apart from other runs'
     port = _free_port()
     addr = f"tcp://127.0.0.1:{port}"
     procs = []
@@ -437,6 +440,13 @@ def test_existing_cluster_without_this_package(tmp_path, dist_dir):
             remote, _, info = runner.execute(s, REPO, scheduler=addr, transfer=transfer)
             assert info["ok"] == 8, remote["error"].tolist()
             pd.testing.assert_frame_equal(serial, remote, check_exact=True)
+        with Client(addr, timeout="30s") as c:
+            claims = c.run(
+                lambda: {k: v[0] for k, v in getattr(sys.modules.get("_stamas_sweep_cache"), "cpu_claims", {}).items()}
+            )
+        if len(os.sched_getaffinity(0)) >= 2:
+            cpus = [set(x.values()) for x in claims.values()]
+            assert [len(x) for x in cpus] == [1, 1] and not cpus[0] & cpus[1], claims
     finally:
         for p in reversed(procs):
             p.terminate()
