@@ -730,3 +730,25 @@ def sc_reentrant(d: str) -> dict:
     box.pop("c")
     s3 = lib.fmi3Reset(c)  # freed by the callback's fmi3FreeInstance: refused, not dereferenced
     return {"outer": [s1, s2, s3], "inner": inner, "calls_first": calls_first}
+
+
+def sc_cross_layer(d2: str, d3: str) -> dict:
+    """One library, both layers (the FMI 3.0 FMU's binary exports fmi2* too): an FMI 2.0
+    instance passed to fmi3* functions and an FMI 3.0 instance passed to fmi2* functions are
+    refused without being dereferenced (one registry, keyed by the slot type), a free through
+    the wrong layer leaves the instance alone, and both instances still work afterwards."""
+    lib3 = Lib(d3)
+    so = lib3.dir / "binaries" / "x86_64-linux" / f"{lib3.md.model_identifier}.so"
+    lib2 = fmi2c.Fmi2Lib(so)  # the same loaded library: one registry
+    i2 = fmi2c.Instance(d2, lib=lib2)
+    i3 = Instance(lib3)
+    out = {"made": [bool(i2.c), bool(i3.c)]}
+    out["fmi3_on_fmi2"] = [lib3.fmi3Reset(i2.c), lib3.fmi3Terminate(i2.c)]
+    lib3.fmi3FreeInstance(i2.c)
+    out["fmi2_on_fmi3"] = [lib2.fmi2Reset(i3.c), lib2.fmi2Terminate(i3.c)]
+    lib2.fmi2FreeInstance(i3.c)
+    out["after"] = [lib2.fmi2Reset(i2.c), lib3.fmi3Reset(i3.c)]
+    lib2.fmi2FreeInstance(i2.c)
+    lib3.fmi3FreeInstance(i3.c)
+    out["after_free"] = [lib2.fmi2Reset(i2.c), lib3.fmi3Reset(i3.c)]
+    return out

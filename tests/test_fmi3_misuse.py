@@ -114,3 +114,20 @@ def test_a_logger_calling_back_into_the_busy_instance_is_refused(fmu3, tmp_path)
     assert r["calls_first"] == 1
     assert r["inner"] == [E, E]
     assert r["outer"] == [E, E, E]
+
+
+@pytest.mark.parametrize("fmu3", FMUS3, ids=[p.stem for p in FMUS3])
+def test_an_instance_of_the_other_layer_is_refused(fmu3, tmp_path):
+    """fmi3* functions refuse an FMI 2.0 instance of the same library and fmi2* functions an
+    FMI 3.0 one (fmi2::registry: one registry for both layers, keyed by the slot type); a free
+    through the wrong layer does nothing; both instances work afterwards, and are refused once
+    freed."""
+    fmu2 = REPO / "dist" / fmu3.name
+    d2 = fmi2c.unpack(fmu2, tmp_path / "u2")
+    d3 = fmi2c.unpack(fmu3, tmp_path / "u3")
+    r = fmi2c.run_in_child(fmi3c.sc_cross_layer, str(d2), str(d3))
+    assert r["made"] == [True, True]
+    assert r["fmi3_on_fmi2"] == [E, E]
+    assert r["fmi2_on_fmi3"] == [E, E]
+    assert r["after"] == [fmi3c.OK, fmi3c.OK]
+    assert r["after_free"] == [E, E]

@@ -13,7 +13,7 @@
 //!    instance under the same lock, so no call can reach an instance that a concurrent free
 //!    is dropping. A free that finds the instance busy takes it out of the registry (later
 //!    calls are refused) and leaves the drop to the running call, which frees it when it
-//!    returns. A call that finds the instance busy while this thread is already inside a
+//!    returns (the registry and these flags: [`crate::registry`], shared with FMI 3.0). A call that finds the instance busy while this thread is already inside a
 //!    call of this library (a master's logger calling back into the FMU) is refused
 //!    without logging, so that the refusal cannot recurse through the logger;
 //! 3. every array pointer with a count > 0 must be non-NULL; only then is the slice built;
@@ -22,18 +22,16 @@
 use crate::exchange::{Exchange, ModelExchange};
 use crate::instance::{Instance, Logger, Meta, Sink, Status};
 use crate::model::Model;
+use crate::registry::{self, Claim, Freed, Guard, Registered};
 use crate::resources::ParameterSource;
 use crate::state::Func;
 use fmi_sys::fmi2 as c;
 /// The FMI 2.0 C types and function types (from the standard headers, by `fmi-sys`).
 pub use fmi_sys::fmi2 as sys;
-use std::any::TypeId;
 use std::cell::{Cell, RefCell, UnsafeCell};
-use std::collections::BTreeMap;
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, Once, Weak};
 
 pub use c::{
@@ -122,11 +120,8 @@ impl Sink for CallbackSink {
 
 /// An instance as the master holds it.
 struct Slot<M: Model> {
-    /// Set while a call runs on the instance. Taken and given back under the registry lock.
-    busy: AtomicBool,
-    /// Set (under the registry lock) by an `fmi2FreeInstance` that found the instance busy:
-    /// the running call drops the instance when it returns.
-    doomed: AtomicBool,
+    /// The busy and doomed flags of [`crate::registry`].
+    guard: Guard,
     /// The model's shared-data cell, to let go of it when the last instance is dropped.
     cell: &'static MetaCell<M>,
     /// A second handle on the master's logger, outside the instance, to report a call that
@@ -137,15 +132,19 @@ struct Slot<M: Model> {
     strings: UnsafeCell<Vec<CString>>,
 }
 
-/// Addresses of the live instances of this library, with their model type. (A BTreeMap
-/// holds no memory when empty, so nothing outlives the last instance.)
-fn registry() -> &'static Mutex<BTreeMap<usize, TypeId>> {
-    static LIVE: Mutex<BTreeMap<usize, TypeId>> = Mutex::new(BTreeMap::new());
-    &LIVE
-}
-
-fn lock_registry() -> std::sync::MutexGuard<'static, BTreeMap<usize, TypeId>> {
-    registry().lock().unwrap_or_else(|e| e.into_inner())
+impl<M: Model> Registered for Slot<M> {
+    type Refusal = CallbackSink;
+    fn guard(&self) -> &Guard {
+        &self.guard
+    }
+    fn refusal(&self) -> &CallbackSink {
+        &self.refusal
+    }
+    fn dispose(self: Box<Self>) {
+        let cell = self.cell;
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(self)));
+        release_meta(cell);
+    }
 }
 
 thread_local! {
@@ -193,68 +192,13 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// What the registry says about a component.
-enum Claim<'a, M: Model> {
-    /// Not a live instance of this model.
-    Unknown,
-    /// Live, but inside another call: the refusal's logger (a copy, usable after the lock).
-    Busy(CallbackSink),
-    /// Live and now marked busy for this call.
-    Claimed(&'a Slot<M>),
-}
-
-/// Steps 1 and 2 of the module docs, atomically with respect to `fmi2FreeInstance`.
-fn claim<'a, M: Model>(comp: fmi2Component) -> Claim<'a, M> {
-    if comp.is_null() {
-        return Claim::Unknown;
-    }
-    let live = lock_registry();
-    if live.get(&(comp as usize)) != Some(&TypeId::of::<M>()) {
-        return Claim::Unknown;
-    }
-    // SAFETY: `comp` is in the registry, so it is a `Box<Slot<M>>` leaked by `instantiate`
-    // and not yet dropped: a drop happens only after its removal from the registry, which
-    // needs the lock held here, and after the busy flag was given back (see `release`).
-    let slot = unsafe { &*(comp as *const Slot<M>) };
-    if slot.busy.swap(true, Ordering::Acquire) {
-        Claim::Busy(slot.refusal.clone())
-    } else {
-        Claim::Claimed(slot)
-    }
-}
-
-/// Gives back the busy flag of a claimed slot; drops the instance if a free came meanwhile.
-fn release<M: Model>(comp: fmi2Component) {
-    let doomed = {
-        let _live = lock_registry();
-        // SAFETY: claimed by this call, so not dropped (a free only marks a busy slot).
-        let slot = unsafe { &*(comp as *const Slot<M>) };
-        slot.busy.store(false, Ordering::Release);
-        slot.doomed.load(Ordering::Acquire)
-    };
-    if doomed {
-        drop_slot::<M>(comp);
-    }
-}
-
-/// Drops an instance that is out of the registry and not busy.
-fn drop_slot<M: Model>(comp: fmi2Component) {
-    // SAFETY: created by Box::into_raw in `instantiate`, out of the registry and not busy, so
-    // no other call can reach it; both callers (a free of an idle instance, the release of a
-    // doomed one) are exclusive, so it is dropped exactly once.
-    let slot = unsafe { Box::from_raw(comp as *mut Slot<M>) };
-    let cell = slot.cell;
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(slot)));
-    release_meta(cell);
-}
-
 /// Runs `body` with the instance behind `comp`, after steps 1, 2 and 4 of the module docs.
 fn with<M: Model>(
     comp: fmi2Component,
     f: Func,
     body: impl FnOnce(&mut Instance<M>, &mut Vec<CString>) -> Result<Status, Status>,
 ) -> fmi2Status {
-    let slot = match claim::<M>(comp) {
+    let held = match registry::claim::<Slot<M>>(comp) {
         Claim::Unknown => return ERROR,
         Claim::Busy(refusal) => {
             if DEPTH.with(Cell::get) > 0 {
@@ -274,9 +218,10 @@ fn with<M: Model>(
             }));
             return ERROR;
         }
-        Claim::Claimed(slot) => slot,
+        Claim::Claimed(held) => held,
     };
     DEPTH.with(|x| x.set(x.get() + 1));
+    let slot = held.slot();
     // SAFETY: the busy flag gives this call exclusive access to the cell's contents.
     let (inst, strings) = unsafe { (&mut *slot.inst.get(), &mut *slot.strings.get()) };
     let r = catch_unwind(AssertUnwindSafe(|| body(inst, strings)));
@@ -289,7 +234,7 @@ fn with<M: Model>(
         }
     };
     DEPTH.with(|x| x.set(x.get() - 1));
-    release::<M>(comp);
+    drop(held);
     status(s)
 }
 
@@ -460,11 +405,7 @@ pub unsafe fn instantiate_with<M: Model>(
     DEPTH.with(|x| x.set(x.get() - 1));
     release_meta(meta);
     match r {
-        Ok(Some(b)) => {
-            let p = Box::into_raw(b);
-            lock_registry().insert(p as usize, TypeId::of::<M>());
-            p.cast()
-        }
+        Ok(Some(b)) => registry::register(b),
         _ => std::ptr::null_mut(),
     }
 }
@@ -565,8 +506,7 @@ fn instantiate_safe<M: Model>(
                 }
             }
             Some(Box::new(Slot {
-                busy: AtomicBool::new(false),
-                doomed: AtomicBool::new(false),
+                guard: Guard::default(),
                 cell: meta_cell,
                 refusal,
                 inst: UnsafeCell::new(inst),
@@ -585,31 +525,9 @@ fn instantiate_safe<M: Model>(
 /// that every later call is refused, and dropped by that call when it returns: never leaked,
 /// never dropped under a running call.
 pub fn free_instance<M: Model>(_meta: &MetaCell<M>, comp: fmi2Component) {
-    if comp.is_null() {
-        return;
-    }
-    let busy = {
-        let mut live = lock_registry();
-        if live.get(&(comp as usize)) != Some(&TypeId::of::<M>()) {
-            return;
-        }
-        live.remove(&(comp as usize));
-        if live.is_empty() {
-            // An empty BTreeMap may keep its root node: drop it.
-            *live = BTreeMap::new();
-        }
-        // SAFETY: it was registered, so a live Slot<M>; only this call can drop it now.
-        let slot = unsafe { &*(comp as *const Slot<M>) };
-        if slot.busy.swap(true, Ordering::Acquire) {
-            slot.doomed.store(true, Ordering::Release);
-            Some(slot.refusal.clone())
-        } else {
-            None
-        }
-    };
-    match busy {
-        None => drop_slot::<M>(comp),
-        Some(sink) if DEPTH.with(Cell::get) == 0 => {
+    match registry::free::<Slot<M>>(comp) {
+        Freed::Unknown | Freed::Dropped => {}
+        Freed::Deferred(sink) if DEPTH.with(Cell::get) == 0 => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 sink.send(
                     Status::Warning,
@@ -620,7 +538,7 @@ pub fn free_instance<M: Model>(_meta: &MetaCell<M>, comp: fmi2Component) {
                 )
             }));
         }
-        Some(_) => {}
+        Freed::Deferred(_) => {}
     }
 }
 

@@ -34,6 +34,7 @@ pub mod logger;
 pub mod meta;
 pub mod model;
 pub mod params;
+pub mod registry;
 pub mod resources;
 pub mod snapshot;
 pub mod state;

@@ -3,7 +3,8 @@
 //! [`crate::export_fmi3!`] emits the `#[no_mangle] extern "C"` functions; each only calls the
 //! function of the same name here. The guarantees are those of [`fmi2::ffi`], in the same
 //! order: (1) the instance must be one this library created and has not freed (a registry of
-//! live instances under a lock, which `fmi3FreeInstance` takes too); (2) it must not be inside
+//! live instances under a lock, which `fmi3FreeInstance` takes too: [`fmi2::registry`], one
+//! for both layers, so that an FMI 2.0 instance passed to an `fmi3*` function is refused); (2) it must not be inside
 //! another call (a busy flag; a call from the master's logger callback into a busy instance is
 //! refused without logging, counted with the FMI 2.0 layer's per-thread depth,
 //! [`fmi2::ffi::shared`]); (3) every array pointer with a count > 0 must be non-NULL before a
@@ -17,15 +18,13 @@ use crate::instance::{Instance3, MeFns, Meta3, Renamed, Shown};
 use crate::state::F3;
 use fmi2::ffi::shared;
 use fmi2::ffi::shared::{slice, slice_mut};
+use fmi2::registry::{self, Claim, Freed, Guard, Registered};
 use fmi2::resources::ParameterSource;
 use fmi2::{Logger, Model, Sink, Status};
-use std::any::TypeId;
 use std::cell::UnsafeCell;
-use std::collections::BTreeMap;
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, Weak};
 
 /// `fmi3Instance`.
@@ -130,8 +129,8 @@ impl Sink for CallbackSink {
 
 /// An instance as the master holds it.
 struct Slot<M: Model> {
-    busy: AtomicBool,
-    doomed: AtomicBool,
+    /// The busy and doomed flags of [`fmi2::registry`].
+    guard: Guard,
     cell: &'static MetaCell3<M>,
     refusal: CallbackSink,
     inst: UnsafeCell<Instance3<M>>,
@@ -139,56 +138,19 @@ struct Slot<M: Model> {
     strings: UnsafeCell<Vec<CString>>,
 }
 
-fn registry() -> std::sync::MutexGuard<'static, BTreeMap<usize, TypeId>> {
-    static LIVE: Mutex<BTreeMap<usize, TypeId>> = Mutex::new(BTreeMap::new());
-    LIVE.lock().unwrap_or_else(|e| e.into_inner())
-}
-
-enum Claim<'a, M: Model> {
-    Unknown,
-    Busy(CallbackSink),
-    Claimed(&'a Slot<M>),
-}
-
-fn claim<'a, M: Model>(comp: Fmi3Instance) -> Claim<'a, M> {
-    if comp.is_null() {
-        return Claim::Unknown;
+impl<M: Model> Registered for Slot<M> {
+    type Refusal = CallbackSink;
+    fn guard(&self) -> &Guard {
+        &self.guard
     }
-    let live = registry();
-    if live.get(&(comp as usize)) != Some(&TypeId::of::<Slot<M>>()) {
-        return Claim::Unknown;
+    fn refusal(&self) -> &CallbackSink {
+        &self.refusal
     }
-    // SAFETY: `comp` is in the registry, so it is a `Box<Slot<M>>` leaked by `instantiate`
-    // and not yet dropped: a drop happens only after its removal from the registry, which
-    // needs the lock held here, and after the busy flag was given back (see `release`).
-    let slot = unsafe { &*(comp as *const Slot<M>) };
-    if slot.busy.swap(true, Ordering::Acquire) {
-        Claim::Busy(slot.refusal.clone())
-    } else {
-        Claim::Claimed(slot)
+    fn dispose(self: Box<Self>) {
+        let cell = self.cell;
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(self)));
+        release_meta(cell);
     }
-}
-
-fn release<M: Model>(comp: Fmi3Instance) {
-    let doomed = {
-        let _live = registry();
-        // SAFETY: claimed by this call, so not dropped (a free only marks a busy slot).
-        let slot = unsafe { &*(comp as *const Slot<M>) };
-        slot.busy.store(false, Ordering::Release);
-        slot.doomed.load(Ordering::Acquire)
-    };
-    if doomed {
-        drop_slot::<M>(comp);
-    }
-}
-
-fn drop_slot<M: Model>(comp: Fmi3Instance) {
-    // SAFETY: created by Box::into_raw in `instantiate`, out of the registry and not busy, so
-    // no other call can reach it; both callers are exclusive, so it is dropped exactly once.
-    let slot = unsafe { Box::from_raw(comp as *mut Slot<M>) };
-    let cell = slot.cell;
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(slot)));
-    release_meta(cell);
 }
 
 /// Runs `body` with the instance behind `comp`, after steps 1, 2 and 4 of the module docs.
@@ -197,7 +159,7 @@ fn with<M: Model>(
     f: F3,
     body: impl FnOnce(&mut Instance3<M>, &mut Vec<CString>) -> Result<Status, Status>,
 ) -> Fmi3Status {
-    let slot = match claim::<M>(comp) {
+    let held = match registry::claim::<Slot<M>>(comp) {
         Claim::Unknown => return ERROR,
         Claim::Busy(refusal) => {
             if shared::depth() > 0 {
@@ -213,9 +175,10 @@ fn with<M: Model>(
             }));
             return ERROR;
         }
-        Claim::Claimed(slot) => slot,
+        Claim::Claimed(held) => held,
     };
     shared::enter();
+    let slot = held.slot();
     // SAFETY: the busy flag gives this call exclusive access to the cell's contents.
     let (inst, strings) = unsafe { (&mut *slot.inst.get(), &mut *slot.strings.get()) };
     let r = catch_unwind(AssertUnwindSafe(|| body(inst, strings)));
@@ -227,7 +190,7 @@ fn with<M: Model>(
         }
     };
     shared::leave();
-    release::<M>(comp);
+    drop(held);
     status(s)
 }
 
@@ -312,11 +275,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     shared::leave();
     release_meta(meta);
     match r {
-        Ok(Some(b)) => {
-            let p = Box::into_raw(b);
-            registry().insert(p as usize, TypeId::of::<Slot<M>>());
-            p.cast()
-        }
+        Ok(Some(b)) => registry::register(b),
         _ => std::ptr::null_mut(),
     }
 }
@@ -414,8 +373,7 @@ fn instantiate_safe<M: Model>(
     };
     match made {
         Ok(inst) => Some(Box::new(Slot {
-            busy: AtomicBool::new(false),
-            doomed: AtomicBool::new(false),
+            guard: Guard::default(),
             cell: meta_cell,
             refusal,
             inst: UnsafeCell::new(inst),
@@ -480,11 +438,7 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
     shared::leave();
     release_meta(meta);
     match r {
-        Ok(Some(b)) => {
-            let p = Box::into_raw(b);
-            registry().insert(p as usize, TypeId::of::<Slot<M>>());
-            p.cast()
-        }
+        Ok(Some(b)) => registry::register(b),
         _ => std::ptr::null_mut(),
     }
 }
@@ -515,30 +469,9 @@ pub unsafe fn instantiate_other(
 /// `fmi3FreeInstance`: works in every state, after any error, and on NULL; an instance
 /// another call is still running on is taken out of the registry and dropped by that call.
 pub fn free_instance<M: Model>(comp: Fmi3Instance) {
-    if comp.is_null() {
-        return;
-    }
-    let busy = {
-        let mut live = registry();
-        if live.get(&(comp as usize)) != Some(&TypeId::of::<Slot<M>>()) {
-            return;
-        }
-        live.remove(&(comp as usize));
-        if live.is_empty() {
-            *live = BTreeMap::new();
-        }
-        // SAFETY: it was registered, so a live Slot<M>; only this call can drop it now.
-        let slot = unsafe { &*(comp as *const Slot<M>) };
-        if slot.busy.swap(true, Ordering::Acquire) {
-            slot.doomed.store(true, Ordering::Release);
-            Some(slot.refusal.clone())
-        } else {
-            None
-        }
-    };
-    match busy {
-        None => drop_slot::<M>(comp),
-        Some(sink) if shared::depth() == 0 => {
+    match registry::free::<Slot<M>>(comp) {
+        Freed::Unknown | Freed::Dropped => {}
+        Freed::Deferred(sink) if shared::depth() == 0 => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 sink.send(
                     Status::Warning,
@@ -549,7 +482,7 @@ pub fn free_instance<M: Model>(comp: Fmi3Instance) {
                 )
             }));
         }
-        Some(_) => {}
+        Freed::Deferred(_) => {}
     }
 }
 
