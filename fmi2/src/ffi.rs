@@ -22,13 +22,13 @@
 use crate::exchange::{Exchange, ModelExchange};
 use crate::instance::{Instance, Logger, Meta, Sink, Status};
 use crate::model::Model;
-use crate::registry::{self, Claim, Freed, Guard, Registered};
+use crate::registry::{self, Claim, Freed};
 use crate::resources::ParameterSource;
 use crate::state::Func;
 use fmi_sys::fmi2 as c;
 /// The FMI 2.0 C types and function types (from the standard headers, by `fmi-sys`).
 pub use fmi_sys::fmi2 as sys;
-use std::cell::{Cell, RefCell, UnsafeCell};
+use std::cell::{Cell, RefCell};
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -118,34 +118,8 @@ impl Sink for CallbackSink {
     }
 }
 
-/// An instance as the master holds it.
-struct Slot<M: Model> {
-    /// The busy and doomed flags of [`crate::registry`].
-    guard: Guard,
-    /// The model's shared-data cell, to let go of it when the last instance is dropped.
-    cell: &'static MetaCell<M>,
-    /// A second handle on the master's logger, outside the instance, to report a call that
-    /// finds the instance inside another call.
-    refusal: CallbackSink,
-    inst: UnsafeCell<Instance<M>>,
-    /// Keeps the strings of the last `fmi2GetString` alive, as the standard requires.
-    strings: UnsafeCell<Vec<CString>>,
-}
-
-impl<M: Model> Registered for Slot<M> {
-    type Refusal = CallbackSink;
-    fn guard(&self) -> &Guard {
-        &self.guard
-    }
-    fn refusal(&self) -> &CallbackSink {
-        &self.refusal
-    }
-    fn dispose(self: Box<Self>) {
-        let cell = self.cell;
-        let _ = catch_unwind(AssertUnwindSafe(move || drop(self)));
-        release_meta(cell);
-    }
-}
+/// An instance as the master holds it ([`crate::registry::Slot`]).
+type Slot<M> = registry::Slot<Instance<M>, CallbackSink, MetaCell<M>>;
 
 thread_local! {
     /// How many calls of this library are running on this thread (more than one only when
@@ -198,7 +172,7 @@ fn with<M: Model>(
     f: Func,
     body: impl FnOnce(&mut Instance<M>, &mut Vec<CString>) -> Result<Status, Status>,
 ) -> fmi2Status {
-    let held = match registry::claim::<Slot<M>>(comp) {
+    let mut held = match registry::claim::<Slot<M>>(comp) {
         Claim::Unknown => return ERROR,
         Claim::Busy(refusal) => {
             if DEPTH.with(Cell::get) > 0 {
@@ -221,9 +195,7 @@ fn with<M: Model>(
         Claim::Claimed(held) => held,
     };
     DEPTH.with(|x| x.set(x.get() + 1));
-    let slot = held.slot();
-    // SAFETY: the busy flag gives this call exclusive access to the cell's contents.
-    let (inst, strings) = unsafe { (&mut *slot.inst.get(), &mut *slot.strings.get()) };
+    let (inst, strings) = held.parts();
     let r = catch_unwind(AssertUnwindSafe(|| body(inst, strings)));
     let s = match r {
         Ok(Ok(s)) | Ok(Err(s)) => s,
@@ -505,13 +477,7 @@ fn instantiate_safe<M: Model>(
                         .always(crate::Category::Warning, &format!("{f}: {m}"));
                 }
             }
-            Some(Box::new(Slot {
-                guard: Guard::default(),
-                cell: meta_cell,
-                refusal,
-                inst: UnsafeCell::new(inst),
-                strings: UnsafeCell::new(Vec::new()),
-            }))
+            Some(Slot::<M>::new(inst, refusal, meta_cell, release_meta::<M>))
         }
         Err((logger, e)) => {
             logger.log(crate::Category::Error, &format!("{f}: {e}"));

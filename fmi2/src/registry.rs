@@ -1,8 +1,9 @@
 //! The live instances of this library and the one-call-at-a-time protocol, for both FMI
 //! layers (steps 1 and 2 of [`crate::ffi`]'s module docs; `fmi3::ffi` uses the same).
 //!
-//! A master holds an instance as a `void*`: a boxed slot ([`Registered`]) whose address
-//! [`register`] records, with the slot's type, in one registry under one lock. A call
+//! A master holds an instance as a `void*`: a boxed slot ([`Slot`], the one both layers use;
+//! the protocol asks only for [`Registered`]) whose address [`register`] records, with the
+//! slot's type, in one registry under one lock. A call
 //! [`claim`]s the instance (known, of this type, not inside another call) and holds it until
 //! its [`Held`] is dropped; [`free`] takes an instance out of the registry and drops it, or,
 //! when a call is still running on it (a master bug), leaves the drop to that call. Claims,
@@ -12,9 +13,12 @@
 //! dereferenced.
 
 use std::any::TypeId;
+use std::cell::UnsafeCell;
 use std::collections::BTreeMap;
+use std::ffi::CString;
 use std::marker::PhantomData;
 use std::os::raw::c_void;
+use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
@@ -38,6 +42,60 @@ pub trait Registered: 'static {
     fn refusal(&self) -> &Self::Refusal;
     /// Drops the slot: called once, when it is out of the registry and not busy.
     fn dispose(self: Box<Self>);
+}
+
+/// An instance as the master holds it, in either layer: the layer's instance `I`, a second
+/// handle `R` on the master's logger (outside the instance, to report a call that finds the
+/// instance inside another call), and the model's shared-data cell `C`, let go of when the
+/// slot is dropped.
+pub struct Slot<I, R, C: 'static> {
+    guard: Guard,
+    cell: &'static C,
+    release: fn(&'static C),
+    refusal: R,
+    inst: UnsafeCell<I>,
+    /// Keeps the strings of the last get-string call alive, as the standards require.
+    strings: UnsafeCell<Vec<CString>>,
+}
+
+impl<I, R, C> Slot<I, R, C> {
+    /// A slot for `inst`; `release` lets go of `cell` once the slot is dropped.
+    pub fn new(inst: I, refusal: R, cell: &'static C, release: fn(&'static C)) -> Box<Self> {
+        Box::new(Slot {
+            guard: Guard::default(),
+            cell,
+            release,
+            refusal,
+            inst: UnsafeCell::new(inst),
+            strings: UnsafeCell::new(Vec::new()),
+        })
+    }
+}
+
+impl<I: 'static, R: Clone + 'static, C: 'static> Registered for Slot<I, R, C> {
+    type Refusal = R;
+    fn guard(&self) -> &Guard {
+        &self.guard
+    }
+    fn refusal(&self) -> &R {
+        &self.refusal
+    }
+    fn dispose(self: Box<Self>) {
+        let (cell, release) = (self.cell, self.release);
+        // The instance's own drop must not unwind into the master either.
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(self)));
+        release(cell);
+    }
+}
+
+impl<I: 'static, R: Clone + 'static, C: 'static> Held<Slot<I, R, C>> {
+    /// The instance and its string keeper: this call's alone.
+    pub fn parts(&mut self) -> (&mut I, &mut Vec<CString>) {
+        let slot = self.slot();
+        // SAFETY: the claim's busy flag gives this call exclusive access to both cells, and
+        // the borrows last no longer than `&mut self`, the claim.
+        unsafe { (&mut *slot.inst.get(), &mut *slot.strings.get()) }
+    }
 }
 
 /// Addresses of the live instances, with their slot type. (A BTreeMap holds no memory when

@@ -18,10 +18,9 @@ use crate::instance::{Instance3, MeFns, Meta3, Renamed, Shown};
 use crate::state::F3;
 use fmi2::ffi::shared;
 use fmi2::ffi::shared::{slice, slice_mut};
-use fmi2::registry::{self, Claim, Freed, Guard, Registered};
+use fmi2::registry::{self, Claim, Freed};
 use fmi2::resources::ParameterSource;
 use fmi2::{Logger, Model, Sink, Status};
-use std::cell::UnsafeCell;
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -127,31 +126,8 @@ impl Sink for CallbackSink {
     }
 }
 
-/// An instance as the master holds it.
-struct Slot<M: Model> {
-    /// The busy and doomed flags of [`fmi2::registry`].
-    guard: Guard,
-    cell: &'static MetaCell3<M>,
-    refusal: CallbackSink,
-    inst: UnsafeCell<Instance3<M>>,
-    /// Keeps the strings of the last `fmi3GetString` alive, as the standard requires.
-    strings: UnsafeCell<Vec<CString>>,
-}
-
-impl<M: Model> Registered for Slot<M> {
-    type Refusal = CallbackSink;
-    fn guard(&self) -> &Guard {
-        &self.guard
-    }
-    fn refusal(&self) -> &CallbackSink {
-        &self.refusal
-    }
-    fn dispose(self: Box<Self>) {
-        let cell = self.cell;
-        let _ = catch_unwind(AssertUnwindSafe(move || drop(self)));
-        release_meta(cell);
-    }
-}
+/// An instance as the master holds it ([`fmi2::registry::Slot`]).
+type Slot<M> = registry::Slot<Instance3<M>, CallbackSink, MetaCell3<M>>;
 
 /// Runs `body` with the instance behind `comp`, after steps 1, 2 and 4 of the module docs.
 fn with<M: Model>(
@@ -159,7 +135,7 @@ fn with<M: Model>(
     f: F3,
     body: impl FnOnce(&mut Instance3<M>, &mut Vec<CString>) -> Result<Status, Status>,
 ) -> Fmi3Status {
-    let held = match registry::claim::<Slot<M>>(comp) {
+    let mut held = match registry::claim::<Slot<M>>(comp) {
         Claim::Unknown => return ERROR,
         Claim::Busy(refusal) => {
             if shared::depth() > 0 {
@@ -178,9 +154,7 @@ fn with<M: Model>(
         Claim::Claimed(held) => held,
     };
     shared::enter();
-    let slot = held.slot();
-    // SAFETY: the busy flag gives this call exclusive access to the cell's contents.
-    let (inst, strings) = unsafe { (&mut *slot.inst.get(), &mut *slot.strings.get()) };
+    let (inst, strings) = held.parts();
     let r = catch_unwind(AssertUnwindSafe(|| body(inst, strings)));
     let s = match r {
         Ok(Ok(s)) | Ok(Err(s)) => s,
@@ -372,13 +346,7 @@ fn instantiate_safe<M: Model>(
         ),
     };
     match made {
-        Ok(inst) => Some(Box::new(Slot {
-            guard: Guard::default(),
-            cell: meta_cell,
-            refusal,
-            inst: UnsafeCell::new(inst),
-            strings: UnsafeCell::new(Vec::new()),
-        })),
+        Ok(inst) => Some(Slot::<M>::new(inst, refusal, meta_cell, release_meta::<M>)),
         Err((logger, e)) => {
             logger.log(fmi2::Category::Error, &format!("{f}: {e}"));
             None
