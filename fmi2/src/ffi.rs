@@ -22,7 +22,7 @@
 use crate::exchange::{Exchange, ModelExchange};
 use crate::instance::{Instance, Logger, Meta, Sink, Status};
 use crate::model::Model;
-use crate::registry::{self, Claim, Freed};
+use crate::registry::{self, Claim, Freed, Registered};
 use crate::resources::ParameterSource;
 use crate::state::Func;
 use fmi_sys::fmi2 as c;
@@ -175,21 +175,7 @@ fn with<M: Model>(
     let mut held = match registry::claim::<Slot<M>>(comp) {
         Claim::Unknown => return ERROR,
         Claim::Busy(refusal) => {
-            if DEPTH.with(Cell::get) > 0 {
-                // Called from inside a callback of this library on this thread (the master's
-                // logger calling back): refuse without logging, or the refusal would call the
-                // logger again and recurse until the stack overflows.
-                return ERROR;
-            }
-            let msg = format!(
-                "{}: refused: another call on this instance is still running (FMI forbids \
-                 concurrent calls on one instance; the instance is unchanged)",
-                f.c_name()
-            );
-            // Logging must not unwind into the master either.
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                refusal.send(Status::Error, "logStatusError", &msg)
-            }));
+            shared::refuse_busy(&refusal, f.c_name());
             return ERROR;
         }
         Claim::Claimed(held) => held,
@@ -491,21 +477,7 @@ fn instantiate_safe<M: Model>(
 /// that every later call is refused, and dropped by that call when it returns: never leaked,
 /// never dropped under a running call.
 pub fn free_instance<M: Model>(_meta: &MetaCell<M>, comp: fmi2Component) {
-    match registry::free::<Slot<M>>(comp) {
-        Freed::Unknown | Freed::Dropped => {}
-        Freed::Deferred(sink) if DEPTH.with(Cell::get) == 0 => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                sink.send(
-                    Status::Warning,
-                    "logStatusWarning",
-                    "fmi2FreeInstance: another call on this instance is still running (FMI \
-                     forbids concurrent calls on one instance): the instance is freed when that \
-                     call returns",
-                )
-            }));
-        }
-        Freed::Deferred(_) => {}
-    }
+    shared::free_instance::<Slot<M>>(comp, "fmi2FreeInstance");
 }
 
 /// `fmi2SetDebugLogging`.
@@ -1286,6 +1258,46 @@ pub mod shared {
     /// The message of a caught panic, with where it happened.
     pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         super::panic_message(payload)
+    }
+
+    /// Reports a call `name` refused because its instance is inside another call, through
+    /// the slot's `refusal` logger; silent when this thread is itself inside a call of this
+    /// library (the master's logger calling back), or the refusal would call the logger
+    /// again and recurse until the stack overflows.
+    pub fn refuse_busy(refusal: &impl Sink, name: &str) {
+        if depth() > 0 {
+            return;
+        }
+        let msg = format!(
+            "{name}: refused: another call on this instance is still running (FMI forbids \
+             concurrent calls on one instance; the instance is unchanged)"
+        );
+        // Logging must not unwind into the master either.
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            refusal.send(Status::Error, "logStatusError", &msg)
+        }));
+    }
+
+    /// `fmi2FreeInstance` / `fmi3FreeInstance` (`name`): takes the instance out of the
+    /// registry and drops it; one that another call is still running on (a master bug) is
+    /// dropped by that call when it returns, and the master is warned (unless this thread is
+    /// inside a call of this library, see [`refuse_busy`]).
+    pub fn free_instance<S: Registered>(comp: *mut c_void, name: &str)
+    where
+        S::Refusal: Sink,
+    {
+        if let Freed::Deferred(sink) = registry::free::<S>(comp) {
+            if depth() == 0 {
+                let msg = format!(
+                    "{name}: another call on this instance is still running (FMI forbids \
+                     concurrent calls on one instance): the instance is freed when that call \
+                     returns"
+                );
+                let _ = catch_unwind(AssertUnwindSafe(|| {
+                    sink.send(Status::Warning, "logStatusWarning", &msg)
+                }));
+            }
+        }
     }
 }
 

@@ -18,7 +18,7 @@ use crate::instance::{Instance3, MeFns, Meta3, Renamed, Shown};
 use crate::state::F3;
 use fmi2::ffi::shared;
 use fmi2::ffi::shared::{slice, slice_mut};
-use fmi2::registry::{self, Claim, Freed};
+use fmi2::registry::{self, Claim};
 use fmi2::resources::ParameterSource;
 use fmi2::{Logger, Model, Sink, Status};
 use std::ffi::{CStr, CString};
@@ -138,17 +138,7 @@ fn with<M: Model>(
     let mut held = match registry::claim::<Slot<M>>(comp) {
         Claim::Unknown => return ERROR,
         Claim::Busy(refusal) => {
-            if shared::depth() > 0 {
-                return ERROR;
-            }
-            let msg = format!(
-                "{}: refused: another call on this instance is still running (FMI forbids \
-                 concurrent calls on one instance; the instance is unchanged)",
-                f.c_name()
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                refusal.send(Status::Error, "logStatusError", &msg)
-            }));
+            shared::refuse_busy(&refusal, f.c_name());
             return ERROR;
         }
         Claim::Claimed(held) => held,
@@ -437,21 +427,7 @@ pub unsafe fn instantiate_other(
 /// `fmi3FreeInstance`: works in every state, after any error, and on NULL; an instance
 /// another call is still running on is taken out of the registry and dropped by that call.
 pub fn free_instance<M: Model>(comp: Fmi3Instance) {
-    match registry::free::<Slot<M>>(comp) {
-        Freed::Unknown | Freed::Dropped => {}
-        Freed::Deferred(sink) if shared::depth() == 0 => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                sink.send(
-                    Status::Warning,
-                    "logStatusWarning",
-                    "fmi3FreeInstance: another call on this instance is still running (FMI \
-                     forbids concurrent calls on one instance): the instance is freed when that \
-                     call returns",
-                )
-            }));
-        }
-        Freed::Deferred(_) => {}
-    }
+    shared::free_instance::<Slot<M>>(comp, "fmi3FreeInstance");
 }
 
 /// `fmi3SetDebugLogging`.
