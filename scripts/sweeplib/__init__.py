@@ -18,7 +18,7 @@
 
 #: Cases per libcosim execution (and Dask task) unless ``--batch`` says otherwise. One
 #: execution steps its cases' slaves together, so the hand-over to libcosim's worker thread
-#: and the per-step Python are shared by the batch: 4 cases a batch ran the leg population
-#: at 13.0-13.6 cases/s on 2 workers against 9.3-9.8 one by one (docs/sweep.md, "Speed");
-#: 8 and 16 gained nothing further.
+#: and the per-step Python are shared by the batch: 200 leg population cases ran at 10.6-11.3
+#: cases/s on 2 workers in batches of 4 against 7.6-7.8 one by one; 8 and 16 gained nothing
+#: further (docs/sweep.md, "Speed", with the command).
 DEFAULT_BATCH = 4

@@ -198,8 +198,8 @@ def run_dask(
     chunks = list(_chunks(cases, batch))
     keys = [f"{study.name}-case-{c[0][0]}" + (f"-{c[-1][0]}" if len(c) > 1 else "") for c in chunks]
     # One map call: the task function (with the modules sent by value) and the spec are
-    # serialized once for all tasks, not once per task (about 40 ms each on this machine,
-    # client CPU that the workers of a LocalCluster would otherwise lose).
+    # serialized once for all tasks, not once per task (client CPU that the workers of a
+    # LocalCluster would otherwise lose).
     n = len(chunks)
     futs = client.map(chunk_task, [master] * n, [spec] * n, chunks, [fmus] * n, pure=False, key=keys)
     futures = dict(zip(futs, chunks, strict=True))
