@@ -474,7 +474,13 @@ fn bad_parameters_are_errors_naming_the_parameter() {
         (
             "mass[3]",
             -1.0,
-            "mass[3]: joint 2 (hip_flexion): mass must be >= 0",
+            "mass[3]: joint 3 (hip_flexion): mass must be >= 0",
+        ),
+        // Joints are numbered as the variables are: mass[4] is the knee's link.
+        (
+            "mass[4]",
+            0.0,
+            "inertia[4,1..3]: joint 4 (knee_flexion): inertia must be zero for a massless frame",
         ),
         ("q_lower[4]", 1.0, "q_lower[4] / q_upper[4]"),
         (

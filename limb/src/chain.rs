@@ -43,7 +43,8 @@
 //! let mut bad = specs.clone();
 //! bad[1].inertia.mass = -1.0;
 //! let err = Chain::<2>::new(&bad).unwrap_err();
-//! assert_eq!(err.to_string(), "joint 1 (elbow): mass must be >= 0 (0 only for a massless frame, with zero inertia), got -1");
+//! // (messages count joints from 1, as the paper's tables and the FMUs' variables do)
+//! assert_eq!(err.to_string(), "joint 2 (elbow): mass must be >= 0 (0 only for a massless frame, with zero inertia), got -1");
 //! ```
 use crate::spatial::{rot_mul_z, rot_x, Pose};
 use core::fmt;
@@ -271,10 +272,13 @@ pub enum ChainErrorKind {
     BadParent(usize),
 }
 
-/// Error building a [`Chain`]: names the joint (index and name) and the field.
+/// Error building a [`Chain`]: names the joint (number and name) and the field.
+///
+/// The message counts joints from 1 (`joint 4 (knee_flexion)` for index 3), as the paper's
+/// tables and the FMUs' variables (`mass[4]`) do; [`ChainError::joint`] is the 0-based index.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ChainError {
-    /// Joint index (0-based).
+    /// Joint index (0-based; the message shows `joint + 1`).
     pub joint: usize,
     /// Joint name.
     pub name: String,
@@ -286,12 +290,13 @@ pub struct ChainError {
 
 impl fmt::Display for ChainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "joint {} ({}): ", self.joint, self.name)?;
+        if let ChainErrorKind::WrongJointCount { expected, got } = self.kind {
+            return write!(f, "chain needs {expected} joints, got {got}");
+        }
+        write!(f, "joint {} ({}): ", self.joint + 1, self.name)?;
         let field = self.field;
         match &self.kind {
-            ChainErrorKind::WrongJointCount { expected, got } => {
-                write!(f, "chain needs {expected} joints, got {got}")
-            }
+            ChainErrorKind::WrongJointCount { .. } => Ok(()),
             ChainErrorKind::NotFinite => write!(f, "{field} must be finite, got NaN or infinity"),
             ChainErrorKind::NonPositiveMass(m) => write!(
                 f,

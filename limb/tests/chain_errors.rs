@@ -99,7 +99,7 @@ fn every_bad_field_is_named() {
         assert_eq!(e.name, "knee");
         assert_eq!(e.field, field, "{e}");
         let msg = e.to_string();
-        assert!(msg.starts_with("joint 1 (knee): "), "{msg}");
+        assert!(msg.starts_with("joint 2 (knee): "), "{msg}");
         assert!(msg.contains(text), "{msg} lacks {text:?}");
     }
     let e = Chain::<3>::new(&good()).unwrap_err();
