@@ -21,7 +21,7 @@ Two more runs put the result beside the paper's statements:
 Writes out/hand_closing/: closing.png (Fig. 12: angles against tendon force, torques by
 source), poses.png (Fig. 11: the finger at three instants), bearings.png, closing.csv,
 bearings.csv, passive.csv, masters.csv, summary.md and fidelity.json (the paper's statements
-beside the model's numbers). Run from the repo root with dist/ built (``scripts/demo`` does
+beside the model's numbers). Runs from any folder once dist/ is built (``scripts/demo`` does
 both).
 """
 
@@ -35,10 +35,11 @@ from pathlib import Path
 
 import numpy as np
 
-FMU = Path("dist/Hand.fmu")
-CCU = Path("dist/HandCCU.fmu")
-SSP_DIR = Path("scripts/ssp")
-OUT = Path("out/hand_closing")
+REPO = Path(__file__).resolve().parents[2]  # the repository root, wherever this is started
+FMU = REPO / "dist" / "Hand.fmu"
+CCU = REPO / "dist" / "HandCCU.fmu"
+SSP_DIR = REPO / "scripts" / "ssp"
+OUT = REPO / "out" / "hand_closing"
 
 MIDDLE = [10, 11, 12, 13]  # MCP3.1, MCP3.2, PIP3, DIP3 (1-based FMI indices)
 NAMES = ["MCP3.1", "MCP3.2", "PIP3", "DIP3"]
@@ -382,7 +383,7 @@ def plots(r) -> None:
 def main() -> int:
     for p in (FMU, CCU):
         if not p.is_file():
-            print(f"{p} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
+            print(f"{p.relative_to(REPO)} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
             return 1
     OUT.mkdir(parents=True, exist_ok=True)
     r = run_fmpy()

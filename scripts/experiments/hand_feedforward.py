@@ -14,7 +14,7 @@ Run twice, with the same result expected:
   connections, libcosim's fixed-step algorithm), the push applied by an override manipulator.
 
 Writes out/hand_feedforward/: feedforward.png (Fig. 13), feedforward.csv, masters.csv and
-summary.md. Run from the repo root with dist/ built (``scripts/demo`` does both).
+summary.md. Runs from any folder once dist/ is built (``scripts/demo`` does both).
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import hand_closing as hc  # noqa: E402
 
-OUT = Path("out/hand_feedforward")
+OUT = hc.REPO / "out" / "hand_feedforward"
 H = 0.01
 RISE_START, RISE_END = 1.0, 7.0
 PEAK = 35.0
@@ -127,7 +127,7 @@ def plots(r) -> None:
 def main() -> int:
     for p in (hc.FMU, hc.CCU):
         if not p.is_file():
-            print(f"{p} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
+            print(f"{p.relative_to(hc.REPO)} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
             return 1
     OUT.mkdir(parents=True, exist_ok=True)
     r = run_fmpy()

@@ -11,8 +11,8 @@ orientations, fingertips, tendon attack points and forces, angles, torques by so
 flags), so the viewer page poses the whole hand with its 19 tendon arrows.
 
 Writes out/hand_grasp/: grasp.csv (the run), grasp.viewer.json (the viewer's plot strip opens
-on PIP3, the middle finger's PIP) and summary.md (each finger's closure at the end). Run from
-the repo root with dist/ built (``scripts/demo`` does both; its last step writes
+on PIP3, the middle finger's PIP) and summary.md (each finger's closure at the end). Runs from
+any folder once dist/ is built (``scripts/demo`` does both; its last step writes
 out/hand_grasp/viewer.html).
 """
 
@@ -26,10 +26,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from hand_closing import FLEX, Slave  # noqa: E402
+from hand_closing import FLEX, REPO, Slave  # noqa: E402
 
-FMU = Path("dist/Hand.fmu")
-OUT = Path("out/hand_grasp")
+FMU = REPO / "dist" / "Hand.fmu"
+OUT = REPO / "out" / "hand_grasp"
 H = 0.01  # communication step (s); the FMU integrates at its own 1 ms inside
 START = 1.0  # s at rest before the ramp
 RATE = 40.0  # N/s

@@ -6,7 +6,7 @@
 3. A driven run: a sinusoidal force near resonance from an input table, and the brake
    (damping x 10) switched on at t = 5 s.
 
-Writes out/oscillator/*.png, *.csv and summary.md. Run from the repo root with dist/ built
+Writes out/oscillator/*.png, *.csv and summary.md. Runs from any folder once dist/ is built
 (`scripts/demo` does both).
 """
 
@@ -24,8 +24,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from fmpy import read_model_description, simulate_fmu  # noqa: E402
 
-FMU = Path("dist/Oscillator.fmu")
-OUT = Path("out/oscillator")
+REPO = Path(__file__).resolve().parents[2]  # the repository root, wherever this is started
+FMU = REPO / "dist" / "Oscillator.fmu"
+OUT = REPO / "out" / "oscillator"
 
 
 def starts(md) -> dict[str, float]:
@@ -56,7 +57,7 @@ def write_csv(path: Path, header: list[str], rows) -> None:
 
 def main() -> int:
     if not FMU.is_file():
-        print(f"{FMU} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
+        print(f"{FMU.relative_to(REPO)} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
         return 1
     OUT.mkdir(parents=True, exist_ok=True)
     md = read_model_description(str(FMU))

@@ -7,8 +7,8 @@
    glove) at the study's tendon-force ramp of 30 N/s and at half of it; the required forces
    must agree, which shows that the pose follows the quasi-static equilibrium closely enough.
 
-Writes out/sweep_quicklook/: leg/ (the sweep's files), ramp_check.csv and summary.md. Run
-from the repo root with dist/ built (`scripts/demo` does both). The full studies:
+Writes out/sweep_quicklook/: leg/ (the sweep's files), ramp_check.csv and summary.md. Runs
+from any folder once dist/ is built (`scripts/demo` does both). The full studies:
 `scripts/sweep scripts/studies/leg_safety.toml`, `scripts/sweep scripts/studies/hand_sizing.toml`.
 """
 

@@ -26,7 +26,7 @@ SKIP = {NAME, "screenshots"}
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=Path, default=Path("out"), help="results root (default: out)")
+    ap.add_argument("--out", type=Path, default=ROOT / "out", help="results root (default: out/ of the repository)")
     args = ap.parse_args(argv)
     out = args.out
     if not out.is_dir():
