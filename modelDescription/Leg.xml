@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{2a27a50a-8e1e-cc28-aa2a-db090a8e51a6}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{ff38f9d1-1af3-4aef-d6ba-2ef517f47aa0}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1881,6 +1881,38 @@
     <!-- index 421 -->
     <ScalarVariable name="der(eapb_electrostatic_force)" valueReference="396" description="Rate of the EAP band&apos;s electrostatic force (its charging lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="N/s" derivative="285"/>
+    </ScalarVariable>
+    <!-- index 422 -->
+    <ScalarVariable name="armature[1]" valueReference="397" description="Armature of joint 1 (hip_adduction): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 423 -->
+    <ScalarVariable name="armature[2]" valueReference="398" description="Armature of joint 2 (hip_rotation): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 424 -->
+    <ScalarVariable name="armature[3]" valueReference="399" description="Armature of joint 3 (hip_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 425 -->
+    <ScalarVariable name="armature[4]" valueReference="400" description="Armature of joint 4 (knee_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 426 -->
+    <ScalarVariable name="armature[5]" valueReference="401" description="Armature of joint 5 (ankle_adduction): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
+    </ScalarVariable>
+    <!-- index 427 -->
+    <ScalarVariable name="armature[6]" valueReference="402" description="Armature of joint 6 (ankle_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
+    </ScalarVariable>
+    <!-- index 428 -->
+    <ScalarVariable name="armature[7]" valueReference="403" description="Armature of joint 7 (ankle_rotation): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
+    </ScalarVariable>
+    <!-- index 429 -->
+    <ScalarVariable name="armature[8]" valueReference="404" description="Armature of joint 8 (toe_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -3,7 +3,10 @@ properties, built from the same DH rows and inertias in Pinocchio (`pin`) and in
 roboticstoolbox-python, must give the same link poses, mass matrix and inverse dynamics
 as `limb` (via its `limb-oracle` binary) to 1e-10 on 100 random configurations.
 
-The DH rows and inertias are transcribed here from the paper's tables (with the axis mapping
+The joint armatures (limb's `leg::ARMATURE`, added to the mass matrix's diagonal) are given to
+Pinocchio as `Model.armature` and to roboticstoolbox as motor inertias `Jm` with gear ratio 1.
+
+The DH rows, inertias and armatures are transcribed here from the paper's tables (with the axis mapping
 documented in limb's `leg` module), not read from limb, so a transcription slip on either
 side shows up.
 """
@@ -48,6 +51,10 @@ LINKS[7] = (0.2166, np.array([-0.0346, 0, 0]), np.diag([0.0001, 0.0002, 0.0001])
 LINKS[2] = (10.340, np.array([0.1815, 0, 0]), np.diag([0.04646, 0.16898, 0.17809]))
 LINKS[3] = (4.040, np.array([0.1675, 0, 0]), np.diag([0.00720, 0.06181, 0.06271]))
 LINKS[6] = (1.010, np.array([-0.070, 0, 0]), np.diag([0.00087, 0.00471, 0.00488]))
+
+# Joint armatures (kg.m2): 1e-3 on the hip's three joints, 1e-4 on the ankle's, 0 on the knee
+# and the toes (limb::leg::ARMATURE).
+ARMATURE = [1e-3, 1e-3, 1e-3, 0.0, 1e-4, 1e-4, 1e-4, 0.0]
 
 
 def oracle_binary():
@@ -114,6 +121,7 @@ def pinocchio_leg():
         m, com, inertia = LINKS[i]
         model.appendBodyToJoint(jid, pin.Inertia(m, com, inertia), pin.SE3.Identity())
         parent = jid
+    model.armature = np.array(ARMATURE)
     model.gravity.linear = GRAVITY
     return model, model.createData()
 
@@ -125,7 +133,7 @@ def rtb_leg():
         links.append(
             rtb.RevoluteMDH(
                 d=d, a=a, alpha=math.radians(alpha), offset=math.radians(theta),
-                m=m, r=com, I=inertia, Jm=0.0, G=1.0, B=0.0, Tc=[0.0, 0.0],
+                m=m, r=com, I=inertia, Jm=ARMATURE[i], G=1.0, B=0.0, Tc=[0.0, 0.0],
             )
         )
     return rtb.DHRobot(links, name="table_i_leg", gravity=GRAVITY)
@@ -186,7 +194,7 @@ def test_generic_joint_list_matches_builtin_leg(configs, limb_out):
             "parent": None if i == 0 else i - 1,
             "convention": "modified",
             "alpha": math.radians(alpha), "a": a, "theta": math.radians(theta), "d": d,
-            "mass": m, "com": list(com), "inertia": inertia.tolist(),
+            "mass": m, "com": list(com), "inertia": inertia.tolist(), "armature": ARMATURE[i],
         })
     res = limb_results_from_joints(joints, configs[:10])
     for a, b in zip(res, limb_out[:10]):

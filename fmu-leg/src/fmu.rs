@@ -136,6 +136,8 @@ pub struct Vrs {
     pub der_sebs_actuator_state: usize,
     pub der_alas_torque: usize,
     pub der_eapb_electrostatic_force: usize,
+    // Joint armatures (Real parameters, declared after everything above).
+    pub armature: usize,
 }
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
@@ -723,7 +725,22 @@ pub fn layout(t: &mut Table) -> Vrs {
     }) as usize;
     sma_layout(t, &mut r);
     exchange_layout(t, &mut r);
+    joint_layout(t, &mut r);
     r
+}
+
+/// The joints' armatures (declared after the Model Exchange variables, so that every value
+/// reference before them stays what it was).
+fn joint_layout(t: &mut Table, r: &mut Vrs) {
+    r.armature = t.real_array("armature", N, |i| {
+        Decl::parameter().typ("Inertia").range(0.0, 1.0).desc(format!(
+            "Armature of joint {i} ({}): inertia added to its own diagonal entry M_ii of the mass matrix \
+             (as MuJoCo's joint armature); it keeps M positive-definite where the hip's or the ankle's axes \
+             line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on \
+             knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2",
+            JOINT_NAMES[i - 1]
+        ))
+    }) as usize;
 }
 
 /// The continuous states of Model Exchange and their derivatives, in the order of
@@ -938,6 +955,7 @@ pub fn joint_specs(v: &Values, r: &Vrs) -> [JointSpec; N] {
             JointLimits::new(re[r.q_lower + i], re[r.q_upper + i])
                 .with_max_torque(re[r.break_torque + i]),
         )
+        .with_armature(re[r.armature + i])
     })
 }
 
@@ -953,6 +971,7 @@ fn chain_error(e: &ChainError) -> String {
         "placement.theta" | "offset" => format!("dh_theta[{i}]"),
         "placement.d" => format!("dh_d[{i}]"),
         "limits.max_torque" => format!("break_torque[{i}]"),
+        "armature" => format!("armature[{i}]"),
         f if f.starts_with("limits") => format!("q_lower[{i}] / q_upper[{i}]"),
         f => f.to_string(),
     };

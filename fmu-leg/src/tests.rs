@@ -101,6 +101,7 @@ fn chain_from_the_data_file_is_limbs_table_i_leg() {
             assert!(close(x, y), "joint {i}: DH {x} vs {y}");
         }
         assert!(close(a.inertia.mass, b.inertia.mass), "joint {i} mass");
+        assert_eq!(a.armature, b.armature, "joint {i} armature");
         assert!(
             (a.inertia.com - b.inertia.com).norm() < 1e-15,
             "joint {i} com"
@@ -592,7 +593,7 @@ fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
     // break torque): the elastic wall torque K x rises through 20 N.m and the wall breaks.
     // RK4 checks the walls after each internal step, so it breaks up to a step late; solver 2
     // stops at the break. Solver 2's answer is the same at every tolerance and communication
-    // step, and RK4's approaches it as max_step shrinks.
+    // step, and RK4's approaches it as max_step shrinks, to first order.
     let (t, mut v) = setup();
     loaded(&t, &mut v);
     // The SEBS lag: solver 2 updates the wire model's transformation history only at events
@@ -613,6 +614,10 @@ fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
     adaptive(&t, &mut w, 1e-7);
     let (loose, _) = run(&w, 0.01, 0.5);
     assert!((knee(&exact) - knee(&loose)).abs() < 1e-6);
+    // RK4 breaks up to one internal step late, so its error is first order in max_step with a
+    // factor that depends on where in its step the break falls: bounded by C max_step (the
+    // break torque acting up to max_step too long on the knee's 0.35 kg.m2 for the 0.4 s left
+    // gives C of order 10 rad/s), not falling by a fixed factor per decade.
     let mut last = f64::INFINITY;
     for max_step in [1e-3, 1e-4, 1e-5] {
         let mut r = v.clone();
@@ -624,8 +629,8 @@ fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
             knee(&x).to_degrees()
         );
         assert!(
-            d < last / 5.0,
-            "RK4 at {max_step} s: knee off by {d} rad (before: {last})"
+            d < 10.0 * max_step,
+            "RK4 at {max_step} s: knee off by {d} rad"
         );
         last = d;
     }

@@ -173,6 +173,13 @@ pub struct JointSpec {
     pub inertia: LinkInertia,
     /// Range of motion and maximum torque.
     pub limits: JointLimits,
+    /// Joint armature (kg·m², >= 0): an inertia added to the joint's own diagonal entry of the
+    /// mass matrix, `M_ii + armature`, and its torque `armature * qdd_i` to the inverse
+    /// dynamics, as MuJoCo's joint `armature` and Pinocchio's `Model::armature` do. It stands
+    /// for inertia that turns with the joint alone and that no link carries (a motor's rotor
+    /// behind a gear, or tissue that moves with one joint coordinate), and it keeps `M`
+    /// positive-definite where massless frames would leave it singular.
+    pub armature: f64,
 }
 
 impl JointSpec {
@@ -190,6 +197,7 @@ impl JointSpec {
             offset: 0.0,
             inertia,
             limits: JointLimits::unlimited(),
+            armature: 0.0,
         }
     }
 
@@ -220,6 +228,7 @@ impl JointSpec {
             offset: 0.0,
             inertia,
             limits: JointLimits::unlimited(),
+            armature: 0.0,
         }
     }
 
@@ -232,6 +241,12 @@ impl JointSpec {
     /// Sets the extra angle offset (builder style).
     pub fn with_offset(mut self, offset: f64) -> Self {
         self.offset = offset;
+        self
+    }
+
+    /// Sets the joint armature (kg·m², builder style).
+    pub fn with_armature(mut self, armature: f64) -> Self {
+        self.armature = armature;
         self
     }
 }
@@ -250,6 +265,8 @@ pub enum ChainErrorKind {
     NotFinite,
     /// Mass is negative.
     NonPositiveMass(f64),
+    /// Armature is negative.
+    NegativeArmature(f64),
     /// A massless frame (mass 0) with a non-zero inertia tensor (its largest entry given).
     MasslessWithInertia(f64),
     /// Inertia tensor not symmetric (largest asymmetry given).
@@ -297,6 +314,7 @@ impl fmt::Display for ChainError {
                 f,
                 "{field} must be >= 0 (0 only for a massless frame, with zero inertia), got {m}"
             ),
+            ChainErrorKind::NegativeArmature(a) => write!(f, "{field} must be >= 0, got {a}"),
             ChainErrorKind::MasslessWithInertia(i) => write!(
                 f,
                 "{field} must be zero for a massless frame (mass 0), largest entry {i:e}"
@@ -342,6 +360,8 @@ pub(crate) struct Body {
     pub offset: f64,
     /// Mass.
     pub mass: f64,
+    /// Joint armature (added to `M_ii`).
+    pub armature: f64,
     /// First moment of mass `m c` (joint frame).
     pub h: Vector3<f64>,
     /// Centre of mass (joint frame).
@@ -421,6 +441,7 @@ impl<const N: usize> Chain<N> {
             pos_tree: Vector3::zeros(),
             offset: 0.0,
             mass: 0.0,
+            armature: 0.0,
             h: Vector3::zeros(),
             com: Vector3::zeros(),
             inertia_o: Matrix3::zeros(),
@@ -475,6 +496,7 @@ impl<const N: usize> Chain<N> {
                 pos_tree,
                 offset: s.offset + dh_theta,
                 mass: m,
+                armature: s.armature,
                 h: m * com,
                 com,
                 inertia_o,
@@ -539,6 +561,11 @@ impl<const N: usize> Chain<N> {
     /// All joint limits.
     pub fn all_limits(&self) -> &[JointLimits; N] {
         &self.limits
+    }
+
+    /// Armature of joint `i` (kg·m²).
+    pub fn armature(&self, i: usize) -> Option<f64> {
+        self.bodies.get(i).map(|b| b.armature)
     }
 
     /// Mass of link `i`.
@@ -634,6 +661,15 @@ fn validate(i: usize, s: &JointSpec) -> Result<(), ChainError> {
         }
     }
     check_finite(i, s, "offset", s.offset)?;
+    check_finite(i, s, "armature", s.armature)?;
+    if s.armature < 0.0 {
+        return Err(err(
+            i,
+            s,
+            "armature",
+            ChainErrorKind::NegativeArmature(s.armature),
+        ));
+    }
     let li = &s.inertia;
     if li.mass.is_nan() {
         return Err(err(i, s, "mass", ChainErrorKind::NotFinite));

@@ -21,6 +21,10 @@
 //! * [`kinetic_energy`] `T = 1/2 qd^T M qd`, summed link by link as
 //!   `1/2 m v.v + v.(w x h) + 1/2 w.I w`, and [`potential_energy`] `V = -sum m_i g . c_i`.
 //!
+//! A joint's armature `a_i` ([`crate::JointSpec::armature`]) adds `a_i` to `M_ii`, hence
+//! `a_i qdd_i` to `tau_i` and `1/2 a_i qd_i²` to `T`; it is constant, so it adds nothing to
+//! `C` or `g` (the convention of Pinocchio's `Model::armature` and MuJoCo's joint `armature`).
+//!
 //! `gravity` is the gravitational acceleration in base coordinates (e.g. `(0, 0, -9.81)`
 //! m/s², zero in microgravity). All functions are allocation-free.
 use crate::chain::{Chain, NO_PARENT};
@@ -90,7 +94,13 @@ fn rnea_core<const N: usize>(
     gravity: &Vector3<f64>,
 ) -> SVector<f64, N> {
     rnea_outward(chain, ws, qd, qdd, gravity);
-    rnea_inward(chain, ws)
+    let mut tau = rnea_inward(chain, ws);
+    if let Some(a) = qdd {
+        for i in 0..N {
+            tau[i] += chain.bodies[i].armature * a[i];
+        }
+    }
+    tau
 }
 
 /// Outward RNEA pass: velocities, accelerations and the link forces `(f_i, n_i)` (joint frame
@@ -270,6 +280,9 @@ fn crba_core<const N: usize>(chain: &Chain<N>, ws: &mut Workspace<N>) {
             let n = ws.f_ang[i];
             mm[(i, j)] = n.z;
             mm[(j, i)] = n.z;
+            if i == j {
+                mm[(i, i)] += chain.bodies[i].armature;
+            }
             if k != NO_PARENT {
                 let fr = r * ws.f_lin[i];
                 ws.f_ang[i] = if lever { r * n + p.cross(&fr) } else { r * n };
@@ -630,6 +643,7 @@ fn rnea_crba_base<const N: usize>(
             mm[(j, i)] = mij;
             j = chain.bodies[j].parent;
         }
+        mm[(i, i)] += chain.bodies[i].armature;
     }
     Some(tau)
 }
@@ -681,7 +695,8 @@ pub fn kinetic_energy_at_poses<const N: usize>(
         ws.vel[i] = v;
         t += 0.5 * b.mass * v.norm_squared()
             + v.dot(&w.cross(&b.h))
-            + 0.5 * w.dot(&(b.inertia_o * w));
+            + 0.5 * w.dot(&(b.inertia_o * w))
+            + 0.5 * b.armature * qd[i] * qd[i];
     }
     t
 }

@@ -51,14 +51,27 @@
 //! axis). Table II's foot (1.01 kg) already includes the toes, so the toes' 0.2166 kg are
 //! counted twice: 1.4 % of the leg's 15.61 kg; we keep Table II's foot as printed.
 //!
-//! With massless intermediate links the mass matrix is positive-definite only away from the
-//! gimbal poses of the two spherical joints, where two of their three axes line up and the
-//! middle link's motion moves nothing: the hip at `q_2 = ±90°`, the ankle at `q_6 = ±90°`,
-//! both far outside the ranges of motion (`q_2` in [-45°, 35°], `q_6` in [-35°, 20°]), so
-//! only a leg whose walls have broken can reach them (the tests check both: positive-definite
-//! over the ranges, singular at the poles). The old 0.01 kg placeholder spheres kept `M`
-//! invertible there, but only by a tiny eigenvalue: a mode of about 1e-6 kg·m² against the
-//! joint springs, far too fast for a 1 ms RK4 step.
+//! With massless intermediate links alone the mass matrix would be singular at the gimbal
+//! poses of the two spherical joints, where two of their three axes line up and the middle
+//! link's motion moves nothing: the hip at `q_2 = ±90°`, the ankle at `q_6 = ±90°`, far
+//! outside the ranges of motion (`q_2` in [-45°, 35°], `q_6` in [-35°, 20°]) but reachable
+//! by a leg with broken walls or no walls. A real hip or ankle has no such pose: the
+//! singularity belongs to the three-angle description, not to the joint. What holds the joint
+//! there in the model is a **joint armature** ([`ARMATURE`], [`crate::JointSpec::armature`]):
+//! an inertia on each hip and ankle joint's own diagonal of `M`, as MuJoCo's joint `armature`
+//! ("armature inertia (or rotor inertia, or reflected inertia) ... added to the diagonal of
+//! the inertia matrix in generalized coordinates", MuJoCo XML reference) and Pinocchio's
+//! `Model::armature`. No anatomical source gives it, so it is a **placeholder**, sized by a
+//! computation rather than a measurement: at a gimbal pose the two aligned joints `i, j` move
+//! together in a mode of inertia `a_i + a_j` against their passive springs and dampers; the
+//! 1 ms RK4 step resolves it when `h (d_i + d_j) / (a_i + a_j) < 2.78` (RK4's real stability
+//! bound), i.e. `a > 2.7e-4` kg·m² for the hip (`d_1 = d_3 = 0.74` N·m·s/rad at the relaxed
+//! pose) and `a > 2.9e-5` for the ankle (`d_5 + d_7 = 0.081`). Hence 1e-3 kg·m² on joints
+//! 1-3 and 1e-4 on joints 5-7 (the knee and the toes carry real segments about their own
+//! axes: 0). At the relaxed pose that adds 0.04 % to `M_11` and `M_33`, 1.4 % to `M_22` (hip
+//! rotation), 4 % to `M_55` (ankle ab/adduction), 0.6 % to `M_66` and `M_77`. Plausible range
+//! (a placeholder's): from the stability bound above to 1e-2 kg·m², the default joint
+//! armature of the DeepMind Control Suite's legged models (`dm_control/suite/quadruped.xml`).
 //!
 //! # Ranges of motion (Table II)
 //!
@@ -160,6 +173,11 @@ pub const RANGE_DEG: [(f64, f64); JOINTS] = [
     (-30.0, 30.0),  // toes (placeholder)
 ];
 
+/// Joint armatures (kg·m²): the hip's and the ankle's three joints, none on the knee and the
+/// toes (module docs: a placeholder sized so that the gimbal poses of the spherical joints
+/// stay resolved by the 1 ms RK4 step).
+pub const ARMATURE: [f64; JOINTS] = [1e-3, 1e-3, 1e-3, 0.0, 1e-4, 1e-4, 1e-4, 0.0];
+
 /// Maximum joint torques (N·m): break thresholds of the joint walls (module docs).
 pub const MAX_TORQUE: [f64; JOINTS] = [200.0, 200.0, 200.0, 134.0, 34.1, 33.1, 69.5, 30.0];
 
@@ -217,10 +235,12 @@ pub fn table_i_specs() -> [JointSpec; JOINTS] {
         .with_limits(
             JointLimits::new(lo.to_radians(), hi.to_radians()).with_max_torque(MAX_TORQUE[i]),
         )
+        .with_armature(ARMATURE[i])
     })
 }
 
-/// The leg of Table I (modified DH) with the masses of Table II (module docs).
+/// The leg of Table I (modified DH) with the masses of Table II and the joint armatures
+/// [`ARMATURE`] (module docs).
 ///
 /// ```
 /// let leg = limb::leg::table_i_leg().unwrap();

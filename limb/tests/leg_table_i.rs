@@ -126,11 +126,12 @@ fn massless_frames_and_sourced_toes() {
     assert!((chain.total_mass() - 15.6066).abs() < 1e-12);
 }
 
-/// With massless intermediate links the mass matrix is positive-definite over the ranges of
-/// motion (random poses), and singular at the gimbal poles of the hip (`q_2 = ±90°`) and the
-/// ankle (`q_6 = ±90°`), which lie outside them.
+/// The mass matrix is positive-definite over the ranges of motion (random poses) and, with the
+/// joint armatures, at the gimbal poles of the hip (`q_2 = ±90°`) and the ankle (`q_6 =
+/// ±90°`) too, where the two aligned joints' mode has the inertia of their armatures; without
+/// them (massless intermediate links alone) it is singular there.
 #[test]
-fn mass_matrix_positive_definite_over_the_ranges_singular_at_the_gimbal_poles() {
+fn mass_matrix_positive_definite_over_the_ranges_and_at_the_gimbal_poles() {
     let chain = leg::table_i_leg().unwrap();
     let mut ws = Workspace::<8>::new();
     let mut seed = 12345u64;
@@ -153,6 +154,7 @@ fn mass_matrix_positive_definite_over_the_ranges_singular_at_the_gimbal_poles() 
     }
     eprintln!("smallest eigenvalue of M over the ranges: {smallest:e} kg.m2");
     assert!(smallest > 1e-5);
+    let bare = limb::Chain::<8>::new(&leg::table_i_specs().map(|s| s.with_armature(0.0))).unwrap();
     for (j, name) in [(1, "hip rotation"), (5, "ankle flexion")] {
         for pole in [-90.0f64, 90.0] {
             let mut q = SVector::<f64, 8>::zeros();
@@ -160,8 +162,13 @@ fn mass_matrix_positive_definite_over_the_ranges_singular_at_the_gimbal_poles() 
             let m = limb::crba(&chain, &mut ws, &q);
             let e = m.symmetric_eigenvalues().min();
             assert!(
-                e.abs() < 1e-12,
+                e > 1e-5 && m.cholesky().is_some(),
                 "{name} at {pole} deg: smallest eigenvalue {e:e}"
+            );
+            let e0 = limb::crba(&bare, &mut ws, &q).symmetric_eigenvalues().min();
+            assert!(
+                e0.abs() < 1e-12,
+                "{name} at {pole} deg without armature: smallest eigenvalue {e0:e}"
             );
         }
     }

@@ -10,7 +10,7 @@
 //! ```
 //!
 //! A joint: `{"name": "j1", "parent": null | index, "convention": "modified" | "standard",
-//! "alpha": rad, "a": m, "theta": rad, "d": m, "offset": rad, "mass": kg, "com": [3],
+//! "alpha": rad, "a": m, "theta": rad, "d": m, "offset": rad, "mass": kg, "com": [3], "armature": kg.m2 (optional, 0),
 //! "inertia": [[3], [3], [3]]}` (inertia about the centre of mass, link frame). Chains of 1 to
 //! 12 joints and of 22 joints are supported.
 //!
@@ -146,6 +146,7 @@ fn joint(v: &Value, i: usize) -> Result<JointSpec, String> {
             inertia,
         ),
         limits: Default::default(),
+        armature: opt_num("armature")?,
     })
 }
 
