@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{ff38f9d1-1af3-4aef-d6ba-2ef517f47aa0}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{4e1adb26-6b1d-ecc5-86ba-1627cf23c837}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -592,7 +592,7 @@
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="stiffness[8]" valueReference="98" description="Passive stiffness of joint 8 (toe_flexion)" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="3E-1"/>
+      <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0.0" max="100000.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="damping_ratio[1]" valueReference="99" description="Passive damping of joint 1 as a fraction of critical, 2 sqrt(k M_ii)" causality="parameter" variability="fixed">

@@ -841,3 +841,32 @@ fn start_and_relaxed_angles_are_bounded_by_the_shipped_ranges_of_motion() {
         )
     );
 }
+
+#[test]
+fn the_toe_spring_holds_the_toes_under_gravity_with_either_solver() {
+    // The leg hangs at its relaxed pose under 1 g with the foot horizontal: the toes' weight
+    // moment about their joint, m g c = 0.2166 kg 9.81 m/s2 0.0346 m = 0.0735 N.m, on the
+    // default 15 N.m/rad toe spring holds them 0.28 deg down (small-angle estimate), off their
+    // -30 deg wall, with either solver and after the foot's swing has settled.
+    let (t, mut v) = setup();
+    v.real[vr(&t, "gravity[2]")] = -9.81;
+    let k = v.real[vr(&t, "stiffness[8]")];
+    let sag = -(limb::leg::TOES_MASS * 9.81 * limb::leg::TOES_COM / k).to_degrees();
+    for solver in [1, 2] {
+        let mut w = v.clone();
+        if solver == 2 {
+            adaptive(&t, &mut w, 1e-8);
+        }
+        let (x, msgs) = run(&w, 0.01, 5.0);
+        assert!(
+            !msgs.iter().any(|(_, m)| m.contains("toe_flexion")),
+            "solver {solver}: {msgs:?}"
+        );
+        let toe = x[7].to_degrees();
+        assert!(
+            (toe - sag).abs() < 0.1 && x[N + 7].abs() < 1e-3,
+            "solver {solver}: toe at {toe} deg, {} rad/s (estimate {sag} deg)",
+            x[N + 7]
+        );
+    }
+}
