@@ -13,6 +13,12 @@ import shutil
 import sys
 from pathlib import Path
 
+if __name__ == "__main__":  # under the project's Python, whichever python3 started this file
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts" / "lib"))
+    import use_venv
+
+    use_venv.reexec(__file__)
+
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave

@@ -1,4 +1,4 @@
-"""Every script runs from a plain shell (issue 17, item 1).
+"""Every script runs from a plain shell (issue 17, item 1), with a complete venv (issue 23, item 8).
 
 Each script is started the way the docs show it, with an environment a new user's shell has:
 no activated venv (``VIRTUAL_ENV``, ``PYTHON`` and ``PYTHONPATH`` unset, no ``.venv/bin`` on
@@ -8,10 +8,14 @@ no activated venv (``VIRTUAL_ENV``, ``PYTHON`` and ``PYTHONPATH`` unset, no ``.v
 
 from __future__ import annotations
 
+import hashlib
 import os
+import shutil
+import signal
 import socket
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -126,3 +130,126 @@ def test_venv_python_says_how_when_it_cannot_make_the_venv(tmp_path):
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert r.stdout == ""
     assert "run scripts/test or scripts/demo once" in r.stderr and "set PYTHON" in r.stderr, r.stderr
+
+
+# The venv machinery on a copy (issue 23, item 8): scripts/lib in a temporary folder with a
+# tests/requirements.txt of its own that installs nothing, and pip told to use no package
+# index, so that a venv is made in seconds without the network (and the repository's own
+# .venv is never touched).
+NOTHING = "# installs nothing: the venv machinery alone\n"
+
+
+def venv_repo(root: Path, requirements: str = NOTHING) -> Path:
+    lib = root / "scripts" / "lib"
+    lib.mkdir(parents=True)
+    for f in ("venv-python", "setup.sh", "as_root.sh", "use_venv.py"):
+        shutil.copy2(ROOT / "scripts" / "lib" / f, lib / f)
+    (root / "tests").mkdir()
+    (root / "tests" / "requirements.txt").write_text(requirements)
+    return root
+
+
+def offline_env() -> dict[str, str]:
+    return {**plain_env(), "PIP_NO_INDEX": "1"}
+
+
+def venv_python(repo: Path, timeout=300) -> subprocess.CompletedProcess:
+    return subprocess.run([str(repo / "scripts/lib/venv-python")], env=offline_env(), capture_output=True, text=True, timeout=timeout)
+
+
+def assert_complete(repo: Path) -> None:
+    """repo/.venv is complete: the hash of its requirements, and its own pip, whose #! line
+    names the venv where it is now (it was built elsewhere and moved)."""
+    want = hashlib.sha256((repo / "tests/requirements.txt").read_bytes()).hexdigest()
+    assert (repo / ".venv/requirements.sha256").read_text().strip() == want
+    r = subprocess.run([str(repo / ".venv/bin/pip"), "--version"], env=offline_env(), capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and str(repo / ".venv") in r.stdout, (r.stdout, r.stderr)
+    assert not list(repo.glob(".venv.partial.*")) and not list(repo.glob(".venv.old.*"))
+
+
+def test_an_interrupted_venv_build_leaves_no_half_venv(tmp_path):
+    """venv-python killed while it makes the venv (pip being installed into it): no .venv
+    where the scripts look (the build was beside it); the next call starts over, removes the
+    interrupted build and puts a complete venv in place."""
+    repo = venv_repo(tmp_path)
+    p = subprocess.Popen([str(repo / "scripts/lib/venv-python")], env=offline_env(), stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not list(repo.glob(".venv.partial.*/bin/python")):
+            assert p.poll() is None, p.communicate()
+            assert time.monotonic() < deadline, "no venv build started"
+            time.sleep(0.02)
+    finally:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        p.communicate()
+    assert list(repo.glob(".venv.partial.*")), "the build ended before it was interrupted"
+    assert not (repo / ".venv").exists()
+    r = venv_python(repo)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == f"{repo / '.venv/bin/python'}\n"
+    assert_complete(repo)
+
+
+def test_a_venv_without_its_hash_is_made_again(tmp_path):
+    """A .venv without requirements.sha256 (what an interrupted build of the older setup
+    left: pip and no packages) is made again; a build that fails leaves it as it was and
+    says what to do."""
+    repo = venv_repo(tmp_path, "stamas-no-such-package==1.0\n")
+    subprocess.run(["python3", "-m", "venv", "--without-pip", str(repo / ".venv")], env=plain_env(), check=True, timeout=120)
+    (repo / ".venv" / "half").write_text("")
+    r = venv_python(repo)
+    assert r.returncode == 2 and r.stdout == "", (r.stdout, r.stderr)
+    assert "incomplete" in r.stderr and "run scripts/test or scripts/demo once" in r.stderr, r.stderr
+    assert (repo / ".venv" / "half").is_file() and not list(repo.glob(".venv.partial.*"))
+    (repo / "tests/requirements.txt").write_text(NOTHING)
+    r = venv_python(repo)
+    assert r.returncode == 0, r.stderr
+    assert not (repo / ".venv" / "half").exists()
+    assert_complete(repo)
+    again = venv_python(repo)
+    assert again.returncode == 0 and again.stderr == "", again.stderr  # current: nothing to do
+
+
+def test_the_venvs_python_on_a_file_makes_an_incomplete_venv_first(tmp_path):
+    """`.venv/bin/python FILE` (the README's form) of a file that starts with
+    use_venv.reexec, when .venv has no hash: the venv is made again and FILE runs in it."""
+    repo = venv_repo(tmp_path)
+    subprocess.run(["python3", "-m", "venv", "--without-pip", str(repo / ".venv")], env=plain_env(), check=True, timeout=120)
+    script = repo / "scripts" / "x.py"
+    script.write_text(
+        "import sys\nsys.path.insert(0, 'scripts/lib')\nimport use_venv\nuse_venv.reexec(__file__)\n"
+        "import pip\nprint(sys.prefix, pip.__file__)\n"
+    )
+    r = subprocess.run([".venv/bin/python", "scripts/x.py"], cwd=repo, env=offline_env(), capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(f"{repo / '.venv'} {repo / '.venv'}/lib/"), r.stdout
+    assert_complete(repo)
+
+
+def test_sweep_runs_with_the_python_venv_python_names(tmp_path):
+    """scripts/sweep takes its interpreter from scripts/lib/venv-python (here a stand-in that
+    names a fake Python, which prints how it was called), not from .venv/bin/python."""
+    (tmp_path / "scripts" / "lib").mkdir(parents=True)
+    shutil.copy2(ROOT / "scripts" / "sweep", tmp_path / "scripts" / "sweep")
+    fake = tmp_path / "fake-python"
+    fake.write_text("#!/bin/sh\necho \"fake python: $*\"\n")
+    stub = tmp_path / "scripts" / "lib" / "venv-python"
+    stub.write_text(f"#!/bin/sh\necho {fake}\n")
+    for f in (fake, stub):
+        f.chmod(0o755)
+    r = subprocess.run([str(tmp_path / "scripts" / "sweep"), "--help"], env=plain_env(), capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "fake python: -m sweeplib --help\n", r.stdout
+
+
+def test_no_script_names_the_venvs_python_itself():
+    """Every script finds its Python through scripts/lib/venv-python (or setup.sh's ensure_venv,
+    which makes the venv): none runs .venv/bin/python directly."""
+    scripts = [p for p in (ROOT / "scripts").iterdir() if p.is_file() and os.access(p, os.X_OK)]
+    scripts.append(ROOT / "viewer" / "examples" / "run_fmu.py")
+    named = [p.name for p in scripts if ".venv/bin/python" in p.read_text()]
+    assert not named, named

@@ -15,6 +15,12 @@ import argparse
 import sys
 from pathlib import Path
 
+if __name__ == "__main__":  # under the project's Python, whichever python3 started this file
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts" / "lib"))
+    import use_venv
+
+    use_venv.reexec(__file__)
+
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "viewer"))
 

@@ -11,8 +11,10 @@
 #   - the build tools of `cargo xtask dist` (scripts/lib/build-tools.sh: the Rust targets
 #     x86_64-pc-windows-gnu and aarch64-unknown-linux-gnu, the aarch64 cross gcc and glibc
 #     and qemu-user for the aarch64 test, cargo-zigbuild and zig in target/build-tools);
-#   - `.venv` from `tests/requirements.txt`, rebuilt only when it is missing or the file's
-#     hash (stored in `.venv/requirements.sha256`) has changed.
+#   - `.venv` from `tests/requirements.txt`, rebuilt only when it is missing, has no hash (an
+#     interrupted build of an older setup) or the file's hash (stored in
+#     `.venv/requirements.sha256`) has changed; built beside it and moved into place when
+#     complete (ensure_venv).
 #
 # After sourcing: REPO_ROOT (absolute), VENV_PY (the venv's python), and the functions
 # `stage NAME CMD...` (runs CMD, prints a timing line) and `log MSG`.
@@ -86,26 +88,80 @@ ensure_rust_components() {
     done
 }
 
+# venv_current HASH: whether .venv is complete and made from the requirements of that hash.
+venv_current() {
+    [ -x "$VENV_PY" ] && [ "$1" = "$(cat "$VENV_DIR/requirements.sha256" 2>/dev/null)" ]
+}
+
+# ensure_venv: .venv from tests/requirements.txt, unless it is current. It is built beside
+# .venv in .venv.partial.<pid> and moved into place only when complete (its hash file written
+# last), so an interrupted build never leaves a venv without packages where the scripts look;
+# a build that fails leaves the old .venv as it was. One build at a time (flock on .venv.lock):
+# a second script waits and then uses the first one's venv.
 ensure_venv() {
-    local want have=""
+    local want lock_fd
     want="$(sha256sum "$REQUIREMENTS" | cut -d' ' -f1)"
-    [ -f "$VENV_DIR/requirements.sha256" ] && have="$(cat "$VENV_DIR/requirements.sha256")"
-    if [ -x "$VENV_PY" ] && [ "$want" = "$have" ]; then
+    if venv_current "$want"; then
         log "venv up to date (.venv, requirements $want)"
         return 0
     fi
-    local py="${PYTHON:-python3}"
+    exec {lock_fd}>"$VENV_DIR.lock"
+    flock "$lock_fd"
+    if venv_current "$want"; then
+        exec {lock_fd}>&-
+        log "venv up to date (.venv, made by another script meanwhile)"
+        return 0
+    fi
+    local py="${PYTHON:-python3}" tmp="$VENV_DIR.partial.$$" old="$VENV_DIR.old.$$" d
     if ! "$py" -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else 1)'; then
         log "warning: $("$py" --version 2>&1) found; tests/requirements.txt is pinned for CPython 3.11"
     fi
-    log "creating .venv from tests/requirements.txt"
-    rm -rf "$VENV_DIR"
-    "$py" -m venv "$VENV_DIR"
-    "$VENV_PY" -m pip install -q --disable-pip-version-check --upgrade pip
-    "$VENV_PY" -m pip install -q --disable-pip-version-check -r "$REQUIREMENTS"
-    "$VENV_PY" -m pip check
-    # Written last: an interrupted install leaves no hash, so the next run starts over.
-    echo "$want" >"$VENV_DIR/requirements.sha256"
+    # Builds that were interrupted (no other build runs while the lock is held).
+    for d in "$VENV_DIR".partial.* "$VENV_DIR".old.*; do
+        [ -e "$d" ] && rm -rf "$d"
+    done
+    log "creating .venv from tests/requirements.txt (in $(basename "$tmp"), moved into place when complete)"
+    # A chain rather than errexit: ensure_venv also runs on the left of || (stage, venv-python).
+    "$py" -m venv "$tmp" &&
+        "$tmp/bin/python" -m pip install -q --disable-pip-version-check --upgrade pip &&
+        "$tmp/bin/python" -m pip install -q --disable-pip-version-check -r "$REQUIREMENTS" &&
+        "$tmp/bin/python" -m pip check &&
+        venv_relocate "$tmp" "$VENV_DIR" &&
+        echo "$want" >"$tmp/requirements.sha256" || {
+        log "could not make the venv: .venv left as it was"
+        rm -rf "$tmp"
+        exec {lock_fd}>&-
+        return 1
+    }
+    # mv -T never moves into an existing folder; the old venv goes aside first, then away.
+    if [ -e "$VENV_DIR" ] || [ -L "$VENV_DIR" ]; then
+        mv -T "$VENV_DIR" "$old"
+    fi
+    mv -T "$tmp" "$VENV_DIR"
+    rm -rf "$old"
+    exec {lock_fd}>&-
+}
+
+# venv_relocate FROM TO: the venv built in FROM names its interpreter by that absolute path
+# in the scripts pip writes (bin/pip, bin/dask, bin/pytest ...: their #! lines), in bin/activate*
+# and in pyvenv.cfg; this rewrites them to TO, where it is about to be moved. (Nothing else in a
+# venv holds its path: site-packages' RECORD files are relative, and Python fixes the source
+# paths of cached bytecode when it loads it.)
+venv_relocate() {
+    "$1/bin/python" - "$1" "$2" <<'PY'
+import os, sys
+src, dst = (os.fsencode(a) for a in sys.argv[1:])
+base = os.path.join(src, b"bin")
+files = [os.path.join(base, n) for n in os.listdir(base)] + [os.path.join(src, b"pyvenv.cfg")]
+for f in files:
+    if os.path.islink(f) or not os.path.isfile(f):
+        continue
+    with open(f, "rb") as h:
+        data = h.read()
+    if src in data and b"\0" not in data:
+        with open(f, "wb") as h:
+            h.write(data.replace(src, dst))
+PY
 }
 
 # report_disk_space: logs the free space where the build writes. A fresh clone's full test

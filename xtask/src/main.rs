@@ -44,7 +44,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::{Command, ExitCode, Stdio};
 
 /// One FMU to pack.
 #[derive(Debug)]
@@ -492,19 +492,21 @@ fn dist() -> Result<(), String> {
 }
 
 /// `cargo xtask cross-check`: `dist`, then the FMI cross-check layout of every FMU in
-/// `dist/cross-check/` (`scripts/cross_check.py`, run with the project's venv, which
-/// `scripts/test` and `scripts/demo` make).
+/// `dist/cross-check/` (`scripts/cross_check.py`, run with the project's Python that
+/// `scripts/lib/venv-python` names: `$PYTHON`, else `.venv`, made when missing or incomplete).
 fn cross_check() -> Result<(), String> {
     dist()?;
     let (_, root, _) = discover()?;
-    let py = root.join(".venv").join("bin").join("python");
-    if !py.is_file() {
-        return Err(format!(
-            "{} missing: the cross-check run needs the project's venv (scripts/test or \
-             scripts/demo makes it)",
-            py.display()
-        ));
+    let found = Command::new(root.join("scripts").join("lib").join("venv-python"))
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("scripts/lib/venv-python: {e}"))?;
+    if !found.status.success() {
+        return Err(
+            "scripts/lib/venv-python found no project Python (its message above says why)".into(),
+        );
     }
+    let py = String::from_utf8_lossy(&found.stdout).trim().to_string();
     cargo_status(
         Command::new(py)
             .current_dir(&root)
