@@ -332,7 +332,9 @@ def test_a_broken_joint_is_reported_as_broken_not_as_keeping_a_margin(tmp_path, 
 def test_benchmark_times_the_same_steps_through_the_c_abi(dist_dir):
     """sweeplib.bench's C-ABI run (fmi2DoStep through ctypes, each call timed) is the same
     co-simulation: its row equals fmpy's loop's and libcosim's; the timer's own cost is
-    measured and smaller than a doStep."""
+    measured and smaller than a doStep. Its calls, replayed from C by fmu_driver replay (the
+    denominator of the ratios), make the same doSteps on every instance and end with the same
+    values (checked inside, bit for bit), with the C timer's cost measured and subtracted."""
     _need(dist_dir, "Leg", "LegCCU", "Astronaut")
     from sweeplib import bench, cosim, native
 
@@ -340,16 +342,41 @@ def test_benchmark_times_the_same_steps_through_the_c_abi(dist_dir):
     spec = s.spec(REPO)
     refs = runner.fmu_refs(s, REPO, "upload")
     f = s.generate(cases=1)[0]
-    c = bench.cabi_case(spec, f, refs)
+    c = bench.cabi_case(spec, f, refs, c_runs=2)
     n = int(round(1.3 / 0.001))
     assert c["calls"] == 3 * n
-    assert 0 < c["call_overhead_ns"] < c["dostep_seconds_timed"] * 1e9 / c["calls"]
-    assert 0 < c["dostep_seconds"] < c["dostep_seconds_timed"]
+    assert 0 < c["call_overhead_ns"] < c["dostep_seconds_ctypes_timed"] * 1e9 / c["calls"]
+    assert 0 < c["dostep_seconds_ctypes"] < c["dostep_seconds_ctypes_timed"]
+    assert sorted(c["c_instances"]) == sorted(spec["instances"])
+    assert all(v["steps"] == n for v in c["c_instances"].values())
+    assert 0 < c["c_clock_ns"] < c["dostep_seconds_c_timed"] * 1e9 / c["calls"]
+    assert 0 < c["dostep_seconds_c"] < c["dostep_seconds_c_timed"]
     row_f, _ = cosim.run_case(spec, 0, f, refs)
     [(row_l, _)] = native.run_batch(spec, [(0, f)], refs)
     row_c = {"case": 0, **f, **c["row"], "status": "ok", "error": ""}
     assert bench._close(row_f, row_c) == [] and bench._close(row_f, row_l) == []
     assert not math.isnan(row_c["min_margin_ratio"])
+
+
+def test_the_c_replay_refuses_a_trace_that_is_not_the_case(dist_dir):
+    """bench.c_dostep checks the replay against the traced run: the leg's calls without its
+    last doStep end elsewhere, and that is an error naming the instance, not a figure."""
+    _need(dist_dir, "Leg", "LegCCU", "Astronaut")
+    from sweeplib import bench, cosim
+
+    s = study_mod.parse(_short("leg_safety"))
+    spec = s.spec(REPO)
+    spec["stop_time"] = 0.05
+    refs = runner.fmu_refs(s, REPO, "upload")
+    f = s.generate(cases=1)[0]
+    trace: dict = {}
+    cosim.simulate(spec, f, refs, [], timing={}, trace=trace)
+    assert bench.c_dostep(trace, runs=1)["calls"] == 3 * 50
+    calls = trace["leg"]["calls"]
+    last = max(i for i, c in enumerate(calls) if c[0] == "step")
+    del calls[last]
+    with pytest.raises(RuntimeError, match="leg: the C replay ends with other values than the Python run"):
+        bench.c_dostep(trace, runs=1)
 
 
 def test_bulk_stepping_gives_the_per_step_recording_bit_for_bit(dist_dir, monkeypatch):
@@ -524,9 +551,14 @@ def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp
     assert bench.main(args) == 0
     assert (native.VIEW, native.PIN) == before
     info = json.loads((out / "bench.json").read_text())
-    assert len(info["overhead"]) == 2 and all(r["ratio_libcosim"] > 0 for r in info["overhead"])
+    assert len(info["overhead"]) == 2 and all(r["ratio_libcosim_c"] > 0 for r in info["overhead"])
+    for r in info["overhead"]:
+        assert list(r["c_instances"]) == ["osc"] and r["c_instances"]["osc"]["steps"] == r["dostep_calls"]
+        for m in ("libcosim", "fmpy"):
+            for d in ("c", "ctypes"):
+                assert r[f"ratio_{m}_{d}"] == r[f"{m}_seconds"] / r[f"dostep_seconds_{d}"] > 0
     [b] = info["batches"]
-    assert b["cases"] == [0, 1] and b["ratio"] > 0
+    assert b["cases"] == [0, 1] and b["ratio_c"] > 0 and b["ratio_ctypes"] > 0
     [m] = info["measures"]
     assert sorted(k for k in m if k.startswith("view")) == sorted(f"view={v},pin={p}" for v, p in bench._MEASURES)
     [b1] = info["bare"]
@@ -534,6 +566,7 @@ def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp
     md = (out / "bench.md").read_text()
     assert "libcosim alone (1 run: scripts/ssp/leg_coupling.ssd, 4,000 steps in one call" in md
     assert "| libcosim, 2 cases an execution (1 batch) |" in md
+    assert "own fmi2DoStep seconds, timed from C" in md and "| master | median case ms | median doStep ms, C |" in md
     assert "What each measure saves (1 case on" in md and md.count("| yes | yes |") == 1
 
 

@@ -7,11 +7,28 @@
  *   fmu_driver cycles SO GUID RESOURCE_URI N             N x instantiate/free, prints RSS
  *   fmu_driver long   SO GUID RESOURCE_URI STEPS H VR..  STEPS steps of H, prints the Real
  *                                                        values VR.. every 1/100 of the run
+ *   fmu_driver replay SO GUID RESOURCE_URI RUNS TRACE   RUNS replays of a master's calls,
+ *                                                        each fmi2DoStep timed (see below)
  *
  * `run`: instantiate, setup, initialize, STEPS steps, get + serialize the state, STEPS more
  * steps, deserialize + set the state, STEPS steps again (must reproduce the second stretch
  * bit for bit), terminate, free. Exit code 0 only if every call returned fmi2OK.
- * Errors and warnings the FMU logs go to stderr. */
+ * Errors and warnings the FMU logs go to stderr.
+ *
+ * `replay`: the FMU's own doStep time of a co-simulation, without the master's (sweeplib.bench
+ * writes TRACE from a Python run of one instance). TRACE is a text file of the calls that
+ * master made on the instance, one a line:
+ *   setup TOLDEF TOL T0 STOPDEF T1   fmi2SetupExperiment
+ *   enter | exit                     fmi2EnterInitializationMode | fmi2ExitInitializationMode
+ *   r|i|b N VR VALUE ... (N pairs)   fmi2SetReal | fmi2SetInteger | fmi2SetBoolean
+ *   step T H                         fmi2DoStep(T, H, noSetFMUStatePriorToCurrentPoint = 1)
+ *   get N VR ...                     fmi2GetReal, printed after the last run
+ * It is read into memory first. Each run instantiates, makes the calls in order with
+ * CLOCK_MONOTONIC read around every fmi2DoStep (nothing else is timed), then measures the
+ * cost of that reading pattern around nothing (median of 5 x max(1000, steps) pairs), and
+ * frees the instance. Prints "run K steps N dostep_ns NS clock_ns NS" per run, then
+ * "values V ..." (%.17g) of the gets; every run must give them bit for bit. A status above
+ * fmi2Warning fails the run. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -19,6 +36,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 typedef void *fmi2Component;
@@ -55,6 +73,9 @@ FN(fmi2ExitInitializationMode, fmi2Status, fmi2Component);
 FN(fmi2Terminate, fmi2Status, fmi2Component);
 FN(fmi2DoStep, fmi2Status, fmi2Component, double, double, int);
 FN(fmi2GetReal, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t, double *);
+FN(fmi2SetReal, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t, const double *);
+FN(fmi2SetInteger, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t, const int *);
+FN(fmi2SetBoolean, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t, const int *);
 FN(fmi2GetFMUstate, fmi2Status, fmi2Component, fmi2FMUstate *);
 FN(fmi2SetFMUstate, fmi2Status, fmi2Component, fmi2FMUstate);
 FN(fmi2FreeFMUstate, fmi2Status, fmi2Component, fmi2FMUstate *);
@@ -121,9 +142,177 @@ static double steps(fmi2Component c, double t, long n, double h) {
     return t;
 }
 
+/* One call of a replay trace: kind ('S' setup, 'E' enter, 'X' exit, 'r', 'i', 'b' sets,
+ * 's' step, 'g' get), its N values at AT in the value arrays, its numbers. */
+typedef struct {
+    char kind;
+    size_t n, at;
+    double a[5];
+} op_t;
+
+static op_t *ops;
+static size_t n_ops;
+static fmi2ValueReference *op_vr;
+static double *op_real;
+static int *op_int;
+static size_t n_vals;
+
+static void *grow(void *p, size_t n, size_t size) {
+    p = realloc(p, n * size);
+    if (!p) {
+        fprintf(stderr, "fmu_driver: out of memory\n");
+        exit(2);
+    }
+    return p;
+}
+
+static void read_trace(const char *path) {
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        perror(path);
+        exit(2);
+    }
+    size_t cap_ops = 0, cap_vals = 0;
+    char word[16];
+    while (fscanf(f, "%15s", word) == 1) {
+        op_t op = {0};
+        int ok = 1;
+        if (strcmp(word, "setup") == 0) {
+            op.kind = 'S';
+            ok = fscanf(f, "%lf %lf %lf %lf %lf", &op.a[0], &op.a[1], &op.a[2], &op.a[3], &op.a[4]) == 5;
+        } else if (strcmp(word, "enter") == 0) {
+            op.kind = 'E';
+        } else if (strcmp(word, "exit") == 0) {
+            op.kind = 'X';
+        } else if (strcmp(word, "step") == 0) {
+            op.kind = 's';
+            ok = fscanf(f, "%lf %lf", &op.a[0], &op.a[1]) == 2;
+        } else if (strcmp(word, "r") == 0 || strcmp(word, "i") == 0 || strcmp(word, "b") == 0 ||
+                   strcmp(word, "get") == 0) {
+            op.kind = word[0];
+            ok = fscanf(f, "%zu", &op.n) == 1;
+            op.at = n_vals;
+            if (n_vals + op.n > cap_vals) {
+                cap_vals = 2 * (n_vals + op.n);
+                op_vr = grow(op_vr, cap_vals, sizeof *op_vr);
+                op_real = grow(op_real, cap_vals, sizeof *op_real);
+                op_int = grow(op_int, cap_vals, sizeof *op_int);
+            }
+            for (size_t k = 0; ok && k < op.n; k++) {
+                unsigned vr;
+                double v = 0.0;
+                ok = fscanf(f, "%u", &vr) == 1 && (op.kind == 'g' || fscanf(f, "%lf", &v) == 1);
+                op_vr[n_vals + k] = vr;
+                op_real[n_vals + k] = v;
+                op_int[n_vals + k] = (int)v;
+            }
+            n_vals += op.n;
+        } else {
+            ok = 0;
+        }
+        if (!ok) {
+            fprintf(stderr, "fmu_driver: %s: cannot read call %zu (%s)\n", path, n_ops + 1, word);
+            exit(2);
+        }
+        if (n_ops == cap_ops) {
+            cap_ops = 2 * cap_ops + 64;
+            ops = grow(ops, cap_ops, sizeof *ops);
+        }
+        ops[n_ops++] = op;
+    }
+    fclose(f);
+}
+
+static long long now_ns(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (long long)ts.tv_sec * 1000000000LL + ts.tv_nsec;
+}
+
+static int cmp_ll(const void *a, const void *b) {
+    long long x = *(const long long *)a, y = *(const long long *)b;
+    return (x > y) - (x < y);
+}
+
+/* One replay; fills `got` with the gets' values. Returns the fmi2DoStep count, or -1. */
+static long replay_once(const char *guid, const char *uri, double *got, long long *dostep_ns) {
+    fmi2Component c = fmi2Instantiate("driver", 1, guid, uri, &callbacks, 0, 0);
+    if (!c) {
+        fprintf(stderr, "fmu_driver: fmi2Instantiate returned NULL\n");
+        return -1;
+    }
+    long steps = 0;
+    size_t n_got = 0;
+    long long acc = 0;
+    fmi2Status s = 0;
+    for (size_t k = 0; k < n_ops && s <= 1; k++) {
+        const op_t *o = &ops[k];
+        switch (o->kind) {
+        case 'S': s = fmi2SetupExperiment(c, o->a[0] != 0, o->a[1], o->a[2], o->a[3] != 0, o->a[4]); break;
+        case 'E': s = fmi2EnterInitializationMode(c); break;
+        case 'X': s = fmi2ExitInitializationMode(c); break;
+        case 'r': s = fmi2SetReal(c, op_vr + o->at, o->n, op_real + o->at); break;
+        case 'i': s = fmi2SetInteger(c, op_vr + o->at, o->n, op_int + o->at); break;
+        case 'b': s = fmi2SetBoolean(c, op_vr + o->at, o->n, op_int + o->at); break;
+        case 'g': s = fmi2GetReal(c, op_vr + o->at, o->n, got + n_got); n_got += o->n; break;
+        case 's': {
+            long long a = now_ns();
+            s = fmi2DoStep(c, o->a[0], o->a[1], 1);
+            long long b = now_ns();
+            acc += b - a;
+            steps++;
+            break;
+        }
+        }
+        if (s > 1) fprintf(stderr, "fmu_driver: call %zu of the trace ('%c') returned %d\n", k + 1, o->kind, s);
+    }
+    fmi2Terminate(c);
+    fmi2FreeInstance(c);
+    *dostep_ns = acc;
+    return s > 1 ? -1 : steps;
+}
+
+static int replay(const char *guid, const char *uri, long runs, const char *trace) {
+    read_trace(trace);
+    size_t n_get = 0;
+    for (size_t k = 0; k < n_ops; k++)
+        if (ops[k].kind == 'g') n_get += ops[k].n;
+    double *got = calloc(n_get + 1, sizeof *got), *first = calloc(n_get + 1, sizeof *first);
+    for (long r = 1; r <= runs; r++) {
+        long long dostep_ns = 0;
+        long steps = replay_once(guid, uri, got, &dostep_ns);
+        if (steps < 0) return 1;
+        long pairs = steps > 1000 ? steps : 1000;
+        long long probe[5];
+        for (int j = 0; j < 5; j++) {
+            long long tot = 0;
+            for (long k = 0; k < pairs; k++) {
+                long long a = now_ns();
+                long long b = now_ns();
+                tot += b - a;
+            }
+            probe[j] = tot;
+        }
+        qsort(probe, 5, sizeof probe[0], cmp_ll);
+        printf("run %ld steps %ld dostep_ns %lld clock_ns %.3f\n", r, steps, dostep_ns, (double)probe[2] / pairs);
+        if (r == 1) {
+            memcpy(first, got, n_get * sizeof *got);
+        } else if (memcmp(first, got, n_get * sizeof *got) != 0) {
+            fprintf(stderr, "fmu_driver: replay %ld differs from replay 1\n", r);
+            return 1;
+        }
+    }
+    printf("values");
+    for (size_t k = 0; k < n_get; k++) printf(" %.17g", got[k]);
+    printf("\n");
+    free(got);
+    free(first);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     if (argc < 6) {
-        fprintf(stderr, "usage: fmu_driver run|cycles|long SO GUID RESOURCE_URI N [H [VR...]]\n");
+        fprintf(stderr, "usage: fmu_driver run|cycles|long|replay SO GUID RESOURCE_URI N [H [VR...] | TRACE]\n");
         return 2;
     }
     const char *mode = argv[1], *so = argv[2], *guid = argv[3], *uri = argv[4];
@@ -138,7 +327,17 @@ int main(int argc, char **argv) {
     LOAD(fmi2EnterInitializationMode); LOAD(fmi2ExitInitializationMode); LOAD(fmi2Terminate);
     LOAD(fmi2DoStep); LOAD(fmi2GetReal); LOAD(fmi2GetFMUstate); LOAD(fmi2SetFMUstate);
     LOAD(fmi2FreeFMUstate); LOAD(fmi2SerializedFMUstateSize); LOAD(fmi2SerializeFMUstate);
-    LOAD(fmi2DeSerializeFMUstate);
+    LOAD(fmi2DeSerializeFMUstate); LOAD(fmi2SetReal); LOAD(fmi2SetInteger); LOAD(fmi2SetBoolean);
+
+    if (strcmp(mode, "replay") == 0) {
+        if (argc != 7) {
+            fprintf(stderr, "usage: fmu_driver replay SO GUID RESOURCE_URI RUNS TRACE\n");
+            return 2;
+        }
+        int rc = replay(guid, uri, n, argv[6]);
+        if (!getenv("NO_DLCLOSE")) dlclose(lib);
+        return rc;
+    }
 
     if (strcmp(mode, "run") == 0) {
         size_t nv = argc > 7 ? (size_t)atol(argv[7]) : 0;

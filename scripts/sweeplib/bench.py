@@ -1,16 +1,31 @@
 """How much a study's master costs on top of its FMUs, and how the cases scale over workers.
 
-    PYTHONPATH=scripts .venv/bin/python -m sweeplib.bench [STUDY] [--cases N] [--repeat R]
-        [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B] [--measures K] [--bare K]
+    PYTHONPATH=scripts "$(scripts/lib/venv-python)" -m sweeplib.bench [STUDY] [--cases N]
+        [--repeat R] [--scaling-cases M] [--out DIR] [--bulk] [--calls K] [--batch B]
+        [--measures K] [--bare K] [--c-runs R]
 
 1. **Per-case overhead ratio.** For each of ``--cases`` cases, in this process and
    interleaved: the case on libcosim (the default master: load, initialize, step, record,
-   extract its row; the whole case), the case on fmpy's loop, and the same case's FMUs stepped
-   through their C ABI: fmpy's set-up, then every ``fmi2DoStep`` called through ctypes and
-   timed on its own (the timer's and ctypes' own cost, measured right after around
-   ``fmi2GetTypesPlatform``, is subtracted). The ratio of a case is its seconds over its
-   FMUs' doStep seconds; the report gives the median over the cases for each master. Each
-   master's row is checked against the others' (1e-9 relative).
+   extract its row; the whole case), the case on fmpy's loop, and the FMUs' own doStep time
+   of the same case, twice:
+
+   - **from C** (the denominator of the ratios): every call the case makes on each instance
+     (set-up, start values, initialization, the inputs and connections of every step, the
+     steps) recorded and replayed by ``scripts/harness/fmu_driver.c`` (``replay``), in a
+     process of its own per instance, ``--c-runs`` times (the first warms the caches and is
+     not counted), every ``fmi2DoStep`` timed with ``CLOCK_MONOTONIC`` and the cost of that
+     timing (measured right after) subtracted; the median over the runs, summed over the
+     instances (:func:`c_dostep`). The replay's last values of every Real the case records
+     are checked against the Python run's bit for bit;
+   - **through ctypes** (for comparison): fmpy's set-up, then every ``fmi2DoStep`` called
+     through ctypes and timed on its own (the timer's and ctypes' own cost, measured right
+     after around ``fmi2GetTypesPlatform``, is subtracted). This includes what a call from
+     Python costs beyond that (argument conversion, the interpreter's state around the call,
+     caches the master evicts between the steps), about twice the FMUs' own time.
+
+   The ratio of a case is its seconds over its FMUs' doStep seconds; the report gives the
+   median over the cases for each master and each denominator. Each master's row is checked
+   against the others' (1e-9 relative).
    Then the same cases again on libcosim, ``--batch`` to an execution (default: the batch
    of ``scripts/sweep``): a batch's seconds over its cases, over their mean doStep seconds.
    With ``--measures K``, K cases each with :data:`sweeplib.native.VIEW` and
@@ -34,11 +49,15 @@ and after each measurement (the machine may be shared).
 from __future__ import annotations
 
 import argparse
+import atexit
 import json
 import math
 import os
 import platform
+import shutil
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -54,22 +73,120 @@ from .study import load
 REPO_ROOT = Path(__file__).resolve().parents[2]
 
 
-def cabi_case(spec, factors, fmus) -> dict:
-    """The FMUs' own doStep time of one case (see the module doc), and its row."""
+DRIVER_SRC = REPO_ROOT / "scripts" / "harness" / "fmu_driver.c"
+#: Replays of a case's calls from C (the first is not counted: it warms the caches).
+C_RUNS = 4
+_driver_exe: list[str] = []
+
+
+def driver() -> str:
+    """``scripts/harness/fmu_driver.c`` compiled once per process, into a temporary folder
+    (``$CC``, default ``cc``; -O2 as ``tests/hardening.py`` builds it)."""
+    if not _driver_exe:
+        d = tempfile.mkdtemp(prefix="stamas-bench-")
+        atexit.register(shutil.rmtree, d, True)
+        exe = os.path.join(d, "fmu_driver")
+        cc = os.environ.get("CC", "cc")
+        r = subprocess.run([cc, "-O2", "-Wall", "-Wextra", "-o", exe, str(DRIVER_SRC), "-ldl"], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"cannot compile {DRIVER_SRC.relative_to(REPO_ROOT)} with {cc}: {r.stderr.strip()}")
+        _driver_exe.append(exe)
+    return _driver_exe[0]
+
+
+def trace_text(calls: list, get_vrs: list[int]) -> str:
+    """One instance's recorded calls (:func:`sweeplib.cosim.simulate`'s ``trace``) in the
+    format of ``fmu_driver replay``; floats as ``repr``, which ``strtod`` reads back exactly."""
+    lines = []
+    for c in calls:
+        kind = c[0]
+        if kind in ("r", "i", "b"):
+            lines.append(f"{kind} {len(c[1])} " + " ".join(f"{vr} {v!r}" for vr, v in zip(c[1], c[2], strict=True)))
+        elif kind == "setup":
+            lines.append("setup " + " ".join(repr(float(x)) for x in c[1:]))
+        elif kind == "step":
+            lines.append(f"step {c[1]!r} {c[2]!r}")
+        else:
+            lines.append(kind)
+    lines.append(f"get {len(get_vrs)} " + " ".join(str(v) for v in get_vrs))
+    return "\n".join(lines) + "\n"
+
+
+def _bits_equal(a: float, b: float) -> bool:
+    return a == b or (math.isnan(a) and math.isnan(b))
+
+
+def c_dostep(trace: dict, runs: int = C_RUNS) -> dict:
+    """The FMUs' own doStep seconds of a traced case, timed from C: each instance's calls
+    replayed ``runs`` times by ``fmu_driver replay`` (a fresh instance each run, in a process
+    of its own per instance). Per instance, the median over the runs after the first of its
+    timed doStep time minus its steps times the timing's own cost; the case's figure is their
+    sum. Raises when a replay ends with other values than the traced run, bit for bit."""
+    per: dict[str, dict] = {}
+    with tempfile.TemporaryDirectory(prefix="stamas-replay-") as d:
+        for name, tr in trace.items():
+            vrs, want = tr["get"]
+            path = os.path.join(d, f"{name}.trace")
+            with open(path, "w") as f:
+                f.write(trace_text(tr["calls"], vrs))
+            p = subprocess.run([driver(), "replay", tr["so"], tr["guid"], tr["uri"], str(runs), path],
+                               capture_output=True, text=True, timeout=600)
+            if p.returncode != 0:
+                raise RuntimeError(f"{name}: fmu_driver replay failed (exit {p.returncode}): {p.stderr.strip()[-2000:]}")
+            rows, got = [], None
+            for line in p.stdout.splitlines():
+                w = line.split()
+                if w and w[0] == "run":
+                    rows.append({"steps": int(w[3]), "dostep_ns": int(w[5]), "clock_ns": float(w[7])})
+                elif w and w[0] == "values":
+                    got = [float(x) for x in w[1:]]
+            if len(rows) != runs or got is None or len(got) != len(want):
+                raise RuntimeError(f"{name}: fmu_driver replay printed {len(rows)} runs and {len(got or [])} values:\n{p.stdout[-2000:]}")
+            bad = [vr for vr, x, y in zip(vrs, got, want, strict=True) if not _bits_equal(x, y)]
+            if bad:
+                raise RuntimeError(f"{name}: the C replay ends with other values than the Python run (value references {bad[:5]})")
+            counted = rows[1:] if len(rows) > 1 else rows
+            per[name] = {
+                "steps": rows[0]["steps"],
+                "seconds": float(np.median([r["dostep_ns"] - r["steps"] * r["clock_ns"] for r in counted])) * 1e-9,
+                "seconds_timed": float(np.median([r["dostep_ns"] for r in counted])) * 1e-9,
+                "clock_ns": float(np.median([r["clock_ns"] for r in counted])),
+                "runs": rows,
+            }
+    return {
+        "seconds": sum(v["seconds"] for v in per.values()),
+        "seconds_timed": sum(v["seconds_timed"] for v in per.values()),
+        "calls": sum(v["steps"] for v in per.values()),
+        "clock_ns": float(np.median([v["clock_ns"] for v in per.values()])),
+        "instances": per,
+    }
+
+
+def cabi_case(spec, factors, fmus, c_runs: int = C_RUNS) -> dict:
+    """The FMUs' own doStep time of one case through ctypes and from C (see the module doc),
+    and its row."""
     timing: dict = {}
+    trace: dict = {}
     log: list[str] = []
     t0 = time.perf_counter()
     try:
-        row = simulate(spec, factors, fmus, log, timing=timing)
+        row = simulate(spec, factors, fmus, log, timing=timing, trace=trace)
     finally:
         if _CLOSING in log:
             log.remove(_CLOSING)
     wall = time.perf_counter() - t0
     own = (timing["dostep_ns"] - timing["calls"] * timing["call_overhead_ns"]) * 1e-9
+    c = c_dostep(trace, c_runs)
+    if c["calls"] != timing["calls"]:
+        raise RuntimeError(f"the C replay made {c['calls']} doSteps, the Python run {timing['calls']}")
     return {
         "row": row,
-        "dostep_seconds": own,
-        "dostep_seconds_timed": timing["dostep_ns"] * 1e-9,
+        "dostep_seconds_c": c["seconds"],
+        "dostep_seconds_c_timed": c["seconds_timed"],
+        "c_clock_ns": c["clock_ns"],
+        "c_instances": {k: {x: v[x] for x in ("steps", "seconds", "seconds_timed", "clock_ns")} for k, v in c["instances"].items()},
+        "dostep_seconds_ctypes": own,
+        "dostep_seconds_ctypes_timed": timing["dostep_ns"] * 1e-9,
         "calls": timing["calls"],
         "call_overhead_ns": timing["call_overhead_ns"],
         "wall_seconds": wall,
@@ -170,7 +287,8 @@ def calls(study, root: Path, cases: int) -> list[dict]:
 def batched(study, root: Path, per_case: list[dict], batch: int) -> list[dict]:
     """The cases of :func:`overhead` again on libcosim, ``batch`` to an execution (as
     ``scripts/sweep --batch``): per batch, its seconds over its cases and the ratio of that
-    to the mean of its cases' doStep seconds measured there; rows checked against fmpy's."""
+    to the mean of its cases' doStep seconds measured there (from C and through ctypes); rows
+    checked against fmpy's."""
     spec = study.spec(root)
     refs = fmu_refs(study, root, "upload")
     case_list = study.generate(cases=len(per_case))
@@ -187,10 +305,13 @@ def batched(study, root: Path, per_case: list[dict], batch: int) -> list[dict]:
             bad = _close(run_case(spec, i, f, refs)[0], row)
             if bad:
                 raise RuntimeError(f"case {i}: libcosim (batch of {batch}) differs from fmpy's loop in {', '.join(bad[:5])}")
-        dostep = float(np.mean([per_case[i]["dostep_seconds"] for i, _ in items]))
-        out.append({"cases": [i for i, _ in items], "seconds_per_case": s, "dostep_seconds": dostep,
-                    "ratio": s / dostep, "load_before": load0, "load_after": os.getloadavg()[0]})
-        print(f"cases {k} to {k + batch - 1} in one execution: {s * 1e3:.1f} ms a case, ratio {s / dostep:.2f}; load {load0:.1f}", flush=True)
+        dostep = float(np.mean([per_case[i]["dostep_seconds_c"] for i, _ in items]))
+        dostep_ct = float(np.mean([per_case[i]["dostep_seconds_ctypes"] for i, _ in items]))
+        out.append({"cases": [i for i, _ in items], "seconds_per_case": s, "dostep_seconds_c": dostep,
+                    "dostep_seconds_ctypes": dostep_ct, "ratio_c": s / dostep, "ratio_ctypes": s / dostep_ct,
+                    "load_before": load0, "load_after": os.getloadavg()[0]})
+        print(f"cases {k} to {k + batch - 1} in one execution: {s * 1e3:.1f} ms a case, ratio {s / dostep:.2f} "
+              f"(C), {s / dostep_ct:.2f} (ctypes); load {load0:.1f}", flush=True)
     return out
 
 
@@ -271,7 +392,7 @@ def measures(study, root: Path, cases: int) -> list[dict]:
     return out
 
 
-def overhead(study, root: Path, cases: int, bulk: bool = False) -> list[dict]:
+def overhead(study, root: Path, cases: int, bulk: bool = False, c_runs: int = C_RUNS) -> list[dict]:
     spec = study.spec(root)
     refs = fmu_refs(study, root, "upload")
     warm_up(refs)
@@ -283,7 +404,7 @@ def overhead(study, root: Path, cases: int, bulk: bool = False) -> list[dict]:
     run_batch(spec, [(0, case_list[0])], refs)
     if bulk:
         _bulk_case(spec, 0, case_list[0], refs)
-    cabi_case(spec, case_list[0], refs)
+    cabi_case(spec, case_list[0], refs, c_runs)
     for i, f in enumerate(case_list):
         load0 = os.getloadavg()[0]
         t = time.perf_counter()
@@ -291,7 +412,7 @@ def overhead(study, root: Path, cases: int, bulk: bool = False) -> list[dict]:
         s_lib = time.perf_counter() - t
         if row_l["status"] != "ok":
             raise RuntimeError(f"case {i} failed on libcosim: {row_l['error']}")
-        c = cabi_case(spec, f, refs)
+        c = cabi_case(spec, f, refs, c_runs)
         t = time.perf_counter()
         row_f, _ = run_case(spec, i, f, refs)
         s_fmpy = time.perf_counter() - t
@@ -311,25 +432,31 @@ def overhead(study, root: Path, cases: int, bulk: bool = False) -> list[dict]:
                 "case": i,
                 "libcosim_seconds": s_lib,
                 "fmpy_seconds": s_fmpy,
-                "dostep_seconds": c["dostep_seconds"],
-                "dostep_seconds_timed": c["dostep_seconds_timed"],
+                "dostep_seconds_c": c["dostep_seconds_c"],
+                "dostep_seconds_c_timed": c["dostep_seconds_c_timed"],
+                "c_clock_ns_per_call": c["c_clock_ns"],
+                "c_instances": c["c_instances"],
+                "dostep_seconds_ctypes": c["dostep_seconds_ctypes"],
+                "dostep_seconds_ctypes_timed": c["dostep_seconds_ctypes_timed"],
                 "dostep_calls": c["calls"],
-                "timer_overhead_ns_per_call": c["call_overhead_ns"],
-                "ratio_libcosim": s_lib / c["dostep_seconds"],
-                "ratio_fmpy": s_fmpy / c["dostep_seconds"],
+                "ctypes_timer_overhead_ns_per_call": c["call_overhead_ns"],
                 "load_before": load0,
                 "load_after": os.getloadavg()[0],
             }
         )
         r = out[-1]
-        if bulk:
-            r["libcosim_bulk_seconds"] = s_bulk
-            r["ratio_libcosim_bulk"] = s_bulk / c["dostep_seconds"]
+        seconds = [("libcosim", s_lib), ("fmpy", s_fmpy)] + ([("libcosim_bulk", s_bulk)] if bulk else [])
+        for master, sec in seconds:
+            if master == "libcosim_bulk":
+                r["libcosim_bulk_seconds"] = sec
+            r[f"ratio_{master}_c"] = sec / c["dostep_seconds_c"]
+            r[f"ratio_{master}_ctypes"] = sec / c["dostep_seconds_ctypes"]
         print(
             f"case {i}: libcosim {r['libcosim_seconds'] * 1e3:.1f} ms, fmpy {r['fmpy_seconds'] * 1e3:.1f} ms, "
-            f"doStep {r['dostep_seconds'] * 1e3:.1f} ms ({r['dostep_calls']} calls): ratio "
-            f"{r['ratio_libcosim']:.2f} (libcosim), {r['ratio_fmpy']:.2f} (fmpy)"
-            + (f", {r['ratio_libcosim_bulk']:.2f} (libcosim bulk, {s_bulk * 1e3:.1f} ms)" if bulk else "")
+            f"doStep {r['dostep_seconds_c'] * 1e3:.1f} ms from C, {r['dostep_seconds_ctypes'] * 1e3:.1f} ms through "
+            f"ctypes ({r['dostep_calls']} calls): ratio {r['ratio_libcosim_c']:.2f} / {r['ratio_libcosim_ctypes']:.2f} "
+            f"(libcosim, C / ctypes), {r['ratio_fmpy_c']:.2f} / {r['ratio_fmpy_ctypes']:.2f} (fmpy)"
+            + (f", {r['ratio_libcosim_bulk_c']:.2f} / {r['ratio_libcosim_bulk_ctypes']:.2f} (libcosim bulk, {s_bulk * 1e3:.1f} ms)" if bulk else "")
             + f"; load {load0:.1f}",
             flush=True,
         )
@@ -384,16 +511,21 @@ def main(argv: list[str] | None = None) -> int:
                    help="cases run with each combination of sweeplib.native.VIEW and PIN (what each saves)")
     p.add_argument("--bare", type=int, default=0,
                    help="runs of libcosim alone stepping scripts/ssp/leg_coupling.ssd 4,000 steps (no observer), as is and pinned")
+    p.add_argument("--c-runs", type=int, default=C_RUNS,
+                   help=f"replays of each case's calls from C for its FMUs' own doStep time (default {C_RUNS}; the first is not counted)")
     args = p.parse_args(argv)
+    if args.c_runs < 1:
+        p.error("--c-runs: at least 1")
     study = load(args.study)
-    per_case = overhead(study, args.root, args.cases, bulk=args.bulk)
+    per_case = overhead(study, args.root, args.cases, bulk=args.bulk, c_runs=args.c_runs)
     batches = batched(study, args.root, per_case, args.batch) if args.batch > 1 else []
     ablation = measures(study, args.root, args.measures) if args.measures else []
     alone = bare(args.root, args.bare) if args.bare else []
     scal = scaling(study, args.root, args.scaling_cases, args.repeat) if args.scaling_cases else []
     timed = calls(study, args.root, args.calls) if args.calls else []
-    keys = ["ratio_libcosim", "ratio_fmpy", "libcosim_seconds", "fmpy_seconds", "dostep_seconds"]
-    keys += ["ratio_libcosim_bulk", "libcosim_bulk_seconds"] if args.bulk else []
+    masters = ["libcosim", "fmpy"] + (["libcosim_bulk"] if args.bulk else [])
+    keys = [f"ratio_{m}_{d}" for m in masters for d in ("c", "ctypes")] + [f"{m}_seconds" for m in masters]
+    keys += ["dostep_seconds_c", "dostep_seconds_ctypes"]
     med = {k: float(np.median([r[k] for r in per_case])) for k in keys}
     loads = [x for r in per_case + batches + ablation + alone + scal + timed for x in (r["load_before"], r["load_after"])]
     info = {
@@ -401,6 +533,7 @@ def main(argv: list[str] | None = None) -> int:
         "machine": f"{platform.machine()}, {os.cpu_count()} cores",
         "python": platform.python_version(),
         "load_average_1min_range": [min(loads), max(loads)],
+        "c_runs": args.c_runs,
         "overhead": per_case,
         "median": med,
         "batches": batches,
@@ -409,33 +542,46 @@ def main(argv: list[str] | None = None) -> int:
         "scaling": scal,
         "libcosim_calls": timed,
     }
+
+    def cells(xs: list[float]) -> str:
+        return f"{np.median(xs):.2f} ({min(xs):.2f} to {max(xs):.2f})"
+
+    label = {"libcosim": "libcosim", "fmpy": "fmpy", "libcosim_bulk": "libcosim, bulk path"}
     lines = [
         f"# Sweep benchmark: `{study.name}`",
         "",
-        f"Per-case overhead ratio (a case's seconds / its FMUs' own fmi2DoStep seconds through the C ABI, "
-        f"same steps), median over {len(per_case)} cases:",
+        f"Per-case overhead ratio: a case's seconds over its FMUs' own fmi2DoStep seconds, timed from C "
+        f"(the case's calls replayed by scripts/harness/fmu_driver.c, median of {max(args.c_runs - 1, 1)} "
+        f"{'run' if args.c_runs <= 2 else 'runs'}) and, for comparison, through ctypes from the Python loop; "
+        f"median (min to max) over {len(per_case)} cases:",
         "",
-        "| master | median case ms | median doStep ms | median ratio | ratios (min to max) |",
-        "|---|---:|---:|---:|---:|",
-        f"| libcosim | {med['libcosim_seconds'] * 1e3:.1f} | {med['dostep_seconds'] * 1e3:.1f} | {med['ratio_libcosim']:.2f} | "
-        f"{min(r['ratio_libcosim'] for r in per_case):.2f} to {max(r['ratio_libcosim'] for r in per_case):.2f} |",
-        f"| fmpy | {med['fmpy_seconds'] * 1e3:.1f} | {med['dostep_seconds'] * 1e3:.1f} | {med['ratio_fmpy']:.2f} | "
-        f"{min(r['ratio_fmpy'] for r in per_case):.2f} to {max(r['ratio_fmpy'] for r in per_case):.2f} |",
+        "| master | median case ms | median doStep ms, C | **ratio, C** | median doStep ms, ctypes | ratio, ctypes |",
+        "|---|---:|---:|---:|---:|---:|",
     ]
-    if args.bulk:
+    for m in masters:
         lines.append(
-            f"| libcosim, bulk path | {med['libcosim_bulk_seconds'] * 1e3:.1f} | {med['dostep_seconds'] * 1e3:.1f} | "
-            f"{med['ratio_libcosim_bulk']:.2f} | {min(r['ratio_libcosim_bulk'] for r in per_case):.2f} to "
-            f"{max(r['ratio_libcosim_bulk'] for r in per_case):.2f} |"
+            f"| {label[m]} | {med[f'{m}_seconds'] * 1e3:.1f} | {med['dostep_seconds_c'] * 1e3:.1f} | "
+            f"**{cells([r[f'ratio_{m}_c'] for r in per_case])}** | {med['dostep_seconds_ctypes'] * 1e3:.1f} | "
+            f"{cells([r[f'ratio_{m}_ctypes'] for r in per_case])} |"
         )
     if batches:
-        rb = [b["ratio"] for b in batches]
-        info["median_ratio_batched"] = float(np.median(rb))
+        rb, rt = [b["ratio_c"] for b in batches], [b["ratio_ctypes"] for b in batches]
+        info["median_ratio_batched_c"] = float(np.median(rb))
+        info["median_ratio_batched_ctypes"] = float(np.median(rt))
         lines.append(
             f"| libcosim, {args.batch} cases an execution ({len(batches)} {'batch' if len(batches) == 1 else 'batches'}) | "
             f"{np.median([b['seconds_per_case'] for b in batches]) * 1e3:.1f} a case | "
-            f"{np.median([b['dostep_seconds'] for b in batches]) * 1e3:.1f} | {np.median(rb):.2f} | {min(rb):.2f} to {max(rb):.2f} |"
+            f"{np.median([b['dostep_seconds_c'] for b in batches]) * 1e3:.1f} | **{cells(rb)}** | "
+            f"{np.median([b['dostep_seconds_ctypes'] for b in batches]) * 1e3:.1f} | {cells(rt)} |"
         )
+    ratio_dc = [r["dostep_seconds_ctypes"] / r["dostep_seconds_c"] for r in per_case]
+    info["median_dostep_ctypes_over_c"] = float(np.median(ratio_dc))
+    lines += [
+        "",
+        f"The FMUs' doStep time through ctypes over their time from C: {cells(ratio_dc)} "
+        f"(timing cost subtracted: {np.median([r['c_clock_ns_per_call'] for r in per_case]):.0f} ns a call from C, "
+        f"{np.median([r['ctypes_timer_overhead_ns_per_call'] for r in per_case]):.0f} ns through ctypes).",
+    ]
     lines.append("")
     if scal:
         by = {w: [r["cases_per_second"] for r in scal if r["workers"] == w] for w in (1, 2)}

@@ -173,8 +173,47 @@ def _logger(sink: list[str]):
     return fmi2CallbackLoggerTYPE(log)
 
 
+def _traced(fmu, calls: list) -> None:
+    """Records in ``calls`` every call that changes the instance ``fmu`` (fmpy's FMU2Slave)
+    from here on, as ``(kind, numbers...)``: what ``fmu_driver replay`` makes again
+    (scripts/harness/fmu_driver.c; the steps are recorded by :func:`_timed_loop`)."""
+
+    def values(kind, name):
+        orig = getattr(fmu, name)
+
+        def call(vr, value):
+            calls.append((kind, list(vr), [float(x) for x in value]))
+            return orig(vr, value)
+
+        setattr(fmu, name, call)
+
+    values("r", "setReal")
+    values("i", "setInteger")
+    values("b", "setBoolean")
+
+    def no_strings(vr, value):
+        raise ValueError("the C replay of sweeplib.bench takes Real, Integer and Boolean values, not Strings")
+
+    fmu.setString = no_strings
+    setup, enter, exit_ = fmu.setupExperiment, fmu.enterInitializationMode, fmu.exitInitializationMode
+
+    def setup_(tolerance=None, startTime=0.0, stopTime=None):
+        calls.append(("setup", tolerance is not None, tolerance or 0.0, startTime, stopTime is not None, stopTime or 0.0))
+        return setup(tolerance=tolerance, startTime=startTime, stopTime=stopTime)
+
+    def enter_():
+        calls.append(("enter",))
+        return enter()
+
+    def exit__():
+        calls.append(("exit",))
+        return exit_()
+
+    fmu.setupExperiment, fmu.enterInitializationMode, fmu.exitInitializationMode = setup_, enter_, exit__
+
+
 class _Instance:
-    def __init__(self, name: str, ref: FmuRef, log: list[str]):
+    def __init__(self, name: str, ref: FmuRef, log: list[str], trace: dict | None = None):
         from fmpy import calloc, free
         from fmpy.fmi2 import (
             FMU2Slave,
@@ -201,6 +240,12 @@ class _Instance:
         self._callbacks = cb
         self.fmu.instantiate(callbacks=cb, loggingOn=False)
         self.alive = True
+        if trace is not None:
+            calls: list = []
+            so = os.path.join(unzip, "binaries", "linux64", md.coSimulation.modelIdentifier + ".so")
+            uri = Path(unzip, "resources").as_uri()  # as fmpy's instantiate passes it
+            trace[name] = {"so": so, "guid": md.guid, "uri": uri, "calls": calls}
+            _traced(self.fmu, calls)
 
     def set(self, var, value: Any, where: str) -> None:
         t = var.type
@@ -492,7 +537,7 @@ def extract(
     return row, out
 
 
-def _timed_loop(insts, propagate, drive, sample, t0, h, n, timing, spec, factors, plan, rec, series):
+def _timed_loop(insts, propagate, drive, sample, t0, h, n, timing, spec, factors, plan, rec, series, trace):
     """:func:`simulate`'s loop with every ``fmi2DoStep`` called through the C ABI and timed."""
     import ctypes
 
@@ -502,21 +547,29 @@ def _timed_loop(insts, propagate, drive, sample, t0, h, n, timing, spec, factors
         f = it.fmu.dll.fmi2DoStep
         f.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
         f.restype = ctypes.c_int
-        steps.append((it.name, f, it.fmu.component))
+        calls = trace[it.name]["calls"] if trace is not None else None
+        steps.append((it.name, f, it.fmu.component, calls))
     acc = 0
     t = t0
     for k in range(n):
         propagate()
         drive(t)
-        for name, f, comp in steps:
+        for name, f, comp, calls in steps:
             a = perf()
             status = f(comp, t, h, 1)
             b = perf()
             acc += b - a
+            if calls is not None:
+                calls.append(("step", t, h))
             if status > 1:
                 raise RuntimeError(f"{name}: fmi2DoStep at t = {t:.6g} s returned {status}")
         t = t0 + (k + 1) * h
         sample(k + 1)
+    if trace is not None:
+        # What a replay must end with: every Real the case recorded, as read now.
+        for it in insts.values():
+            vrs = [m.valueReference for m in plan.members.get((it.name, "Real"), [])]
+            trace[it.name]["get"] = (vrs, list(it.fmu.getReal(vrs)) if vrs else [])
     # The cost of the timing itself: the same pattern around a call that does nothing.
     it = next(iter(insts.values()))
     g = it.fmu.dll.fmi2GetTypesPlatform
@@ -546,6 +599,7 @@ def simulate(
     extra_record: list[tuple[str, str]] | None = None,
     series: bool = False,
     timing: dict[str, Any] | None = None,
+    trace: dict[str, Any] | None = None,
 ) -> dict[str, Any] | tuple[dict[str, Any], dict[str, np.ndarray]]:
     """Runs one case with fmpy's master loop and returns its extracted quantities (raises on
     failure); with ``series``, also the recorded time series (see :func:`extract`).
@@ -555,7 +609,13 @@ def simulate(
     dict gets ``dostep_ns`` (their sum), ``calls``, and ``call_overhead_ns``: the median time of
     the same timed ctypes call pattern around ``fmi2GetTypesPlatform`` (which does nothing),
     measured right after, so ``dostep_ns - calls * call_overhead_ns`` is the FMUs' own time.
+    With ``trace`` as well (a dict, filled in), each instance's entry ``{so, guid, uri, calls,
+    get}`` holds its shared library, every call that changed it in order (sets, set-up,
+    initialization, steps) and the Reals the case records with their values after the last
+    step: what ``fmu_driver replay`` makes again from C (:func:`sweeplib.bench.c_dostep`).
     """
+    if trace is not None and timing is None:
+        raise ValueError("trace records the steps of the timed loop: give timing too")
     inputs = {k: parsed(v, f"inputs.{k}") for k, v in spec["inputs"].items()}
     t0, t1, h = spec["start_time"], spec["stop_time"], spec["step_size"]
     n = int(round((t1 - t0) / h))
@@ -563,7 +623,7 @@ def simulate(
     insts: dict[str, _Instance] = {}
     try:
         for name in spec["instances"]:
-            insts[name] = _Instance(name, fmus[name], log)
+            insts[name] = _Instance(name, fmus[name], log, trace)
         for it in insts.values():
             it.fmu.setupExperiment(startTime=t0, stopTime=t1)
         for key, v in spec["set"].items():
@@ -654,7 +714,7 @@ def simulate(
         sample(0)
         t = t0
         if timing is not None:
-            return _timed_loop(insts, propagate, drive, sample, t0, h, n, timing, spec, factors, plan, rec, series)
+            return _timed_loop(insts, propagate, drive, sample, t0, h, n, timing, spec, factors, plan, rec, series, trace)
         for k in range(n):
             propagate()
             drive(t)
