@@ -300,3 +300,69 @@ def sc_me_null_component(d: str) -> dict:
         "fmi2GetNominalsOfContinuousStates": (buf, 0),
     }
     return {name: lib[name](None, *args) for name, args in calls.items()}
+
+
+def _euler_step(inst: MeInstance, h: float = 1e-3) -> list[int]:
+    """Initialization, the event at the start, continuous-time mode and one explicit Euler
+    step of ``h`` (SetTime, SetContinuousStates, CompletedIntegratorStep); the statuses."""
+    s = [inst.to_ct()]
+    s1, x = inst.get_states()
+    s2, dx = inst.get_derivatives()
+    s += [s1, s2, inst.set_time(h), inst.set_states([a + h * b for a, b in zip(x, dx)]), inst.completed_step()[0]]
+    return s
+
+
+def _state_values(inst: MeInstance) -> tuple[int, list[float]]:
+    """``fmi2GetReal`` of the continuous-state variables."""
+    return inst.get_real([sv.vr for sv, _ in inst.md.states])
+
+
+# Each: a call in continuous-time mode after an integrator step; all but Terminate refused.
+AFTER_STEP = {
+    "SetTime(NaN)": lambda i: i.set_time(math.nan),
+    "SetContinuousStates(NaN)": lambda i: i.set_states([math.nan] * i.nx),
+    "SetContinuousStates(nx - 1)": lambda i: i.set_states([0.0] * (i.nx - 1)),
+    "DoStep": lambda i: i.do_step(1e-3, 1e-3),
+    "CompletedIntegratorStep(NULL)": lambda i: i.completed_step(null=True)[0],
+    "Terminate": lambda i: i.terminate(),
+}
+
+
+def sc_me_values_after_a_step(d: str) -> dict:
+    """After one explicit Euler step in continuous-time mode: each call of ``AFTER_STEP`` on a
+    fresh instance, then ``fmi2GetReal`` of the state variables beside
+    ``fmi2GetContinuousStates``; and the FMU state saved there (after a get) serialized and
+    deserialized into a fresh instance, set, and its states read."""
+    cases = {}
+    records: list = []
+    for name, call in AFTER_STEP.items():
+        inst = MeInstance(d, "after")
+        try:
+            reached = max(_euler_step(inst))
+            s_call = call(inst)
+            s_get, got = _state_values(inst)
+            s_states, states = inst.get_states()
+            cases[name] = {"reached": reached, "call": s_call, "get": s_get, "values": got,
+                           "states_status": s_states, "states": states}
+            records += inst.cb.take()
+        finally:
+            inst.free()
+    a = MeInstance(d, "a")
+    b = MeInstance(d, "b")
+    try:
+        reached = max(_euler_step(a))
+        s_get, got = _state_values(a)
+        s_st, st = a.get_state()
+        s_ser, blob = a.serialize(st)
+        s_de, st_b = b.deserialize(blob)
+        s_set = b.set_state(st_b) if s_de == OK else None
+        s_b, restored = _state_values(b)
+        errors = [r.message for r in b.cb.records if r.status == fmi2c.ERROR]
+        state = {"reached": reached, "statuses": [s_get, s_st, s_ser, s_de, s_set, s_b], "values": got,
+                 "restored": restored, "size": len(blob), "errors": errors}
+    finally:
+        a.free()
+        b.free()
+    cb = fmi2c.Callbacks()
+    cb.records = records
+    return _result(cb, cases=cases, state=state)

@@ -411,6 +411,79 @@ def sc_me_misuse(d: str) -> dict:
             "euler": [x, dx, x1], "z": z, "z_get": z_get, "flags": [e.value, t.value]}
 
 
+def state_vrs(d: str) -> list[int]:
+    """The value references of the continuous-state variables, in the order of
+    ``ModelStructure/ContinuousStateDerivative`` (each derivative's ``derivative`` attribute)."""
+    root = ET.parse(Path(d) / "modelDescription.xml").getroot()
+    of = {int(e.attrib["valueReference"]): e for e in root.find("ModelVariables")}
+    return [int(of[int(e.attrib["valueReference"])].attrib["derivative"])
+            for e in root.find("ModelStructure").findall("ContinuousStateDerivative")]
+
+
+def _euler_step(i: MeInstance, nx: int, h: float = 1e-3) -> list[int]:
+    """Initialization, the event at the start, Continuous-Time Mode and one explicit Euler
+    step of ``h`` (SetTime, SetContinuousStates, CompletedIntegratorStep); the statuses."""
+    s = [i.to_continuous_time()]
+    s1, x = i.array("fmi3GetContinuousStates", nx)
+    s2, dx = i.array("fmi3GetContinuousStateDerivatives", nx)
+    e, t = c_bool(), c_bool()
+    s += [s1, s2, i.lib.fmi3SetTime(i.c, h), i.set_states([a + h * b for a, b in zip(x, dx)]),
+          i.lib.fmi3CompletedIntegratorStep(i.c, True, byref(e), byref(t))]
+    return s
+
+
+# Each: a call in Continuous-Time Mode after an integrator step; all but Terminate refused.
+AFTER_STEP = {
+    "SetTime(NaN)": lambda i, nx: i.lib.fmi3SetTime(i.c, float("nan")),
+    "SetContinuousStates(NaN)": lambda i, nx: i.set_states([float("nan")] * nx),
+    "SetContinuousStates(nContinuousStates - 1)": lambda i, nx: i.set_states([0.0] * (nx - 1)),
+    "DoStep": lambda i, nx: i.do_step(1e-3, 1e-3)[0],
+    "CompletedIntegratorStep(NULL, NULL)": lambda i, nx: i.lib.fmi3CompletedIntegratorStep(i.c, True, None, None),
+    "Terminate": lambda i, nx: i.lib.fmi3Terminate(i.c),
+}
+
+
+def sc_me_values_after_a_step(d: str) -> dict:
+    """After one explicit Euler step in Continuous-Time Mode: each call of ``AFTER_STEP`` on a
+    fresh instance, then ``fmi3GetFloat64`` of the state variables beside
+    ``fmi3GetContinuousStates``; and the FMU state saved there (after a get) serialized and
+    deserialized into a fresh instance, set, and its state variables read."""
+    lib = Lib(d)
+    vrs = state_vrs(d)
+    probe = MeInstance(lib)
+    nx, _ = probe.counts()
+    probe.free()
+    cases, viol = {}, []
+    for name, call in AFTER_STEP.items():
+        i = MeInstance(lib)
+        try:
+            reached = max(_euler_step(i, nx))
+            s_call = call(i, nx)
+            s_get, got = i.get_f64(vrs)
+            s_states, states = i.array("fmi3GetContinuousStates", nx)
+            cases[name] = {"reached": reached, "call": s_call, "get": s_get, "values": got,
+                           "states_status": s_states, "states": states}
+        finally:
+            viol.extend(i.violations)
+            i.free()
+    a, b = MeInstance(lib), MeInstance(lib)
+    try:
+        reached = max(_euler_step(a, nx))
+        s_get, got = a.get_f64(vrs)
+        s_st, st = a.get_state()
+        s_ser, blob = a.serialize(st)
+        s_de, st_b = b.deserialize(blob)
+        s_set = lib.fmi3SetFMUState(b.c, st_b) if s_de == OK else None
+        s_b, restored = b.get_f64(vrs)
+        state = {"reached": reached, "statuses": [s_get, s_st, s_ser, s_de, s_set, s_b], "values": got,
+                 "restored": restored, "size": len(blob), "log": b.messages()[-1:]}
+        viol.extend(a.violations + b.violations)
+    finally:
+        a.free()
+        b.free()
+    return {"nx": nx, "cases": cases, "state": state, "violations": viol}
+
+
 def outputs(md: Md3) -> list[Var3]:
     return [v for v in md.variables if v.causality == "output"]
 

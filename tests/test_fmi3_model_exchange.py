@@ -11,7 +11,10 @@
   derivatives before initialization, states set in the wrong mode, Co-Simulation calls on a
   Model Exchange instance, NULL arrays and out-pointers, wrong nContinuousStates /
   nEventIndicators, NaN states and times: each refused with fmi3Error and a message naming the
-  function and the problem, the continuous states unchanged.
+  function and the problem, the continuous states unchanged;
+- after one explicit Euler step, fmi3GetFloat64 of the state variables gives the continuous
+  states, also after a refused call or fmi3Terminate, and the FMU state saved there (after a
+  get) deserializes and restores (issue 23).
 """
 
 from __future__ import annotations
@@ -192,3 +195,20 @@ def test_a_legal_model_exchange_sequence_integrates(me_result):
     # The event-indicator array read with fmi3GetFloat64 is fmi3GetEventIndicators'.
     assert r["z_get"] == r["z"]
     assert len(r["z"]) == r["nz"]
+
+
+@pytest.mark.parametrize("model", ME_MODELS)
+def test_after_an_integrator_step_gets_and_fmu_states_follow_the_states(fmu_path, model, tmp_path):
+    d = fmi2c.unpack(fmu3(fmu_path, model), tmp_path / "u")
+    r = run_in_child(fmi3c.sc_me_values_after_a_step, str(d))
+    assert r["violations"] == []
+    assert set(r["cases"]) == set(fmi3c.AFTER_STEP)
+    for name, c in r["cases"].items():
+        assert c["reached"] == OK, (name, c)
+        assert c["call"] == (OK if name == "Terminate" else E), (name, c)
+        assert c["states_status"] == OK and c["get"] == OK, (name, c)
+        assert c["values"] == c["states"], f"after {name}: fmi3GetFloat64 gives {c['values']}, the states are {c['states']}"
+    s = r["state"]
+    assert s["reached"] == OK
+    assert s["statuses"] == [OK] * 6, s
+    assert s["restored"] == s["values"]

@@ -10,6 +10,9 @@
   refusal is fmi2Error with a log line naming the function and the problem, and leaves the
   continuous states as they were;
 - FMU states of Model Exchange round-trip, and an instance of Co-Simulation refuses them;
+- after an integrator step, fmi2GetReal of the state variables gives the continuous states,
+  also after a refused call or fmi2Terminate, and the FMU state saved there restores
+  (issue 23);
 - ``fmpy validate`` accepts both model descriptions, and exactly the FMUs that implement
   Model Exchange declare it.
 
@@ -217,6 +220,25 @@ def test_model_exchange_fmu_states_round_trip(me_fmu):
     assert r["statuses"] == [OK] * 5 and r["same"], r
     assert r["cs_set"] == ERROR
     assert "is in state ContinuousTimeMode of Model Exchange" in r["cs_error"], r["cs_error"]
+
+
+def test_after_an_integrator_step_gets_and_fmu_states_follow_the_states(me_fmu):
+    """Issue 23: after one explicit Euler step, a get never answers with the values of time
+    0 (after a refused call or fmi2Terminate either), and the FMU state saved there (after a
+    get) deserializes in a fresh instance with the same values."""
+    r = run_in_child(fmi2me.sc_me_values_after_a_step, str(me_fmu.dir))
+    assert r["violations"] == []
+    assert set(r["cases"]) == set(fmi2me.AFTER_STEP)
+    for name, c in r["cases"].items():
+        assert c["reached"] == OK, (name, c)
+        assert c["call"] == (OK if name == "Terminate" else ERROR), (name, c)
+        assert c["states_status"] == OK, (name, c)
+        assert c["get"] == OK, (name, c)
+        assert c["values"] == c["states"], f"after {name}: fmi2GetReal gives {c['values']}, the states are {c['states']}"
+    s = r["state"]
+    assert s["reached"] == OK
+    assert s["statuses"] == [OK] * 6, s
+    assert s["restored"] == s["values"]
 
 
 def test_leg_cvode_locates_a_wall_break_and_follows_solver_2_through_it(fmu_path):

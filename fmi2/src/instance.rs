@@ -37,6 +37,9 @@ pub struct Instance<M: Model> {
     name: String,
     logger: Logger,
     state: State,
+    /// The state the last error left (Error itself where unknown: a deserialized FMU state
+    /// saved in Error).
+    failed_in: State,
     time: f64,
     start_time: f64,
     stop_time: Option<f64>,
@@ -107,6 +110,7 @@ impl<M: Model> Instance<M> {
             name: name.to_string(),
             logger,
             state: State::Instantiated,
+            failed_in: State::Instantiated,
             time: M::INFO.start_time,
             start_time: M::INFO.start_time,
             stop_time: None,
@@ -162,10 +166,18 @@ impl<M: Model> Instance<M> {
     pub fn fail<T>(&mut self, f: Func, message: &str) -> Res<T> {
         self.logger
             .log(Category::Error, &format!("{}: {message}", f.c_name()));
+        self.record_error();
+        Err(Status::Error)
+    }
+
+    /// Moves to the Error state (not out of Fatal), remembering the state it left.
+    fn record_error(&mut self) {
+        if !matches!(self.state, State::Error | State::Fatal) {
+            self.failed_in = self.state;
+        }
         if self.state != State::Fatal {
             self.state = State::Error;
         }
-        Err(Status::Error)
     }
 
     /// As [`Instance::fail`] for a function of another export layer (FMI 3.0), named by its
@@ -173,9 +185,7 @@ impl<M: Model> Instance<M> {
     pub fn fail_as<T>(&mut self, name: &str, message: &str) -> Res<T> {
         self.logger
             .log(Category::Error, &format!("{name}: {message}"));
-        if self.state != State::Fatal {
-            self.state = State::Error;
-        }
+        self.record_error();
         Err(Status::Error)
     }
 
@@ -389,17 +399,31 @@ impl<M: Model> Instance<M> {
     }
 
     /// Before a get in initialization mode, recompute the outputs from what was set; in
-    /// Model Exchange's event and continuous-time modes, from the time, states and inputs
-    /// set since the last get.
+    /// Model Exchange after initialization, from the time, states and inputs set since the
+    /// last get ([`Instance::outputs_follow_states`]).
     fn prepare_get(&mut self, f: Func) -> Res {
         self.enter(f)?;
         if self.state == State::InitializationMode && self.dirty {
             self.initialize(f)?;
         }
-        if matches!(self.state, State::EventMode | State::ContinuousTimeMode) && self.dirty {
+        if self.dirty && self.outputs_follow_states() {
             self.refresh_outputs(f)?;
         }
         Ok(())
+    }
+
+    /// Model Exchange: whether the outputs are those of the current time and continuous
+    /// states, computed at the first get after a change: in event and continuous-time mode,
+    /// and in Terminated and Error when reached from them, so that a get after fmi2Terminate
+    /// or a refused call never answers with the values of an earlier time.
+    fn outputs_follow_states(&self) -> bool {
+        let running = |s| matches!(s, State::EventMode | State::ContinuousTimeMode);
+        self.exchange.is_some()
+            && match self.state {
+                State::Terminated => true,
+                State::Error => running(self.failed_in),
+                s => running(s),
+            }
     }
 
     /// Model Exchange: writes the outputs at the current time and state
@@ -775,6 +799,7 @@ impl<M: Model> Instance<M> {
     fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             state: self.state,
+            failed_in: self.failed_in,
             time: self.time,
             stop_time: self.stop_time,
             last_successful_time: self.last_successful_time,
@@ -866,6 +891,7 @@ impl<M: Model> Instance<M> {
 
     fn restore(&mut self, s: Snapshot<M>) {
         self.state = s.state;
+        self.failed_in = s.failed_in;
         self.time = s.time;
         self.stop_time = s.stop_time;
         self.last_successful_time = s.last_successful_time;
@@ -1138,5 +1164,36 @@ mod tests {
         );
         assert_eq!(j.fmu_state_count(), 1);
         assert!(j.set_fmu_state(12345).is_err());
+    }
+
+    #[test]
+    fn a_model_exchange_machine_state_is_refused_by_an_fmu_without_it() {
+        use sha2::{Digest, Sha256};
+        let (mut i, _) = ready();
+        i.do_step(0.0, 0.1, false).unwrap();
+        let a = i.get_fmu_state(0).unwrap();
+        let mut blob = vec![0; i.serialized_size(a).unwrap()];
+        i.serialize_into(a, &mut blob).unwrap();
+        // magic, version, GUID (u64 length + bytes), then the machine state's byte.
+        let at = 24 + i.meta().guid.len();
+        assert_eq!(blob[at], State::StepComplete.to_byte());
+        for s in [State::EventMode, State::ContinuousTimeMode] {
+            let mut forged = blob.clone();
+            forged[at] = s.to_byte();
+            let body = forged.len() - 32;
+            let sum = Sha256::digest(&forged[..body]);
+            forged[body..].copy_from_slice(&sum);
+            let (mut j, sink) = instance();
+            assert!(j.deserialize(&forged).is_err());
+            assert_eq!(
+                last(&sink),
+                format!(
+                    "fmi2DeSerializeFMUstate: state corrupt: machine state {} is one of Model \
+                     Exchange, which this FMU does not offer",
+                    s.name()
+                )
+            );
+            assert_eq!(j.fmu_state_count(), 0);
+        }
     }
 }

@@ -270,8 +270,13 @@ pub trait Model: Clone + Send + Sized + 'static {
     /// Writes into `v` the outputs that follow from the internal state alone (with the fixed
     /// parameters), exactly as [`Model::do_step`] and [`Model::initialize`] write them. Used
     /// when an FMU state is restored: a state whose outputs differ from these is refused as
-    /// forged or corrupt. Outputs that also depend on inputs or tunable parameters (which the
-    /// master may set after the step) must not be written. The default writes nothing.
+    /// forged or corrupt. The check runs only when nothing was set since the outputs were
+    /// computed (the snapshot's `dirty` mark), so `v` holds the inputs and parameters they
+    /// were computed from: an output that also depends on them may be written too, if it is
+    /// computed bit for bit as the step computed it. In Model Exchange the state is
+    /// also saved between events, where a discrete output still has the value of the last
+    /// event: such an output is written from internal state the event update keeps, never
+    /// recomputed from the continuous states. The default writes nothing.
     fn state_outputs(&self, v: &mut Values) {
         let _ = v;
     }

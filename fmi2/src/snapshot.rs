@@ -21,10 +21,11 @@
 //! The checksum only catches accidents: the format is documented, so anyone can edit a blob
 //! and recompute it. The content is therefore checked as strictly as the setters check
 //! values, and for consistency: a machine state the instance can be in when it saves
-//! (never StepCanceled or Fatal), a finite time, `lastSuccessfulTime` equal to the time (the
-//! layer keeps them equal), a time not after `stopTime`, and, once the outputs were
-//! computed and nothing was set since (`dirty` false), outputs equal, bit for bit, to those
-//! the restored internal state gives ([`Model::state_outputs`]).
+//! (never StepCanceled or Fatal, nor EventMode or ContinuousTimeMode in an FMU without Model
+//! Exchange), a finite time, `lastSuccessfulTime` equal to the time (the layer keeps them
+//! equal), a time not after `stopTime`, and, once the outputs were computed and nothing was
+//! set since (`dirty` false), outputs equal, bit for bit, to those the restored internal
+//! state gives ([`Model::state_outputs`]).
 
 use crate::meta::Meta;
 use crate::model::{Model, StateReader, StateWriter, Values};
@@ -36,6 +37,9 @@ use sha2::{Digest, Sha256};
 #[derive(Clone, Debug)]
 pub struct Snapshot<M> {
     pub(crate) state: State,
+    /// The state the error left, for a state saved in Error (not serialized: Error itself,
+    /// unknown, after deserialization).
+    pub(crate) failed_in: State,
     pub(crate) time: f64,
     pub(crate) stop_time: Option<f64>,
     pub(crate) last_successful_time: f64,
@@ -155,6 +159,13 @@ pub fn parse<M: Model>(meta: &Meta<M>, bytes: &[u8]) -> Result<Snapshot<M>, Stri
     let state = State::from_byte(state_byte)
         .filter(|s| !matches!(s, State::Fatal | State::StepCanceled))
         .ok_or_else(|| format!("state corrupt: machine state {state_byte}"))?;
+    if meta.table.event_indicators.is_none() && state.belongs_to(true) && !state.belongs_to(false) {
+        return Err(format!(
+            "state corrupt: machine state {} is one of Model Exchange, which this FMU does not \
+             offer",
+            state.name()
+        ));
+    }
     let time = r.f64()?;
     let has_stop = r.bool()?;
     let stop = r.f64()?;
@@ -230,6 +241,7 @@ pub fn parse<M: Model>(meta: &Meta<M>, bytes: &[u8]) -> Result<Snapshot<M>, Stri
     }
     Ok(Snapshot {
         state,
+        failed_in: State::Error,
         time,
         stop_time: has_stop.then_some(stop),
         last_successful_time: last,

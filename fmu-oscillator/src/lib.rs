@@ -7,8 +7,9 @@
 //! It is also a Model Exchange FMU ([`fmi2::ModelExchange`]): two continuous states, `x`
 //! and `v` (`v` is declared the derivative of `x`, `der(v)` that of `v`), the same
 //! right-hand side as the RK4 above, no event indicators. In Model Exchange the discrete
-//! outputs change only at events: `moving` is updated by `fmi2NewDiscreteStates`, `steps`
-//! counts communication steps and stays 0.
+//! outputs change only at events: `moving` is updated by `fmi2NewDiscreteStates` (so it is
+//! part of the internal state, saved and checked with FMU states, not recomputed from `v`),
+//! `steps` counts communication steps and stays 0.
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
 
@@ -50,6 +51,9 @@ pub struct Oscillator {
     x: f64,
     v: f64,
     steps: i32,
+    /// `moving` as last written: after every step in Co-Simulation, at events only in Model
+    /// Exchange (between events it may differ from `|v| > 1e-6`).
+    moving: bool,
 }
 
 /// The oscillator as limb's ODE system `(x, v)' = (v, a(x, v))`, parameters and input read
@@ -85,11 +89,11 @@ impl Oscillator {
         v.real[vr.der_v] = Oscillator::accel(vr, v, self.x, self.v);
     }
 
-    fn outputs(&self, v: &mut Values) {
-        let vr = &self.vr;
+    fn outputs(&mut self, v: &mut Values) {
+        self.moving = self.v.abs() > 1e-6;
         self.continuous_outputs(v);
-        v.integer[vr.steps] = self.steps;
-        v.boolean[vr.moving] = self.v.abs() > 1e-6;
+        v.integer[self.vr.steps] = self.steps;
+        v.boolean[self.vr.moving] = self.moving;
     }
 }
 
@@ -223,6 +227,7 @@ impl Model for Oscillator {
             x: 0.0,
             v: 0.0,
             steps: 0,
+            moving: false,
         })
     }
 
@@ -259,21 +264,23 @@ impl Model for Oscillator {
         v.real[vr.x] = self.x;
         v.real[vr.v] = self.v;
         v.integer[vr.steps] = self.steps;
-        v.boolean[vr.moving] = self.v.abs() > 1e-6;
+        v.boolean[vr.moving] = self.moving;
     }
 
     fn save(&self, w: &mut StateWriter) {
+        w.bool(self.moving);
         w.f64(self.x);
         w.f64(self.v);
         w.u64(self.steps as u32 as u64);
     }
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let moving = r.bool()?;
         let (x, v) = (r.f64()?, r.f64()?);
         if !(x.is_finite() && v.is_finite()) {
             return Err(format!("state corrupt: x = {x}, v = {v} must be finite"));
         }
-        (self.x, self.v) = (x, v);
+        (self.x, self.v, self.moving) = (x, v, moving);
         self.steps =
             i32::try_from(r.u64()?).map_err(|_| "state corrupt: step count".to_string())?;
         Ok(())

@@ -144,3 +144,57 @@ fn co_simulation_instances_refuse_model_exchange_calls() {
         last(&sink)
     );
 }
+
+/// Initialization, the event at the start, continuous-time mode and one explicit Euler step
+/// of 1 ms (from x = 1, v = 0: v becomes nonzero, `moving` keeps its event value false).
+fn after_one_euler_step() -> (Instance<Oscillator>, VecSink) {
+    let (mut i, s) = instance();
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    i.new_discrete_states().unwrap();
+    i.enter_continuous_time_mode().unwrap();
+    let (mut x, mut dx) = ([0.0; 2], [0.0; 2]);
+    i.get_continuous_states(&mut x).unwrap();
+    assert_eq!(i.get_derivatives(&mut dx), Ok(Status::Ok));
+    i.set_time(1e-3).unwrap();
+    let x1 = [x[0] + 1e-3 * dx[0], x[1] + 1e-3 * dx[1]];
+    assert_eq!(i.set_continuous_states(&x1), Ok(Status::Ok));
+    assert_eq!(i.completed_integrator_step(true), Ok((false, false)));
+    (i, s)
+}
+
+#[test]
+fn an_fmu_state_saved_between_events_restores() {
+    let (mut i, _) = after_one_euler_step();
+    let meta = Arc::clone(i.meta());
+    let vr = |n: &str| meta.table.by_name(n).unwrap().vr;
+    let mut x = [0.0; 2];
+    i.get_real(&[vr("x"), vr("v")], &mut x).unwrap();
+    let mut moving = [true];
+    i.get_boolean(&[vr("moving")], &mut moving).unwrap();
+    assert!(
+        x[1] != 0.0 && !moving[0],
+        "moving changes only at events: {x:?}"
+    );
+    let st = i.get_fmu_state(0).unwrap();
+    let mut blob = vec![0; i.serialized_size(st).unwrap()];
+    i.serialize_into(st, &mut blob).unwrap();
+    let (mut j, sj) = instance();
+    let restored = j.deserialize(&blob);
+    assert!(restored.is_ok(), "{}", last(&sj));
+    j.set_fmu_state(restored.unwrap()).unwrap();
+    let (mut y, mut moved) = ([0.0; 2], [true]);
+    j.get_real(&[vr("x"), vr("v")], &mut y).unwrap();
+    j.get_boolean(&[vr("moving")], &mut moved).unwrap();
+    assert_eq!((x, moving), (y, moved));
+    // The event updates it, and the state saved after it restores too.
+    j.enter_event_mode().unwrap();
+    j.new_discrete_states().unwrap();
+    j.get_boolean(&[vr("moving")], &mut moved).unwrap();
+    assert!(moved[0]);
+    let st = j.get_fmu_state(0).unwrap();
+    let mut blob = vec![0; j.serialized_size(st).unwrap()];
+    j.serialize_into(st, &mut blob).unwrap();
+    assert!(instance().0.deserialize(&blob).is_ok());
+}

@@ -430,6 +430,43 @@ mod tests {
     }
 
     #[test]
+    fn a_get_after_a_refused_call_or_terminate_gives_the_outputs_of_the_current_state() {
+        type Refusal = fn(&mut Instance<Decay>) -> bool;
+        let refusals: [(&str, Refusal); 5] = [
+            ("SetTime(NaN)", |i| i.set_time(f64::NAN).is_err()),
+            ("SetContinuousStates(NaN)", |i| {
+                i.set_continuous_states(&[f64::NAN]).is_err()
+            }),
+            ("nx = 2", |i| i.set_continuous_states(&[0.0, 0.0]).is_err()),
+            ("DoStep", |i| i.do_step(0.5, 0.1, false).is_err()),
+            ("Terminate", |i| i.terminate().is_ok()),
+        ];
+        for (what, call) in refusals {
+            let (mut i, _) = ct();
+            i.set_time(0.5).unwrap();
+            i.set_continuous_states(&[0.25]).unwrap();
+            i.completed_integrator_step(true).unwrap();
+            assert!(call(&mut i), "{what}");
+            let mut out = [0.0; 2];
+            assert_eq!(
+                i.get_real(&[X as u32, DX as u32], &mut out),
+                Ok(()),
+                "{what}"
+            );
+            assert_eq!(out, [0.25, -0.25], "after {what}: the values of time 0");
+        }
+        // An error before initialization leaves the values as they are (no state to follow).
+        let sink = VecSink::default();
+        let logger = Logger::new(Box::new(sink.clone()), true);
+        let meta = Arc::new(Meta::<Decay>::build().unwrap());
+        let mut i = Instance::new_model_exchange(meta, "d", logger, None).unwrap();
+        assert!(i.set_time(f64::NAN).is_err());
+        let mut out = [9.0];
+        assert_eq!(i.get_real(&[X as u32], &mut out), Ok(()));
+        assert_eq!(out, [0.0]);
+    }
+
+    #[test]
     fn gets_follow_the_time_and_states_the_master_sets() {
         let (mut i, _) = ct();
         i.set_time(0.5).unwrap();
