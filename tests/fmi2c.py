@@ -60,6 +60,8 @@ STATES = [
     "Terminated",
     "Error",
     "Fatal",
+    "EventMode",
+    "ContinuousTimeMode",
 ]
 
 fmi2Component = c_void_p

@@ -280,6 +280,21 @@ class Blob:
     def real(self, vr: int) -> int:
         return self.reals + 8 * vr
 
+    def model_start(self) -> int:
+        """The offset of the model state (Model::save's bytes), past the integers, booleans
+        and strings."""
+        o = self.reals + 8 * self.n_reals
+        (n,) = struct.unpack_from("<Q", self.b, o)
+        o += 8 + 8 * n
+        (n,) = struct.unpack_from("<Q", self.b, o)
+        o += 8 + n
+        (n,) = struct.unpack_from("<Q", self.b, o)
+        o += 8
+        for _ in range(n):
+            (k,) = struct.unpack_from("<Q", self.b, o)
+            o += 8 + k
+        return o + 8
+
     def set_f64(self, off: int, x: float) -> None:
         struct.pack_into("<d", self.b, off, x)
 
@@ -330,6 +345,34 @@ def sc_forged_blobs(d: str) -> dict:
         j.free()
     inst.free()
     return result
+
+
+def sc_forged_content(d: str) -> dict:
+    """Impossible content in a blob saved after five steps, each re-checksummed (issue 23,
+    item 5): 1e308 in the first word of the model state, and the machine state EventMode (one
+    of Model Exchange); the status and last log line of each deserialize, and whether the
+    unedited blob is accepted."""
+    inst = Instance(d)
+    inst.initialize()
+    for _ in range(5):
+        inst.do_step()
+    s, st = inst.get_state()
+    s, raw = inst.serialize(st)
+    inst.free()
+    blobs = {"unedited": Blob(raw).bytes()}
+    b = Blob(raw)
+    b.set_f64(b.model_start(), 1e308)
+    blobs["model state word 1e308"] = b.bytes()
+    b = Blob(raw)
+    b.b[b.state] = fmi2c.STATES.index("EventMode")
+    blobs["machine state EventMode"] = b.bytes()
+    res = {}
+    for label, blob in blobs.items():
+        j = Instance(d)
+        s_de, _ = j.deserialize(blob)
+        res[label] = {"s_de": s_de, "log": j.cb.messages()[-1:]}
+        j.free()
+    return res
 
 
 def sc_forged_oscillator(d: str) -> dict:

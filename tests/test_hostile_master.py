@@ -230,9 +230,29 @@ def test_forged_oscillator_states_are_refused(fmu_path, unpack_fmu):
     assert "but the internal state gives" in r["internal x edited"]["log"][0]
 
 
+def test_impossible_content_is_refused_by_every_fmu(unpacked):
+    """Issue 23, item 5: 1e308 in the model state's first word, and (for an FMU without Model
+    Exchange) the machine state EventMode, each re-checksummed: refused with a message at
+    deserialization, not at the next call."""
+    r = run_in_child(hostile.sc_forged_content, str(unpacked.dir))
+    assert r["unedited"]["s_de"] == OK, r["unedited"]
+    c = r["model state word 1e308"]
+    assert c["s_de"] == ERROR, f"{unpacked.md.model_identifier}: model state word 1e308 accepted"
+    assert "state corrupt" in c["log"][0], c["log"]
+    c = r["machine state EventMode"]
+    if unpacked.md.model_exchange:
+        assert c["s_de"] == OK, c  # a state of one of its Model Exchange instances
+    else:
+        assert c["s_de"] == ERROR, f"{unpacked.md.model_identifier}: machine state EventMode accepted"
+        assert "machine state EventMode is one of Model Exchange" in c["log"][0], c["log"]
+
+
 @pytest.mark.parametrize(
     "model, name, value",
     [
+        ("Astronaut", "tau_human[1]", 1e308),
+        ("Astronaut", "q_ref[4]", 0.5),
+        ("LegCCU", "band_force_command", 1e308),
         ("Oscillator", "x", 1e308),
         ("Oscillator", "v", 0.125),
         ("HandCCU", "tendon_force_command[1]", 1.0),

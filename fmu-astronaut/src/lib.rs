@@ -646,6 +646,13 @@ impl Model for Astronaut {
         Ok(())
     }
 
+    /// Every output, from the clock and the inputs and parameters in `v` (those of the step:
+    /// the check runs only when nothing was set since), so that a restored clock must give
+    /// the restored references and torques.
+    fn state_outputs(&self, v: &mut Values) {
+        self.outputs(v, self.time);
+    }
+
     fn save(&self, w: &mut StateWriter) {
         w.f64(self.time);
     }
@@ -671,6 +678,29 @@ mod tests {
         let mut a = meta.model(&v).unwrap();
         a.initialize(&mut v, &mut CollectCtx::default()).unwrap();
         (meta.table.clone(), v, a)
+    }
+
+    #[test]
+    fn the_outputs_of_a_restored_state_follow_from_its_clock() {
+        let (_, mut v, mut a) = setup();
+        for k in 0..5 {
+            a.do_step(&mut v, k as f64 * 0.01, 0.01, &mut CollectCtx::default())
+                .unwrap();
+        }
+        let mut want = v.clone();
+        want.real[a.vr.tau_human] = 1e308;
+        a.state_outputs(&mut want);
+        assert_eq!(
+            want.real.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            v.real.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        );
+        let mut w = StateWriter::default();
+        StateWriter::f64(&mut w, 1e308);
+        let mut b = Astronaut::new(&a.vr, &v).unwrap();
+        b.load(&mut StateReader::new(&w.buf)).unwrap();
+        let mut got = v.clone();
+        b.state_outputs(&mut got);
+        assert_ne!(got.real, v.real, "a forged clock gives other references");
     }
 
     #[test]

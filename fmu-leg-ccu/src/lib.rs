@@ -348,13 +348,10 @@ impl Model for LegCcu {
         Ok(())
     }
 
-    /// The latch's outputs (`band_force_command` also depends on the exercise level, an
-    /// input the master may set after the step).
+    /// Every output: the latch's, and `band_force_command` from the latch and the exercise
+    /// level in `v` (the one of the step: the check runs only when nothing was set since).
     fn state_outputs(&self, v: &mut Values) {
-        let r = &self.vr;
-        v.integer[r.stop_reason] = self.reason as i32;
-        v.integer[r.stop_joint] = self.joint;
-        v.boolean[r.safety_stop] = self.reason != StopReason::None;
+        self.outputs(v);
     }
 
     fn save(&self, w: &mut StateWriter) {
@@ -372,6 +369,14 @@ impl Model for LegCcu {
         if joint > N as u64 {
             return Err(format!(
                 "state corrupt: stop joint {joint} (allowed 0..{N})"
+            ));
+        }
+        // supervise latches a reason with its joint and releases both together.
+        if (reason == StopReason::None) != (joint == 0) {
+            return Err(format!(
+                "state corrupt: stop reason {} with stop joint {joint} (a stop names its \
+                 joint 1..{N}, no stop names none)",
+                reason as i32
             ));
         }
         self.reason = reason;
@@ -493,6 +498,21 @@ mod tests {
         assert!(e.contains("stop reason 9"), "{e}");
         assert!(fresh.load(&mut StateReader::new(&w.buf[..5])).is_err());
         assert_eq!(fresh, m);
+        // A latch without its joint, and a joint without a latch.
+        for (reason, joint) in [(2u64, 0u64), (0, 3)] {
+            let mut bad = reason.to_le_bytes().to_vec();
+            bad.extend_from_slice(&joint.to_le_bytes());
+            let e = fresh.load(&mut StateReader::new(&bad)).unwrap_err();
+            assert!(e.contains("a stop names its joint"), "{e}");
+            assert_eq!(fresh, m);
+        }
+        // Every output follows from the latch and the values of the step, the band force
+        // command too.
+        let mut want = v.clone();
+        want.real[r.band_force_command] = 1e308;
+        m.state_outputs(&mut want);
+        assert_eq!(want.real, v.real);
+        assert_eq!((&want.integer, &want.boolean), (&v.integer, &v.boolean));
     }
 }
 fmi2::export_fmi2!(LegCcu);
