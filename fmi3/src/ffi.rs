@@ -73,17 +73,24 @@ fn status(s: Status) -> Fmi3Status {
 }
 
 /// Where the macro keeps a model's [`Meta3`]: shared by the live FMI 3.0 instances, built by
-/// the first and dropped with the last.
+/// the first instantiation and kept until the library is unloaded, as FMI 2.0's
+/// ([`fmi2::ffi::MetaCell`]).
 pub type MetaCell3<M> = Mutex<Weak<Meta3<M>>>;
 
-/// The model's shared FMI 3.0 data: the live one, or a new one.
-pub fn meta_for<M: Model>(cell: &MetaCell3<M>) -> Result<Arc<Meta3<M>>, String> {
+/// The model's shared FMI 3.0 data: the live one, or a new one (kept until the library is
+/// unloaded).
+pub fn meta_for<M: Model>(cell: &'static MetaCell3<M>) -> Result<Arc<Meta3<M>>, String> {
     let mut weak = cell.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(m) = weak.upgrade() {
         return Ok(m);
     }
     let m = Arc::new(Meta3::build()?);
     *weak = Arc::downgrade(&m);
+    let kept = Arc::clone(&m);
+    fmi2::ffi::keep_until_unload(Box::new(move || {
+        drop(kept);
+        release_meta(cell);
+    }));
     Ok(m)
 }
 
