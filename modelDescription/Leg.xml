@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{4e1adb26-6b1d-ecc5-86ba-1627cf23c837}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{77f58555-1605-b330-6c63-2301b68f21c4}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1914,6 +1914,138 @@
     <ScalarVariable name="armature[8]" valueReference="404" description="Armature of joint 8 (toe_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
+    <!-- index 430 -->
+    <ScalarVariable name="end_stop_lower[1]" valueReference="405" description="Lower end stop of joint 1 (hip_adduction) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[1]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.726646259971648E-1"/>
+    </ScalarVariable>
+    <!-- index 431 -->
+    <ScalarVariable name="end_stop_lower[2]" valueReference="406" description="Lower end stop of joint 2 (hip_rotation) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[2]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-1.1344640137963142E0"/>
+    </ScalarVariable>
+    <!-- index 432 -->
+    <ScalarVariable name="end_stop_lower[3]" valueReference="407" description="Lower end stop of joint 3 (hip_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[3]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-6.981317007977318E-1"/>
+    </ScalarVariable>
+    <!-- index 433 -->
+    <ScalarVariable name="end_stop_lower[4]" valueReference="408" description="Lower end stop of joint 4 (knee_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[4]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-2.792526803190927E0"/>
+    </ScalarVariable>
+    <!-- index 434 -->
+    <ScalarVariable name="end_stop_lower[5]" valueReference="409" description="Lower end stop of joint 5 (ankle_adduction) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[5]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-5.235987755982988E-1"/>
+    </ScalarVariable>
+    <!-- index 435 -->
+    <ScalarVariable name="end_stop_lower[6]" valueReference="410" description="Lower end stop of joint 6 (ankle_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[6]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-9.599310885968813E-1"/>
+    </ScalarVariable>
+    <!-- index 436 -->
+    <ScalarVariable name="end_stop_lower[7]" valueReference="411" description="Lower end stop of joint 7 (ankle_rotation) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[7]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-6.981317007977318E-1"/>
+    </ScalarVariable>
+    <!-- index 437 -->
+    <ScalarVariable name="end_stop_lower[8]" valueReference="412" description="Lower end stop of joint 8 (toe_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[8]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.726646259971648E-1"/>
+    </ScalarVariable>
+    <!-- index 438 -->
+    <ScalarVariable name="end_stop_upper[1]" valueReference="413" description="Upper end stop of joint 1 (hip_adduction) once its wall has broken; &gt;= q_upper[1]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.1344640137963142E0"/>
+    </ScalarVariable>
+    <!-- index 439 -->
+    <ScalarVariable name="end_stop_upper[2]" valueReference="414" description="Upper end stop of joint 2 (hip_rotation) once its wall has broken; &gt;= q_upper[2]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="9.599310885968813E-1"/>
+    </ScalarVariable>
+    <!-- index 440 -->
+    <ScalarVariable name="end_stop_upper[3]" valueReference="415" description="Upper end stop of joint 3 (hip_flexion) once its wall has broken; &gt;= q_upper[3]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="2.443460952792061E0"/>
+    </ScalarVariable>
+    <!-- index 441 -->
+    <ScalarVariable name="end_stop_upper[4]" valueReference="416" description="Upper end stop of joint 4 (knee_flexion) once its wall has broken; &gt;= q_upper[4]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="3.839724354387525E-1"/>
+    </ScalarVariable>
+    <!-- index 442 -->
+    <ScalarVariable name="end_stop_upper[5]" valueReference="417" description="Upper end stop of joint 5 (ankle_adduction) once its wall has broken; &gt;= q_upper[5]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="6.108652381980153E-1"/>
+    </ScalarVariable>
+    <!-- index 443 -->
+    <ScalarVariable name="end_stop_upper[6]" valueReference="418" description="Upper end stop of joint 6 (ankle_flexion) once its wall has broken; &gt;= q_upper[6]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="6.981317007977318E-1"/>
+    </ScalarVariable>
+    <!-- index 444 -->
+    <ScalarVariable name="end_stop_upper[7]" valueReference="419" description="Upper end stop of joint 7 (ankle_rotation) once its wall has broken; &gt;= q_upper[7]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="5.235987755982988E-1"/>
+    </ScalarVariable>
+    <!-- index 445 -->
+    <ScalarVariable name="end_stop_upper[8]" valueReference="420" description="Upper end stop of joint 8 (toe_flexion) once its wall has broken; &gt;= q_upper[8]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="8.726646259971648E-1"/>
+    </ScalarVariable>
+    <!-- index 446 -->
+    <ScalarVariable name="broken_damping[1]" valueReference="421" description="Residual damping of joint 1 (hip_adduction) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 447 -->
+    <ScalarVariable name="broken_damping[2]" valueReference="422" description="Residual damping of joint 2 (hip_rotation) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 448 -->
+    <ScalarVariable name="broken_damping[3]" valueReference="423" description="Residual damping of joint 3 (hip_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 449 -->
+    <ScalarVariable name="broken_damping[4]" valueReference="424" description="Residual damping of joint 4 (knee_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 450 -->
+    <ScalarVariable name="broken_damping[5]" valueReference="425" description="Residual damping of joint 5 (ankle_adduction) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 451 -->
+    <ScalarVariable name="broken_damping[6]" valueReference="426" description="Residual damping of joint 6 (ankle_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 452 -->
+    <ScalarVariable name="broken_damping[7]" valueReference="427" description="Residual damping of joint 7 (ankle_rotation) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 453 -->
+    <ScalarVariable name="broken_damping[8]" valueReference="428" description="Residual damping of joint 8 (toe_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 454 -->
+    <ScalarVariable name="break_time[1]" valueReference="429" description="When joint 1 (hip_adduction) broke; 0 while broken[1] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 455 -->
+    <ScalarVariable name="break_time[2]" valueReference="430" description="When joint 2 (hip_rotation) broke; 0 while broken[2] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 456 -->
+    <ScalarVariable name="break_time[3]" valueReference="431" description="When joint 3 (hip_flexion) broke; 0 while broken[3] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 457 -->
+    <ScalarVariable name="break_time[4]" valueReference="432" description="When joint 4 (knee_flexion) broke; 0 while broken[4] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 458 -->
+    <ScalarVariable name="break_time[5]" valueReference="433" description="When joint 5 (ankle_adduction) broke; 0 while broken[5] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 459 -->
+    <ScalarVariable name="break_time[6]" valueReference="434" description="When joint 6 (ankle_flexion) broke; 0 while broken[6] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 460 -->
+    <ScalarVariable name="break_time[7]" valueReference="435" description="When joint 7 (ankle_rotation) broke; 0 while broken[7] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 461 -->
+    <ScalarVariable name="break_time[8]" valueReference="436" description="When joint 8 (toe_flexion) broke; 0 while broken[8] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 462 -->
+    <ScalarVariable name="stop_on_break" valueReference="17" description="End the simulation at the first break: the step ends there with the outputs at the break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update&apos;s terminateSimulation). false: a broken joint goes on, held by its end stops" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2084,6 +2216,14 @@
       <Unknown index="406" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
       <Unknown index="407" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
       <Unknown index="408" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="454" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="455" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="456" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="457" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="458" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="459" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="460" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
+      <Unknown index="461" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
     </Outputs>
     <Derivatives>
       <Unknown index="223"/>
@@ -2294,6 +2434,14 @@
       <Unknown index="419"/>
       <Unknown index="420"/>
       <Unknown index="421"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1308,7 +1308,8 @@ mod tests {
     use crate::{Ctx, Decl, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 
     /// A model that discards or panics on demand: `mode` 1 discards the step, 2 panics, 3
-    /// writes its output and its internal count, then fails.
+    /// writes its output and its internal count, then fails, 4 ends the simulation half way
+    /// through the step with its output there.
     #[derive(Clone, Debug, Default)]
     struct Bomb {
         count: u64,
@@ -1332,8 +1333,8 @@ mod tests {
             t.real(
                 "mode",
                 Decl::input(0.0)
-                    .range(0.0, 3.0)
-                    .desc("0 step, 1 discard, 2 panic, 3 fail after writing"),
+                    .range(0.0, 4.0)
+                    .desc("0 step, 1 discard, 2 panic, 3 fail after writing, 4 end half way"),
             );
             t.real("y", Decl::output().desc("time after the step"));
         }
@@ -1358,6 +1359,11 @@ mod tests {
                     v.real[1] = 99.0;
                     self.count += 1000;
                     Err(StepError::Error("asked to fail".into()))
+                }
+                4 => {
+                    v.real[1] = t + h / 2.0;
+                    self.count += 1;
+                    Err(StepError::Terminate(t + h / 2.0, "asked to stop".into()))
                 }
                 _ => {
                     v.real[1] = t + h;
@@ -1471,6 +1477,48 @@ mod tests {
             assert!(last_logged("bomb-discard-2")
                 .1
                 .contains("illegal call in state StepFailed"));
+            free_instance::<Bomb>(&CELL, c);
+        }
+    }
+
+    #[test]
+    fn a_model_that_ends_the_simulation_discards_with_terminated_and_keeps_its_outputs() {
+        assert!(capture_logs(), "another log logger is installed");
+        let cb = c_logger();
+        let c = start(c"bomb-end", &cb);
+        let (vr, four, y) = ([0u32], [4.0], [1u32]);
+        // SAFETY: arrays and out-pointers of the stated length; `c` is live until freed.
+        unsafe {
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2OK);
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, four.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.1, 0.1, 0), c::fmi2Status_fmi2Discard);
+            assert!(last_logged("bomb-end").1.contains("asked to stop"));
+            let mut terminated = 0;
+            let s =
+                get_boolean_status::<Bomb>(c, c::fmi2StatusKind_fmi2Terminated, &mut terminated);
+            assert_eq!((s, terminated), (c::fmi2Status_fmi2OK, 1));
+            let mut t = 0.0;
+            let s = get_real_status::<Bomb>(c, c::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t);
+            assert_eq!((s, t), (c::fmi2Status_fmi2OK, 0.1 + 0.1 / 2.0));
+            // The outputs are those where the model ended, not rolled back.
+            let mut out = [0.0];
+            assert_eq!(
+                get_real::<Bomb>(c, y.as_ptr(), 1, out.as_mut_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(out[0], t);
+            assert_eq!(do_step::<Bomb>(c, t, 0.1, 0), c::fmi2Status_fmi2Error);
+            free_instance::<Bomb>(&CELL, c);
+            let c = start(c"bomb-end-2", &cb);
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, four.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2Discard);
+            assert_eq!(terminate::<Bomb>(c), c::fmi2Status_fmi2OK);
             free_instance::<Bomb>(&CELL, c);
         }
     }

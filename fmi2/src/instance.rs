@@ -43,6 +43,8 @@ pub struct Instance<M: Model> {
     last_successful_time: f64,
     no_set_prior: bool,
     dirty: bool,
+    /// The last step ended with [`StepError::Terminate`].
+    ended_by_model: bool,
     values: Values,
     /// Start values with the instance's parameter file applied (what `fmi2Reset` restores).
     initial_values: Values,
@@ -113,6 +115,7 @@ impl<M: Model> Instance<M> {
             last_successful_time: M::INFO.start_time,
             no_set_prior: false,
             dirty: true,
+            ended_by_model: false,
             initial_values: values.clone(),
             good_values: values.clone(),
             values,
@@ -678,6 +681,7 @@ impl<M: Model> Instance<M> {
             }
         }
         self.no_set_prior = no_set_prior;
+        self.ended_by_model = false;
         // Keep what a failed step must leave behind: the values and the model's internal
         // state of the last good step (into buffers allocated once).
         self.keep_good();
@@ -720,7 +724,30 @@ impl<M: Model> Instance<M> {
                 self.roll_back();
                 self.fail(f, &format!("step from {t} by {h} failed: {msg}"))
             }
+            Err(StepError::Terminate(te, msg)) => {
+                if let Some(bad) = self.non_finite_output(&self.values) {
+                    self.roll_back();
+                    return self.fail(f, &format!("the step from {t} by {h} produced {bad}"));
+                }
+                self.time = te.clamp(t, end);
+                self.last_successful_time = self.time;
+                self.dirty = false;
+                self.ended_by_model = true;
+                self.logger.discard(&format!(
+                    "{}: the model ended the simulation at t = {}: {msg}",
+                    f.c_name(),
+                    self.time
+                ));
+                self.state = State::StepFailed;
+                Ok((Status::Discard, self.time < end))
+            }
         }
+    }
+
+    /// Whether the last step ended because the model ended the simulation
+    /// ([`StepError::Terminate`]): FMI 3.0's `terminateSimulation`.
+    pub fn ended_by_model(&self) -> bool {
+        self.ended_by_model
     }
 
     fn keep_good(&mut self) {

@@ -75,6 +75,12 @@ pub enum StepError {
     Discard(String),
     /// The model cannot go on (`fmi2Error`).
     Error(String),
+    /// The model ended the simulation at this time inside the step (a stop condition it was
+    /// asked to watch, e.g. a joint that broke): its outputs and internal state are those at
+    /// that time, which becomes the FMU's time. The step returns `fmi2Discard` with
+    /// `fmi2Terminated` true and `fmi2LastSuccessfulTime` that time (FMI 3.0:
+    /// `terminateSimulation`); the master then terminates.
+    Terminate(f64, String),
 }
 
 /// Where a step of [`Model::do_step_until_event`] ended.

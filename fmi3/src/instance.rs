@@ -829,10 +829,13 @@ impl<M: Model> Instance3<M> {
         } else {
             (self.inner.do_step(t, h, no_set_prior)?, false)
         };
+        // A model that ended the simulation inside the step (fmi2::StepError::Terminate)
+        // returns fmi3Discard with terminateSimulation and the time it ended at.
+        let ended = self.inner.ended_by_model();
         let out = StepOut {
-            event_handling_needed: stopped && self.event_mode_used,
-            terminate_simulation: false,
-            early_return: stopped,
+            event_handling_needed: stopped && self.event_mode_used && !ended,
+            terminate_simulation: ended,
+            early_return: stopped && !ended,
             last_successful_time: self.inner.time(),
         };
         Ok((status, out))
@@ -952,12 +955,18 @@ mod tests {
         fn do_step(
             &mut self,
             v: &mut Values,
-            _: f64,
+            t: f64,
             h: f64,
             _: &mut dyn Ctx,
         ) -> Result<(), StepError> {
+            // k (the first Real) above 1.5 ends the simulation half way through the step.
+            let end = v.real[0] > 1.5;
+            let h = if end { h / 2.0 } else { h };
             for i in 0..3 {
                 v.real[self.y + i] += v.real[self.u + i] * h;
+            }
+            if end {
+                return Err(StepError::Terminate(t + h, "k > 1.5".into()));
             }
             Ok(())
         }
@@ -1005,6 +1014,31 @@ mod tests {
             msgs.last().unwrap().2,
             "fmi3GetFloat64: nValues = 2 does not match the 3 values of y[3] (3 values)"
         );
+    }
+
+    #[test]
+    fn a_model_that_ends_the_simulation_sets_terminate_simulation() {
+        let (mut i, _sink) = instance(false);
+        i.enter_initialization_mode(None, 0.0, None).unwrap();
+        i.set_float64(&[1], &[1.8]).unwrap();
+        i.set_float64(&[2], &[1.0, 1.0, 1.0]).unwrap();
+        i.exit_initialization_mode().unwrap();
+        let (s, out) = i.do_step(0.0, 0.5, false).unwrap();
+        assert_eq!(
+            (
+                s,
+                out.terminate_simulation,
+                out.early_return,
+                out.last_successful_time
+            ),
+            (Status::Discard, true, false, 0.25)
+        );
+        assert_eq!(i.state(), State3::StepDiscarded);
+        // The outputs at the end: y = u t.
+        let mut y = [0.0; 3];
+        i.get_float64(&[3], &mut y).unwrap();
+        assert_eq!(y, [0.25; 3]);
+        assert!(i.terminate().is_ok());
     }
 
     #[test]

@@ -53,12 +53,15 @@ impl ModelExchange for Leg {
         ctx: &mut dyn Ctx,
     ) -> Result<EventUpdate, String> {
         self.read_inputs(v);
-        self.model.event_update(&mut |m| ctx.event(m));
+        let terminate = self.model.event_update(t, &mut |m| ctx.event(m));
         self.outputs(v);
         self.derivative_outputs(v, t)?;
         // A break or a contact changes the right-hand side, not the state: q and qd go on
-        // continuously.
-        Ok(EventUpdate::default())
+        // continuously. A break with stop_on_break asks the master to end the simulation.
+        Ok(EventUpdate {
+            terminate,
+            ..EventUpdate::default()
+        })
     }
 
     fn completed_integrator_step(

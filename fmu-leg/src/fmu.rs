@@ -4,8 +4,8 @@
 
 use crate::devices::{Alas, Eapb, Sebs, SmaModel};
 use crate::model::{
-    Inputs, JointVector, LegModel, LegParams, Solver, State, I_ALAS, I_EAP, I_SEBS, JOINT_NAMES, N,
-    S,
+    Inputs, JointVector, LegModel, LegParams, Solver, State, StepStop, I_ALAS, I_EAP, I_SEBS,
+    JOINT_NAMES, N, S,
 };
 use fmi2::{
     Ctx, Decl, DocRun, Model, ModelInfo, StateReader, StateWriter, StepEnd, StepError, Table,
@@ -136,8 +136,13 @@ pub struct Vrs {
     pub der_sebs_actuator_state: usize,
     pub der_alas_torque: usize,
     pub der_eapb_electrostatic_force: usize,
-    // Joint armatures (Real parameters, declared after everything above).
+    // Joint armatures and the broken joints (declared after everything above).
     pub armature: usize,
+    pub end_stop_lower: usize,
+    pub end_stop_upper: usize,
+    pub broken_damping: usize,
+    pub break_time: usize,
+    pub stop_on_break: usize,
 }
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
@@ -729,9 +734,11 @@ pub fn layout(t: &mut Table) -> Vrs {
     r
 }
 
-/// The joints' armatures (declared after the Model Exchange variables, so that every value
-/// reference before them stays what it was).
+/// The joints' armatures and what holds a broken joint (declared after the Model Exchange
+/// variables, so that every value reference before them stays what it was).
 fn joint_layout(t: &mut Table, r: &mut Vrs) {
+    use std::f64::consts::PI;
+    let jn = |i: usize| JOINT_NAMES[i - 1];
     r.armature = t.real_array("armature", N, |i| {
         Decl::parameter().typ("Inertia").range(0.0, 1.0).desc(format!(
             "Armature of joint {i} ({}): inertia added to its own diagonal entry M_ii of the mass matrix \
@@ -741,6 +748,46 @@ fn joint_layout(t: &mut Table, r: &mut Vrs) {
             JOINT_NAMES[i - 1]
         ))
     }) as usize;
+    r.end_stop_lower = t.real_array("end_stop_lower", N, |i| {
+        Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+            "Lower end stop of joint {i} ({}) once its wall has broken (bone on bone beyond the torn \
+             structures; the wall's stiffness and damping, unbreakable); <= q_lower[{i}]. A placeholder: \
+             the range of motion widened by 20 deg",
+            jn(i)
+        ))
+    }) as usize;
+    r.end_stop_upper = t.real_array("end_stop_upper", N, |i| {
+        Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+            "Upper end stop of joint {i} ({}) once its wall has broken; >= q_upper[{i}]. A placeholder: \
+             the range of motion widened by 20 deg",
+            jn(i)
+        ))
+    }) as usize;
+    r.broken_damping = t.real_array("broken_damping", N, |i| {
+        Decl::parameter()
+            .typ("RotationalDamping")
+            .range(0.0, 1e4)
+            .desc(format!(
+            "Residual damping of joint {i} ({}) once its wall has broken (the torn structures), \
+             tau = -broken_damping qd; a placeholder",
+            jn(i)
+        ))
+    }) as usize;
+    r.break_time = t.real_array("break_time", N, |i| {
+        Decl::output().typ("Time").desc(format!(
+            "When joint {i} ({}) broke; 0 while broken[{i}] is false",
+            jn(i)
+        ))
+    }) as usize;
+    r.stop_on_break = t.boolean(
+        "stop_on_break",
+        Decl::parameter().desc(
+            "End the simulation at the first break: the step ends there with the outputs at the \
+             break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with \
+             fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update's \
+             terminateSimulation). false: a broken joint goes on, held by its end stops",
+        ),
+    ) as usize;
 }
 
 /// The continuous states of Model Exchange and their derivatives, in the order of
@@ -1074,6 +1121,10 @@ impl Leg {
             q_start: jv(v, vr.q_start),
             qd_start: jv(v, vr.qd_start),
             wall_stiffness: jv(v, vr.wall_stiffness),
+            end_stop_lower: jv(v, vr.end_stop_lower),
+            end_stop_upper: jv(v, vr.end_stop_upper),
+            broken_damping: jv(v, vr.broken_damping),
+            stop_on_break: v.boolean[vr.stop_on_break],
             limits_enabled: v.boolean[vr.limits_enabled],
             max_step: re[vr.max_step],
             solver: if v.integer[vr.solver] == SolverItem::DormandPrince as i32 {
@@ -1232,7 +1283,23 @@ impl Leg {
         for i in 0..N {
             v.boolean[r.limit_active + i] = self.model.contact()[i];
             v.boolean[r.broken + i] = self.model.walls()[i].is_broken();
+            v.real[r.break_time + i] = self.model.break_time()[i];
         }
+    }
+
+    /// The message of a step that `stop_on_break` ended at `tb`.
+    fn break_stop(&self, tb: f64) -> StepError {
+        let joints: Vec<String> = (0..N)
+            .filter(|&i| self.model.walls()[i].is_broken() && self.model.break_time()[i] == tb)
+            .map(|i| format!("joint {} ({})", i + 1, JOINT_NAMES[i]))
+            .collect();
+        StepError::Terminate(
+            tb,
+            format!(
+                "{} broke at t = {tb} s and stop_on_break is set",
+                joints.join(", ")
+            ),
+        )
     }
 }
 
@@ -1290,7 +1357,7 @@ impl Model for Leg {
     fn initialize(&mut self, v: &mut Values, ctx: &mut dyn Ctx) -> Result<(), String> {
         self.model = LegModel::new(Leg::params(v, &self.vr)?)?;
         self.read_inputs(v);
-        self.model.supervise(&mut |m| ctx.event(m));
+        self.model.supervise(ctx.time(), &mut |m| ctx.event(m));
         self.outputs(v);
         Ok(())
     }
@@ -1303,15 +1370,20 @@ impl Model for Leg {
         ctx: &mut dyn Ctx,
     ) -> Result<(), StepError> {
         self.read_inputs(v);
-        self.model
+        let stop = self
+            .model
             .step(&self.inputs, t, h, &mut |m| ctx.event(m))
             .map_err(StepError::Error)?;
         self.outputs(v);
-        Ok(())
+        match stop {
+            StepStop::Break(tb) => Err(self.break_stop(tb)),
+            _ => Ok(()),
+        }
     }
 
     /// FMI 3.0's early return: with solver 2 a step ends at the first wall event (contact,
-    /// release or break), located by Dopri5 to its event tolerance (1e-9 s).
+    /// release or break), located by Dopri5 to its event tolerance (1e-9 s); a break with
+    /// `stop_on_break` ends the simulation there with either solver.
     const STOPS_AT_EVENTS: bool = true;
 
     fn do_step_until_event(
@@ -1327,17 +1399,23 @@ impl Model for Leg {
             .step_until_event(&self.inputs, t, h, &mut |m| ctx.event(m))
             .map_err(StepError::Error)?;
         self.outputs(v);
-        Ok(stopped.map_or(StepEnd::Full, StepEnd::Event))
+        match stopped {
+            StepStop::End => Ok(StepEnd::Full),
+            StepStop::Event(te) => Ok(StepEnd::Event(te)),
+            StepStop::Break(tb) => Err(self.break_stop(tb)),
+        }
     }
 
-    /// The joint angles and velocities are the state itself, `broken[i]` the walls' state;
-    /// everything else also depends on inputs, kinematics or tunable parameters.
+    /// The joint angles and velocities are the state itself, `broken[i]` and `break_time[i]`
+    /// the walls' state; everything else also depends on inputs, kinematics or tunable
+    /// parameters.
     fn state_outputs(&self, v: &mut Values) {
         let (x, r) = (self.model.state(), &self.vr);
         for i in 0..N {
             v.real[r.q + i] = x[i];
             v.real[r.qd + i] = x[N + i];
             v.boolean[r.broken + i] = self.model.walls()[i].is_broken();
+            v.real[r.break_time + i] = self.model.break_time()[i];
         }
     }
 
@@ -1346,6 +1424,7 @@ impl Model for Leg {
         let broken: [bool; N] = core::array::from_fn(|i| self.model.walls()[i].is_broken());
         w.bools(&broken);
         w.bools(self.model.contact());
+        w.f64s(self.model.break_time());
         w.f64s(&self.model.sma_history().to_array());
     }
 
@@ -1367,13 +1446,30 @@ impl Model for Leg {
         r.bools_into(&mut broken)?;
         let mut contact = [false; N];
         r.bools_into(&mut contact)?;
+        let mut break_time = [0.0; N];
+        r.f64s_into(&mut break_time)?;
+        for i in 0..N {
+            let bt = break_time[i];
+            if !bt.is_finite() || (!broken[i] && bt != 0.0) {
+                return Err(format!(
+                    "state corrupt: break time {bt} of joint {} (broken = {})",
+                    i + 1,
+                    broken[i]
+                ));
+            }
+        }
         let mut h = [0.0; 3];
         r.f64s_into(&mut h)?;
         let sma = SmaHistory::from_array(h).ok_or_else(|| {
             format!("state corrupt: SMA martensite fractions {h:?} are not all in [0, 1]")
         })?;
-        self.model
-            .restore(State::from_column_slice(&x), broken, contact, sma);
+        self.model.restore(
+            State::from_column_slice(&x),
+            broken,
+            break_time,
+            contact,
+            sma,
+        );
         Ok(())
     }
 }

@@ -71,6 +71,14 @@ pub struct LegParams {
     pub qd_start: JointVector,
     /// Wall stiffness `K_i` (N.m/rad).
     pub wall_stiffness: JointVector,
+    /// Lower end stops of the broken joints (rad; `<=` the walls' lower limits).
+    pub end_stop_lower: JointVector,
+    /// Upper end stops of the broken joints (rad; `>=` the walls' upper limits).
+    pub end_stop_upper: JointVector,
+    /// Residual damping of the broken joints (N.m.s/rad).
+    pub broken_damping: JointVector,
+    /// Whether a step ends at the first break ([`StepStop::Break`]).
+    pub stop_on_break: bool,
     /// Whether the walls act.
     pub limits_enabled: bool,
     /// Largest internal step (s).
@@ -133,6 +141,7 @@ pub(crate) struct Constants {
     q_relaxed: JointVector,
     pub(crate) damping: JointVector,
     pub(crate) limits_enabled: bool,
+    stop_on_break: bool,
     max_step: f64,
     pub(crate) solver: Solver,
     pub(crate) sebs: Sebs,
@@ -228,27 +237,34 @@ impl Rhs<'_> {
         // ALAS: torque across the ankle ab/adduction joint.
         let mut alas = JointVector::zeros();
         alas[p.alas.joint] = x[I_ALAS];
+        // The broken joints' residual damping (no mass matrix needed): part of the wall torque.
+        let mut residual = JointVector::zeros();
+        if p.limits_enabled {
+            for i in 0..N {
+                residual[i] = self.walls[i].residual_torque(qd[i]);
+            }
+        }
         let parts = Parts {
             device: alas,
             passive,
-            wall: JointVector::zeros(),
+            wall: residual,
             ext: JointVector::zeros(),
             band,
             eap,
             ext_point,
         };
-        (u.tau_human + alas + passive, loads, parts)
+        (u.tau_human + alas + passive + residual, loads, parts)
     }
 
     /// Whether any standing wall is penetrated at `q` (only then do the walls need the mass
     /// matrix).
     fn any_contact(&self, q: &JointVector) -> bool {
-        self.p.limits_enabled
-            && (0..N).any(|i| !self.walls[i].is_broken() && self.walls[i].penetration(q[i]) != 0.0)
+        self.p.limits_enabled && (0..N).any(|i| self.walls[i].penetration(q[i]) != 0.0)
     }
 
-    /// Wall torques at `(q, qd)`, each damped critically against its joint's effective inertia
-    /// `1 / (M^-1)_ii` from the Cholesky factor in `ws` (computed only for joints in contact).
+    /// Wall torques at `(q, qd)` (a broken joint's: its end stops'), each damped critically
+    /// against its joint's effective inertia `1 / (M^-1)_ii` from the Cholesky factor in `ws`
+    /// (computed only for joints in contact).
     fn wall_torques(
         walls: &[JointWall; N],
         ws: &Workspace<N>,
@@ -257,7 +273,7 @@ impl Rhs<'_> {
     ) -> JointVector {
         let mut wall = JointVector::zeros();
         for i in 0..N {
-            if !walls[i].is_broken() && walls[i].penetration(q[i]) != 0.0 {
+            if walls[i].penetration(q[i]) != 0.0 {
                 wall[i] = walls[i].torque(q[i], qd[i], effective_inertia(ws, i));
             }
         }
@@ -271,8 +287,9 @@ impl Rhs<'_> {
         let q: JointVector = x.fixed_rows::<N>(0).into_owned();
         let qd: JointVector = x.fixed_rows::<N>(N).into_owned();
         if self.any_contact(&q) && factor_mass_matrix_at_poses(self.chain, self.ws) {
-            parts.wall = Rhs::wall_torques(self.walls, self.ws, &q, &qd);
-            tau += parts.wall;
+            let wall = Rhs::wall_torques(self.walls, self.ws, &q, &qd);
+            parts.wall += wall;
+            tau += wall;
         }
         let ws = &*self.ws;
         let mut bands = JointVector::zeros();
@@ -292,9 +309,9 @@ impl Rhs<'_> {
 }
 
 impl OdeSystem<S> for Rhs<'_> {
-    /// Solver 2's events, three per joint while its wall stands: `break_torque - K |x|` (the
-    /// wall breaks on its elastic torque), `q - q_lower` and `q_upper - q` (contact begins or
-    /// ends).
+    /// Solver 2's events, three per joint: `break_torque - K |x|` (the wall breaks on its
+    /// elastic torque; 1 once broken), `q - q_lower` and `q_upper - q` (contact begins or ends;
+    /// once broken, at the end stops; 1 for an infinite limit).
     fn event_count(&self) -> usize {
         if self.p.limits_enabled {
             3 * N
@@ -304,15 +321,13 @@ impl OdeSystem<S> for Rhs<'_> {
     }
 
     fn events(&mut self, _t: f64, x: &State, g: &mut [f64; limb::MAX_EVENTS]) {
+        let finite_or_one = |d: f64| if d.is_finite() { d } else { 1.0 };
         for (i, w) in self.walls.iter().enumerate() {
             let q = x[i];
-            if w.is_broken() {
-                (g[3 * i], g[3 * i + 1], g[3 * i + 2]) = (1.0, 1.0, 1.0);
-            } else {
-                g[3 * i] = w.break_function(q);
-                g[3 * i + 1] = q - w.lower;
-                g[3 * i + 2] = w.upper - q;
-            }
+            let (lower, upper) = w.limits();
+            g[3 * i] = finite_or_one(w.break_function(q));
+            g[3 * i + 1] = finite_or_one(q - lower);
+            g[3 * i + 2] = finite_or_one(upper - q);
         }
     }
 
@@ -356,8 +371,9 @@ impl OdeSystem<S> for Rhs<'_> {
 }
 
 /// The leg: constant chain and model data, workspace, state, the live walls (the only
-/// copy: a wall that breaks stays broken until the model is rebuilt or a state is loaded) and
-/// the SMA wire's transformation history (discrete state next to the continuous `x`).
+/// copy: a wall that breaks stays broken until the model is rebuilt or a state is loaded) with
+/// the times they broke, and the SMA wire's transformation history (discrete state next to
+/// the continuous `x`).
 #[derive(Clone, Debug)]
 pub struct LegModel {
     pub(crate) chain: Chain<N>,
@@ -366,7 +382,21 @@ pub struct LegModel {
     pub(crate) x: State,
     pub(crate) walls: [JointWall; N],
     pub(crate) contact: [bool; N],
+    /// When each wall broke (s); 0 while it stands.
+    pub(crate) break_time: [f64; N],
     pub(crate) sma: SmaHistory,
+}
+
+/// Where a step of [`LegModel::step`] or [`LegModel::step_until_event`] ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepStop {
+    /// At `t + h`.
+    End,
+    /// At a wall event inside the step (solver 2, [`LegModel::step_until_event`]).
+    Event(f64),
+    /// At the first break, with `stop_on_break` (solver 2: located; solver 1: at the end of
+    /// the internal step in which it broke).
+    Break(f64),
 }
 
 impl LegModel {
@@ -386,8 +416,27 @@ impl LegModel {
             damping[i] = limb::damping_from_ratio(p.damping_ratio[i], p.stiffness[i], mii)
                 .map_err(|e| format!("damping of joint {}: {e}", i + 1))?;
             let k = p.wall_stiffness[i];
+            let j = i + 1;
             walls[i] = JointWall::from_limits(&chain.all_limits()[i], k, WALL_DAMPING_RATIO)
-                .map_err(|e| format!("wall_stiffness[{}]: {e}", i + 1))?;
+                .map_err(|e| format!("wall_stiffness[{j}]: {e}"))?
+                .with_broken_joint(
+                    p.end_stop_lower[i],
+                    p.end_stop_upper[i],
+                    p.broken_damping[i],
+                )
+                .map_err(|e| match e.field {
+                    "end_lower" => format!(
+                        "end_stop_lower[{j}] = {} must be <= q_lower[{j}] = {}",
+                        e.value,
+                        chain.all_limits()[i].lower
+                    ),
+                    "end_upper" => format!(
+                        "end_stop_upper[{j}] = {} must be >= q_upper[{j}] = {}",
+                        e.value,
+                        chain.all_limits()[i].upper
+                    ),
+                    _ => format!("broken_damping[{j}]: {e}"),
+                })?;
         }
         let specs = chain.specs();
         let constants = Constants {
@@ -397,6 +446,7 @@ impl LegModel {
             q_relaxed: p.q_relaxed,
             damping,
             limits_enabled: p.limits_enabled,
+            stop_on_break: p.stop_on_break,
             max_step: p.max_step,
             solver: p.solver,
             sebs: p.sebs,
@@ -414,6 +464,7 @@ impl LegModel {
             x,
             walls,
             contact: [false; N],
+            break_time: [0.0; N],
             sma: SmaHistory::MARTENSITE,
         })
     }
@@ -448,9 +499,15 @@ impl LegModel {
         &self.walls
     }
 
-    /// Whether each joint is against a wall, as of the last wall update.
+    /// Whether each joint is against a wall (a broken joint: against an end stop), as of the
+    /// last wall update.
     pub fn contact(&self) -> &[bool; N] {
         &self.contact
+    }
+
+    /// When each wall broke (s); 0 while it stands ([`JointWall::is_broken`] tells which).
+    pub fn break_time(&self) -> &[f64; N] {
+        &self.break_time
     }
 
     /// Whether the walls act (parameter `limits_enabled`).
@@ -468,14 +525,22 @@ impl LegModel {
         &self.p.sebs
     }
 
-    /// Replaces the state, the walls' broken flags and contacts and the SMA history (a loaded
-    /// FMU state).
-    pub fn restore(&mut self, x: State, broken: [bool; N], contact: [bool; N], sma: SmaHistory) {
+    /// Replaces the state, the walls' broken flags, break times and contacts and the SMA
+    /// history (a loaded FMU state).
+    pub fn restore(
+        &mut self,
+        x: State,
+        broken: [bool; N],
+        break_time: [f64; N],
+        contact: [bool; N],
+        sma: SmaHistory,
+    ) {
         self.x = x;
         self.sma = sma;
         for (w, b) in self.walls.iter_mut().zip(broken) {
             w.set_broken(b);
         }
+        self.break_time = break_time;
         self.contact = contact;
     }
 
@@ -497,37 +562,46 @@ impl LegModel {
         self.rhs(u).torques(&x).1
     }
 
-    /// Updates the walls at the current state: breaks, contact changes; `event` gets a
-    /// message naming the joint for each.
-    pub fn supervise(&mut self, event: &mut dyn FnMut(&str)) {
-        supervise(&self.p, &mut self.walls, &mut self.contact, &self.x, event);
+    /// Updates the walls at the current state and time `t`: breaks (with their time),
+    /// contact changes; `event` gets a message naming the joint for each. Returns whether a
+    /// wall broke.
+    pub fn supervise(&mut self, t: f64, event: &mut dyn FnMut(&str)) -> bool {
+        let mut sv = Supervisor {
+            p: &self.p,
+            walls: &mut self.walls,
+            contact: &mut self.contact,
+            break_time: &mut self.break_time,
+        };
+        sv.update(&self.x, t, event)
     }
 
     /// Advances the state over `[t, t + h]` with the inputs `u` held, by the parameters'
-    /// solver; the walls are updated on the way (`event` gets their messages). On `Err` the
-    /// state, the walls and the contacts are where they were at `t`.
+    /// solver; the walls are updated on the way (`event` gets their messages). With
+    /// `stop_on_break` the step ends at the first break ([`StepStop::Break`]), else at `t + h`.
+    /// On `Err` the state, the walls and the contacts are where they were at `t`.
     pub fn step(
         &mut self,
         u: &Inputs,
         t: f64,
         h: f64,
         event: &mut dyn FnMut(&str),
-    ) -> Result<(), String> {
-        self.step_impl(u, t, h, event, false).map(|_| ())
+    ) -> Result<StepStop, String> {
+        self.step_impl(u, t, h, event, false)
     }
 
     /// As [`LegModel::step`], but with solver 2 the step ends at the first wall event inside
     /// `(t, t + h)` (a contact, a release or a break, located by Dopri5 to its event
-    /// tolerance): returns `Some(t_event)`, with the state, the walls and the SMA history
-    /// those at `t_event`; `None` when the step reached `t + h`. Solver 1 always takes the
-    /// full step (its walls are updated on its grid, not located).
+    /// tolerance): returns [`StepStop::Event`] (a break with `stop_on_break`:
+    /// [`StepStop::Break`]) with the state, the walls and the SMA history those at the event;
+    /// [`StepStop::End`] when the step reached `t + h`. Solver 1 takes the full step unless it
+    /// stops at a break (its walls are updated on its grid, not located).
     pub fn step_until_event(
         &mut self,
         u: &Inputs,
         t: f64,
         h: f64,
         event: &mut dyn FnMut(&str),
-    ) -> Result<Option<f64>, String> {
+    ) -> Result<StepStop, String> {
         self.step_impl(u, t, h, event, true)
     }
 
@@ -538,19 +612,19 @@ impl LegModel {
         h: f64,
         event: &mut dyn FnMut(&str),
         stop_at_event: bool,
-    ) -> Result<Option<f64>, String> {
-        let mut stopped = None;
+    ) -> Result<StepStop, String> {
+        let mut stopped = StepStop::End;
         if h > 0.0 {
             // Either integrator leaves the state where it was at `t` if it fails.
-            let saved = (self.x, self.walls, self.contact, self.sma);
+            let saved = (self.x, self.walls, self.contact, self.break_time, self.sma);
             let res = match self.p.solver {
-                Solver::Rk4 => self.step_rk4(u, t, h, event).map(|()| None),
+                Solver::Rk4 => self.step_rk4(u, t, h, event),
                 Solver::Dopri5(rtol) => self.step_adaptive(u, t, h, rtol, event, stop_at_event),
             };
             match res {
                 Ok(s) => stopped = s,
                 Err(e) => {
-                    (self.x, self.walls, self.contact, self.sma) = saved;
+                    (self.x, self.walls, self.contact, self.break_time, self.sma) = saved;
                     return Err(e);
                 }
             }
@@ -558,17 +632,18 @@ impl LegModel {
         Ok(stopped)
     }
 
-    /// Solver 1 over `[t, t + h]`: [`limb::rk4_grid`] on the grid of [`limb::grid_steps`]
-    /// (`ceil(h / max_step)` equal steps up to a relative 1e-9; a non-finite step is refused),
-    /// the walls and the SMA history updated after each step. On `Err` the caller restores the
-    /// walls and the history.
+    /// Solver 1 over `[t, t + h]`: [`limb::rk4_grid`] step by step on the grid of
+    /// [`limb::grid_steps`] (`ceil(h / max_step)` equal steps up to a relative 1e-9; a
+    /// non-finite step is refused), the walls and the SMA history updated after each step; with
+    /// `stop_on_break` it ends after the step in which a wall broke. On `Err` the caller
+    /// restores the walls and the history.
     fn step_rk4(
         &mut self,
         u: &Inputs,
         t: f64,
         h: f64,
         event: &mut dyn FnMut(&str),
-    ) -> Result<(), String> {
+    ) -> Result<StepStop, String> {
         let n = grid_steps(h, self.p.max_step).map_err(|e| {
             format!(
                 "communication step {h} s with max_step {} s: {e}",
@@ -576,7 +651,7 @@ impl LegModel {
             )
         })?;
         let mut x = self.x;
-        let contact = &mut self.contact;
+        let (contact, break_time) = (&mut self.contact, &mut self.break_time);
         let mut rhs = Rhs {
             chain: &self.chain,
             ws: &mut self.ws,
@@ -585,13 +660,31 @@ impl LegModel {
             walls: &mut self.walls,
             sma: &mut self.sma,
         };
-        rk4_grid(&mut rhs, t, &mut x, h, n, |rhs, y| {
-            rhs.p.sebs.settle(y[I_SEBS], rhs.sma);
-            supervise(rhs.p, rhs.walls, contact, y, event)
-        })
-        .map_err(|e| format!("integration failed: {e}"))?;
+        // One grid step at a time (the same grid and times as one rk4_grid call over all n), so
+        // that a break can end the step.
+        let dt = h / n.max(1) as f64;
+        let mut stop = StepStop::End;
+        for k in 0..n.max(1) {
+            let tk = t + k as f64 * dt;
+            let mut broke = false;
+            rk4_grid(&mut rhs, tk, &mut x, dt, 1, |rhs, y| {
+                rhs.p.sebs.settle(y[I_SEBS], rhs.sma);
+                let mut sv = Supervisor {
+                    p: rhs.p,
+                    walls: rhs.walls,
+                    contact,
+                    break_time,
+                };
+                broke = sv.update(y, t + (k + 1) as f64 * dt, event);
+            })
+            .map_err(|e| format!("integration failed: {e}"))?;
+            if broke && self.p.stop_on_break {
+                stop = StepStop::Break(t + (k + 1) as f64 * dt);
+                break;
+            }
+        }
         self.x = x;
-        Ok(())
+        Ok(stop)
     }
 
     /// Solver 2 over `[t, t + h]`: Dormand–Prince 5(4) from a fresh step-size estimate (no
@@ -609,7 +702,7 @@ impl LegModel {
         rtol: f64,
         event: &mut dyn FnMut(&str),
         stop_at_event: bool,
-    ) -> Result<Option<f64>, String> {
+    ) -> Result<StepStop, String> {
         let opts = Dopri5Options {
             rtol,
             atol: 0.01 * rtol,
@@ -630,12 +723,15 @@ impl LegModel {
                 .map_err(|e| format!("integration failed: {e}"))?;
             self.x = x;
             self.p.sebs.settle(self.x[I_SEBS], &mut self.sma);
-            self.supervise(event);
+            let broke = self.supervise(tt, event);
+            if broke && self.p.stop_on_break {
+                return Ok(StepStop::Break(tt));
+            }
             if out == Dopri5Outcome::Reached {
-                return Ok(None);
+                return Ok(StepStop::End);
             }
             if stop_at_event {
-                return Ok(Some(tt));
+                return Ok(StepStop::Event(tt));
             }
         }
         Err(format!(
@@ -654,8 +750,9 @@ impl LegModel {
     }
 
     /// The walls' event functions at the current state, three per joint (solver 2's:
-    /// `break_torque - K |x|`, `q - q_lower`, `q_upper - q`; all 1 for a broken wall, and all 1
-    /// while the walls do not act), into `g[..3 N]`.
+    /// `break_torque - K |x|`, `q - q_lower`, `q_upper - q`; for a broken joint 1, `q -
+    /// end_stop_lower`, `end_stop_upper - q`; all 1 while the walls do not act), into
+    /// `g[..3 N]`.
     pub fn event_functions(&mut self, u: &Inputs, t: f64, g: &mut [f64]) {
         if !self.p.limits_enabled {
             g.fill(1.0);
@@ -681,11 +778,12 @@ impl LegModel {
         Ok(())
     }
 
-    /// The event update at the current state: the SMA history settles, the walls break or
-    /// change contact ([`LegModel::supervise`]).
-    pub fn event_update(&mut self, event: &mut dyn FnMut(&str)) {
+    /// The event update at the current state and time `t`: the SMA history settles, the walls
+    /// break or change contact ([`LegModel::supervise`]). Returns whether the master should
+    /// end the simulation: a wall broke and `stop_on_break` is set.
+    pub fn event_update(&mut self, t: f64, event: &mut dyn FnMut(&str)) -> bool {
         self.p.sebs.settle(self.x[I_SEBS], &mut self.sma);
-        self.supervise(event);
+        self.supervise(t, event) && self.p.stop_on_break
     }
 
     /// After an accepted integrator step: the SMA history settles (as after each step of
@@ -700,13 +798,13 @@ impl LegModel {
         (0..N).any(|i| {
             let w = &self.walls[i];
             let q = self.x[i];
-            !w.is_broken()
-                && (w.break_function(q) < 0.0 || (w.penetration(q) != 0.0) != self.contact[i])
+            w.break_function(q) < 0.0 || (w.penetration(q) != 0.0) != self.contact[i]
         })
     }
 
     /// Kinetic and potential energy `(E_kin, E_pot)` at the current state (J); `E_pot` is
-    /// gravity (zero at the hip origin) plus the joint springs plus the unbroken walls' springs plus the EAP band's elastic energy.
+    /// gravity (zero at the hip origin) plus the joint springs plus the walls' springs (a
+    /// broken joint's: its end stops') plus the EAP band's elastic energy.
     pub fn energies(&mut self) -> (f64, f64) {
         let q: JointVector = self.x.fixed_rows::<N>(0).into_owned();
         forward_kinematics(&self.chain, &mut self.ws, &q);
@@ -729,7 +827,7 @@ impl LegModel {
         let k = kinetic_energy_at_poses(&self.chain, &mut self.ws, &qd);
         for i in 0..N {
             e += 0.5 * self.p.stiffness[i] * (q[i] - self.p.q_relaxed[i]).powi(2);
-            if self.p.limits_enabled && !self.walls[i].is_broken() {
+            if self.p.limits_enabled {
                 e += 0.5 * self.walls[i].stiffness * self.walls[i].penetration(q[i]).powi(2);
             }
         }
@@ -745,48 +843,60 @@ impl LegModel {
     }
 }
 
-/// Updates `walls` and `contact` at state `x` (if the walls act): a wall whose elastic torque
-/// `K |x|` exceeds its break torque breaks, a joint beyond a limit is in contact; `event` gets
-/// a message naming the joint for each break and each new contact.
-#[allow(clippy::needless_range_loop)] // indexes x, walls, contact and names together
-fn supervise(
-    p: &Constants,
-    walls: &mut [JointWall; N],
-    contact: &mut [bool; N],
-    x: &State,
-    event: &mut dyn FnMut(&str),
-) {
-    if !p.limits_enabled {
-        return;
-    }
-    for i in 0..N {
-        let q = x[i];
-        let torque = walls[i].elastic_torque(q);
-        let out = walls[i].update(q);
-        if out.broke {
-            event(&format!(
-                "joint {} ({}) broke: elastic wall torque {:.3} N.m exceeds its break torque {:.3} N.m at q = {:.2} deg",
-                i + 1,
-                JOINT_NAMES[i],
-                torque,
-                walls[i].break_torque,
-                q.to_degrees()
-            ));
+/// The walls' bookkeeping at one state: what [`LegModel::supervise`] and solver 1's grid
+/// update.
+struct Supervisor<'a> {
+    p: &'a Constants,
+    walls: &'a mut [JointWall; N],
+    contact: &'a mut [bool; N],
+    break_time: &'a mut [f64; N],
+}
+
+impl Supervisor<'_> {
+    /// Updates the walls and contacts at state `x`, time `t` (if the walls act): a wall whose
+    /// elastic torque `K |x|` exceeds its break torque breaks (its time recorded), a joint
+    /// beyond a limit (a broken one: beyond an end stop) is in contact; `event` gets a message
+    /// naming the joint for each break and each new contact. Returns whether a wall broke.
+    #[allow(clippy::needless_range_loop)] // indexes x, walls, contact and names together
+    fn update(&mut self, x: &State, t: f64, event: &mut dyn FnMut(&str)) -> bool {
+        if !self.p.limits_enabled {
+            return false;
         }
-        if out.in_contact && !contact[i] {
-            let side = if q > walls[i].upper { "upper" } else { "lower" };
-            event(&format!(
-                "joint {} ({}) reached its {side} limit {:.2} deg",
-                i + 1,
-                JOINT_NAMES[i],
-                if side == "upper" {
-                    walls[i].upper
+        let mut any = false;
+        for i in 0..N {
+            let q = x[i];
+            let wall = &mut self.walls[i];
+            let torque = wall.elastic_torque(q);
+            let out = wall.update(q);
+            if out.broke {
+                any = true;
+                self.break_time[i] = t;
+                event(&format!(
+                    "joint {} ({}) broke: elastic wall torque {:.3} N.m exceeds its break torque {:.3} N.m at q = {:.2} deg, t = {t} s",
+                    i + 1,
+                    JOINT_NAMES[i],
+                    torque,
+                    wall.break_torque,
+                    q.to_degrees()
+                ));
+            }
+            if out.in_contact && !self.contact[i] {
+                let (lower, upper) = wall.limits();
+                let side = if q > upper { "upper" } else { "lower" };
+                let what = if wall.is_broken() {
+                    "end stop"
                 } else {
-                    walls[i].lower
-                }
-                .to_degrees()
-            ));
+                    "limit"
+                };
+                event(&format!(
+                    "joint {} ({}) reached its {side} {what} {:.2} deg",
+                    i + 1,
+                    JOINT_NAMES[i],
+                    if side == "upper" { upper } else { lower }.to_degrees()
+                ));
+            }
+            self.contact[i] = out.in_contact;
         }
-        contact[i] = out.in_contact;
+        any
     }
 }

@@ -689,19 +689,13 @@ fn splitmix(state: &mut u64) -> f64 {
 #[test]
 fn adaptive_solver_survives_a_leg_with_broken_joints_under_random_torques() {
     // Up to 60 N.m on every joint, changed every 0.2 s, under earth gravity for 2 s. The
-    // walls break on their elastic torque only; the toes' wall (30 N.m) gives way and the
-    // toes then spin freely, fast. Solver 2 must finish every run with a finite state and
-    // energies. The ankle's cadaver failure moments (33.1-69.5 N.m, limb::leg) would give
-    // way too under these loads (the toes' torque reacts on the foot about an axis parallel
-    // to ankle flexion), and a leg whose ankle-flexion (or hip-rotation) wall breaks can reach
-    // a gimbal pole, where M is singular and the step limit ends the run (see limb::leg); so
-    // this test, about surviving broken toes, holds the ankle walls at 150 N.m.
+    // walls break on their elastic torque only; the toes' wall (30 N.m) and the ankle's
+    // (33.1-69.5 N.m, cadaver failure moments, limb::leg) give way, and the broken joints are
+    // then held by their end stops. Solver 2 must finish every run with a finite state and
+    // energies.
     let (t, mut v) = setup();
     v.real[vr(&t, "gravity[2]")] = -9.81;
     adaptive(&t, &mut v, 1e-7);
-    for i in 5..=7 {
-        v.real[vr(&t, &format!("break_torque[{i}]"))] = 150.0;
-    }
     let tau0 = vr(&t, "tau_human[1]");
     let mut broken_runs = 0;
     for run_index in 0..5u64 {
@@ -789,14 +783,10 @@ fn a_300_nm_hyperextension_breaks_the_knee_and_100_nm_does_not() {
             }
             w.real[vr(&t, "tau_human[4]")] = torque;
             let (mut leg, mut ctx) = start(&mut w);
+            // (Driven on by 300 N.m, the broken knee then rests on its end stop.)
             for k in 0..500 {
                 leg.do_step(&mut w, k as f64 * 1e-3, 1e-3, &mut ctx)
                     .unwrap();
-                if w.boolean[vr(&t, "broken[4]")] {
-                    // (Driven on by 300 N.m, the broken knee would whirl the foot into an
-                    // ankle gimbal pose, where the massless frames leave M singular.)
-                    break;
-                }
             }
             assert_eq!(
                 w.boolean[vr(&t, "broken[4]")],

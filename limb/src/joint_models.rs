@@ -50,8 +50,18 @@
 //! damping term: `B qd` is largest at the instant of impact, when the joint has not yet been
 //! deformed at all, and with `B` of a whole leg it exceeds any injury threshold at ordinary
 //! speeds (the damping term alone reached the hip's 200 N·m at 1.4 rad/s). So a wall breaks
-//! when `K |x| > break_torque` ([`JointWall::update`], [`JointWall::break_function`]); from
-//! then on it exerts no torque, and the break is reported once.
+//! when `K |x| > break_torque` ([`JointWall::update`], [`JointWall::break_function`]), and the
+//! break is reported once.
+//!
+//! # The broken joint
+//!
+//! A broken joint is still a joint: the torn ligaments and capsule no longer stop it at its
+//! range of motion, but bone meets bone further on, and the torn tissue still resists motion.
+//! From the break on, the wall acts at the **end stops** `end_lower`, `end_upper` (wider than
+//! the range; the same stiffness and damping law, and it does not break again), and a
+//! **residual damping** `tau = -c qd` acts everywhere ([`JointWall::with_broken_joint`],
+//! [`JointWall::residual_torque`]). By default the end stops are at infinity and `c = 0`: the
+//! broken joint is free.
 use crate::chain::JointLimits;
 use core::fmt;
 
@@ -214,10 +224,10 @@ impl SpringDamper {
 /// Result of one [`JointWall::update`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WallOutput {
-    /// Elastic wall torque `-K x` (N·m) the break was judged on; zero inside the range and
-    /// once broken.
+    /// Elastic wall torque `-K x` (N·m) the break was judged on; zero inside the range (once
+    /// broken, that of the end stops).
     pub elastic_torque: f64,
-    /// `true` while the joint is beyond a limit (and the wall not broken).
+    /// `true` while the joint is beyond a limit (once broken, beyond an end stop).
     pub in_contact: bool,
     /// `true` exactly on the update in which the wall broke.
     pub broke: bool,
@@ -237,6 +247,12 @@ pub struct JointWall {
     /// Break threshold (N·m): the wall breaks when its elastic torque `K |x|` exceeds it;
     /// `+inf` never.
     pub break_torque: f64,
+    /// Lower end stop of the broken joint (rad, `<= lower`; may be `-inf`).
+    pub end_lower: f64,
+    /// Upper end stop of the broken joint (rad, `>= upper`; may be `+inf`).
+    pub end_upper: f64,
+    /// Residual damping of the broken joint (N·m·s/rad, >= 0).
+    pub broken_damping: f64,
     broken: bool,
 }
 
@@ -261,8 +277,48 @@ impl JointWall {
             stiffness,
             damping_ratio,
             break_torque,
+            end_lower: f64::NEG_INFINITY,
+            end_upper: f64::INFINITY,
+            broken_damping: 0.0,
             broken: false,
         })
+    }
+
+    /// What holds the joint once the wall has broken (module docs): end stops at
+    /// `end_lower <= lower` and `end_upper >= upper` (either may be infinite) and a residual
+    /// damping `broken_damping >= 0` (N·m·s/rad, finite).
+    ///
+    /// ```
+    /// let w = limb::JointWall::new(-1.0, 1.0, 100.0, 1.0, 5.0).unwrap()
+    ///     .with_broken_joint(-1.5, 1.5, 0.2).unwrap();
+    /// assert!(limb::JointWall::new(-1.0, 1.0, 100.0, 1.0, 5.0).unwrap()
+    ///     .with_broken_joint(-0.5, 1.5, 0.2).is_err()); // inside the range
+    /// # let _ = w;
+    /// ```
+    pub fn with_broken_joint(
+        mut self,
+        end_lower: f64,
+        end_upper: f64,
+        broken_damping: f64,
+    ) -> Result<Self, ParamError> {
+        check("end_lower", end_lower, "<= lower", end_lower <= self.lower)?;
+        check("end_upper", end_upper, ">= upper", end_upper >= self.upper)?;
+        non_negative("broken_damping", broken_damping)?;
+        self.end_lower = end_lower;
+        self.end_upper = end_upper;
+        self.broken_damping = broken_damping;
+        Ok(self)
+    }
+
+    /// The limits the wall acts at: the range `(lower, upper)` while it stands, the end stops
+    /// `(end_lower, end_upper)` once broken.
+    #[inline]
+    pub fn limits(&self) -> (f64, f64) {
+        if self.broken {
+            (self.end_lower, self.end_upper)
+        } else {
+            (self.lower, self.upper)
+        }
     }
 
     /// A wall at a joint's limits, breaking at the joint's `max_torque`.
@@ -280,14 +336,15 @@ impl JointWall {
         )
     }
 
-    /// Penetration beyond the limits (rad): `q - upper` above, `q - lower` (negative) below,
-    /// zero inside.
+    /// Penetration beyond the limits the wall acts at ([`JointWall::limits`]; rad): `q -
+    /// upper` above, `q - lower` (negative) below, zero inside.
     #[inline]
     pub fn penetration(&self, q: f64) -> f64 {
-        if q > self.upper {
-            q - self.upper
-        } else if q < self.lower {
-            q - self.lower
+        let (lower, upper) = self.limits();
+        if q > upper {
+            q - upper
+        } else if q < lower {
+            q - lower
         } else {
             0.0
         }
@@ -298,7 +355,8 @@ impl JointWall {
     /// ([`crate::OdeSystem::events`]) so that contact is located exactly.
     #[inline]
     pub fn contact_function(&self, q: f64) -> f64 {
-        (q - self.lower).min(self.upper - q)
+        let (lower, upper) = self.limits();
+        (q - lower).min(upper - q)
     }
 
     /// Damping `B = zeta 2 sqrt(K m)` for the effective inertia `m` (kg·m²; a non-positive or
@@ -312,19 +370,27 @@ impl JointWall {
         }
     }
 
-    /// Elastic wall torque `-K x` (zero inside the range and once broken).
+    /// Elastic wall torque `-K x` (zero inside the range; once broken, that of the end stops).
     #[inline]
     pub fn elastic_torque(&self, q: f64) -> f64 {
+        -self.stiffness * self.penetration(q)
+    }
+
+    /// Residual damping torque of the broken joint, `-broken_damping qd` (zero while the wall
+    /// stands).
+    #[inline]
+    pub fn residual_torque(&self, qd: f64) -> f64 {
         if self.broken {
-            0.0
+            -self.broken_damping * qd
         } else {
-            -self.stiffness * self.penetration(q)
+            0.0
         }
     }
 
     /// Wall torque at `(q, qd)` against the effective inertia `inertia` (`1 / (M^-1)_ii`),
     /// without changing state: `-K x - B qd`, clipped so that it only pushes back into the
-    /// range; zero inside the range and once broken. The pure function to use inside an ODE
+    /// range; zero inside the range (once broken: the end stops', without the residual
+    /// damping, [`JointWall::residual_torque`]). The pure function to use inside an ODE
     /// right-hand side.
     ///
     /// ```
@@ -336,9 +402,6 @@ impl JointWall {
     /// ```
     #[inline]
     pub fn torque(&self, q: f64, qd: f64, inertia: f64) -> f64 {
-        if self.broken {
-            return 0.0;
-        }
         let x = self.penetration(q);
         if x == 0.0 {
             return 0.0;
@@ -353,42 +416,45 @@ impl JointWall {
 
     /// Margin to breaking, `break_torque - K |x|`: crosses zero when the wall breaks (an event
     /// function for the adaptive integrator). Continuous in time, since it depends on `q` only.
+    /// `+inf` once broken (the end stops do not break).
     #[inline]
     pub fn break_function(&self, q: f64) -> f64 {
-        self.break_torque - self.elastic_torque(q).abs()
+        if self.broken {
+            f64::INFINITY
+        } else {
+            self.break_torque - self.elastic_torque(q).abs()
+        }
     }
 
     /// Evaluates the wall at `q` and breaks it if its elastic torque `K |x|` exceeds
-    /// `break_torque` (then `broke` is `true`, once, and the wall no longer acts).
+    /// `break_torque` (then `broke` is `true`, once, and the joint is held by its end stops
+    /// from then on).
     ///
     /// ```
-    /// let mut w = limb::JointWall::new(-1.0, 1.0, 100.0, 1.0, 5.0).unwrap();
+    /// let mut w = limb::JointWall::new(-1.0, 1.0, 100.0, 1.0, 5.0).unwrap()
+    ///     .with_broken_joint(-1.5, 1.5, 0.2).unwrap();
     /// let held = w.update(1.04); // 4 N·m: holds
     /// assert!((held.elastic_torque + 4.0).abs() < 1e-9 && held.in_contact && !held.broke);
     /// let out = w.update(1.06); // 6 N·m > 5 N·m: breaks
-    /// assert!(out.broke && out.elastic_torque == 0.0 && w.is_broken());
-    /// assert_eq!(w.torque(1.06, 1.0, 1.0), 0.0);
+    /// assert!(out.broke && out.elastic_torque == 0.0 && !out.in_contact && w.is_broken());
+    /// assert_eq!(w.torque(1.06, 1.0, 1.0), 0.0); // free up to the end stop
+    /// assert_eq!(w.residual_torque(1.0), -0.2); // but damped
     /// assert!(!w.update(1.06).broke); // reported once
+    /// let stop = w.update(1.6); // against the end stop, which does not break
+    /// assert!(stop.in_contact && (stop.elastic_torque + 10.0).abs() < 1e-9 && !stop.broke);
+    /// assert!(w.torque(1.6, 1.0, 1.0) < 0.0);
     /// ```
     pub fn update(&mut self, q: f64) -> WallOutput {
-        if self.broken {
-            return WallOutput {
-                elastic_torque: 0.0,
-                in_contact: false,
-                broke: false,
-            };
-        }
-        let tau = self.elastic_torque(q);
-        if tau.abs() > self.break_torque {
+        if !self.broken && self.elastic_torque(q).abs() > self.break_torque {
             self.broken = true;
             return WallOutput {
-                elastic_torque: 0.0,
-                in_contact: false,
+                elastic_torque: self.elastic_torque(q),
+                in_contact: self.penetration(q) != 0.0,
                 broke: true,
             };
         }
         WallOutput {
-            elastic_torque: tau,
+            elastic_torque: self.elastic_torque(q),
             in_contact: self.penetration(q) != 0.0,
             broke: false,
         }
