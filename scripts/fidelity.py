@@ -1,39 +1,62 @@
-"""docs/fidelity.md: every figure and quantitative statement of the paper beside the model.
+"""docs/fidelity.md: the paper beside the model, inputs told apart from outcomes.
 
 Usage (``scripts/demo`` runs it last, after every experiment)::
 
-    .venv/bin/python scripts/fidelity.py [--out OUT_DIR] [--docs DOCS_DIR] [--target FILE]
+    .venv/bin/python scripts/fidelity.py [--out OUT_DIR] [--docs DOCS_DIR] [--target FILE] [--figure PNG]
 
 It reads
 
 - ``out/*/fidelity.json``, one per experiment that compares with the paper, schema::
 
       {"experiment": "<name>", "figure": "Fig. 8" or null,
-       "rows": [{"id": "short-id", "statement": "the paper's words or figure",
+       "rows": [{"id": "short-id",
+                 "kind": "input" | "outcome" | "computation",
+                 "statement": "the paper's words or figure",
                  "paper": "paper's value as text", "model": "our value as text",
                  "agrees": true | false | null,
-                 "explanation": "why they differ, with the numbers of the computation"}]}
+                 "explanation": "why they differ, with the numbers of the computation",
+                 # outcomes only:
+                 "reading": "how the paper's words were read, and why",
+                 "values": [{"what": "knee", "unit": "deg", "paper": -38 or null,
+                             "model": -31.1 or null, "lo": -40 or null, "hi": -36 or null}]}]}
+
+  The kinds: an **input** is a number of the paper the model uses (Tables I-V, the setup of
+  section IV); ``agrees`` says whether it is used as printed (null: the paper gives none). An
+  **outcome** is what the model computes that the paper reports; ``agrees`` says whether it is
+  reproduced (null: not judged, with the reason), ``reading`` how the paper's words were taken,
+  and ``values`` the numbers it was judged on: each value is reproduced when ``lo <= model <=
+  hi`` (a missing bound is open; ``paper`` is the paper's number or null when it gives none).
+  An outcome with values is reproduced exactly when all of them are (the verdict is checked
+  against them, so it cannot be typed in). A **computation** is a number an experiment
+  computes to explain an outcome (the stiffness a pose needs, two masters' agreement, a run
+  under conditions the paper did not use); it is never judged (``agrees`` null).
 
 - ``docs/fidelity/*.md``, the parameter tables (a Markdown table with the header
   ``| quantity | paper | ours | source / reason |``),
 
-and writes ``docs/fidelity.md``: the paper's items (``CATALOG``) with the rows that cover each,
-then every experiment's rows, then the parameter tables. A malformed ``fidelity.json`` or
-parameter table is an error naming the file and the field; nothing is written then.
+and writes ``docs/fidelity.md`` and its figure ``docs/fidelity.png``. The headline counts
+outcomes only ("outcomes reproduced: N of M", M the judged ones), every count derived from the
+rows; the figure shows every outcome's values, the paper's beside ours, and the difference.
+Then the outcomes, the paper's items (``CATALOG``) with the rows that cover each, the inputs,
+the computations, and the parameter tables. A malformed ``fidelity.json`` or parameter table
+is an error naming the file and the field; nothing is written then.
 
-Experiments import :func:`row` and :func:`write` to produce their ``fidelity.json``.
+Experiments import :func:`row`, :func:`value`, :func:`within` and :func:`write` to produce
+their ``fidelity.json``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import re
 import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 COMMAND = ".venv/bin/python scripts/fidelity.py"
+KINDS = ("input", "outcome", "computation")
 
 # Every figure, table and quantitative statement of the paper, with a pattern that finds the
 # rows covering it (searched in a row's experiment, figure, id and statement, and in the
@@ -65,6 +88,7 @@ CATALOG: list[tuple[str, str, str]] = [
     ("150 N", "Section V: forces of up to 150 N for the leg exercising device", r"150 ?n\b"),
     ("IV-B hand start", "Section IV-B: user torques [0, 1.5, 1, 0.8] N.m and relaxed hand [0, 14, 20, 20] deg",
      r"\[0, 1\.5, 1(\.0)?, 0\.8\]|\[0, 14, 20, 20\]|relaxed hand|hand.*relaxed"),
+    ("IV-B fingers", "Section IV-B: the results are similar for each finger", r"fingers-similar"),
     ("Fig. 11", "Fig. 11: the hand at three instants while the tendon force rises", r"fig\. ?11\b|fig11"),
     ("Fig. 12", "Fig. 12: first hand simulation (angles stop rising, PIP decreases)", r"fig\. ?12\b|fig12"),
     ("180 N", "Section IV-B / V: at 180 N tendon force the hand is nearly closed; forces up to 180 N",
@@ -74,23 +98,54 @@ CATALOG: list[tuple[str, str, str]] = [
 ]
 
 HEADER = ["quantity", "paper", "ours", "source / reason"]
-ROW_KEYS = {"id": str, "statement": str, "paper": str, "model": str, "explanation": str}
+ROW_KEYS = {"id": str, "kind": str, "statement": str, "paper": str, "model": str, "explanation": str}
+OPTIONAL_KEYS = {"reading": str, "values": list}
+VALUE_KEYS = ("what", "unit", "paper", "model", "lo", "hi")
 
 
 class FidelityError(ValueError):
     """A malformed fidelity.json or parameter table."""
 
 
-def row(id: str, statement: str, paper: str, model: str, agrees: bool | None, explanation: str) -> dict:
-    """One comparison row (the schema's field order)."""
-    return {
+def value(what: str, unit: str, paper: float | None, model: float | None,
+          lo: float | None = None, hi: float | None = None) -> dict:
+    """One number an outcome is judged on: reproduced when lo <= model <= hi (None: open)."""
+    f = lambda x: None if x is None else float(x)  # noqa: E731
+    return {"what": what, "unit": unit, "paper": f(paper), "model": f(model), "lo": f(lo), "hi": f(hi)}
+
+
+def in_band(v: dict) -> bool:
+    m = v["model"]
+    if m is None or (isinstance(m, float) and math.isnan(m)):
+        return False
+    return (v["lo"] is None or m >= v["lo"]) and (v["hi"] is None or m <= v["hi"])
+
+
+def within(values: list[dict]) -> bool:
+    """An outcome's verdict from its values: every value inside its band."""
+    return bool(values) and all(in_band(v) for v in values)
+
+
+def row(id: str, statement: str, paper: str, model: str, agrees: bool | None, explanation: str, *,
+        kind: str, reading: str = "", values: list[dict] | None = None) -> dict:
+    """One row (the schema's field order); ``kind`` is input, outcome or computation."""
+    r = {
         "id": id,
+        "kind": kind,
         "statement": statement,
         "paper": paper,
         "model": model,
         "agrees": None if agrees is None else bool(agrees),
         "explanation": explanation,
     }
+    if kind == "outcome":
+        r["reading"] = reading
+        r["values"] = values or []
+    return r
+
+
+def _number(x: object) -> bool:
+    return x is None or (isinstance(x, (int, float)) and not isinstance(x, bool))
 
 
 def validate(doc: object, where: str) -> dict:
@@ -124,7 +179,7 @@ def validate(doc: object, where: str) -> dict:
             raise FidelityError(f"{w}: missing field 'agrees'")
         if r["agrees"] is not None and not isinstance(r["agrees"], bool):
             raise FidelityError(f"{w}: 'agrees' must be true, false or null, got {r['agrees']!r}")
-        extra = set(r) - set(ROW_KEYS) - {"agrees"}
+        extra = set(r) - set(ROW_KEYS) - set(OPTIONAL_KEYS) - {"agrees"}
         if extra:
             raise FidelityError(f"{w}: unknown field(s) {sorted(extra)}")
         for key in ("id", "statement", "paper", "model"):
@@ -134,10 +189,51 @@ def validate(doc: object, where: str) -> dict:
             raise FidelityError(f"{w}: 'id' {r['id']!r} must be a short id (letters, digits, . _ -)")
         if r["id"] in seen:
             raise FidelityError(f"{w}: duplicate id {r['id']!r}")
+        if r["kind"] not in KINDS:
+            raise FidelityError(f"{w}: 'kind' must be one of {', '.join(KINDS)}, got {r['kind']!r}")
         if r["agrees"] is False and not r["explanation"].strip():
             raise FidelityError(f"{w}: a row that disagrees needs an explanation")
+        if r["kind"] == "outcome":
+            validate_outcome(r, w)
+        else:
+            present = set(OPTIONAL_KEYS) & set(r)
+            if present:
+                raise FidelityError(f"{w}: {sorted(present)} belong to outcome rows only (kind {r['kind']!r})")
+        if r["kind"] == "computation" and r["agrees"] is not None:
+            raise FidelityError(f"{w}: a computation is not judged: 'agrees' must be null")
+        if r["kind"] == "outcome" and r["agrees"] is None and not r["explanation"].strip():
+            raise FidelityError(f"{w}: an outcome that is not judged needs an explanation")
         seen.add(r["id"])
     return doc
+
+
+def validate_outcome(r: dict, w: str) -> None:
+    for key, typ in OPTIONAL_KEYS.items():
+        if key not in r:
+            raise FidelityError(f"{w}: missing field '{key}' (an outcome says how the paper was read and its values)")
+        if not isinstance(r[key], typ):
+            raise FidelityError(f"{w}: '{key}' must be a {typ.__name__}, got {type(r[key]).__name__}")
+    if not r["reading"].strip():
+        raise FidelityError(f"{w}: 'reading' is empty (say how the paper's words were read)")
+    for j, v in enumerate(r["values"]):
+        wv = f"{w}: values[{j}]"
+        if not isinstance(v, dict) or set(v) != set(VALUE_KEYS):
+            raise FidelityError(f"{wv} must be an object with the fields {', '.join(VALUE_KEYS)}")
+        if not isinstance(v["what"], str) or not v["what"].strip() or not isinstance(v["unit"], str):
+            raise FidelityError(f"{wv}: 'what' must be a non-empty string and 'unit' a string")
+        for key in ("paper", "model", "lo", "hi"):
+            if not _number(v[key]):
+                raise FidelityError(f"{wv}: '{key}' must be a number or null, got {v[key]!r}")
+        if v["lo"] is None and v["hi"] is None:
+            raise FidelityError(f"{wv}: a value needs 'lo' or 'hi' (what counts as reproduced)")
+        if v["lo"] is not None and v["hi"] is not None and v["lo"] > v["hi"]:
+            raise FidelityError(f"{wv}: 'lo' {v['lo']} is above 'hi' {v['hi']}")
+    if r["values"] and r["agrees"] is not None and r["agrees"] != within(r["values"]):
+        bad = [v["what"] for v in r["values"] if not in_band(v)]
+        raise FidelityError(
+            f"{w}: 'agrees' is {str(r['agrees']).lower()} but its values say "
+            + (f"not reproduced ({', '.join(bad)} outside the band)" if bad else "reproduced")
+        )
 
 
 def write(out_dir: Path, experiment: str, figure: str | None, rows: list[dict]) -> Path:
@@ -203,33 +299,68 @@ def cell(s: str) -> str:
     return s.replace("|", "\\|").replace("\n", " ")
 
 
-def agree_mark(a: bool | None) -> str:
-    return {True: "yes", False: "**no**", None: "n/a"}[a]
+def mark(r: dict) -> str:
+    if r["kind"] == "outcome":
+        return {True: "yes", False: "**no**", None: "not judged"}[r["agrees"]]
+    if r["kind"] == "input":
+        return {True: "as printed", False: "**not as printed**", None: "not given"}[r["agrees"]]
+    return "computation"
 
 
-def coverage(docs: list[dict], tables: list[dict]) -> list[tuple[str, str, list[str]]]:
+def rows_of(docs: list[dict], kind: str) -> list[tuple[dict, dict]]:
+    return [(d, r) for d in docs for r in d["rows"] if r["kind"] == kind]
+
+
+def counts(docs: list[dict]) -> dict[str, int]:
+    """Every count of the headline, from the rows."""
+    out = rows_of(docs, "outcome")
+    inp = rows_of(docs, "input")
+    return {
+        "outcomes": len(out),
+        "judged": sum(r["agrees"] is not None for _d, r in out),
+        "reproduced": sum(r["agrees"] is True for _d, r in out),
+        "not_reproduced": sum(r["agrees"] is False for _d, r in out),
+        "not_judged": sum(r["agrees"] is None for _d, r in out),
+        "inputs": len(inp),
+        "inputs_as_printed": sum(r["agrees"] is True for _d, r in inp),
+        "inputs_not_as_printed": sum(r["agrees"] is False for _d, r in inp),
+        "inputs_not_given": sum(r["agrees"] is None for _d, r in inp),
+        "computations": len(rows_of(docs, "computation")),
+    }
+
+
+def headline(c: dict[str, int]) -> str:
+    return f"outcomes reproduced: {c['reproduced']} of {c['judged']}"
+
+
+def coverage(docs: list[dict], tables: list[dict]) -> list[tuple[str, str, list[str], list[str]]]:
     out = []
     for key, text, pattern in CATALOG:
         rx = re.compile(pattern, re.I)
-        hits = []
+        outcomes, others = [], []
         for d in docs:
-            found = [
-                r for r in d["rows"]
-                if rx.search(" ".join([d["experiment"], d["figure"] or "", r["id"], r["statement"]]))
-            ]
             link = f"[{d['experiment']}](#{anchor(d['experiment'])})"
-            if 0 < len(found) <= 3:
-                hits += [f"{link}: {r['id']} ({agree_mark(r['agrees'])})" for r in found]
-            elif found:
-                n = {a: sum(r["agrees"] is a for r in found) for a in (True, False, None)}
-                hits.append(
-                    f"{link}: {len(found)} rows ({n[True]} yes, {n[False]} **no**, {n[None]} n/a)"
-                )
+            for kind, hits in (("outcome", outcomes), ("input", others), ("computation", others)):
+                found = [
+                    r for r in d["rows"]
+                    if r["kind"] == kind
+                    and rx.search(" ".join([d["experiment"], d["figure"] or "", r["id"], r["statement"]]))
+                ]
+                if kind == "outcome" or 0 < len(found) <= 3:
+                    hits += [f"{link}: {r['id']} ({mark(r)})" for r in found]
+                elif found:
+                    n = {a: sum(r["agrees"] is a for r in found) for a in (True, False, None)}
+                    if kind == "input":
+                        hits.append(
+                            f"{link}: {len(found)} inputs ({n[True]} as printed, {n[False]} not, {n[None]} not given)"
+                        )
+                    else:
+                        hits.append(f"{link}: {len(found)} computations")
         for t in tables:
             n = sum(1 for c in t["rows"] if rx.search(" ".join(c)))
             if n:
-                hits.append(f"[{t['name']}](#{anchor(t['title'])}) ({n} row{'s' if n > 1 else ''})")
-        out.append((key, text, hits))
+                others.append(f"[{t['name']}](#{anchor(t['title'])}) ({n} row{'s' if n > 1 else ''})")
+        out.append((key, text, outcomes, others))
     return out
 
 
@@ -239,12 +370,124 @@ def anchor(title: str) -> str:
     return s.replace(" ", "-")
 
 
-def render(docs: list[dict], tables: list[dict]) -> str:
-    n_rows = sum(len(d["rows"]) for d in docs)
-    n_yes = sum(r["agrees"] is True for d in docs for r in d["rows"])
-    n_no = sum(r["agrees"] is False for d in docs for r in d["rows"])
+def fmt(x: float | None) -> str:
+    if x is None:
+        return "-"
+    if x != 0 and (abs(x) >= 1e4 or abs(x) < 1e-2):
+        return f"{x:.3g}"
+    return f"{x:.3g}" if abs(x) < 10 else f"{x:.1f}" if abs(x) < 1000 else f"{x:.0f}"
+
+
+def difference(v: dict) -> str:
+    """The size of the difference, model minus paper (and relative, where the paper's number is not 0)."""
+    p, m = v["paper"], v["model"]
+    if m is None:
+        return "not reached"
+    if p is None:
+        return "no number in the paper"
+    d = m - p
+    s = f"{'+' if d >= 0 else '-'}{fmt(abs(d))} {v['unit']}".rstrip()
+    if p != 0:
+        s += f" ({100 * d / abs(p):+.0f} %)"
+    return s
+
+
+def band_text(v: dict) -> str:
+    lo, hi, u = v["lo"], v["hi"], v["unit"]
+    if lo is not None and hi is not None:
+        return f"{fmt(lo)}..{fmt(hi)} {u}".rstrip()
+    return (f">= {fmt(lo)} {u}" if lo is not None else f"<= {fmt(hi)} {u}").rstrip()
+
+
+def plot(docs: list[dict], path: Path) -> None:
+    """Every outcome, one line per value it is judged on: the paper's number (black diamond)
+    beside ours (dot: green inside the band that counts as reproduced, red outside, grey for an
+    outcome not judged), the band shaded, each line on its own scale centred on the paper's
+    number (or on the band's edge where the paper gives none), the difference written out. The
+    outcome's name is coloured by its verdict."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colour = {True: "#2e7d32", False: "#c62828", None: "#757575"}
+    lines: list[tuple] = []  # ("head", text) | ("value", row, v) | ("bare", row)
+    last = None
+    for d, r in rows_of(docs, "outcome"):
+        if d["experiment"] != last:
+            lines.append(("head", d["experiment"] + (f" ({d['figure']})" if d["figure"] else "")))
+            last = d["experiment"]
+        if r["values"]:
+            lines += [("value", r, v) for v in r["values"]]
+        else:
+            lines.append(("bare", r))
+    c = counts(docs)
+    n = max(len(lines), 1)
+    height = 1.0 + 0.3 * n
+    fig = plt.figure(figsize=(14, height))
+    ax = fig.add_axes((0.005, 0.01, 0.99, 1 - 0.85 / height))
+    ax.set_xlim(0, 3.3)
+    ax.set_ylim(n - 0.5, -0.6)
+    ax.axis("off")
+    x0, x1 = 1.35, 2.15  # the strip
+    for y, item in enumerate(lines):
+        if item[0] == "head":
+            ax.text(0.0, y + 0.15, item[1], fontsize=9.5, fontweight="bold", va="center")
+            ax.axhline(y + 0.5, color="0.85", lw=0.6)
+            continue
+        r = item[1]
+        verdict = {True: "reproduced", False: "not reproduced", None: "not judged"}[r["agrees"]]
+        if item[0] == "bare":
+            ax.text(x0 - 0.02, y, r["id"], fontsize=8, ha="right", va="center", color=colour[r["agrees"]])
+            ax.text((x0 + x1) / 2, y, "no number: see the table", fontsize=7.5, ha="center", va="center",
+                    color="0.35", style="italic")
+            ax.text(x1 + 0.05, y, verdict, fontsize=8, va="center", color=colour[r["agrees"]])
+            continue
+        v = item[2]
+        label = r["id"] if len(r["values"]) == 1 else f"{r['id']}: {v['what']}"
+        ax.text(x0 - 0.02, y, label if len(label) <= 66 else label[:64] + "...", fontsize=8, ha="right",
+                va="center", color=colour[r["agrees"]])
+        col = colour[None] if r["agrees"] is None else colour[in_band(v)]
+        ref = v["paper"] if v["paper"] is not None else (v["lo"] if v["lo"] is not None else v["hi"])
+        spread = [abs(b - ref) for b in (v["lo"], v["hi"], v["model"]) if b is not None and math.isfinite(b)]
+        w = 1.3 * max(spread + [1e-9 + 1e-6 * abs(ref)])
+
+        def u(x, ref=ref, w=w):
+            return x0 + (x1 - x0) * min(1.0, max(0.0, 0.5 + (x - ref) / (2 * w)))
+
+        lo = u(v["lo"]) if v["lo"] is not None else x0
+        hi = u(v["hi"]) if v["hi"] is not None else x1
+        ax.plot([x0, x1], [y, y], color="0.8", lw=0.8, zorder=1)
+        ax.fill_between([lo, hi], y - 0.3, y + 0.3, color="#1565c0", alpha=0.12, lw=0, zorder=0)
+        if v["paper"] is not None:
+            ax.plot([u(v["paper"])], [y], "D", color="k", ms=5, zorder=3)
+        if v["model"] is not None and math.isfinite(v["model"]):
+            if v["paper"] is not None:
+                ax.plot([u(v["paper"]), u(v["model"])], [y, y], color=col, lw=1.6, zorder=2)
+            ax.plot([u(v["model"])], [y], "o", color=col, ms=6, zorder=4)
+        unit = f" {v['unit']}" if v["unit"] else ""
+        if v["paper"] is not None:
+            text = f"paper {fmt(v['paper'])}, ours {fmt(v['model'])}{unit}  |  diff {difference(v)}  |  band {band_text(v)}"
+        else:
+            text = f"ours {fmt(v['model'])}{unit}  |  the paper's words read as {band_text(v)}"
+        ax.text(x1 + 0.05, y, text, fontsize=7.5, va="center", color="0.15")
+    fig.suptitle(
+        f"The paper's outcomes beside the model: {headline(c)} ({c['not_judged']} not judged)\n"
+        "Black diamond: the paper's number; dot: ours (green inside the shaded band that counts as reproduced, "
+        "red outside); name: the outcome's verdict (green, red, grey: not judged).\n"
+        "Each line has its own scale, centred on the paper's number, or on the band's edge where the paper "
+        "gives no number.",
+        fontsize=8.5, x=0.005, ha="left", y=1 - 0.06 / height, va="top",
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100, metadata={"Software": None})
+    plt.close(fig)
+
+
+def render(docs: list[dict], tables: list[dict], figure: str | None = "fidelity.png") -> str:
+    c = counts(docs)
     cov = coverage(docs, tables)
-    missing = [k for k, _t, h in cov if not h]
+    missing = [k for k, _t, o, h in cov if not o and not h]
     lines = [
         "# Fidelity: the paper beside the model",
         "",
@@ -257,35 +500,84 @@ def render(docs: list[dict], tables: list[dict]) -> str:
         + ", ".join(f"`docs/fidelity/{t['name']}`" for t in tables)
         + ".",
         "",
-        f"{n_rows} comparisons from {len(docs)} experiments: {n_yes} agree, {n_no} differ, "
-        f"{n_rows - n_yes - n_no} are qualitative or not comparable (n/a); "
+        f"**{headline(c)[0].upper() + headline(c)[1:]}** (what the model computes that the paper reports, "
+        f"each judged by the paper's meaning; {c['not_reproduced']} not reproduced, and {c['not_judged']} "
+        "more not judged, each with its reason). "
+        f"The paper's own numbers that the model takes in are listed apart and not counted as agreement: "
+        f"{c['inputs']} inputs ({c['inputs_as_printed']} used as printed, {c['inputs_not_as_printed']} "
+        f"not as printed, {c['inputs_not_given']} not given by the paper); {c['computations']} computations "
+        "explain the outcomes (not judged); "
         f"{sum(len(t['rows']) for t in tables)} parameter rows in {len(tables)} tables. "
         f"The paper's items covered: {len(cov) - len(missing)} of {len(cov)}"
         + (f" (not covered: {', '.join(missing)})." if missing else "."),
         "",
+    ]
+    if figure:
+        lines += [
+            f"![Every outcome: the paper's value beside ours and the difference]({figure})",
+            "",
+            "Every outcome, one line per number it is judged on: the paper's number (black diamond) beside "
+            "ours (dot), the band that counts as reproduced (shaded), the difference written out. A band "
+            "without a diamond is a reading of words without a number (for example \"increases\"); an "
+            "outcome is reproduced when all its numbers are in their bands.",
+            "",
+        ]
+    lines += [
+        "## Outcomes",
+        "",
+        "What the model computes that the paper reports. *Read as*: how the paper's words were taken where "
+        "they are vague, and why.",
+        "",
+        "| id | experiment | the paper says | read as | paper | model | reproduced | why / computation |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for d, r in rows_of(docs, "outcome"):
+        lines.append(
+            f"| {cell(r['id'])} | [{d['experiment']}](#{anchor(d['experiment'])}) | {cell(r['statement'])} | "
+            f"{cell(r['reading'])} | {cell(r['paper'])} | {cell(r['model'])} | {mark(r)} | {cell(r['explanation'])} |"
+        )
+    lines += [
+        "",
         "## The paper's figures, tables and statements",
         "",
-        "| item | the paper | covered by |",
-        "|---|---|---|",
+        "| item | the paper | outcomes | inputs, computations, parameter tables |",
+        "|---|---|---|---|",
     ]
-    for key, text, hits in cov:
-        lines.append(f"| {cell(key)} | {cell(text)} | {'; '.join(hits) if hits else '**not covered**'} |")
+    for key, text, outs, others in cov:
+        lines.append(
+            f"| {cell(key)} | {cell(text)} | {'; '.join(outs) if outs else '-'} | "
+            f"{'; '.join(others) if others else ('-' if outs else '**not covered**')} |"
+        )
     lines.append("")
+    lines += [
+        "## Inputs and computations, by experiment",
+        "",
+        "*Inputs*: the paper's numbers the model takes in (its tables, the setup of section IV), listed to show "
+        "they were typed in as printed; not agreement with its results. *Computations*: numbers the experiments "
+        "compute to explain the outcomes; not judged.",
+        "",
+    ]
     for d in docs:
+        rest = [r for r in d["rows"] if r["kind"] != "outcome"]
+        n_out = sum(r["kind"] == "outcome" for r in d["rows"])
         lines += [
-            f"## {d['experiment']}",
+            f"### {d['experiment']}",
             "",
-            f"{d['figure'] or 'No single figure'}; from `out/{d['_path'].split('/')[-2]}/fidelity.json`.",
+            f"{d['figure'] or 'No single figure'}; from `out/{d['_path'].split('/')[-2]}/fidelity.json`; "
+            f"{n_out} outcome{'s' if n_out != 1 else ''} (above), {len(rest)} rows here.",
             "",
-            "| id | the paper says | paper | model | agrees | why / computation |",
-            "|---|---|---|---|---|---|",
         ]
-        for r in d["rows"]:
-            lines.append(
-                f"| {cell(r['id'])} | {cell(r['statement'])} | {cell(r['paper'])} | {cell(r['model'])} | "
-                f"{agree_mark(r['agrees'])} | {cell(r['explanation'])} |"
-            )
-        lines.append("")
+        if rest:
+            lines += [
+                "| id | kind | the paper says | paper | model | used | why / computation |",
+                "|---|---|---|---|---|---|---|",
+            ]
+            for r in rest:
+                lines.append(
+                    f"| {cell(r['id'])} | {r['kind']} | {cell(r['statement'])} | {cell(r['paper'])} | {cell(r['model'])} | "
+                    f"{mark(r) if r['kind'] == 'input' else '-'} | {cell(r['explanation'])} |"
+                )
+            lines.append("")
     if tables:
         lines += ["# Parameter tables", ""]
     for t in tables:
@@ -303,6 +595,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=REPO / "out")
     ap.add_argument("--docs", type=Path, default=REPO / "docs" / "fidelity")
     ap.add_argument("--target", type=Path, default=REPO / "docs" / "fidelity.md")
+    ap.add_argument("--figure", type=Path, default=None,
+                    help="the outcomes' figure (default: next to the target, <target>.png)")
     args = ap.parse_args(argv)
     try:
         docs = load_experiments(args.out)
@@ -313,10 +607,17 @@ def main(argv: list[str] | None = None) -> int:
     if not docs and not tables:
         print(f"fidelity: nothing found in {args.out}/*/fidelity.json or {args.docs}/*.md", file=sys.stderr)
         return 1
-    text = render(docs, tables)
+    figure = args.figure or args.target.with_suffix(".png")
+    try:
+        rel = figure.resolve().relative_to(args.target.resolve().parent).as_posix()
+    except ValueError:
+        rel = figure.resolve().as_posix()
+    text = render(docs, tables, rel)
     args.target.parent.mkdir(parents=True, exist_ok=True)
+    plot(docs, figure)
     args.target.write_text(text)
-    print(f"fidelity: wrote {args.target} ({len(docs)} experiments, {len(tables)} parameter tables)")
+    print(f"fidelity: wrote {args.target} and {figure} ({len(docs)} experiments, {len(tables)} parameter "
+          f"tables; {headline(counts(docs))})")
     return 0
 
 

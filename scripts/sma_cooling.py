@@ -1,17 +1,20 @@
 """SEBS cooling tail: the SMA force after switching off from 80 N, lag vs wire model.
 
-Leg.fmu alone (microgravity, the relaxed straight leg: the band stays at full extension, so the
-band force is the SMA force), band_force_command 80 N for 5 s, then 0 for 15 s, 1 ms steps,
+Leg.fmu alone (microgravity, from the relaxed straight leg), band_force_command 80 N for 5 s,
+then 0 for 15 s, 1 ms steps,
 once with sebs.model = 1 (first-order lag) and once with sebs.model = 2 (SMA wire with
 hysteresis, the default). Writes out/sma_cooling/: cooling.csv (every 10 ms), cooling.png and
-fidelity.json; prints the force at times after switch-off (fmu-leg/README.md quotes it).
+fidelity.json; prints the force at times after switch-off (fmu-leg/README.md quotes it). The
+SMA force is the actuator's, the band's force at full extension; the band itself is not at full
+extension: nothing holds the free knee, the band flexes it (to about -58 deg at switch-off,
+extension about 0.75, both printed), so the band force is about three quarters of the SMA force.
 
 usage: .venv/bin/python scripts/sma_cooling.py        (run `cargo xtask dist` first)
 """
 from __future__ import annotations
 
-import json
 import shutil
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -29,7 +32,8 @@ T_ON, T_OFF = 5.0, 15.0
 DT = 1e-3
 COMMAND = 80.0
 TIMES_AFTER_OFF = [0.0, 0.5, 1.0, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 8.0, 10.0]
-NAMES = ["sma_force", "band_force", "sma_temperature", "sma_martensite_fraction", "sma_heating_power"]
+NAMES = ["sma_force", "band_force", "sma_temperature", "sma_martensite_fraction", "sma_heating_power",
+         "band_extension", "q[4]"]
 
 
 def run(unzipped: str, md, model: int) -> dict[str, np.ndarray]:
@@ -81,7 +85,9 @@ def main() -> None:
 
     f_lag, f_wire = at(lag, "sma_force", T_ON), at(wire, "sma_force", T_ON)
     print(f"force at switch-off: lag {f_lag:.2f} N, wire {f_wire:.2f} N "
-          f"(wire at {at(wire, 'sma_temperature', T_ON) - 273.15:.1f} degC)")
+          f"(wire at {at(wire, 'sma_temperature', T_ON) - 273.15:.1f} degC); the free knee at "
+          f"{np.degrees(at(wire, 'q[4]', T_ON)):.1f} deg, band extension {at(wire, 'band_extension', T_ON):.3f}, "
+          f"band force {at(wire, 'band_force', T_ON):.2f} N")
     print("| time after off (s) | lag (N) | wire model (N) | wire temperature (degC) |")
     print("|---|---|---|---|")
     for dt in TIMES_AFTER_OFF:
@@ -109,21 +115,25 @@ def main() -> None:
     fig.tight_layout()
     fig.savefig(OUT / "cooling.png", dpi=120)
 
-    rows = [{
-        "id": "sma-cooling-tail",
-        "statement": "the actuators need a certain time to cool down and to return to their "
-                     "original form (Fig. 8, after the device is turned off from 80 N)",
-        "paper": "force decreases gradually after switch-off (shape not given in the text)",
-        "model": (f"wire model: force held {stats['wire'][99]:.2f} s, half at "
-                  f"{stats['wire'][50]:.2f} s, 1 % at {stats['wire'][1]:.2f} s; lag: half at "
-                  f"{stats['lag'][50]:.2f} s, 1 % at {stats['lag'][1]:.2f} s"),
-        "agrees": None,
-        "explanation": "The paper's text gives no numbers for the tail; the wire model holds the "
-                       "force while the wire cools to Ms (52 degC) and releases it S-shaped "
-                       "down to Mf (42 degC); the lag decays exponentially from the first instant.",
-    }]
-    (OUT / "fidelity.json").write_text(json.dumps(
-        {"experiment": "sma_cooling", "figure": "Fig. 8", "rows": rows}, indent=2) + "\n")
+    sys.path.insert(0, str(REPO / "scripts"))
+    import fidelity
+
+    rows = [fidelity.row(
+        "sma-cooling-tail",
+        "the actuators need a certain time to cool down and to return to their original form (Fig. 8, "
+        "after the device is turned off from 80 N)",
+        "force decreases gradually after switch-off (shape not given in the text)",
+        (f"wire model: force held {stats['wire'][99]:.2f} s, half at "
+         f"{stats['wire'][50]:.2f} s, 1 % at {stats['wire'][1]:.2f} s; lag: half at "
+         f"{stats['lag'][50]:.2f} s, 1 % at {stats['lag'][1]:.2f} s"),
+        None,
+        "The two SEBS actuator models side by side (the outcome is judged in the Fig. 8 run, row "
+        "fig8-cooling of leg_extension): the wire model holds the force while the wire cools to Ms "
+        "(52 degC) and releases it S-shaped down to Mf (42 degC); the lag decays exponentially from "
+        "the first instant.",
+        kind="computation",
+    )]
+    fidelity.write(OUT, "sma_cooling", "Fig. 8", rows)
     print(f"wrote {OUT}/cooling.csv, cooling.png, fidelity.json")
 
 

@@ -8,6 +8,7 @@ this fast; ``scripts/demo`` runs the full ones.
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -78,10 +79,21 @@ def test_fmpy_and_libcosim_agree(which):
 
 
 def load_valid_fidelity(path: Path) -> dict:
-    import json
 
     doc = fidelity.validate(json.loads(path.read_text()), str(path))
     return doc
+
+
+def assert_kinds(doc: dict, outcomes: set[str], inputs: set[str] = frozenset(), computations: set[str] = frozenset()):
+    """Each named row has its kind, and every outcome that is judged carries the values its verdict
+    follows from (fidelity.validate checks that it does follow)."""
+    kinds = {r["id"]: r["kind"] for r in doc["rows"]}
+    for ids, kind in ((outcomes, "outcome"), (inputs, "input"), (computations, "computation")):
+        for i in ids:
+            assert kinds.get(i) == kind, (i, kinds.get(i), kind)
+    for r in doc["rows"]:
+        if r["kind"] == "outcome" and r["agrees"] is not None:
+            assert r["values"] and r["agrees"] == fidelity.within(r["values"]), r["id"]
 
 
 def test_leg_extension_writes_a_valid_fidelity_json(tmp_path):
@@ -97,9 +109,22 @@ def test_leg_extension_writes_a_valid_fidelity_json(tmp_path):
         assert need in ids, need
     for f in ("fig8.png", "band.png", "summary.md", "timeseries.csv"):
         assert (tmp_path / f).stat().st_size > 0
+    assert_kinds(doc, outcomes={"fig8-steady-state", "fig8-knee-ramp", "fig8-levels", "fig8-cooling",
+                                "fig7-half-force", "fig7-full-force", "leg-150N"},
+                 inputs={"setup-stiffness", "setup-damping", "setup-band-length", "setup-relaxed-pose"},
+                 computations={"fig8-required-stiffness", "fig8-required-stiffness-check", "fig8-required-gravity",
+                               "fig8-steady-toe", "fig7-band-law"})
+    rows = {r["id"]: r for r in doc["rows"]}
+    # The run's toe spring is the paper's range, not Leg.fmu's default (setup-stiffness says so).
+    assert leg_extension.run_stiffness()[7] == leg_extension.TOE_STIFFNESS == 15.0
+    assert "15.0]" in rows["setup-stiffness"]["model"]
+    # Fig. 7 is read on the knee's range, not on the model's band extension: the half-way knee
+    # angle is the middle of Leg.fmu's range, and the band pulls more almost straight.
+    f7 = json.loads((tmp_path / "numbers.json").read_text())["fig7"]
+    assert f7["mid_knee_deg"] == pytest.approx(-69.0)
+    assert 0 < f7["ratio_mid"] < f7["ratio_almost_straight"] <= 1.0
     # The required stiffnesses hold the paper's pose on joints 1-7 in the check run (settled in
     # 4 s only roughly: within 3 deg; the toe hangs on its own spring).
-    import json
 
     n = json.loads((tmp_path / "numbers.json").read_text())
     assert np.allclose(n["stiffness_study"]["q_deg"][:7], leg_extension.PAPER[:7], atol=3.0)
@@ -118,6 +143,9 @@ def test_leg_walking_writes_a_valid_fidelity_json(tmp_path):
         assert need in ids, need
     for f in ("fig10.png", "run.png", "summary.md", "blocks.csv"):
         assert (tmp_path / f).stat().st_size > 0
+    assert_kinds(doc, outcomes={"fig10-shift", "fig10-resistance-40N", "fig10-resistance-50N",
+                                "fig10-resistance-60N", "fig10-higher-torque"},
+                 computations={"fig10-shift-swing", "fig10-peak", "fig9-stances", "fig10-resistance-law"})
 
 
 def test_shipped_torque_pattern_is_the_fit_of_the_device_off_walk():
@@ -172,3 +200,5 @@ def test_leg_parameters_writes_a_valid_fidelity_json(tmp_path, monkeypatch):
     rows = {r["id"]: r for r in doc["rows"]}
     assert all(rows[f"table1-row{i}"]["agrees"] for i in range(1, 9))
     assert rows["table2-mass-thigh"]["agrees"] and rows["table2-length-lower-leg"]["agrees"] is False
+    # Every row here is an input: the paper's tables typed in, never counted as agreement.
+    assert {r["kind"] for r in doc["rows"]} == {"input"}

@@ -28,7 +28,6 @@ both).
 from __future__ import annotations
 
 import csv
-import json
 import shutil
 import sys
 from pathlib import Path
@@ -516,10 +515,13 @@ def main() -> int:
         f"Balance check: max torque_residual over the run {float(np.max(r['torque_residual'])):.1e} N.m.",
     ]
     (OUT / "summary.md").write_text("\n".join(lines) + "\n")
-    fidelity = fidelity_rows(
+    rows = fidelity_rows(
         closure_180, closure_end, force_90, frac, change, lock, bearings, passive, par, first_limit
     )
-    (OUT / "fidelity.json").write_text(json.dumps(fidelity, indent=2) + "\n")
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    import fidelity
+
+    fidelity.write(OUT, "hand_closing", "Fig. 12", rows)
     print("\n".join(lines))
     return 0
 
@@ -546,115 +548,154 @@ def bearing_plot(bearings: list[dict]) -> None:
 
 
 def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearings, passive, par, first_limit):
-    """The paper's statements on the hand (section IV-B, Fig. 12, Table V, conclusions) beside ours."""
+    """The paper's statements on the hand (section IV-B, Fig. 12, Table V, conclusions) beside ours:
+    outcomes judged on their values (the middle finger under the paper's conditions), inputs
+    (Table V, the start), and the passive hand's forces as a computation (not the paper's
+    conditions)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    import fidelity
+
+    V = fidelity.value
     table_v = [6.4, 5.2, 3.2, 2.8]
     ours_k = [par[f"glove_stiffness[{j}]"] for j in MIDDLE]
     ours_rest = [par[f"q_rest[{j}]"] for j in MIDDLE]
     moves = {n: v for n, v in change.items() if abs(v) >= 3.0}
     b_lock = [b for b in bearings if b["pip3_locks_before_limit"]]
-    rows = [
-        {
-            "id": "nearly-closed-180N",
-            "statement": "For a tendon force of 180 N, the hand is nearly completely closed.",
-            "paper": "nearly completely closed at 180 N",
-            "model": f"closure {closure_180:.2f} at 180 N (MCP3.2 {100 * frac['MCP3.2']:.0f} %, PIP3 "
-            f"{100 * frac['PIP3']:.0f} %, DIP3 {100 * frac['DIP3']:.0f} % of the Table IV range); 90 % at "
-            + (f"{force_90:.0f} N" if force_90 == force_90 else "more than 300 N"),
-            "agrees": bool(closure_180 >= 0.85),
-            "explanation": "Taken as agreeing if the middle finger's closure (sum of flexion over the flexion "
-            "range from the relaxed pose, MCP3.2, PIP3, DIP3) is at least 0.85 at 180 N. "
-            + (
-                f"PIP3 is at its limit from {first_limit['PIP3']:.0f} N; "
-                if "PIP3" in first_limit
-                else ""
-            )
-            + f"the MCP still has {np.degrees(par['q_max[11]']) * (1 - frac['MCP3.2']):.0f} deg to go: the tendon's "
-            "moment arm about the MCP (bearing height on the placeholder palm bearing) and Table V's MCP stiffness "
-            "5.2 N.m/rad decide how far it gets; the paper gives neither its bearing positions nor its palm.",
-        },
-        {
-            "id": "no-change-above-180N",
-            "statement": "A further increase in the force does not lead to a further change of position, "
-            "because of the given distance of the bearings to the finger.",
-            "paper": "no change of position above 180 N",
-            "model": "from 180 to 300 N: " + ", ".join(f"{n} {v:+.1f} deg" for n, v in change.items()),
-            "agrees": bool(not moves),
-            "explanation": "Taken as agreeing if no flexion joint moves by 3 deg or more from 180 to 300 N. "
-            + (
-                "Moving: " + ", ".join(f"{n} {v:+.1f} deg" for n, v in moves.items()) + ". "
-                if moves
-                else ""
-            )
-            + f"PIP3 stops at {lock['pip_max_deg']:.1f} deg from {lock['lock_force']:.0f} N; the force rise goes "
-            "into the joints that still have room (the MCP).",
-        },
-        {
-            "id": "pip-falls-fig12",
-            "statement": "Fig. 12: there is a point where even though the force is increased the joint angles "
-            "will not increase and for the case of the PIP angle it will decrease.",
-            "paper": "PIP angle decreases at high force",
-            "model": f"PIP3 peaks at {lock['pip_max_deg']:.1f} deg ({lock['lock_force']:.0f} N) and falls back by "
-            f"{lock['fall_deg']:.2f} deg by 300 N",
-            "agrees": bool(lock["fall_deg"] > 0.5),
-            "explanation": "Taken as agreeing if PIP3 falls back by more than 0.5 deg after its peak. With Table "
-            "V's linear glove stiffness and bearings at a fixed height the tendon's torque on the PIP stays "
-            "positive; a fall would need the tendon across the blocked DIP to pull the middle phalanx back, a "
-            "routing the paper does not describe.",
-        },
-        {
-            "id": "bearing-distance-locks-pip",
-            "statement": "No further change of position because of the given distance of the bearings to the finger.",
-            "paper": "the bearing distance stops the closing",
-            "model": "; ".join(
-                f"{b['bearing_height_mm']:.0f} mm: PIP3 {b['pip3_max_deg']:.1f} deg from {b['pip3_lock_force_N']:.0f} N"
-                + (" (below its limit)" if b["pip3_locks_before_limit"] else " (at its limit)")
-                for b in bearings
-            ),
-            "agrees": bool(b_lock),
-            "explanation": "Taken as agreeing if some bearing height of 8-16 mm stops PIP3 below its Table IV "
-            f"limit ({len(b_lock)} of {len(bearings)} do): the tendon segment across the flexed PIP cuts the corner "
-            "and its moment arm shrinks, more so the further the bearings stand from the bone.",
-        },
-        {
-            "id": "table-v-stiffness",
-            "statement": "Table V: stiffness MCP1 6.4, MCP2 5.2, PIP 3.2, DIP 2.8 Nm/rad (adapted from Favetto).",
-            "paper": "6.4, 5.2, 3.2, 2.8 N.m/rad",
-            "model": "MCP3.1, MCP3.2, PIP3, DIP3: " + ", ".join(f"{k:g}" for k in ours_k) + " N.m/rad",
-            "agrees": bool(np.allclose(ours_k, table_v)),
-            "explanation": "Table V's rows MCP1 and MCP2 are the MCP ab/adduction and flexion of a long finger "
-            "(the experiment's joint list is [MCP3.1, MCP3.2, PIP3, DIP3]); used as printed.",
-        },
-        {
-            "id": "setup-start",
-            "statement": "Section IV-B: the user applies a small torque in the joints [0, 1.5, 1, 0.8] Nm; the "
-            "joint angles correspond to the relaxed hand position [0, 14, 20, 20] deg.",
-            "paper": "[0, 1.5, 1, 0.8] N.m; [0, 14, 20, 20] deg",
-            "model": "tau_human on MCP3.1, MCP3.2, PIP3, DIP3: [" + ", ".join(f"{x:g}" for x in HUMAN)
-            + "] N.m; q_rest (the start pose): [" + ", ".join(f"{np.degrees(rest_q):.0f}" for rest_q in ours_rest)
-            + "] deg",
-            "agrees": bool(np.allclose(HUMAN, [0.0, 1.5, 1.0, 0.8])
-                           and np.allclose(np.degrees(ours_rest), [0.0, 14.0, 20.0, 20.0], atol=0.01)),
-            "explanation": "Used as printed (the pose to the 4 decimals of rad in hand.toml, within 0.003 deg): the human torques are held from the start, and the relaxed pose is "
-            "the glove's rest pose and the start pose; the run settles for 2 s before the tendon force rises.",
-        },
-    ]
-    for finger, force in passive.items():
-        rows.append(
-            {
-                "id": f"force-90-passive-{finger}",
-                "statement": "The simulations determined forces of up to 180 N for the hand exoskeleton.",
-                "paper": "up to about 180 N",
-                "model": f"{force:.0f} N for 90 % closure of the passive {finger}" if force == force
-                else f"90 % closure of the passive {finger} not reached by 1980 N",
-                "agrees": bool(force == force and force <= 198.0),
-                "explanation": "Taken as agreeing within 10 % of 180 N. The passive hand is the worst case (the "
-                "astronaut applies no torque; the paper's 180 N is for the middle finger with the astronaut "
-                "holding [0, 1.5, 1.0, 0.8] N.m). Its force is set by Table V's glove stiffness against the "
-                "tendon's moment arms, i.e. by the placeholder bearing geometry (12 mm) and the anatomical "
-                "lengths.",
-            }
+    pip_limit = float(np.degrees(par["q_max[12]"]))
+    bh = par["tendon.bearing_height"] * 1e3
+    rows = []
+
+    def outcome(id, statement, paper, model, explanation, reading, values):
+        rows.append(fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
+                                 kind="outcome", reading=reading, values=values))
+
+    outcome(
+        "nearly-closed-180N",
+        "Section IV-B: \"for a tendon force of 180 N, the hand is nearly completely closed\" (the middle "
+        "finger; section V: \"forces of up to 180 N for the hand exoskeleton\")",
+        "nearly completely closed at 180 N",
+        f"closure {closure_180:.2f} at 180 N (MCP3.2 {100 * frac['MCP3.2']:.0f} %, PIP3 "
+        f"{100 * frac['PIP3']:.0f} %, DIP3 {100 * frac['DIP3']:.0f} % of the Table IV range); 90 % at "
+        + (f"{force_90:.0f} N" if force_90 == force_90 else "more than 300 N"),
+        (f"PIP3 is at its limit from {first_limit['PIP3']:.0f} N; " if "PIP3" in first_limit else "")
+        + f"the MCP still has {np.degrees(par['q_max[11]']) * (1 - frac['MCP3.2']):.0f} deg to go: the tendon's "
+        "moment arm about the MCP (bearing height on the placeholder palm bearing) and Table V's MCP stiffness "
+        "5.2 N.m/rad decide how far it gets; the paper gives neither its bearing positions nor its palm.",
+        "The middle finger under the paper's conditions (the astronaut's [0, 1.5, 1, 0.8] N.m held, Table V's "
+        "glove). \"Nearly completely closed\" read as a closure (flexion from the relaxed pose over the flexion "
+        "range, MCP3.2, PIP3, DIP3) of at least 0.85 at 180 N, and so the force for 90 % closure within 10 % "
+        "of 180 N.",
+        [V("closure at 180 N", "", None, closure_180, 0.85, None),
+         V("force for 90 % closure", "N", 180.0, force_90 if force_90 == force_90 else None, 162.0, 198.0)],
+    )
+    largest = max(change.values(), key=abs)
+    outcome(
+        "no-change-above-180N",
+        "Section IV-B: \"a further increase in the force does not lead to a further change of position, "
+        "because of the given distance of the bearings to the finger\"",
+        "no change of position above 180 N",
+        "from 180 to 300 N: " + ", ".join(f"{n} {v:+.1f} deg" for n, v in change.items()),
+        (
+            "Moving: " + ", ".join(f"{n} {v:+.1f} deg" for n, v in moves.items()) + ". "
+            if moves
+            else ""
         )
-    return {"experiment": "hand_closing", "figure": "Fig. 12", "rows": rows}
+        + f"PIP3 stops at {lock['pip_max_deg']:.1f} deg from {lock['lock_force']:.0f} N; the force rise goes "
+        "into the joints that still have room (the MCP).",
+        "\"No further change of position\" read as no flexion joint of the middle finger moving by 3 deg or "
+        "more from 180 to 300 N (our ramp's top).",
+        [V("largest joint change 180 -> 300 N", "deg", 0.0, largest, -3.0, 3.0)],
+    )
+    outcome(
+        "pip-falls-fig12",
+        "Fig. 12: \"there is a point where even though the force is increase[d] the joint angles will not "
+        "increase and for the case of the PIP angle it will decrease\"",
+        "PIP angle decreases at high force",
+        f"PIP3 peaks at {lock['pip_max_deg']:.1f} deg ({lock['lock_force']:.0f} N) and falls back by "
+        f"{lock['fall_deg']:.2f} deg by 300 N",
+        "With Table V's linear glove stiffness and bearings at a fixed height the tendon's torque on the PIP "
+        "stays positive; a fall would need the tendon across the blocked DIP to pull the middle phalanx back, a "
+        "routing the paper does not describe.",
+        "\"Will decrease\" read as PIP3 falling back by more than 0.5 deg from its peak while the force still "
+        "rises (to 300 N).",
+        [V("PIP3 fall after its peak", "deg", None, lock["fall_deg"], 0.5, None)],
+    )
+    outcome(
+        "bearing-distance-locks-pip",
+        "Section IV-B: no further change of position \"because of the given distance of the bearings to the "
+        "finger\"",
+        "the bearing distance, not the joint's limit, stops the closing",
+        f"at the default {bh:.0f} mm: PIP3 stops at {lock['pip_max_deg']:.1f} deg from {lock['lock_force']:.0f} N "
+        f"({'below' if lock['before_limit'] else 'at'} its {pip_limit:.1f} deg limit). Other heights: "
+        + "; ".join(
+            f"{b['bearing_height_mm']:.0f} mm: {b['pip3_max_deg']:.1f} deg from {b['pip3_lock_force_N']:.0f} N"
+            + (" (below its limit)" if b["pip3_locks_before_limit"] else " (at its limit)")
+            for b in bearings
+        ),
+        f"{len(b_lock)} of {len(bearings)} bearing heights from {bearings[0]['bearing_height_mm']:.0f} to "
+        f"{bearings[-1]['bearing_height_mm']:.0f} mm stop PIP3 below its Table IV limit: the tendon segment "
+        "across the flexed PIP cuts the corner and its moment arm shrinks, more so the further the bearings "
+        "stand from the bone. The height is a placeholder (the paper gives no value).",
+        f"Judged at the model's default bearing height ({bh:.0f} mm): the closing must stop because of the "
+        "bearings' geometry, i.e. PIP3 must stop at least 0.5 deg short of its Table IV limit (else the limit "
+        "stops it). The other heights are reported, not judged: the paper's bearings are at one distance.",
+        [V(f"PIP3 limit minus its peak, {bh:.0f} mm bearings", "deg", None, pip_limit - lock["pip_max_deg"], 0.5, None)],
+    )
+    forces = [x for x in passive.values() if x == x]
+    spread = max(forces) / min(forces) if len(forces) == len(passive) else None
+    outcome(
+        "fingers-similar",
+        "Section IV-B: \"as the results are similar for each finger, this section only presents the "
+        "simulation for the middle finger\"",
+        "similar results for each finger",
+        "force for 90 % closure, passive hand: "
+        + ", ".join(f"{k} {v:.0f} N" if v == v else f"{k} not reached" for k, v in passive.items())
+        + (f" (largest / smallest {spread:.2f})" if spread else ""),
+        "The fingers' forces differ by their lengths, Table V's stiffnesses against their moment arms, and "
+        "the placeholder bearing geometry and palm placement (fmu-hand/README.md).",
+        "Compared like with like: all five fingers under the same conditions (the passive hand, every tendon "
+        "ramped at 30 N/s; the paper gives the astronaut's torques for the middle finger only). \"Similar\" "
+        "read as the largest force for 90 % closure at most 1.5 times the smallest.",
+        [V("largest / smallest force for 90 % closure", "", 1.0, spread, None, 1.5)],
+    )
+    rows.append(fidelity.row(
+        "table-v-stiffness",
+        "Table V: stiffness MCP1 6.4, MCP2 5.2, PIP 3.2, DIP 2.8 Nm/rad (adapted from Favetto).",
+        "6.4, 5.2, 3.2, 2.8 N.m/rad",
+        "MCP3.1, MCP3.2, PIP3, DIP3: " + ", ".join(f"{k:g}" for k in ours_k) + " N.m/rad",
+        bool(np.allclose(ours_k, table_v)),
+        "Table V's rows MCP1 and MCP2 are the MCP ab/adduction and flexion of a long finger "
+        "(the experiment's joint list is [MCP3.1, MCP3.2, PIP3, DIP3]); used as printed.",
+        kind="input",
+    ))
+    rows.append(fidelity.row(
+        "setup-start",
+        "Section IV-B: the user applies a small torque in the joints [0, 1.5, 1, 0.8] Nm; the "
+        "joint angles correspond to the relaxed hand position [0, 14, 20, 20] deg.",
+        "[0, 1.5, 1, 0.8] N.m; [0, 14, 20, 20] deg",
+        "tau_human on MCP3.1, MCP3.2, PIP3, DIP3: [" + ", ".join(f"{x:g}" for x in HUMAN)
+        + "] N.m; q_rest (the start pose): [" + ", ".join(f"{np.degrees(rest_q):.0f}" for rest_q in ours_rest)
+        + "] deg",
+        bool(np.allclose(HUMAN, [0.0, 1.5, 1.0, 0.8])
+             and np.allclose(np.degrees(ours_rest), [0.0, 14.0, 20.0, 20.0], atol=0.01)),
+        "Used as printed (the pose to the 4 decimals of rad in hand.toml, within 0.003 deg): the human torques "
+        "are held from the start, and the relaxed pose is the glove's rest pose and the start pose; the run "
+        "settles for 2 s before the tendon force rises.",
+        kind="input",
+    ))
+    rows.append(fidelity.row(
+        "force-90-passive",
+        "Forces for 90 % closure of each finger of the passive hand (no astronaut torque)",
+        "not in the paper (its 180 N is the middle finger with the astronaut's torques: nearly-closed-180N)",
+        ", ".join(f"{k} {v:.0f} N" if v == v else f"{k} not reached by 1980 N" for k, v in passive.items()),
+        None,
+        "Every tendon ramped at 30 N/s, the settings of scripts/studies/hand_sizing.toml: the worst case for "
+        "sizing (the astronaut applies no torque). Set by Table V's glove stiffness against the tendon's "
+        f"moment arms, i.e. by the placeholder bearing geometry ({bh:.0f} mm) and the anatomical lengths. Not the "
+        "paper's conditions, so not compared with its 180 N.",
+        kind="computation",
+    ))
+    return rows
 
 
 if __name__ == "__main__":

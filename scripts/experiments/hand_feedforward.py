@@ -13,8 +13,9 @@ Run twice, with the same result expected:
 - libcosimpy from the SSP ``scripts/ssp/hand_feedforward/SystemStructure.ssd`` (the same
   connections, libcosim's fixed-step algorithm), the push applied by an override manipulator.
 
-Writes out/hand_feedforward/: feedforward.png (Fig. 13), feedforward.csv, masters.csv and
-summary.md. Run from the repo root with dist/ built (``scripts/demo`` does both).
+Writes out/hand_feedforward/: feedforward.png (Fig. 13), feedforward.csv, masters.csv,
+summary.md and fidelity.json (Fig. 13's statements: outcomes judged on the run's numbers, the
+gain as an input). Run from the repo root with dist/ built (``scripts/demo`` does both).
 """
 
 from __future__ import annotations
@@ -26,7 +27,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import fidelity  # noqa: E402
 import hand_closing as hc  # noqa: E402
 
 OUT = Path("out/hand_feedforward")
@@ -216,8 +219,84 @@ def main() -> int:
         f"Balance check: max torque_residual over the run {float(np.max(r['torque_residual'])):.1e} N.m.",
     ]
     (OUT / "summary.md").write_text("\n".join(lines) + "\n")
+    fidelity.write(OUT, "hand_feedforward", "Fig. 13", fidelity_rows(r, i0, i_rel, t_half, diff))
     print("\n".join(lines))
     return 0
+
+
+FLEXION = [11, 12, 13]  # MCP3.2, PIP3, DIP3
+
+
+def fidelity_rows(r, i0: int, i_rel: int, t_half: float | None, diff: dict[str, float]) -> list[dict]:
+    """Fig. 13's statements beside the run: the glove's resistance and the astronaut's torque grow
+    while the hand closes; the hand reopens when the push stops."""
+    V = fidelity.value
+    rows = []
+
+    def outcome(id, statement, paper, model, explanation, reading, values):
+        rows.append(fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
+                                 kind="outcome", reading=reading, values=values))
+
+    glove0 = sum(abs(r[f"tau_glove[{j}]"][i0]) for j in FLEXION)
+    glove1 = sum(abs(r[f"tau_glove[{j}]"][i_rel]) for j in FLEXION)
+    dip0, dip1 = r["tau_human_total[13]"][i0], r["tau_human_total[13]"][i_rel]
+    outcome(
+        "fig13-resistance-grows",
+        "Section IV-B: \"as the astronaut closes the hand, the resistive force of the glove increases and the "
+        "astronaut must apply higher torques to keep closing the hand\"",
+        "glove resistance and the astronaut's torque rise while the hand closes",
+        f"glove torque on MCP3.2 + PIP3 + DIP3 {glove0:.2f} -> {glove1:.2f} N.m (sizes), the astronaut's DIP3 "
+        f"torque {dip0:.2f} -> {dip1:.2f} N.m, from the push's start to its release",
+        "Table V's glove is a spring about the relaxed pose, so its torque grows with the flexion; the "
+        "astronaut's DIP torque is the tip push (J^T F), which rises with the push ramp of this experiment.",
+        "Both halves: the sum of the glove's torque sizes on the middle finger's flexion joints and the "
+        "astronaut's torque at the DIP (the joint the paper says the push acts on) must rise (by more than "
+        "0.01 N.m) from the start of the push to its release.",
+        [V("glove torque, change of its size", "N.m", None, glove1 - glove0, 0.01, None),
+         V("astronaut's DIP3 torque change", "N.m", None, dip1 - dip0, 0.01, None)],
+    )
+    q = {j: r[f"q[{j}]"] for j in FLEXION}
+    gained = sum(q[j][i_rel] - q[j][i0] for j in FLEXION)
+    undone = sum(q[j][i_rel] - q[j][-1] for j in FLEXION)
+    share = undone / gained if gained > 0 else float("nan")
+    tf = r["tendon_force[3]"]
+    left = float(tf[-1] / tf[i_rel]) if tf[i_rel] > 0 else float("nan")
+    outcome(
+        "fig13-opens",
+        "Section IV-B: \"the astronaut stops pushing against the tip sensor and the actuators start to cool "
+        "down. The air pressure causes the glove to open the hand\"",
+        "the hand opens when the push stops",
+        f"flexion gained during the push {np.degrees(gained):.1f} deg (MCP3.2 + PIP3 + DIP3), "
+        f"{100 * share:.0f} % of it undone by the end of the run; tendon force {100 * left:.1f} % of its release "
+        "value at the end" + (f" (half after {t_half:.2f} s)" if t_half is not None else ""),
+        "The hand's tendon SMA is a first-order lag (2 s cooling, a placeholder: docs/fidelity/sma.md); the "
+        "suit pressure and the glove's spring then bring the finger back to the pose the initial torques "
+        "hold.",
+        "\"Open the hand\" read as most of the flexion the push added being undone by the end of the run "
+        f"({STOP - RISE_END:g} s after release): at least half of it, with the tendon force down to 10 % of its "
+        "value at release.",
+        [V("share of the push's flexion undone", "", None, share, 0.5, None),
+         V("tendon force at the end / at release", "", None, left, None, 0.1)],
+    )
+    rows.append(fidelity.row(
+        "fig13-gain",
+        "Section IV-B: \"the selected feed forward gain is 3\"",
+        "3",
+        f"HandCCU gain {GAIN:g}",
+        GAIN == 3.0,
+        "Set by the experiment on HandCCU.fmu.",
+        kind="input",
+    ))
+    rows.append(fidelity.row(
+        "fig13-masters",
+        "Co-simulation: fmpy Jacobi loop and libcosimpy (SSP) give the same run",
+        "n/a (Simulink)",
+        "largest difference " + ", ".join(f"{k} {v:.2g}" for k, v in diff.items()),
+        None,
+        "Both masters feed each FMU's outputs at t into the other's step from t.",
+        kind="computation",
+    ))
+    return rows
 
 
 if __name__ == "__main__":

@@ -18,7 +18,9 @@ Our schedule (the paper gives the order, not the times):
   natural periods of about 1-2 s) so that the knee follows it quasi-statically; then held;
 - 50 s: level 2 (60 N); 60 s: level 3 (80 N); 70 s: off; 95 s: end (the cooling tail).
 
-The springs' rest is 0 on every joint and the paper's relaxed pose [0, 0, 0, 0, 0, 0, -18, 0]
+The joint stiffnesses are the paper's seven on joints 1-7 (Leg.fmu's defaults) and
+TOE_STIFFNESS (15 N.m/rad, inside the paper's 9.5-15) on the toe, whatever Leg.fmu's own toe
+default is. The springs' rest is 0 on every joint and the paper's relaxed pose [0, 0, 0, 0, 0, 0, -18, 0]
 deg is only the start pose: the paper's steady state has 0 on joints 5 and 7, which a spring
 resting at -18 deg on joint 7 could not give (no torque acts there).
 
@@ -26,7 +28,9 @@ The steady state before the device differs from the paper's [0, 0, 47, -38, 0, -
 The script computes, with the model's own gravity torques g(q) (the gradient of Leg.fmu's
 potential energy E_pot with springs and walls off, by central differences), the joint
 stiffnesses that would hold the paper's pose, k_i = (tau_i - g_i(q*)) / (q*_i - rest_i), and
-checks them by a run with those stiffnesses.
+checks them by a run with those stiffnesses (a computation, not an outcome). Fig. 7's force
+shares are read off Leg.fmu at the paper's steady pose with the knee moved (``fig7_study``).
+Every outcome row carries the values it is judged on; its verdict is computed from them.
 
 Runs with fmpy's master loop and with libcosimpy from ``scripts/ssp/leg_coupling.ssd``. Writes
 to out/leg_extension/: ``fig8.png`` (as the paper's Fig. 8: torques on top, joint angles
@@ -64,6 +68,16 @@ RELAXED = [0, 0, 0, 0, 0, 0, -18, 0]  # deg
 HIP_TORQUE = 50.0
 KNEE_TORQUE = 14.0
 LEVEL_FORCE = [40.0, 60.0, 80.0]
+# The toe spring of this experiment (N.m/rad). Section IV-A lists seven stiffnesses for eight
+# joints, all within 9.5-15 N.m/rad; the toe (joint 8, 0.2166 kg, the OpenSim gait2392 toes)
+# gets 15, the value of its neighbours (ankle joints 6, 7), so that it is inside the paper's
+# range whatever Leg.fmu's own default for it is.
+TOE_STIFFNESS = 15.0
+# Fig. 7's "50 % of the full extension" is read on the paper's steady pose with the knee moved
+# (hip 47 deg, ankle -27 deg), the knee half way through its range of motion; "almost fully
+# extended" at the run's straightest pose, with the share at the knee 5 deg short of straight
+# on the paper's pose given beside it.
+FIG7_ALMOST_STRAIGHT_DEG = -5.0
 
 
 @dataclass(frozen=True)
@@ -89,14 +103,21 @@ T_END = FULL.t_end
 NAMES = list(LEG_JOINT_LABELS)
 
 
+def run_stiffness(stiffness: list[float] | None = None) -> list[float]:
+    """The joint stiffnesses of the run: Leg.fmu's defaults (the paper's seven values on joints
+    1-7) and TOE_STIFFNESS on the toe, unless a full list is given."""
+    if stiffness is not None:
+        return list(stiffness)
+    return lc_default_stiffness()[:7] + [TOE_STIFFNESS]
+
+
 def leg_params(stiffness: list[float] | None = None) -> dict[str, float]:
     p = {"gravity[2]": -9.81}
     for i in range(1, 9):
         p[f"q_relaxed[{i}]"] = 0.0
         p[f"q_start[{i}]"] = math.radians(RELAXED[i - 1])
-    if stiffness is not None:
-        for i, k in enumerate(stiffness, start=1):
-            p[f"stiffness[{i}]"] = k
+    for i, k in enumerate(run_stiffness(stiffness), start=1):
+        p[f"stiffness[{i}]"] = k
     return p
 
 
@@ -185,7 +206,9 @@ class StaticLeg:
         self.fmu.freeInstance()
         shutil.rmtree(self.dir, ignore_errors=True)
 
-    def potential(self, q: np.ndarray, gravity: float = -9.81) -> float:
+    def evaluate(self, q: np.ndarray, names: list[str], gravity: float = -9.81) -> list[float]:
+        """Outputs `names` after initialization at pose q (springs, walls and the EAP band's
+        elasticity off)."""
         f = self.fmu
         if not self.first:
             f.reset()
@@ -193,15 +216,23 @@ class StaticLeg:
         f.setupExperiment(startTime=0.0)
         f.enterInitializationMode()
         f.setBoolean([self.vr["limits_enabled"]], [False])
-        names = ["gravity[2]"] + [f"stiffness[{i}]" for i in range(1, 9)]
-        names += [f"q_start[{i}]" for i in range(1, 9)]
+        keys = ["gravity[2]"] + [f"stiffness[{i}]" for i in range(1, 9)]
+        keys += [f"q_start[{i}]" for i in range(1, 9)]
         vals = [gravity] + [0.0] * 8 + [float(x) for x in q]
         if "eapb.stiffness" in self.vr:
-            names.append("eapb.stiffness")
+            keys.append("eapb.stiffness")
             vals.append(0.0)
-        f.setReal([self.vr[n] for n in names], vals)
+        f.setReal([self.vr[n] for n in keys], vals)
         f.exitInitializationMode()
-        return float(f.getReal([self.vr["E_pot"]])[0])
+        return [float(x) for x in f.getReal([self.vr[n] for n in names])]
+
+    def potential(self, q: np.ndarray, gravity: float = -9.81) -> float:
+        return self.evaluate(q, ["E_pot"], gravity)[0]
+
+    def force_ratio(self, q: np.ndarray) -> float:
+        """Band force over the SMA force at pose q: the band's extension clamped to [0, 1] (the
+        band law of Leg.fmu, checked in every sample of the run: row fig7-band-law)."""
+        return float(np.clip(self.evaluate(q, ["band_extension"])[0], 0.0, 1.0))
 
     def gravity_torques(self, q: np.ndarray, eps: float = 1e-6) -> np.ndarray:
         """g(q) = dE_pot/dq by central differences (N.m)."""
@@ -285,6 +316,7 @@ def analyse(a: dict[str, np.ndarray], tm: Timing = FULL) -> dict:
         "t_half_s": float(t[half[0]] - t_off) if len(half) else None,
         "t_10pct_s": float(t[below[0]] - t_off) if len(below) else None,
         "q_end_deg": [float(deg(window_mean(a, f"leg.q[{i}]", T_END - 1.0, T_END))) for i in range(1, 9)],
+        "sma_end_N": float(sma[-1]),
     }
     # Fig. 7: band force / SMA force against the band's extension (the SMA force is a state,
     # so the relation holds at every sample where it is not negligible).
@@ -349,8 +381,8 @@ def plot(a: dict[str, np.ndarray], tm: Timing = FULL) -> None:
 
 def stiffness_study(required: list[float | None], tm: Timing = FULL) -> dict:
     """Runs the steady-state phase with the stiffnesses that hold the paper's pose on joints 3,
-    4, 6 (the others as the paper's) and returns the pose reached."""
-    from_leg = lc_default_stiffness()
+    4, 6 (the others as in the run) and returns the pose reached."""
+    from_leg = run_stiffness()
     ks = [required[i] if i in (2, 3, 5) and required[i] is not None else from_leg[i] for i in range(8)]
     sc = scenario(t_end=tm.t_steady, every=10, phases=[], stiffness=ks, hip_ramp=tm.hip_ramp)
     sc.params["astronaut"]["tau_ramp[4]"] = 0.0
@@ -404,294 +436,375 @@ def fig8_force_to_bend(x: dict) -> float:
     return (x["tau_dev_knee"] + x["tau_wall_knee"]) / arm if arm < 0 else float("inf")
 
 
+def fig7_study(leg: StaticLeg) -> dict:
+    """Band force over command against the knee angle, on the paper's steady pose with the knee
+    moved: at the middle of the knee's range of motion, almost straight, where it is one half,
+    and its smallest value over the knee angles of the paper's leg extension (its steady state's
+    -38 deg to the straight knee)."""
+    sv = leg_start_values()
+    lo, hi = math.degrees(float(sv["q_lower[4]"])), math.degrees(float(sv["q_upper[4]"]))
+
+    def ratio(knee_deg: float) -> float:
+        q = np.radians(PAPER).astype(float)
+        q[3] = math.radians(knee_deg)
+        return leg.force_ratio(q)
+
+    knees = np.arange(math.ceil(lo), math.floor(hi) + 1, 1.0)
+    ratios = np.array([ratio(k) for k in knees])
+    half = None
+    for k in range(len(knees) - 1):
+        if (ratios[k] - 0.5) * (ratios[k + 1] - 0.5) <= 0 and ratios[k] != ratios[k + 1]:
+            half = float(knees[k] + (0.5 - ratios[k]) * (knees[k + 1] - knees[k]) / (ratios[k + 1] - ratios[k]))
+            break
+    mid = 0.5 * (lo + hi)
+    run = (knees >= PAPER[3]) & (knees <= hi)
+    return {
+        "knee_range_deg": [lo, hi],
+        "mid_knee_deg": mid,
+        "ratio_mid": ratio(mid),
+        "almost_straight_deg": FIG7_ALMOST_STRAIGHT_DEG,
+        "ratio_almost_straight": ratio(FIG7_ALMOST_STRAIGHT_DEG),
+        "knee_at_half_deg": half,
+        "ratio_min_paper_run": float(np.min(ratios[run])),
+        "knees_deg": knees.tolist(),
+        "ratios": ratios.tolist(),
+    }
+
+
 def fidelity_rows(
-    r: dict, grav: dict, study: dict, qdiff: float, tm: Timing = FULL, masses: dict | None = None
+    r: dict, grav: dict, study: dict, qdiff: float, tm: Timing = FULL, masses: dict | None = None,
+    fig7: dict | None = None,
 ) -> list[dict]:
+    """The rows of docs/fidelity.md: outcomes (judged on their values), computations, inputs."""
     rows = []
     s = r["steady"]
     k = grav["required"]
     g = grav["g"]
-    k_used = lc_default_stiffness()
+    k_used = run_stiffness()
+    V = fidelity.value
 
-    def agrees(model, paper, tol):
-        return abs(model - paper) <= tol
-
-    rows.append(
-        fidelity.row(
-            "fig8-steady-state",
-            "Steady state under 50 N.m on hip flexion (section IV-A): [0, 0, 47, -38, 0, -27, 0, 0] deg",
-            "[0, 0, 47, -38, 0, -27, 0, 0] deg",
-            f"{fmt_vec(s)} deg (springs resting at 0, the paper's stiffnesses "
-            f"{fmt_vec(k_used, 1)} N.m/rad)",
-            all(agrees(m, p, 2.0) for m, p in zip(s, PAPER)),
-            "Equilibrium tau - k (q - rest) = g(q). At the paper's pose the model's gravity torques "
-            f"(gradient of Leg.fmu's E_pot) are g3 = {g[2]:.2f}, g4 = {g[3]:.2f}, g6 = {g[5]:.3f} N.m, "
-            f"so holding it needs k3 = (50 - g3) / 47 deg = {k[2]:.1f}, k4 = -g4 / -38 deg = {k[3]:.2f}, "
-            f"k6 = -g6 / -27 deg = {k[5]:.2f} N.m/rad instead of the stated 15, 9.5, 15 (row "
-            "fig8-required-stiffness). With the stated ones the hip flexes further (the leg's weight "
-            "moment is too small against 50 N.m), the knee hangs less (9.5 N.m/rad against the shank's "
-            "and foot's weight) and the ankle barely moves (the foot weighs "
-            f"{abs(g[5]):.2f} N.m about the ankle at the paper's pose).",
+    def outcome(id, statement, paper, model, explanation, reading, values, agrees="values"):
+        rows.append(
+            fidelity.row(id, statement, paper, model, fidelity.within(values) if agrees == "values" else agrees,
+                         explanation, kind="outcome", reading=reading, values=values)
         )
+
+    def computation(id, statement, paper, model, explanation):
+        rows.append(fidelity.row(id, statement, paper, model, None, explanation, kind="computation"))
+
+    tol = 2.0
+    rest4 = [0, 1, 4, 6]
+    outcome(
+        "fig8-steady-state",
+        "Steady state under 50 N.m on hip flexion (section IV-A): [0, 0, 47, -38, 0, -27, 0, 0] deg",
+        "[0, 0, 47, -38, 0, -27, 0, 0] deg",
+        f"{fmt_vec(s)} deg (springs resting at 0, stiffnesses {fmt_vec(k_used, 1)} N.m/rad)",
+        "Equilibrium tau - k (q - rest) = g(q). At the paper's pose the model's gravity torques "
+        f"(gradient of Leg.fmu's E_pot) are g3 = {g[2]:.2f}, g4 = {g[3]:.2f}, g6 = {g[5]:.3f} N.m, "
+        f"so holding it needs k3 = (50 - g3) / 47 deg = {k[2]:.1f}, k4 = -g4 / -38 deg = {k[3]:.2f}, "
+        f"k6 = -g6 / -27 deg = {k[5]:.2f} N.m/rad instead of the stated 15, 9.5, 15 (computation "
+        "fig8-required-stiffness). With the stated ones the hip flexes further (the leg's weight "
+        "moment is too small against 50 N.m), the knee hangs less (9.5 N.m/rad against the shank's "
+        "and foot's weight) and the ankle barely moves (the foot weighs "
+        f"{abs(g[5]):.2f} N.m about the ankle at the paper's pose).",
+        f"As printed: the pose the leg settles in under 50 N.m on hip flexion before the device is on; "
+        f"each joint within {tol:g} deg (the paper prints whole degrees).",
+        [V("hip flexion q3", "deg", PAPER[2], s[2], PAPER[2] - tol, PAPER[2] + tol),
+         V("knee q4", "deg", PAPER[3], s[3], PAPER[3] - tol, PAPER[3] + tol),
+         V("ankle flexion q6", "deg", PAPER[5], s[5], PAPER[5] - tol, PAPER[5] + tol),
+         V("toes q8", "deg", PAPER[7], s[7], PAPER[7] - tol, PAPER[7] + tol),
+         V("largest of q1, q2, q5, q7", "deg", 0.0, max((s[i] for i in rest4), key=abs), -tol, tol)],
     )
     for i, name in ((2, "hip flexion"), (3, "knee"), (5, "ankle flexion")):
-        rows.append(
-            fidelity.row(
-                f"fig8-steady-q{i + 1}",
-                f"Steady state, {name} (joint {i + 1})",
-                f"{PAPER[i]} deg",
-                f"{s[i]:.1f} deg",
-                agrees(s[i], PAPER[i], 2.0),
-                f"The model's gravity torque at the paper's pose is g{i + 1} = {g[i]:.3f} N.m; with the "
-                f"stated {k_used[i]:g} N.m/rad the balance lands at {s[i]:.1f} deg; {k[i]:.2f} N.m/rad "
-                "would hold the paper's angle.",
-            )
+        computation(
+            f"fig8-steady-q{i + 1}",
+            f"Steady state, {name} (joint {i + 1})",
+            f"{PAPER[i]} deg",
+            f"{s[i]:.1f} deg",
+            f"The model's gravity torque at the paper's pose is g{i + 1} = {g[i]:.3f} N.m; with the "
+            f"stated {k_used[i]:g} N.m/rad the balance lands at {s[i]:.1f} deg; {k[i]:.2f} N.m/rad "
+            "would hold the paper's angle.",
         )
-    rows.append(
-        fidelity.row(
-            "fig8-steady-toe",
-            "Steady state, toes (joint 8)",
-            "0 deg",
-            f"{s[7]:.1f} deg",
-            abs(s[7]) <= 2.0,
-            f"The toe segment's weight moment about its joint is g8 = {g[7]:.3f} N.m at the paper's pose; "
-            f"on the model's toe spring of {k_used[7]:g} N.m/rad (the paper's seven stiffnesses stop at "
-            f"joint 7) it hangs by {math.degrees(abs(g[7]) / k_used[7]) if k_used[7] > 0 else float('inf'):.1f} deg "
-            "(small-angle estimate); a 15 N.m/rad toe spring would hold it within "
-            f"{math.degrees(abs(g[7]) / 15.0):.2f} deg. Table II has no toe segment.",
-        )
+    computation(
+        "fig8-steady-toe",
+        "Steady state, toes (joint 8)",
+        "0 deg",
+        f"{s[7]:.2f} deg on a toe spring of {k_used[7]:g} N.m/rad",
+        f"The paper's seven stiffnesses stop at joint 7, all within 9.5-15 N.m/rad; this run gives the toe "
+        f"{k_used[7]:g} N.m/rad, like the ankle joints next to it. The toes' weight moment about their joint "
+        f"is g8 = {g[7]:.3f} N.m at the paper's pose (0.2166 kg, the OpenSim gait2392 toes), so they hang "
+        f"by about {math.degrees(abs(g[7]) / k_used[7]) if k_used[7] > 0 else float('inf'):.2f} deg "
+        "(small-angle estimate). Table II has no toe segment.",
     )
-    rows.append(
-        fidelity.row(
-            "fig8-steady-q5-q7",
-            "Steady state, joints 1, 2, 5, 7 at 0 (joint 7 starting from the relaxed -18 deg)",
-            "0, 0, 0, 0 deg",
-            f"{s[0]:.1f}, {s[1]:.1f}, {s[4]:.1f}, {s[6]:.1f} deg",
-            all(abs(s[i]) <= 2.0 for i in (0, 1, 4, 6)),
-            "The springs rest at 0 and the relaxed pose is only the start pose, so joint 7 returns "
-            "from -18 deg to 0 (no torque acts there); joints 1 and 2 are held by the astronaut "
-            "(the planar pose is a saddle of gravity for them beyond about 35 deg of hip flexion, "
-            "fmu-leg/README.md).",
-        )
+    computation(
+        "fig8-steady-q5-q7",
+        "Steady state, joints 1, 2, 5, 7 at 0 (joint 7 starting from the relaxed -18 deg)",
+        "0, 0, 0, 0 deg",
+        f"{s[0]:.1f}, {s[1]:.1f}, {s[4]:.1f}, {s[6]:.1f} deg",
+        "The springs rest at 0 and the relaxed pose is only the start pose, so joint 7 returns "
+        "from -18 deg to 0 (no torque acts there); joints 1 and 2 are held by the astronaut "
+        "(the planar pose is a saddle of gravity for them beyond about 35 deg of hip flexion, "
+        "fmu-leg/README.md).",
     )
-    rows.append(
-        fidelity.row(
-            "fig8-required-stiffness",
-            "Joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad (section IV-A) and the steady state",
-            "hip 15, knee 9.5, ankle flexion 15 N.m/rad",
-            f"hip {k[2]:.1f}, knee {k[3]:.2f}, ankle flexion {k[5]:.2f} N.m/rad would hold "
-            "[0, 0, 47, -38, 0, -27, 0, 0] deg",
-            False,
-            "k_i = (tau_i - g_i(q*)) / (q*_i - rest_i) with q* the paper's pose, rest 0, tau = 50 N.m "
-            f"on the hip and 0 elsewhere, g(q*) = {fmt_vec(g, 3)} N.m from the model (Table I/II "
-            "masses and centres). The paper states none of these stiffnesses; no gravity direction, "
-            "spring rest or band pre-tension gives its pose with the stated ones.",
-        )
+    computation(
+        "fig8-required-stiffness",
+        "Joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad (section IV-A) and the steady state",
+        "hip 15, knee 9.5, ankle flexion 15 N.m/rad",
+        f"hip {k[2]:.1f}, knee {k[3]:.2f}, ankle flexion {k[5]:.2f} N.m/rad would hold "
+        "[0, 0, 47, -38, 0, -27, 0, 0] deg",
+        "k_i = (tau_i - g_i(q*)) / (q*_i - rest_i) with q* the paper's pose, rest 0, tau = 50 N.m "
+        f"on the hip and 0 elsewhere, g(q*) = {fmt_vec(g, 3)} N.m from the model (Table I/II "
+        "masses and centres). The paper states none of these stiffnesses; no gravity direction, "
+        "spring rest or band pre-tension gives its pose with the stated ones.",
     )
     qs_ = np.radians(PAPER)
     need = [HIP_TORQUE - PAPER_STIFFNESS[2] * qs_[2], -PAPER_STIFFNESS[3] * qs_[3], -PAPER_STIFFNESS[5] * qs_[5]]
     have = [g[2], g[3], g[5]]
-    rows.append(
-        fidelity.row(
-            "fig8-required-gravity",
-            "The paper's steady state with its stated stiffnesses: the gravity it needs",
-            "[0, 0, 47, -38, 0, -27, 0, 0] deg with k = 15, 9.5, 15 N.m/rad",
-            "gravity torques needed " + " / ".join(f"{x:.2f}" for x in need) + " N.m (hip / knee / ankle), "
-            "the model's " + " / ".join(f"{x:.2f}" for x in have) + " N.m: x"
-            + " / x".join(f"{n / h:.2f}" for n, h in zip(need, have)),
-            False,
-            "g_i = tau_i - k_i q*_i at the paper's pose. No one scaling of Table II's masses or "
-            f"centres gives all three: the hip needs {need[0] / have[0]:.2f} times the leg's weight "
-            f"moment, the knee {need[1] / have[1]:.2f} times the shank's and foot's, the ankle "
-            f"{need[2] / have[2]:.1f} times the foot's."
-            + (
-                f" Heavier distal segments (lower leg and foot masses x{masses['factor']:.2f}, the knee's "
-                f"factor) settle at hip {masses['q_deg'][2]:.1f}, knee {masses['q_deg'][3]:.1f}, ankle "
-                f"{masses['q_deg'][5]:.1f} deg: they load the hip too, which then flexes far less than 47 deg, "
-                "so 'more weight further out' does not explain the pose."
-                if masses
-                else ""
-            ),
-        )
+    computation(
+        "fig8-required-gravity",
+        "The paper's steady state with its stated stiffnesses: the gravity it needs",
+        "[0, 0, 47, -38, 0, -27, 0, 0] deg with k = 15, 9.5, 15 N.m/rad",
+        "gravity torques needed " + " / ".join(f"{x:.2f}" for x in need) + " N.m (hip / knee / ankle), "
+        "the model's " + " / ".join(f"{x:.2f}" for x in have) + " N.m: x"
+        + " / x".join(f"{n / h:.2f}" for n, h in zip(need, have)),
+        "g_i = tau_i - k_i q*_i at the paper's pose. No one scaling of Table II's masses or "
+        f"centres gives all three: the hip needs {need[0] / have[0]:.2f} times the leg's weight "
+        f"moment, the knee {need[1] / have[1]:.2f} times the shank's and foot's, the ankle "
+        f"{need[2] / have[2]:.1f} times the foot's."
+        + (
+            f" Heavier distal segments (lower leg and foot masses x{masses['factor']:.2f}, the knee's "
+            f"factor) settle at hip {masses['q_deg'][2]:.1f}, knee {masses['q_deg'][3]:.1f}, ankle "
+            f"{masses['q_deg'][5]:.1f} deg: they load the hip too, which then flexes far less than 47 deg, "
+            "so 'more weight further out' does not explain the pose."
+            if masses
+            else ""
+        ),
     )
     q = study["q_deg"]
-    rows.append(
-        fidelity.row(
-            "fig8-required-stiffness-check",
-            "The paper's steady state, reproduced with the required stiffnesses",
-            "[0, 0, 47, -38, 0, -27, 0, 0] deg",
-            f"{fmt_vec(q)} deg with stiffness {fmt_vec(study['stiffness'], 2)} N.m/rad",
-            all(agrees(m, p, 1.0) for m, p in zip(q[:7], PAPER[:7])),
-            "A 30 s run of the same scenario with k3, k4, k6 replaced by the required values "
-            "settles at the paper's pose on joints 1-7 (the toe: row fig8-steady-toe): the pose "
-            "needs exactly these unstated stiffnesses.",
-        )
+    computation(
+        "fig8-required-stiffness-check",
+        "The stiffnesses of fig8-required-stiffness, run: the pose they give",
+        "[0, 0, 47, -38, 0, -27, 0, 0] deg",
+        f"{fmt_vec(q)} deg with stiffness {fmt_vec(study['stiffness'], 2)} N.m/rad",
+        f"A {tm.t_steady:g} s run of the same scenario with k3, k4, k6 replaced by the computed values; "
+        f"largest difference from the paper's pose on joints 1-7: "
+        f"{max(abs(m - p) for m, p in zip(q[:7], PAPER[:7])):.1f} deg. A check of the computation (the "
+        "stiffnesses were fitted to this pose), not a result to compare with the paper.",
     )
+
     kr = r["knee_ramp"]
-    rows.append(
-        fidelity.row(
-            "fig8-knee-ramp",
-            "Fig. 7/8: \"as the human increases the knee joint torque, the angle increases and the "
-            "device applies a higher compression force\" (human torques 0 to 14 N.m)",
-            "knee angle and device force rise with the human knee torque 0 -> 14 N.m",
-            f"knee {kr['knee_before_deg']:.1f} -> {kr['knee_after_deg']:.1f} deg, band force "
-            f"{kr['band_force_before_N']:.1f} -> {kr['band_force_after_N']:.1f} N (extension "
-            f"{kr['ext_before']:.2f} -> {kr['ext_after']:.2f}), device knee torque "
-            f"{kr['tau_dev_knee_before']:.2f} -> {kr['tau_dev_knee_after']:.2f} N.m, at 40 N",
-            (kr["knee_after_deg"] > kr["knee_before_deg"] + 1.0)
-            and (kr["band_force_after_N"] > kr["band_force_before_N"]),
-            f"Linear knee-torque ramp {tm.knee_ramp[0]:g}-{tm.knee_ramp[0] + tm.knee_ramp[1]:g} s (the "
-            "paper gives only 0 and 14 N.m). "
-            + (
-                f"The knee reaches its 2 deg extension limit at {kr['straight_at_Nm']:.1f} N.m of human "
-                "torque (its 9.5 N.m/rad spring and the shank's weight resist less than 14 N.m); "
-                if kr.get("straight_at_Nm") is not None
-                else ""
-            )
-            + "the band force is the SMA force times the band's extension (Fig. 7).",
+    d_knee = kr["knee_after_deg"] - kr["knee_before_deg"]
+    d_band = kr["band_force_after_N"] - kr["band_force_before_N"]
+    d_tau = abs(kr["tau_dev_knee_after"]) - abs(kr["tau_dev_knee_before"])
+    outcome(
+        "fig8-knee-ramp",
+        "Fig. 7 caption: \"as the human applies a higher torque, the knee angle increases (the leg "
+        "stretches) and with it the torque produced by the exercising device\"; Fig. 8: \"the device "
+        "applies a higher compression force, thus increasing the torque in the joint\" (human torques 0 to 14 N.m)",
+        "knee angle and the device's knee torque rise with the human knee torque 0 -> 14 N.m",
+        f"knee {kr['knee_before_deg']:.1f} -> {kr['knee_after_deg']:.1f} deg, band force "
+        f"{kr['band_force_before_N']:.1f} -> {kr['band_force_after_N']:.1f} N (extension "
+        f"{kr['ext_before']:.2f} -> {kr['ext_after']:.2f}), device knee torque "
+        f"{kr['tau_dev_knee_before']:.2f} -> {kr['tau_dev_knee_after']:.2f} N.m, at 40 N",
+        f"Linear knee-torque ramp {tm.knee_ramp[0]:g}-{tm.knee_ramp[0] + tm.knee_ramp[1]:g} s (the "
+        "paper gives only 0 and 14 N.m). "
+        + (
+            f"The knee reaches its 2 deg extension limit at {kr['straight_at_Nm']:.1f} N.m of human "
+            "torque (its 9.5 N.m/rad spring and the shank's weight resist less than 14 N.m). "
+            if kr.get("straight_at_Nm") is not None
+            else ""
         )
+        + f"The band force rises with the band's extension, but the band's moment arm about the knee "
+        f"shrinks faster as the knee straightens (it lies behind the knee axis), so the device's knee "
+        f"torque {'falls' if d_tau < 0 else 'rises'} by {abs(d_tau):.2f} N.m.",
+        "Judged on the device's knee torque, as the paper says (\"and with it the torque produced by the "
+        "exercising device\"): its size must rise (by more than 0.1 N.m) while the knee extends; the knee "
+        "angle and the band force are shown beside it.",
+        [V("knee angle change", "deg", None, d_knee, 1.0, None),
+         V("band force change", "N", None, d_band, 0.1, None),
+         V("device knee torque, change of its size", "N.m", None, d_tau, 0.1, None)],
     )
     lv = r["levels"]
     knees = [x["q_deg"][3] for x in lv]
-    rows.append(
-        fidelity.row(
-            "fig8-levels",
-            "Fig. 8: \"once the commanded force is increased, the device applies a higher torque on "
-            "the knee joint producing an angle decrease\" (40, 60, 80 N)",
-            "knee angle decreases from level to level",
-            "knee " + " / ".join(f"{x:.1f}" for x in knees) + " deg, band force "
-            + " / ".join(f"{x['band_force_N']:.1f}" for x in lv) + " N, device knee torque "
-            + " / ".join(f"{x['tau_dev_knee']:.2f}" for x in lv) + " N.m at 40 / 60 / 80 N",
-            knees[0] > knees[1] + 0.5 > knees[2] + 1.0,
-            "Means over the last second of each level, with the human's 14 N.m held. The band "
-            "force stays below the command because the band is not at full extension: extension "
-            + " / ".join(f"{x['extension']:.2f}" for x in lv) + "."
+    d_knee_lv = knees[-1] - knees[0]
+    d_tau_lv = abs(lv[-1]["tau_dev_knee"]) - abs(lv[0]["tau_dev_knee"])
+    outcome(
+        "fig8-levels",
+        "Fig. 8: \"once the commanded force is increased, the device applies a higher torque on "
+        "the knee joint producing an angle decrease\" (40, 60, 80 N)",
+        "higher device knee torque, knee angle decreases from level to level",
+        "knee " + " / ".join(f"{x:.1f}" for x in knees) + " deg, band force "
+        + " / ".join(f"{x['band_force_N']:.1f}" for x in lv) + " N, device knee torque "
+        + " / ".join(f"{x['tau_dev_knee']:.2f}" for x in lv) + " N.m at 40 / 60 / 80 N",
+        "Means over the last second of each level, with the human's 14 N.m held. The band "
+        "force stays below the command because the band is not at full extension: extension "
+        + " / ".join(f"{x['extension']:.2f}" for x in lv) + "."
+        + (
+            " The knee rests on its 2 deg extension wall, which carries "
+            + " / ".join(f"{-x['tau_wall_knee']:.1f}" for x in lv)
+            + " N.m: to hold the knee off the wall the band's knee torque would have to be "
+            + " / ".join(f"{x['tau_dev_knee'] + x['tau_wall_knee']:.1f}" for x in lv)
+            + " N.m (negative: flexing), a moment arm about the knee of "
+            + " / ".join(f"{100 * (x['tau_wall_knee'] + x['tau_dev_knee']) / max(x['band_force_N'], 1e-9):+.0f}" for x in lv)
+            + " cm at these band forces; the model's band has "
+            + " / ".join(f"{100 * x['tau_dev_knee'] / max(x['band_force_N'], 1e-9):+.1f}" for x in lv)
+            + " cm there (negative: flexing). "
             + (
-                " The knee rests on its 2 deg extension wall, which carries "
-                + " / ".join(f"{-x['tau_wall_knee']:.1f}" for x in lv)
-                + " N.m: to hold the knee off the wall the band's knee torque would have to be "
-                + " / ".join(f"{x['tau_dev_knee'] + x['tau_wall_knee']:.1f}" for x in lv)
-                + " N.m (negative: flexing), a moment arm about the knee of "
-                + " / ".join(f"{100 * (x['tau_wall_knee'] + x['tau_dev_knee']) / max(x['band_force_N'], 1e-9):+.0f}" for x in lv)
-                + " cm at these band forces; the model's band has "
-                + " / ".join(f"{100 * x['tau_dev_knee'] / max(x['band_force_N'], 1e-9):+.1f}" for x in lv)
-                + " cm there (positive: extending). "
-                + (
-                    "It extends the straight knee, so more force cannot bend it."
-                    if lv[-1]["tau_dev_knee"] > 0
-                    else "It flexes the knee, but by less than the wall's share; at that moment arm "
-                    f"the knee would leave the wall above about {fig8_force_to_bend(lv[-1]):.0f} N of band force."
-                )
-                if max(knees) > 1.0
-                else ""
-            ),
-        )
+                "It extends the straight knee, so more force cannot bend it."
+                if lv[-1]["tau_dev_knee"] > 0
+                else "It flexes the knee, but by less than the wall's share; at that moment arm "
+                f"the knee would leave the wall above about {fig8_force_to_bend(lv[-1]):.0f} N of band force."
+            )
+            if max(knees) > 1.0
+            else ""
+        ),
+        "Both halves of the sentence: from level 1 to level 3 the size of the device's knee torque must "
+        "rise (by more than 0.1 N.m) and the knee angle fall (flex) by more than 1 deg.",
+        [V("device knee torque 40 -> 80 N, change of its size", "N.m", None, d_tau_lv, 0.1, None),
+         V("knee angle change 40 -> 80 N", "deg", None, d_knee_lv, None, -1.0)],
     )
     c = r["cooling"]
-    rows.append(
-        fidelity.row(
-            "fig8-cooling",
-            "Fig. 8: \"the actuators need a certain time to cool down and to return to their "
-            "original form\" (device off)",
-            "gradual decay after switch-off (no time given)",
-            f"SMA force {c['sma_at_off_N']:.1f} N at switch-off, half after "
-            + (f"{c['t_half_s']:.1f} s" if c["t_half_s"] is not None else "more than the run")
-            + ", 10 % after "
-            + (f"{c['t_10pct_s']:.1f} s" if c["t_10pct_s"] is not None else "more than the run")
-            + f"; knee {c['q_end_deg'][3]:.1f} deg at the end",
-            None,
-            "The paper gives no cooling time; ours comes from Leg.fmu's SMA model (fmu-leg/README.md, "
-            "The device).",
-        )
+    t_end_after = tm.t_end - tm.phases[-1][0]
+    left = c["sma_end_N"] / c["sma_at_off_N"] if c["sma_at_off_N"] > 0 else float("nan")
+    outcome(
+        "fig8-cooling",
+        "Fig. 8 / section IV-A: \"the actuators need a certain time to cool down and to return to their "
+        "original form\"; \"the SMA actuators start to cool down and gradually decrease the applied force\"",
+        "gradual decay after switch-off (no time given)",
+        f"SMA force {c['sma_at_off_N']:.1f} N at switch-off, half after "
+        + (f"{c['t_half_s']:.1f} s" if c["t_half_s"] is not None else "more than the run")
+        + ", 10 % after "
+        + (f"{c['t_10pct_s']:.1f} s" if c["t_10pct_s"] is not None else "more than the run")
+        + f", {100 * left:.1f} % left {t_end_after:g} s after; knee {c['q_end_deg'][3]:.1f} deg at the end",
+        "Leg.fmu's SMA wire model (limb::sma, docs/fidelity/sma.md): the force is held while the wire "
+        "cools to its martensite start temperature, then released; the paper gives no time.",
+        "\"Gradually\" and \"a certain time\": the force must take at least 0.5 s (500 communication steps) "
+        "to fall to half, and must fall (below 10 % of its switch-off value by the end of the run); the "
+        "paper gives no time, so no duration is compared.",
+        [V("time to half force after switch-off", "s", None, c["t_half_s"], 0.5, None),
+         V("force left at the end / at switch-off", "", None, left, None, 0.1)],
     )
     if "fig7" in r:
         f7 = r["fig7"]
-        rows.append(
-            fidelity.row(
-                "fig7-half-force",
-                "Fig. 7: at about 50 % of the full extension the device force is about half the "
-                "commanded force; almost fully extended it reaches the complete commanded force",
-                "force / command = extension (0.5 at 50 %, 1 near full extension)",
-                f"band force / SMA force equals the extension to {f7['ratio_minus_ext_max']:.1e}; "
-                f"the run spans extensions {f7['ext_min']:.2f} .. {f7['ext_max']:.2f}",
-                f7["ratio_minus_ext_max"] < 1e-3,
-                "The band law F = F_sma clamp((L - L_rest) / (L_full - L_rest), 0, 1) is this "
-                "statement; the run's poses do not reach full extension because the hip stays "
-                "flexed under 50 N.m.",
-            )
+        computation(
+            "fig7-band-law",
+            "Fig. 7: the band's force is a share of the commanded force that depends on the leg's pose",
+            "force / command depends on the extension",
+            f"band force / SMA force equals the band's extension to {f7['ratio_minus_ext_max']:.1e} in every "
+            f"sample; the run spans extensions {f7['ext_min']:.2f} .. {f7['ext_max']:.2f}",
+            "The model's band law F = F_sma clamp((L - L_rest) / (L_full - L_rest), 0, 1): the extension is "
+            "the model's own variable (rest length 0.50 m, our routing), so this checks the model, not the paper.",
         )
-    rows.append(
-        fidelity.row(
-            "leg-150N",
-            "Section V: the simulations determined forces of up to 150 N for the leg exercising "
-            "device",
-            "150 N",
-            f"largest band force in the Fig. 8 run {r['max_band_force_N']:.1f} N (command up to 80 N); "
-            "150 N is the model's saturation sebs.max_force and the CCU's max_band_force",
-            None,
-            "None of the paper's leg experiments as described commands more than 80 N; the 150 N "
-            "is taken from the paper as a limit, not a result of these runs.",
+    if fig7 is not None:
+        lo, hi = fig7["knee_range_deg"]
+        half = fig7["knee_at_half_deg"]
+        outcome(
+            "fig7-half-force",
+            "Fig. 7: \"in the left figure, the leg is approximately 50 % of the full extension ... the applied "
+            "force by the device is about half of the force\"",
+            "about half the commanded force at 50 % of the full extension",
+            f"band force / command {fig7['ratio_mid']:.2f} with the knee at {fig7['mid_knee_deg']:.0f} deg "
+            "(hip 47, ankle -27 deg); "
+            + (f"one half needs the knee at {half:.0f} deg" if half is not None else "never one half")
+            + f"; over the paper's extension (knee -38 deg to straight) at least {fig7['ratio_min_paper_run']:.2f}",
+            "The band's path shortens only by its moment arm times the knee angle, so with the paper's 0.50 m "
+            "rest length on our 0.93 m path most of the stretch remains at any flexion the paper's run reaches. "
+            "The paper gives no band routing (ours: fmu-leg/README.md, The device).",
+            f"\"50 % of the full extension\" read as the leg's extension, i.e. the knee half way through its "
+            f"range of motion ({lo:.0f} to {hi:+.0f} deg: {fig7['mid_knee_deg']:.0f} deg), on the paper's steady "
+            "pose; \"about half\" as 0.4-0.6 of the command. Not the model's band extension: that is our "
+            "variable (our routing and the 0.50 m rest length), not the paper's words. No other reading helps: "
+            "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run, whose knee lies between the "
+            "steady state's -38 deg and straight, and there the ratio never falls near one half.",
+            [V(f"force / command, knee at {fig7['mid_knee_deg']:.0f} deg", "", 0.5, fig7["ratio_mid"], 0.4, 0.6)],
         )
+        kr7 = r["knee_ramp"]
+        straight = float(np.clip(kr7["ext_after"], 0.0, 1.0))
+        outcome(
+            "fig7-full-force",
+            "Fig. 7: \"on the right, the leg is almost fully extended ... [the applied force] reaches the "
+            "complete commanded force\"",
+            "the complete commanded force almost fully extended",
+            f"band force / command {straight:.3f} at the end of the knee-torque ramp (knee "
+            f"{kr7['knee_after_deg']:.1f} deg, hip {r['levels'][0]['q_deg'][2]:.1f} deg, 40 N); on the paper's steady "
+            f"pose with the knee at {fig7['almost_straight_deg']:.0f} deg: {fig7['ratio_almost_straight']:.3f}",
+            "At the straight knee the band reaches nearly its full-extension length; the hip's flexion shortens "
+            "the path a little, so the share stays just below 1.",
+            "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run: \"almost fully extended\" "
+            "read as the run's straightest pose, the end of the knee-torque ramp (the knee at its extension "
+            "limit), \"the complete commanded force\" as at least 95 % of it. The share a little short of straight "
+            f"(knee {fig7['almost_straight_deg']:.0f} deg on the paper's pose) is given beside it: it is close to the "
+            "95 % line, so this verdict is narrow.",
+            [V("force / command at the end of the knee ramp", "", 1.0, straight, 0.95, 1.0)],
+        )
+    outcome(
+        "leg-150N",
+        "Section V: the simulations determined forces of up to 150 N for the leg exercising "
+        "device, \"which would be needed for perfectly executing the planned tasks\"",
+        "150 N",
+        f"largest band force in the Fig. 8 run {r['max_band_force_N']:.1f} N (command up to 80 N); "
+        "150 N is the model's saturation sebs.max_force and the CCU's max_band_force",
+        "Not judged: none of the paper's leg experiments as described commands more than 80 N, and the "
+        "paper does not say which task needs 150 N; the walking rows (fig10-resistance-*) give the band "
+        "forces the model would need for the paper's resistance factors.",
+        "A sizing result of the paper with no experiment behind it in the text: compared with nothing.",
+        [],
+        agrees=None,
     )
-    rows.append(
-        fidelity.row(
-            "fig8-masters",
-            "Co-simulation: fmpy master loop and libcosimpy (SSP) give the same run",
-            "n/a (Simulink)",
-            f"largest joint-angle difference {qdiff:.2g} rad",
-            None,
-            "Both masters delay every connection by one 1 ms communication step.",
-        )
+    computation(
+        "fig8-masters",
+        "Co-simulation: fmpy master loop and libcosimpy (SSP) give the same run",
+        "n/a (Simulink)",
+        f"largest joint-angle difference {qdiff:.2g} rad",
+        "Both masters delay every connection by one 1 ms communication step.",
     )
-    # Setup statements of section IV-A, read from the shipped Leg.fmu.
+    # Setup statements of section IV-A: Leg.fmu's start values and what the run sets.
     sv = leg_start_values()
-    stiff = [float(sv[f"stiffness[{i}]"]) for i in range(1, 9)]
+    default = lc_default_stiffness()
     zeta = [float(sv[f"damping_ratio[{i}]"]) for i in range(1, 9)]
     rest = float(sv["sebs.rest_length"])
     qs = [math.degrees(float(sv[f"q_start[{i}]"])) for i in range(1, 9)]
     qr = [math.degrees(float(sv[f"q_relaxed[{i}]"])) for i in range(1, 9)]
-    rows.append(
-        fidelity.row(
-            "setup-stiffness",
-            "Section IV-A: joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad",
-            "[15, 15, 15, 9.5, 11, 15, 15] N.m/rad (seven values for eight joints)",
-            f"{fmt_vec(stiff, 1)} N.m/rad",
-            stiff[:7] == PAPER_STIFFNESS,
-            "Joints 1-7 as the paper; the toe gets 0.3 N.m/rad (its 0.01 kg placeholder link would "
-            "ring at 3 kHz with 15), fmu-leg/README.md.",
-        )
+
+    def inp(id, statement, paper, model, agrees, explanation):
+        rows.append(fidelity.row(id, statement, paper, model, agrees, explanation, kind="input"))
+
+    inp(
+        "setup-stiffness",
+        "Section IV-A: joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad",
+        "[15, 15, 15, 9.5, 11, 15, 15] N.m/rad (seven values for eight joints)",
+        f"run: {fmt_vec(k_used, 1)} N.m/rad (joints 1-7 Leg.fmu's defaults, the toe set by the experiment; "
+        f"Leg.fmu's default toe stiffness {default[7]:g} N.m/rad)",
+        k_used[:7] == PAPER_STIFFNESS,
+        "Joints 1-7 as the paper; the paper's list stops at seven, all within 9.5-15 N.m/rad, so the run "
+        f"gives the toe {TOE_STIFFNESS:g} N.m/rad, like the ankle joints next to it (the toes weigh 0.2166 kg, "
+        "the OpenSim gait2392 toes).",
     )
-    rows.append(
-        fidelity.row(
-            "setup-damping",
-            "Section IV-A: damping 6 % of the critical damping",
-            "6 %",
-            "damping_ratio " + ", ".join(f"{z * 100:g} %" for z in zeta) + ", d_i = zeta 2 sqrt(k_i M_ii(q_start))",
-            all(abs(z - 0.06) < 1e-12 for z in zeta),
-            "M_ii is taken at the start pose (the paper does not say at which pose).",
-        )
+    inp(
+        "setup-damping",
+        "Section IV-A: damping 6 % of the critical damping",
+        "6 %",
+        "damping_ratio " + ", ".join(f"{z * 100:g} %" for z in zeta) + ", d_i = zeta 2 sqrt(k_i M_ii(q_start))",
+        all(abs(z - 0.06) < 1e-12 for z in zeta),
+        "M_ii is taken at the start pose (the paper does not say at which pose).",
     )
-    rows.append(
-        fidelity.row(
-            "setup-band-length",
-            "Section IV-A: the initial elastic band length has been set to 0.50 m",
-            "0.50 m",
-            f"sebs.rest_length {rest:.2f} m (slack below it)",
-            abs(rest - 0.5) < 1e-12,
-            "Read as the band's rest length.",
-        )
+    inp(
+        "setup-band-length",
+        "Section IV-A: the initial elastic band length has been set to 0.50 m",
+        "0.50 m",
+        f"sebs.rest_length {rest:.2f} m (slack below it)",
+        abs(rest - 0.5) < 1e-12,
+        "Read as the band's rest length.",
     )
-    rows.append(
-        fidelity.row(
-            "setup-relaxed-pose",
-            "Section IV-A: leg joint angles start in the relaxed configuration [0, 0, 0, 0, 0, 0, -18, 0] deg",
-            "[0, 0, 0, 0, 0, 0, -18, 0] deg",
-            f"Leg.fmu defaults: q_start {fmt_vec(qs, 0)}, q_relaxed (spring rest) {fmt_vec(qr, 0)} deg; "
-            "the Fig. 8 run starts there with the springs resting at 0",
-            [round(x) for x in qs] == RELAXED,
-            "As a spring rest the -18 deg on joint 7 contradicts the paper's steady state (0 there, "
-            "no torque on that joint), so the Fig. 8 run rests the springs at 0.",
-        )
+    inp(
+        "setup-relaxed-pose",
+        "Section IV-A: leg joint angles start in the relaxed configuration [0, 0, 0, 0, 0, 0, -18, 0] deg",
+        "[0, 0, 0, 0, 0, 0, -18, 0] deg",
+        f"Leg.fmu defaults: q_start {fmt_vec(qs, 0)}, q_relaxed (spring rest) {fmt_vec(qr, 0)} deg; "
+        "the Fig. 8 run starts there with the springs resting at 0",
+        [round(x) for x in qs] == RELAXED,
+        "As a spring rest the -18 deg on joint 7 contradicts the paper's steady state (0 there, "
+        "no torque on that joint), so the Fig. 8 run rests the springs at 0.",
     )
     return rows
 
@@ -720,6 +833,7 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
         q_star = np.radians(PAPER).astype(float)
         g = leg.gravity_torques(q_star)
         g_model = leg.gravity_torques(np.radians(r["steady"]))
+        fig7 = fig7_study(leg)
     finally:
         leg.close()
     tau = np.zeros(8)
@@ -730,7 +844,7 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
     qs_ = np.radians(PAPER)
     masses = mass_study(-PAPER_STIFFNESS[3] * qs_[3] / g[3], tm)
 
-    rows = fidelity_rows(r, grav, study, qdiff if masters else float("nan"), tm, masses)
+    rows = fidelity_rows(r, grav, study, qdiff if masters else float("nan"), tm, masses, fig7)
     fidelity.write(OUT, "leg_extension", "Fig. 8", rows)
 
     with open(OUT / "phases.csv", "w") as fh:
@@ -742,13 +856,14 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
                 + f",{x['band_force_N']:.3f},{x['extension']:.4f},{x['tau_dev_knee']:.3f}\n"
             )
         fh.write("off (end)," + ",".join(f"{v:.3f}" for v in r["cooling"]["q_end_deg"]) + ",,,\n")
-    (OUT / "numbers.json").write_text(json.dumps({"run": r, "gravity": grav, "stiffness_study": study, "mass_study": masses}, indent=1))
+    (OUT / "numbers.json").write_text(json.dumps({"run": r, "gravity": grav, "stiffness_study": study, "mass_study": masses, "fig7": fig7}, indent=1))
 
     s = r["steady"]
     lines = [
         "# Leg extension as the paper ran it (Figs. 7, 8)",
         "",
-        "Earth gravity along -y (the leg hangs), springs resting at 0, start in the relaxed pose "
+        f"Earth gravity along -y (the leg hangs), springs resting at 0 (stiffnesses {fmt_vec(run_stiffness(), 1)} "
+        "N.m/rad: the paper's seven and the toe's), start in the relaxed pose "
         "[0, 0, 0, 0, 0, 0, -18, 0] deg; 50 N.m on hip flexion ramped in over 3 s (the astronaut "
         "holds hip ab/adduction and rotation with 200 N.m/rad, 10 N.m.s/rad); level 1 (40 N) at "
         f"{T_STEADY:.0f} s; human knee torque 0 -> {KNEE_TORQUE:.0f} N.m linearly over "

@@ -2,7 +2,9 @@
 
 No simulation: reads the start values of the shipped ``dist/Leg.fmu`` (its modelDescription,
 which the FMU's parameter file ``resources/leg.toml`` generates) and compares them, number by
-number, with the paper. Writes out/leg_parameters/fidelity.json and summary.md.
+number, with the paper. Every row is an input (the paper's numbers typed in: listed in
+docs/fidelity.md, never counted as agreement). Writes out/leg_parameters/fidelity.json and
+summary.md.
 """
 
 from __future__ import annotations
@@ -73,6 +75,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 f"{m[0]:g} deg, {m[1]:g} m, {m[2]:g} deg, {m[3]:g} m",
                 ok,
                 "Read as Craig's modified DH (the paper's reference [5]); fmu-leg/README.md, Frames.",
+                kind="input",
             )
         )
     a4, a5, a8 = f("dh_a[4]"), f("dh_a[5]"), abs(f("dh_a[8]"))
@@ -88,6 +91,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 f"Table II's lengths (NASA-STD-3000) and Table I's DH lengths differ by {1000 * (dh - p):+.0f} mm; "
                 "the paper's kinematics are Table I, so the model takes those; Table II's lengths enter "
                 "nothing.",
+                kind="input",
             )
         )
     out.append(
@@ -99,6 +103,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
             False,
             "The 0.139 m ankle height has no place in Table I's chain; the foot anchor of the band "
             "sits 0.06 m below the ankle (fmu-leg/README.md, The device).",
+            kind="input",
         )
     )
     for name, (link, p) in MASSES.items():
@@ -111,6 +116,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 f"{m:g} kg (link {link})",
                 abs(m - p) < 1e-9,
                 "",
+                kind="input",
             )
         )
     for name, (link, (x, y, z)) in INERTIA.items():
@@ -126,6 +132,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 all(abs(u - v) < 1e-12 for u, v in zip(mapped, (x, y, z))),
                 "Table II's unit 'kg.m^-2' read as kg.m2 and the axes mapped so that the smallest "
                 "moment lies along the segment (fmu-leg/README.md).",
+                kind="input",
             )
         )
     for name, (link, p) in COG.items():
@@ -139,6 +146,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 f"{dist:g} m (link {link}: {c[0]:g}, {c[1]:g}, {c[2]:g})",
                 abs(dist - p) < 1e-9,
                 "",
+                kind="input",
             )
         )
     for j, name, pos, neg in RANGES:
@@ -149,7 +157,9 @@ def rows(sv: dict[str, str]) -> list[dict]:
             why = ("Widened externally to -20 deg: the paper's relaxed pose puts -18 deg on joint 7, "
                    "outside its own +-10 deg (a wall at -10 deg would be in contact at rest).")
         elif j == 6:
-            why = "Dorsiflexion positive; limb's own table has the two sides swapped (fmu-leg/README.md)."
+            why = ("Table II's 'flexion 20 / extension 35' read as dorsiflexion 20, plantarflexion 35 deg, "
+                   "dorsiflexion positive (the paper's steady state has -27 deg on this joint); limb::leg's "
+                   "RANGE_DEG has the same -35 / +20 deg.")
         out.append(
             fidelity.row(
                 f"table2-range-q{j}",
@@ -158,6 +168,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 f"walls at {hi:+.0f} / {lo:+.0f} deg (q_upper / q_lower of joint {j})",
                 ok,
                 why,
+                kind="input",
             )
         )
     out.append(
@@ -168,6 +179,7 @@ def rows(sv: dict[str, str]) -> list[dict]:
             f"walls at {math.degrees(f('q_upper[8]')):+.0f} / {math.degrees(f('q_lower[8]')):+.0f} deg",
             None,
             "Placeholder; Table II has no toe range.",
+            kind="input",
         )
     )
     return out
@@ -183,7 +195,8 @@ def main() -> None:
         "# Leg parameters beside the paper's Tables I and II",
         "",
         f"{len(r)} numbers of `dist/Leg.fmu`'s start values compared: {n_yes} as the paper, {n_no} different "
-        "(each with its reason), the rest without a paper value.",
+        "(each with its reason), the rest without a paper value. These are inputs (the paper's tables typed "
+        "in), not agreement with its results.",
         "",
         "| id | paper | model | agrees |",
         "|---|---|---|---|",

@@ -289,146 +289,158 @@ def plot(res, rows, cycles: int = CYCLES_PER_BLOCK) -> None:
     plt.close(fig)
 
 
+VISIBLE_SHIFT = 0.01  # of the gait cycle: the smallest displacement read as visible in Fig. 10
+
+
 def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict]:
+    """The rows of docs/fidelity.md: outcomes (judged on their values), computations."""
     out: list[dict] = []
     dev = rows[1:]
-    if stiff_rows:
-        sd = stiff_rows[1:]
-        out.append(
-            fidelity.row(
-                "fig10-stiff-walker",
-                "Fig. 10: the curves are displaced, so the commanded walking pattern let the device "
-                "move the leg",
-                "displaced curves",
-                "stiff PD walker (Astronaut mode 1, knee 200 N.m/rad), same run: shift "
-                + " / ".join(f"{r['shift_ms']:.1f}" for r in sd) + " ms (correlation), "
-                + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in sd) + " ms (swing), peak flexion "
-                + " / ".join(f"{r['peak_change_deg']:+.1f}" for r in sd) + " deg, resistance x"
-                + " / x".join(f"{r['torque_factor']:.2f}" for r in sd),
-                None,
-                "The stiff tracker absorbs the band's few N.m in its torque, so the angle barely moves; "
-                "the compliant walker (rows fig10-shift, fig10-peak) lets the band move the knee. "
-                "The paper does not say how its pattern was commanded; the shifted curves need a "
-                "compliant one.",
-            )
-        )
+    V = fidelity.value
+
+    def outcome(id, statement, paper, model, explanation, reading, values):
+        out.append(fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
+                                kind="outcome", reading=reading, values=values))
+
+    def computation(id, statement, paper, model, explanation):
+        out.append(fidelity.row(id, statement, paper, model, None, explanation, kind="computation"))
+
+    visible_ms = VISIBLE_SHIFT * PERIOD * 1000.0
     shifts = [r["shift_ms"] for r in dev]
-    out.append(
-        fidelity.row(
-            "fig10-shift-swing",
-            "Fig. 10: displacement of the knee curve in the x-axis, at the swing's extension",
-            "displacement grows with the force (no number in the text)",
-            "the swing extends through 30 deg of flexion later by "
-            + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in dev) + " ms at 40 / 50 / 60 N",
-            all(r["extension_shift_ms"] > 0 for r in dev),
-            "Mean delay of the falling crossings of 30 deg flexion (terminal swing, where the band "
-            "resists the extension most) against the device-off cycles.",
-        )
-    )
-    out.append(
-        fidelity.row(
-            "fig10-shift",
-            "Fig. 10: \"the curves exhibit a relative displacement in the x-axis depending on the "
-            "actuator force\" (device off, 40, 50, 60 N)",
-            "displacement grows with the force (no number in the text)",
-            "knee curve later by " + " / ".join(f"{x:.1f}" for x in shifts) + " ms at 40 / 50 / 60 N",
-            all(x > 0 for x in shifts) and shifts[0] <= shifts[1] <= shifts[2],
-            "Cross-correlation lag of the last two cycles of each level against the device-off "
-            "cycles, compliant walker (feed-forward device-off torques plus 0.3 of the PD gains). "
-            "The band resists knee extension, so the swing leg extends later.",
-        )
-    )
-    out.append(
-        fidelity.row(
-            "fig10-peak",
-            "Fig. 10: knee angle while walking with the device (peak flexion)",
-            "curves differ with the force (no number in the text)",
-            f"peak flexion {rows[0]['knee_max_deg']:.1f} deg off, "
-            + " / ".join(f"{r['peak_change_deg']:+.1f}" for r in dev) + " deg at 40 / 50 / 60 N",
-            None,
-            "The band's knee torque (peak " + " / ".join(f"{r['tau_device_knee_peak_Nm']:.1f}" for r in dev)
-            + " N.m) pulls the knee into flexion while the compliant tracker lets it.",
-        )
+    outcome(
+        "fig10-shift",
+        "Fig. 10: \"the curves exhibit a relative displacement in the x-axis depending on the "
+        "actuator force\" (device off, 40, 50, 60 N)",
+        "a displacement one can see, growing with the force (no number in the text)",
+        "knee curve later by " + " / ".join(f"{x:.1f}" for x in shifts) + f" ms at 40 / 50 / 60 N "
+        f"({100 * max(abs(x) for x in shifts) / (PERIOD * 1000):.2f} % of the {PERIOD * 1000:.0f} ms cycle at most)",
+        "Cross-correlation lag of the last two cycles of each level against the device-off "
+        "cycles, compliant walker (feed-forward device-off torques plus 0.3 of the PD gains). "
+        "The band's few N.m at the knee change the curve's shape (computation fig10-peak: the peak flexion "
+        "rises by " + " / ".join(f"{r['peak_change_deg']:.1f}" for r in dev) + " deg) but do not move it along "
+        "the time axis. Locally, where the band resists the swing's extension, the curve passes 30 deg of "
+        "flexion " + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in dev) + " ms later (computation "
+        "fig10-shift-swing): part of that change of shape, where the curves also differ in height, not a "
+        "displacement of the curves.",
+        f"\"A relative displacement in the x-axis\" (time) read as a shift of the whole curve that one can see "
+        f"in a plot of the gait: at least {100 * VISIBLE_SHIFT:g} % of the cycle ({visible_ms:.1f} ms; 0.8 mm "
+        "on a plot of one cycle 8 cm wide) at every level, and \"depending on the actuator force\" as larger "
+        "at 60 N than at 40 N. Measured as the lag that best aligns each curve with the device-off one.",
+        [V(f"shift at {f:.0f} N", "ms", None, x, visible_ms, None) for f, x in zip(LEVEL_FORCE, shifts)]
+        + [V("shift at 60 N minus at 40 N", "ms", None, shifts[-1] - shifts[0], 1e-3, None)],
     )
     for r, p, f in zip(dev, PAPER_FACTOR, LEVEL_FORCE):
-        out.append(
-            fidelity.row(
-                f"fig10-resistance-{f:.0f}N",
-                f"Section IV-A: level {r['level']} ({f:.0f} N) increases the resistance for walking by a factor of {p:g}",
-                f"x{p:g}",
-                f"x{r['resistance_factor']:.2f} (work against the knee's motion per cycle: device "
-                f"{r['opp_work_device_J']:.2f} J + joint {r['opp_work_joint_J']:.2f} J, device off "
-                f"{rows[0]['opp_work_joint_J']:.2f} J); human knee torque RMS x{r['torque_factor']:.2f}, "
-                f"human knee work x{r['work_factor']:.2f}",
-                abs(r["resistance_factor"] / p - 1.0) <= 0.1,
-                f"A factor of {p:g} needs the device to take {(p - 1) * rows[0]['opp_work_joint_J']:.2f} J per "
-                f"cycle out of the knee's motion; it takes {r['opp_work_device_J']:.2f} J (and the joint "
-                f"{r['opp_work_joint_J'] - rows[0]['opp_work_joint_J']:+.2f} J more than device off). "
-                f"On the walker's side the band adds {r['tau_device_knee_rms_Nm']:.2f} N.m RMS at the knee (mean band force "
-                f"{r['band_force_mean_N']:.1f} N on a mean moment arm of {r['moment_arm_cm']:.1f} cm about "
-                f"the knee) against {rows[0]['tau_knee_rms_Nm']:.2f} N.m of device-off human torque RMS; a "
-                f"factor of {p:g} needs the human's RMS to rise by {(p - 1) * rows[0]['tau_knee_rms_Nm']:.1f} N.m, "
-                f"it rises by {r['tau_knee_rms_Nm'] - rows[0]['tau_knee_rms_Nm']:.2f}"
-                + (
-                    f"; extrapolated linearly at that rise per newton of mean band force, about "
-                    f"{(p - 1) * rows[0]['tau_knee_rms_Nm'] / ((r['tau_knee_rms_Nm'] - rows[0]['tau_knee_rms_Nm']) / r['band_force_mean_N']):.0f} N "
-                    "of mean band force would be needed."
-                    if r["tau_knee_rms_Nm"] > rows[0]["tau_knee_rms_Nm"] and r["band_force_mean_N"] > 1.0
-                    else "."
-                ),
-            )
+        outcome(
+            f"fig10-resistance-{f:.0f}N",
+            f"Section IV-A: level {r['level']} ({f:.0f} N) increases the resistance for walking by a factor of {p:g}",
+            f"x{p:g}",
+            f"x{r['resistance_factor']:.2f} (work against the knee's motion per cycle: device "
+            f"{r['opp_work_device_J']:.2f} J + joint {r['opp_work_joint_J']:.2f} J, device off "
+            f"{rows[0]['opp_work_joint_J']:.2f} J); human knee torque RMS x{r['torque_factor']:.2f}, "
+            f"human knee work x{r['work_factor']:.2f}",
+            f"A factor of {p:g} needs the device to take {(p - 1) * rows[0]['opp_work_joint_J']:.2f} J per "
+            f"cycle out of the knee's motion; it takes {r['opp_work_device_J']:.2f} J (and the joint "
+            f"{r['opp_work_joint_J'] - rows[0]['opp_work_joint_J']:+.2f} J more than device off). "
+            f"On the walker's side the band adds {r['tau_device_knee_rms_Nm']:.2f} N.m RMS at the knee (mean band force "
+            f"{r['band_force_mean_N']:.1f} N on a mean moment arm of {r['moment_arm_cm']:.1f} cm about "
+            f"the knee) against {rows[0]['tau_knee_rms_Nm']:.2f} N.m of device-off human torque RMS; a "
+            f"factor of {p:g} needs the human's RMS to rise by {(p - 1) * rows[0]['tau_knee_rms_Nm']:.1f} N.m, "
+            f"it rises by {r['tau_knee_rms_Nm'] - rows[0]['tau_knee_rms_Nm']:.2f}"
+            + (
+                f"; extrapolated linearly at that rise per newton of mean band force, about "
+                f"{(p - 1) * rows[0]['tau_knee_rms_Nm'] / ((r['tau_knee_rms_Nm'] - rows[0]['tau_knee_rms_Nm']) / r['band_force_mean_N']):.0f} N "
+                "of mean band force would be needed."
+                if r["tau_knee_rms_Nm"] > rows[0]["tau_knee_rms_Nm"] and r["band_force_mean_N"] > 1.0
+                else "."
+            ),
+            "\"The resistance for walking\" read as the work per gait cycle that the knee's loads (the joint's "
+            "spring, damper and wall, and the device) take out of its motion, over the device-off walk's: a "
+            "property of the device and the leg, not of how the walker drives its muscles. Within 10 % of the "
+            "paper's factor.",
+            [V("resistance factor", "", p, r["resistance_factor"], 0.9 * p, 1.1 * p)],
         )
+    rms = [r["tau_knee_rms_Nm"] for r in rows]
+    outcome(
+        "fig10-higher-torque",
+        "Section IV-A: \"as the exercise level increases the astronaut is impelled to apply "
+        "higher torque to the knee joint to reach the same position\"",
+        "higher knee torque with the level",
+        "human knee torque RMS " + " / ".join(f"{x:.2f}" for x in rms)
+        + " N.m, peak " + " / ".join(f"{r['tau_knee_peak_Nm']:.1f}" for r in rows) + " N.m (off, 40, 50, 60 N)",
+        "With the compliant walker the knee does not quite reach the same position (computation fig10-peak); "
+        "the rise is small: 60 N takes the RMS up by "
+        f"{100 * (rms[-1] / rms[0] - 1):.0f} % (the paper's factor 3 would be +200 %, rows fig10-resistance-*).",
+        "\"Higher torque\" read as the RMS of the human's knee torque over a gait cycle: it must rise from "
+        "each level to the next (device off, 40, 50, 60 N); by how much the paper does not say here.",
+        [V(f"RMS rise {a} -> {b}", "N.m", None, rms[k + 1] - rms[k], 1e-3, None)
+         for k, (a, b) in enumerate((("off", "40 N"), ("40", "50 N"), ("50", "60 N")))],
+    )
+    computation(
+        "fig10-shift-swing",
+        "Fig. 10: displacement of the knee curve in the x-axis, at the swing's extension",
+        "displacement grows with the force (no number in the text)",
+        "the swing extends through 30 deg of flexion later by "
+        + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in dev) + " ms at 40 / 50 / 60 N",
+        "Mean delay of the falling crossings of 30 deg flexion (terminal swing, where the band "
+        "resists the extension most) against the device-off cycles: a local delay where the curves also "
+        "differ in height (fig10-peak), not a displacement of the whole curve (outcome fig10-shift).",
+    )
+    if stiff_rows:
+        sd = stiff_rows[1:]
+        computation(
+            "fig10-stiff-walker",
+            "Fig. 10 with a stiff walker: does the commanded walking pattern let the device move the leg?",
+            "displaced curves",
+            "stiff PD walker (Astronaut mode 1, knee 200 N.m/rad), same run: shift "
+            + " / ".join(f"{r['shift_ms']:.1f}" for r in sd) + " ms (correlation), "
+            + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in sd) + " ms (swing), peak flexion "
+            + " / ".join(f"{r['peak_change_deg']:+.1f}" for r in sd) + " deg, human torque RMS x"
+            + " / x".join(f"{r['torque_factor']:.2f}" for r in sd),
+            "The stiff tracker absorbs the band's few N.m in its torque, so the angle barely moves; "
+            "the compliant walker (outcome fig10-shift) lets the band move the knee more. The paper does not "
+            "say how its pattern was commanded.",
+        )
+    computation(
+        "fig10-peak",
+        "Fig. 10: knee angle while walking with the device (peak flexion)",
+        "curves differ with the force (no number in the text)",
+        f"peak flexion {rows[0]['knee_max_deg']:.1f} deg off, "
+        + " / ".join(f"{r['peak_change_deg']:+.1f}" for r in dev) + " deg at 40 / 50 / 60 N",
+        "The band's knee torque (peak " + " / ".join(f"{r['tau_device_knee_peak_Nm']:.1f}" for r in dev)
+        + " N.m) pulls the knee into flexion while the compliant tracker lets it: a change of height, "
+        "not of time.",
+    )
     lin = [1 + (f / LEVEL_FORCE[0]) * (PAPER_FACTOR[0] - 1) for f in LEVEL_FORCE]
-    out.append(
-        fidelity.row(
-            "fig10-resistance-law",
-            "Section IV-A: factors 2, 2.5, 3 for 40, 50, 60 N",
-            "2 : 2.5 : 3 = 40 : 50 : 60",
-            "model factors " + " / ".join(f"{r['resistance_factor']:.2f}" for r in dev)
-            + " (device work per cycle " + " / ".join(f"{r['opp_work_device_J']:.2f}" for r in dev) + " J)",
-            None,
-            "The paper's factors are the forces over 20 N. If the resistance were the device-off "
-            "resistance R0 plus a part proportional to the force, a factor of 2 at 40 N would give "
-            + " / ".join(f"{x:.2f}" for x in lin)
-            + " at 40 / 50 / 60 N; 2.5 and 3 need the resistance proportional to the force alone, "
-            "i.e. the device-off walk counted as a 20 N band.",
-        )
+    computation(
+        "fig10-resistance-law",
+        "Section IV-A: factors 2, 2.5, 3 for 40, 50, 60 N",
+        "2 : 2.5 : 3 = 40 : 50 : 60",
+        "model factors " + " / ".join(f"{r['resistance_factor']:.2f}" for r in dev)
+        + " (device work per cycle " + " / ".join(f"{r['opp_work_device_J']:.2f}" for r in dev) + " J)",
+        "The paper's factors are the forces over 20 N. If the resistance were the device-off "
+        "resistance R0 plus a part proportional to the force, a factor of 2 at 40 N would give "
+        + " / ".join(f"{x:.2f}" for x in lin)
+        + " at 40 / 50 / 60 N; 2.5 and 3 need the resistance proportional to the force alone, "
+        "i.e. the device-off walk counted as a 20 N band.",
     )
-    out.append(
-        fidelity.row(
-            "fig10-higher-torque",
-            "Section IV-A: \"as the exercise level increases the astronaut is impelled to apply "
-            "higher torque to the knee joint to reach the same position\"",
-            "higher knee torque with the level",
-            "human knee torque RMS " + " / ".join(f"{r['tau_knee_rms_Nm']:.2f}" for r in rows)
-            + " N.m, peak " + " / ".join(f"{r['tau_knee_peak_Nm']:.1f}" for r in rows) + " N.m (off, 40, 50, 60 N)",
-            all(rows[k + 1]["tau_knee_rms_Nm"] > rows[k]["tau_knee_rms_Nm"] for k in range(3)),
-            "With the compliant walker the knee does not quite reach the same position (row fig10-peak).",
-        )
+    computation(
+        "fig9-stances",
+        "Fig. 9: three stances while walking (\"an oscillating pattern similar to the one joints "
+        "would perform while walking\")",
+        "walking pattern (no numbers)",
+        f"Winter's gait (period {PERIOD} s): knee flexion {rows[0]['knee_min_deg']:.1f} .. "
+        f"{rows[0]['knee_max_deg']:.1f} deg device off, tracking RMS {rows[0]['tracking_rms_deg']:.2f} deg",
+        "The pattern is ours (a Fourier fit to Winter (2009) Appendix A, physics.md), so reaching it is not "
+        "a result of the paper's; the feed-forward torque pattern "
+        f"(fit residual RMS hip / knee / ankle {fit_rms[0]:.2f} / {fit_rms[1]:.2f} / {fit_rms[2]:.2f} N.m) "
+        f"reproduces the stiff walker's device-off knee curve to {off_match:.2f} deg RMS.",
     )
-    out.append(
-        fidelity.row(
-            "fig9-stances",
-            "Fig. 9: three stances while walking (\"an oscillating pattern similar to the one joints "
-            "would perform while walking\")",
-            "walking pattern (no numbers)",
-            f"Winter's gait (period {PERIOD} s): knee flexion {rows[0]['knee_min_deg']:.1f} .. "
-            f"{rows[0]['knee_max_deg']:.1f} deg device off, tracking RMS {rows[0]['tracking_rms_deg']:.2f} deg",
-            None,
-            "Fourier fit to Winter (2009) Appendix A (physics.md); the feed-forward torque pattern "
-            f"(fit residual RMS hip / knee / ankle {fit_rms[0]:.2f} / {fit_rms[1]:.2f} / {fit_rms[2]:.2f} N.m) "
-            f"reproduces the stiff walker's device-off knee curve to {off_match:.2f} deg RMS.",
-        )
-    )
-    out.append(
-        fidelity.row(
-            "fig10-masters",
-            "Co-simulation: fmpy master loop and libcosimpy (SSP) give the same run",
-            "n/a (Simulink)",
-            f"largest knee-angle difference {qdiff:.2g} rad",
-            None,
-            "Both masters delay every connection by one 1 ms communication step.",
-        )
+    computation(
+        "fig10-masters",
+        "Co-simulation: fmpy master loop and libcosimpy (SSP) give the same run",
+        "n/a (Simulink)",
+        f"largest knee-angle difference {qdiff:.2g} rad",
+        "Both masters delay every connection by one 1 ms communication step.",
     )
     return out
 
