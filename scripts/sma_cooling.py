@@ -6,8 +6,9 @@ once with sebs.model = 1 (first-order lag) and once with sebs.model = 2 (SMA wir
 hysteresis, the default). Writes out/sma_cooling/: cooling.csv (every 10 ms), cooling.png and
 fidelity.json; prints the force at times after switch-off (fmu-leg/README.md quotes it). The
 SMA force is the actuator's, the band's force at full extension; the band itself is not at full
-extension: nothing holds the free knee, the band flexes it (to about -58 deg at switch-off,
-extension about 0.75, both printed), so the band force is about three quarters of the SMA force.
+extension: nothing holds the free knee and the band flexes it (at switch-off to about -49 deg,
+extension 0.81; at the most about -58 deg, extension 0.75, while the cooling wire still holds its
+force; the script prints both), so the band force is the SMA force times that extension.
 
 usage: .venv/bin/python scripts/sma_cooling.py        (run `cargo xtask dist` first)
 """
@@ -87,7 +88,9 @@ def main() -> None:
     print(f"force at switch-off: lag {f_lag:.2f} N, wire {f_wire:.2f} N "
           f"(wire at {at(wire, 'sma_temperature', T_ON) - 273.15:.1f} degC); the free knee at "
           f"{np.degrees(at(wire, 'q[4]', T_ON)):.1f} deg, band extension {at(wire, 'band_extension', T_ON):.3f}, "
-          f"band force {at(wire, 'band_force', T_ON):.2f} N")
+          f"band force {at(wire, 'band_force', T_ON):.2f} N; the knee's largest flexion "
+          f"{np.degrees(np.min(wire['q[4]'])):.1f} deg, the band's smallest extension "
+          f"{np.min(wire['band_extension']):.3f}")
     print("| time after off (s) | lag (N) | wire model (N) | wire temperature (degC) |")
     print("|---|---|---|---|")
     for dt in TIMES_AFTER_OFF:
