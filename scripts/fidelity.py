@@ -42,7 +42,9 @@ the computations, and the parameter tables. A malformed ``fidelity.json`` or par
 is an error naming the file and the field; nothing is written then.
 
 Experiments import :func:`row`, :func:`value`, :func:`within` and :func:`write` to produce
-their ``fidelity.json``.
+their ``fidelity.json``. The rows are those of the FMUs' default parameters; a second parameter
+set (a fit to the paper) would add its own outcome rows, and the Outcomes section and figure
+are built from :func:`rows_of`, so they can be split by set.
 """
 
 from __future__ import annotations

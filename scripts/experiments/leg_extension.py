@@ -459,6 +459,8 @@ def fig7_study(leg: StaticLeg) -> dict:
     mid = 0.5 * (lo + hi)
     run = (knees >= PAPER[3]) & (knees <= hi)
     return {
+        "rest_length_m": float(sv["sebs.rest_length"]),
+        "full_length_m": float(sv["sebs.full_length"]),
         "knee_range_deg": [lo, hi],
         "mid_knee_deg": mid,
         "ratio_mid": ratio(mid),
@@ -596,6 +598,8 @@ def fidelity_rows(
     d_knee = kr["knee_after_deg"] - kr["knee_before_deg"]
     d_band = kr["band_force_after_N"] - kr["band_force_before_N"]
     d_tau = abs(kr["tau_dev_knee_after"]) - abs(kr["tau_dev_knee_before"])
+    arm_before = 100 * abs(kr["tau_dev_knee_before"]) / max(kr["band_force_before_N"], 1e-9)
+    arm_after = 100 * abs(kr["tau_dev_knee_after"]) / max(kr["band_force_after_N"], 1e-9)
     outcome(
         "fig8-knee-ramp",
         "Fig. 7 caption: \"as the human applies a higher torque, the knee angle increases (the leg "
@@ -614,9 +618,10 @@ def fidelity_rows(
             if kr.get("straight_at_Nm") is not None
             else ""
         )
-        + f"The band force rises with the band's extension, but the band's moment arm about the knee "
-        f"shrinks faster as the knee straightens (it lies behind the knee axis), so the device's knee "
-        f"torque {'falls' if d_tau < 0 else 'rises'} by {abs(d_tau):.2f} N.m.",
+        + f"The band force {'rises' if d_band > 0 else 'falls'} with the band's extension, while the band's "
+        f"moment arm about the knee goes from {arm_before:.1f} to {arm_after:.1f} cm as the knee straightens "
+        f"(the band lies behind the knee axis), so the device's knee torque "
+        f"{'falls' if d_tau < 0 else 'rises'} by {abs(d_tau):.2f} N.m.",
         "Judged on the device's knee torque, as the paper says (\"and with it the torque produced by the "
         "exercising device\"): its size must rise (by more than 0.1 N.m) while the knee extends; the knee "
         "angle and the band force are shown beside it.",
@@ -707,9 +712,10 @@ def fidelity_rows(
             "(hip 47, ankle -27 deg); "
             + (f"one half needs the knee at {half:.0f} deg" if half is not None else "never one half")
             + f"; over the paper's extension (knee -38 deg to straight) at least {fig7['ratio_min_paper_run']:.2f}",
-            "The band's path shortens only by its moment arm times the knee angle, so with the paper's 0.50 m "
-            "rest length on our 0.93 m path most of the stretch remains at any flexion the paper's run reaches. "
-            "The paper gives no band routing (ours: fmu-leg/README.md, The device).",
+            "The band's path shortens only by its moment arm times the knee angle, so with the paper's "
+            f"{fig7['rest_length_m']:.2f} m rest length on our {fig7['full_length_m']:.3f} m path (the straight "
+            "leg's) most of the stretch remains at any flexion the paper's run reaches. The paper gives no band "
+            "routing (ours: fmu-leg/README.md, The device).",
             f"\"50 % of the full extension\" read as the leg's extension, i.e. the knee half way through its "
             f"range of motion ({lo:.0f} to {hi:+.0f} deg: {fig7['mid_knee_deg']:.0f} deg), on the paper's steady "
             "pose; \"about half\" as 0.4-0.6 of the command. Not the model's band extension: that is our "
@@ -733,8 +739,9 @@ def fidelity_rows(
             "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run: \"almost fully extended\" "
             "read as the run's straightest pose, the end of the knee-torque ramp (the knee at its extension "
             "limit), \"the complete commanded force\" as at least 95 % of it. The share a little short of straight "
-            f"(knee {fig7['almost_straight_deg']:.0f} deg on the paper's pose) is given beside it: it is close to the "
-            "95 % line, so this verdict is narrow.",
+            f"(knee {fig7['almost_straight_deg']:.0f} deg on the paper's pose) is given beside it"
+            + (": it is close to the 95 % line, so this verdict rests on the reading of \"almost\"."
+               if abs(fig7["ratio_almost_straight"] - 0.95) < 0.02 else "."),
             [V("force / command at the end of the knee ramp", "", 1.0, straight, 0.95, 1.0)],
         )
     outcome(

@@ -323,8 +323,8 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         "fig10-shift-swing): part of that change of shape, where the curves also differ in height, not a "
         "displacement of the curves.",
         f"\"A relative displacement in the x-axis\" (time) read as a shift of the whole curve that one can see "
-        f"in a plot of the gait: at least {100 * VISIBLE_SHIFT:g} % of the cycle ({visible_ms:.1f} ms; 0.8 mm "
-        "on a plot of one cycle 8 cm wide) at every level, and \"depending on the actuator force\" as larger "
+        f"in a plot of the gait: at least {100 * VISIBLE_SHIFT:g} % of the cycle ({visible_ms:.1f} ms; "
+        f"{80 * VISIBLE_SHIFT:.1f} mm on a plot of one cycle 8 cm wide) at every level, and \"depending on the actuator force\" as larger "
         "at 60 N than at 40 N. Measured as the lag that best aligns each curve with the device-off one.",
         [V(f"shift at {f:.0f} N", "ms", None, x, visible_ms, None) for f, x in zip(LEVEL_FORCE, shifts)]
         + [V("shift at 60 N minus at 40 N", "ms", None, shifts[-1] - shifts[0], 1e-3, None)],
