@@ -249,11 +249,11 @@ def fidelity_rows(r, i0: int, i_rel: int, t_half: float | None, diff: dict[str, 
         f"torque {dip0:.2f} -> {dip1:.2f} N.m, from the push's start to its release",
         "Table V's glove is a spring about the relaxed pose, so its torque grows with the flexion; the "
         "astronaut's DIP torque is the tip push (J^T F), which rises with the push ramp of this experiment.",
-        "Both halves: the sum of the glove's torque sizes on the middle finger's flexion joints and the "
-        "astronaut's torque at the DIP (the joint the paper says the push acts on) must rise (by more than "
-        "0.01 N.m) from the start of the push to its release.",
-        [V("glove torque, change of its size", "N.m", None, glove1 - glove0, 0.01, None),
-         V("astronaut's DIP3 torque change", "N.m", None, dip1 - dip0, 0.01, None)],
+        "Judged on the glove: the sum of its torque sizes on the middle finger's flexion joints must rise (by "
+        "more than 0.01 N.m) from the start of the push to its release. The second half (\"the astronaut must "
+        "apply higher torques\") is not a result here: the push is this experiment's prescribed ramp, so the "
+        "astronaut's DIP torque rises by construction (given beside it, not judged).",
+        [V("glove torque, change of its size", "N.m", None, glove1 - glove0, 0.01, None)],
     )
     q = {j: r[f"q[{j}]"] for j in FLEXION}
     gained = sum(q[j][i_rel] - q[j][i0] for j in FLEXION)
