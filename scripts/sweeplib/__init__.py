@@ -10,8 +10,8 @@
 - :mod:`sweeplib.runner`: serial, LocalCluster and remote-cluster runs, the results table;
 - :mod:`sweeplib.worst`: the time series of the worst cases, for ``scripts/view``;
 - :mod:`sweeplib.reports`: summaries, tables and plots of finished studies;
-- :mod:`sweeplib.bench`: a case's seconds over its FMUs' own doStep seconds, and cases per
-  second for 1 and 2 workers.
+- :mod:`sweeplib.bench`: a case's seconds over its FMUs' own doStep seconds (timed from C, and
+  through ctypes for comparison), and cases per second for 1 and 2 workers.
 
 ``docs/sweep.md`` is the user's guide.
 """
