@@ -253,3 +253,31 @@ def test_no_script_names_the_venvs_python_itself():
     scripts.append(ROOT / "viewer" / "examples" / "run_fmu.py")
     named = [p.name for p in scripts if ".venv/bin/python" in p.read_text()]
     assert not named, named
+
+
+def test_a_complete_venv_of_other_requirements_is_kept_when_it_cannot_be_made_again(tmp_path):
+    """.venv with the hash of other requirements, and a build that fails (here: a package
+    the index does not have): venv-python says so and names the old venv, which stays."""
+    repo = venv_repo(tmp_path, "stamas-no-such-package==1.0\n")
+    subprocess.run(["python3", "-m", "venv", "--without-pip", str(repo / ".venv")], env=plain_env(), check=True, timeout=120)
+    (repo / ".venv" / "requirements.sha256").write_text("0" * 64 + "\n")
+    r = venv_python(repo)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == f"{repo / '.venv/bin/python'}\n"
+    assert "using the one made from another tests/requirements.txt" in r.stderr, r.stderr
+    assert (repo / ".venv" / "requirements.sha256").read_text() == "0" * 64 + "\n"
+    assert not list(repo.glob(".venv.partial.*"))
+
+
+def test_two_scripts_at_once_make_one_venv(tmp_path):
+    """Two venv-python calls at the same time on a repository without .venv: one builds, the
+    other waits for it (the lock) and finds the venv made; both name it, and nothing is left
+    beside it."""
+    repo = venv_repo(tmp_path)
+    ps = [subprocess.Popen([str(repo / "scripts/lib/venv-python")], env=offline_env(), stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in ps]
+    assert [p.returncode for p in ps] == [0, 0], outs
+    assert [o for o, _ in outs] == [f"{repo / '.venv/bin/python'}\n"] * 2
+    assert sum("creating .venv" in e for _, e in outs) == 1, outs
+    assert_complete(repo)
