@@ -19,9 +19,8 @@
      are checked against the Python run's bit for bit;
    - **through ctypes** (for comparison): fmpy's set-up, then every ``fmi2DoStep`` called
      through ctypes and timed on its own (the timer's and ctypes' own cost, measured right
-     after around ``fmi2GetTypesPlatform``, is subtracted). This includes what a call from
-     Python costs beyond that (argument conversion, the interpreter's state around the call,
-     caches the master evicts between the steps), about twice the FMUs' own time.
+     after around ``fmi2GetTypesPlatform``, is subtracted). It comes out at 1.6 to 1.9 times
+     the time from C (docs/sweep.md, "Speed"), for reasons not measured apart.
 
    The ratio of a case is its seconds over its FMUs' doStep seconds; the report gives the
    median over the cases for each master and each denominator. Each master's row is checked
