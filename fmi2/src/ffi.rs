@@ -66,66 +66,20 @@ pub fn meta_for<M: Model>(cell: &'static MetaCell<M>) -> Result<Arc<Meta<M>>, St
 /// What the library lets go of when it is unloaded (each layer's shared model data).
 static KEPT: Mutex<Vec<Box<dyn FnOnce() + Send>>> = Mutex::new(Vec::new());
 
-/// Runs `release` when the library is unloaded (`dlclose`, `FreeLibrary`) or the process
-/// ends, whichever comes first: the shared data of a model is built once per library, not
-/// once per instantiation, and still freed with the library.
+/// Runs `release` when the library is unloaded: the shared data of a model is built once
+/// per library, not once per instantiation, and still freed with the library. On Linux
+/// `export_fmi2!` puts [`release_kept`] into the library's `.fini_array`, which the dynamic
+/// loader runs at `dlclose` (and at exit for a library still loaded); elsewhere the data
+/// lives as long as the process.
 pub fn keep_until_unload(release: Box<dyn FnOnce() + Send>) {
-    static HOOK: Once = Once::new();
-    HOOK.call_once(unload::register);
     KEPT.lock().unwrap_or_else(|e| e.into_inner()).push(release);
 }
 
-fn release_kept() {
+/// Lets go of everything [`keep_until_unload`] kept (the library's unload handler).
+pub extern "C" fn release_kept() {
     let kept = std::mem::take(&mut *KEPT.lock().unwrap_or_else(|e| e.into_inner()));
-    // Nothing may unwind out of the C runtime's exit handlers.
+    // Nothing may unwind out of the dynamic loader's call.
     let _ = catch_unwind(AssertUnwindSafe(move || kept.into_iter().for_each(|f| f())));
-}
-
-/// The C runtime's handlers of the library's own unloading: [`release_kept`] registered.
-mod unload {
-    use std::os::raw::c_int;
-
-    /// ELF (glibc): `__cxa_atexit` with this library's `__dso_handle` runs the handler at its
-    /// `dlclose`, or at exit if it is never unloaded.
-    #[cfg(target_os = "linux")]
-    pub fn register() {
-        use std::os::raw::c_void;
-        extern "C" {
-            static __dso_handle: u8;
-            fn __cxa_atexit(
-                f: extern "C" fn(*mut c_void),
-                arg: *mut c_void,
-                dso: *const c_void,
-            ) -> c_int;
-        }
-        extern "C" fn call(_: *mut c_void) {
-            super::release_kept()
-        }
-        // SAFETY: `call` lives as long as the library, which is when glibc runs its
-        // handlers; `__dso_handle` is the linker's symbol for this library.
-        unsafe {
-            __cxa_atexit(
-                call,
-                std::ptr::null_mut(),
-                std::ptr::addr_of!(__dso_handle).cast(),
-            );
-        }
-    }
-
-    /// Elsewhere (mingw-w64: a DLL's `atexit` runs at its `DLL_PROCESS_DETACH`).
-    #[cfg(not(target_os = "linux"))]
-    pub fn register() {
-        extern "C" {
-            fn atexit(f: extern "C" fn()) -> c_int;
-        }
-        extern "C" fn call() {
-            super::release_kept()
-        }
-        // SAFETY: `call` lives as long as the library.
-        unsafe {
-            atexit(call);
-        }
-    }
 }
 
 /// Lets go of the cell's weak reference once no instance uses the data any more, so the

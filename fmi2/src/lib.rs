@@ -96,6 +96,13 @@ macro_rules! export_fmi2 {
             use $crate::ffi::{self as f, *};
             type M = $model;
             static META: f::MetaCell<M> = f::MetaCell::<M>::new(::std::sync::Weak::new());
+            /// The library's unload handler: the dynamic loader runs `.fini_array` at
+            /// `dlclose`, or at exit if the library is still loaded, so the shared model data
+            /// both layers keep is freed with the library.
+            #[cfg(target_os = "linux")]
+            #[used]
+            #[link_section = ".fini_array"]
+            static UNLOAD: extern "C" fn() = f::release_kept;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
