@@ -8,7 +8,6 @@
 
 from __future__ import annotations
 
-import importlib
 import subprocess
 import sys
 from pathlib import Path
@@ -33,14 +32,21 @@ def test_demo_refuses_an_unknown_experiment_and_lists_the_valid_ones():
 
 
 @pytest.mark.parametrize("module", ["oscillator", "hand_closing", "hand_grasp", "hand_feedforward", "leg_walking"])
-def test_experiment_paths_are_anchored_at_the_repository(module, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.syspath_prepend(str(EXPERIMENTS))
-    m = importlib.import_module(module)
-    for attr in ("FMU", "CCU", "OUT", "SSP_DIR"):
-        p = getattr(m, attr, None)
-        if p is not None:
-            assert Path(p).is_absolute() and ROOT in Path(p).parents, f"{module}.{attr} = {p}"
+def test_experiment_paths_are_anchored_at_the_repository(module, tmp_path):
+    # Imported in a fresh interpreter started in another folder (other tests point the
+    # modules' OUT elsewhere in this process).
+    code = (
+        f"import sys; sys.path.insert(0, {str(EXPERIMENTS)!r}); import {module} as m\n"
+        "for a in ('FMU', 'CCU', 'OUT', 'SSP_DIR'):\n"
+        "    p = getattr(m, a, None)\n"
+        "    if p is not None: print(a, p)\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    paths = dict(line.split(" ", 1) for line in r.stdout.splitlines())
+    assert "OUT" in paths, r.stdout
+    for attr, p in paths.items():
+        assert Path(p).is_absolute() and ROOT in Path(p).parents, f"{module}.{attr} = {p}"
 
 
 def test_an_experiment_started_elsewhere_writes_into_the_repository(tmp_path, fmu_path):
