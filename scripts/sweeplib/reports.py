@@ -577,3 +577,17 @@ def leg_population(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str]
         "",
     ]
     return lines, files
+
+
+@_register("sensitivity")
+def sensitivity(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], list[Path]]:
+    """The analysis step of a ``morris`` / ``sobol`` study: ``indices.csv`` (every outcome's
+    index of every factor, with the counts of failed and answerless cases), ``sensitivity.png``
+    (their weights) and the summary's table (:mod:`sweeplib.sensitivity`)."""
+    from .sensitivity import analyse, plot, summary_lines
+
+    idx = analyse(study, df)
+    files = [out / "indices.csv"]
+    idx.to_csv(files[0], index=False, float_format="%.6g")
+    files.append(plot(idx, out / "sensitivity.png", f"{study.name}: weight of each factor on each outcome ({study.design})"))
+    return summary_lines(study, idx), files

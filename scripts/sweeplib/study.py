@@ -2,7 +2,8 @@
 
 A study names the FMU instances, how they are coupled, the *factors* that vary from case to
 case with their ranges, the design that samples them (``grid``, ``lhs`` for a Latin
-hypercube, ``montecarlo``; the last two with a seed), how each case sets the FMUs' start
+hypercube, ``montecarlo``; ``morris`` and ``sobol``, the designs of a global sensitivity
+analysis, sampled with SALib; all but the grid with a seed), how each case sets the FMUs' start
 values and inputs from the factors, and the quantities extracted from each run.
 ``docs/sweep.md`` describes every key; :func:`load` checks them and names any bad one.
 """
@@ -25,7 +26,11 @@ class StudyError(ValueError):
     """A study file that cannot be run; the message names the key and what is allowed."""
 
 
-DESIGNS = ("grid", "lhs", "montecarlo")
+DESIGNS = ("grid", "lhs", "montecarlo", "morris", "sobol")
+#: Designs of a global sensitivity analysis (sampled by SALib; uniform factors only).
+SENSITIVITY_DESIGNS = ("morris", "sobol")
+#: Levels of the Morris grid (SALib's ``num_levels``); the step is levels / (2 (levels - 1)).
+MORRIS_LEVELS = 4
 DISTRIBUTIONS = ("uniform", "loguniform", "normal")
 _TOP_KEYS = {
     "study",
@@ -39,10 +44,12 @@ _TOP_KEYS = {
     "signals",
     "outputs",
     "worst",
+    "sensitivity",
 }
 _STUDY_KEYS = {"name", "description", "design", "cases", "seed", "report"}
 _SIM_KEYS = {"start_time", "stop_time", "step_size"}
 _WORST_KEYS = {"by", "order", "keep"}
+_SENSITIVITY_KEYS = {"outcomes"}
 _FACTOR_KEYS = {"low", "high", "values", "levels", "distribution", "mean", "sd", "description", "unit"}
 
 
@@ -110,6 +117,7 @@ class Study:
     signals: dict[str, str]
     outputs: dict[str, str]
     worst: dict[str, Any] = field(default_factory=dict)
+    sensitivity: dict[str, Any] = field(default_factory=dict)
     source: Path | None = None
     raw: dict[str, Any] = field(default_factory=dict)
 
@@ -163,6 +171,9 @@ class Study:
         if s is None:
             raise StudyError(f"study.seed: a {self.design} design needs an integer seed")
         d = len(self.factors)
+        if self.design in SENSITIVITY_DESIGNS:
+            x = sensitivity_sample(self, n, s)
+            return [{names[j]: float(x[i, j]) for j in range(d)} for i in range(x.shape[0])]
         if self.design == "lhs":
             from scipy.stats import qmc
 
@@ -171,6 +182,29 @@ class Study:
             u = np.random.default_rng(s).random((n, d))
         cols = [f.from_unit(u[:, j]) for j, f in enumerate(self.factors)]
         return [{names[j]: float(cols[j][i]) for j in range(d)} for i in range(n)]
+
+
+def salib_problem(study: Study) -> dict[str, Any]:
+    """The SALib problem of a sensitivity design: the factors' names and [low, high]."""
+    return {
+        "num_vars": len(study.factors),
+        "names": [f.name for f in study.factors],
+        "bounds": [[f.low, f.high] for f in study.factors],
+    }
+
+
+def sensitivity_sample(study: Study, n: int, seed: int) -> np.ndarray:
+    """SALib's sample of a ``morris`` or ``sobol`` design (rows: cases, columns: factors)."""
+    problem = salib_problem(study)
+    if study.design == "morris":
+        from SALib.sample import morris
+
+        return morris.sample(problem, n, num_levels=MORRIS_LEVELS, seed=seed)
+    from SALib.sample import sobol
+
+    if n & (n - 1):
+        raise StudyError(f"study.cases: a sobol design needs N a power of 2 (got {n})")
+    return sobol.sample(problem, n, calc_second_order=False, seed=seed)
 
 
 def _num(v: Any, where: str) -> float:
@@ -297,6 +331,15 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
             raise StudyError(f"factors.{f.name}: a factor name must be an identifier not starting with _")
         if f.name in inst_set or f.name == "t":
             raise StudyError(f"factors.{f.name}: clashes with an instance name or the time t")
+    if design in SENSITIVITY_DESIGNS:
+        if len(factors) < 2:
+            raise StudyError(f"study.design: a {design} design needs at least two factors")
+        for f in factors:
+            if f.values is not None or f.distribution != "uniform" or f.low is None or not f.low < f.high:
+                raise StudyError(
+                    f"factors.{f.name}: a {design} design takes uniform factors with low < high only "
+                    "(SALib samples the box [low, high])"
+                )
     if design == "grid":
         for f in factors:
             if f.values is None and f.levels is None:
@@ -371,6 +414,19 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         keep = worst.setdefault("keep", 3)
         if isinstance(keep, bool) or not isinstance(keep, int) or keep < 0:
             raise StudyError(f"worst.keep: must be an integer >= 0 (got {keep!r})")
+    sens = _table(data, "sensitivity", "sensitivity")
+    _unknown(sens, _SENSITIVITY_KEYS, "sensitivity")
+    if sens:
+        oc = sens.get("outcomes")
+        if not isinstance(oc, list) or not oc or not all(isinstance(o, str) for o in oc):
+            raise StudyError("sensitivity.outcomes: must be a non-empty list of output names (or name[i])")
+        for o in oc:
+            if o.split("[")[0] not in outputs:
+                raise StudyError(f"sensitivity.outcomes: {o!r} is not an output (outputs: {', '.join(outputs)})")
+        if design not in SENSITIVITY_DESIGNS:
+            raise StudyError(f"sensitivity: needs a design of {', '.join(SENSITIVITY_DESIGNS)} (got {design!r})")
+    elif design in SENSITIVITY_DESIGNS:
+        raise StudyError(f"sensitivity.outcomes: a {design} design names the outcomes to analyse")
     return Study(
         name=name,
         description=str(st.get("description", "")),
@@ -390,6 +446,7 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         signals=dict(signals),
         outputs=dict(outputs),
         worst=dict(worst),
+        sensitivity=dict(sens),
         source=source,
         raw=data,
     )
