@@ -7,8 +7,8 @@ the register's default; every range lies inside the variable's declared min/max)
 each value's weight on the answer from the sensitivity studies' committed results
 (docs/sizing/*.csv, written by the studies' "sensitivity" report).
 
-    python3 scripts/placeholders.py            # check and write docs/placeholders.md
-    python3 scripts/placeholders.py --check    # check only; exit 1 on a problem
+    .venv/bin/python scripts/placeholders.py            # check and write docs/placeholders.md
+    .venv/bin/python scripts/placeholders.py --check    # check only; exit 1 on a problem
 """
 
 from __future__ import annotations

@@ -54,5 +54,5 @@ def test_every_value_the_issue_names_is_registered():
 def test_the_page_is_generated_from_the_register():
     page = REPO / "docs" / "placeholders.md"
     assert page.read_text() == placeholders.render(placeholders.load()), (
-        "docs/placeholders.md is stale: run `python3 scripts/placeholders.py`"
+        "docs/placeholders.md is stale: run `.venv/bin/python scripts/placeholders.py`"
     )

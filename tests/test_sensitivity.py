@@ -156,4 +156,7 @@ def test_the_study_runs_small_through_scripts_sweep_with_finite_indices(name, tm
             assert np.isfinite(g["mu_star"]).all() and np.isfinite(g["weight"]).all(), outcome
     assert (idx["units_used"] >= 2).mean() >= 0.5, idx[["outcome", "units_used"]].drop_duplicates()
     assert (out / "sensitivity.png").stat().st_size > 1000
+    if name == "leg_sensitivity":
+        # the full-extension length follows the sampled routing
+        assert np.abs(df["straight_length_error"]).max() < 1e-9
     assert "## Sensitivity" in (out / "summary.md").read_text()

@@ -1,0 +1,338 @@
+"""docs/sizing.md: the forces each device needs (the paper's goal 2), with their uncertainty.
+
+The answers come from the two placeholder sensitivity studies (scripts/studies/
+hand_sensitivity.toml and leg_sensitivity.toml, Morris designs over every value without a
+source in its plausible range, scripts/studies/placeholders.toml): each answer's median and
+90 % interval over the studies' cases, and the placeholders it rests on (their Morris weights).
+
+    .venv/bin/python scripts/sizing.py           # docs/sizing.md and its plots from the committed results
+    .venv/bin/python scripts/sizing.py --run     # run both studies first (scripts/sweep), then commit-ready
+                                       # results into docs/sizing/<study>/ and the page
+    .venv/bin/python scripts/sizing.py --run --hand-cases 20 --leg-cases 20 --workers 2
+
+The page is written from docs/sizing/<study>/{results.csv, indices.csv, run.json} (compact:
+factors, outcomes, status); it prints the headline line. Failed cases (solver or FMU errors)
+are no answers: they are counted and left out. A case without an answer (a finger that does
+not reach 90 % by the end of the ramp) counts as a force above the ramp's end.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "scripts"))
+
+import placeholders  # noqa: E402
+
+RESULTS = REPO / "docs" / "sizing"
+PAGE = REPO / "docs" / "sizing.md"
+FINGERS = ["thumb", "index", "middle", "ring", "little"]
+FACTORS = [2.0, 2.5, 3.0]
+PAPER_LEVELS = [40.0, 50.0, 60.0]
+PAPER_HAND = 180.0
+HAND_RAMP_END = 1800.0
+#: Committed sample sizes (Morris trajectories) of `--run`.
+HAND_CASES = 20
+LEG_CASES = 20
+
+
+def run_studies(hand_cases: int, leg_cases: int, workers: int) -> None:
+    env = {**os.environ}
+    env.setdefault("PYTHON", sys.executable)
+    for name, n in (("hand_sensitivity", hand_cases), ("leg_sensitivity", leg_cases)):
+        out = REPO / "out" / "sweep" / name
+        cmd = [str(REPO / "scripts" / "sweep"), str(REPO / "scripts" / "studies" / f"{name}.toml"), "--cases", str(n),
+               "--workers", str(workers), "--out", str(out), "--no-progress", "--allow-failures"]
+        print("+", " ".join(cmd[1:]), flush=True)
+        subprocess.run(cmd, check=True, env=env)
+        keep(name, out)
+
+
+def keep(name: str, out: Path) -> None:
+    """Copies a run's compact results (factors, outcomes, status) into docs/sizing/<name>/."""
+    sys.path.insert(0, str(REPO / "scripts"))
+    from sweeplib.study import load
+
+    s = load(REPO / "scripts" / "studies" / f"{name}.toml")
+    df = pd.read_csv(out / "results.csv", keep_default_na=False, na_values=[""])
+    outs = [c for c in df.columns if c.split("[")[0] in s.outputs]
+    dest = RESULTS / name
+    dest.mkdir(parents=True, exist_ok=True)
+    df[["case", *[f.name for f in s.factors], *outs, "status", "error"]].to_csv(dest / "results.csv", index=False, float_format="%.6g")
+    shutil.copy(out / "indices.csv", dest / "indices.csv")
+    shutil.copy(out / "sensitivity.png", dest / "sensitivity.png")
+    run = json.loads((out / "run.json").read_text())
+    (dest / "run.json").write_text(json.dumps(run, indent=1) + "\n")
+
+
+def _load(name: str):
+    d = RESULTS / name
+    df = pd.read_csv(d / "results.csv", keep_default_na=False, na_values=[""])
+    idx = pd.read_csv(d / "indices.csv")
+    run = json.loads((d / "run.json").read_text())
+    return df, idx, run
+
+
+def stats(v: pd.Series, no_answer_as: float = np.inf) -> dict:
+    """Median and 90 % interval; a missing answer counts as ``no_answer_as`` (above any)."""
+    x = pd.to_numeric(v, errors="coerce").to_numpy(dtype=float)
+    n_nan = int((~np.isfinite(x)).sum())
+    x = np.where(np.isfinite(x), x, no_answer_as)
+    q = np.quantile(x, [0.05, 0.5, 0.95], method="linear") if len(x) else [np.nan] * 3
+    return {"lo": float(q[0]), "median": float(q[1]), "hi": float(q[2]), "n": len(x), "no_answer": n_nan}
+
+
+def _n(v: float, above: float | None = None) -> str:
+    if not np.isfinite(v):
+        return f"> {above:.0f}" if above is not None else "n/a"
+    return f"{v:.0f}"
+
+
+def rests_on(idx: pd.DataFrame, outcome: str, k: int = 3) -> str:
+    g = idx[idx["outcome"] == outcome].sort_values("weight", ascending=False)
+    g = g[np.isfinite(g["weight"])]
+    if g.empty:
+        return "no indices (too few whole trajectories)"
+    return ", ".join(f"`{r.factor}` {r.weight:.2f}" for r in g.head(k).itertuples())
+
+
+def _plot_hand(ok: pd.DataFrame, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    data = []
+    for i in range(5):
+        x = pd.to_numeric(ok[f"required_force[{i + 1}]"], errors="coerce").to_numpy(dtype=float)
+        data.append(np.where(np.isfinite(x), x, HAND_RAMP_END))
+    ax.boxplot(data, whis=(5, 95), showfliers=True, tick_labels=FINGERS)
+    for i, x in enumerate(data):
+        jitter = np.random.default_rng(i).uniform(-0.12, 0.12, len(x))
+        ax.plot(np.full(len(x), i + 1) + jitter, x, ".", ms=3, alpha=0.35, color=f"C{i}")
+    ax.axhline(PAPER_HAND, color="k", ls="--", lw=1)
+    ax.text(5.45, PAPER_HAND, "paper: 180 N", va="bottom", ha="right", fontsize=8)
+    ax.set_ylabel("tendon force for 90 % closure (N)")
+    ax.set_title("Hand: tendon force per finger over the placeholders' ranges\n(box: median, quartiles; whiskers 5-95 %)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _plot_leg(ok: pd.DataFrame, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    ax = axes[0]
+    data = [pd.to_numeric(ok[f"force_needed[{k + 1}]"], errors="coerce").dropna().to_numpy() for k in range(3)]
+    ax.boxplot(data, whis=(5, 95), tick_labels=[f"x{p:g}" for p in FACTORS])
+    for k, x in enumerate(data):
+        jitter = np.random.default_rng(k).uniform(-0.12, 0.12, len(x))
+        ax.plot(np.full(len(x), k + 1) + jitter, x, ".", ms=3, alpha=0.35, color=f"C{k}")
+        ax.plot([k + 0.7, k + 1.3], [PAPER_LEVELS[k]] * 2, "k--", lw=1.2)
+    ax.plot([], [], "k--", label="paper: 40 / 50 / 60 N")
+    ax.axhline(150.0, color="r", ls=":", lw=1, label="device rating 150 N")
+    ax.set_ylabel("band force needed (N)")
+    ax.set_xlabel("resistance factor for walking")
+    ax.legend(fontsize=8)
+    ax.set_title("Leg: band force for the paper's factors", fontsize=9)
+    ax = axes[1]
+    forces = [0.0, 40.0, 50.0, 60.0, 120.0]
+    for _, r in ok.iterrows():
+        ys = [1.0] + [r[f"resistance[{k}]"] for k in range(1, 5)]
+        ax.plot(forces, ys, "-", color="C0", alpha=0.15, lw=0.8)
+    med = [1.0] + [float(pd.to_numeric(ok[f"resistance[{k}]"], errors="coerce").median()) for k in range(1, 5)]
+    ax.plot(forces, med, "o-", color="C0", lw=2, label="model, median")
+    ax.plot(PAPER_LEVELS, FACTORS, "ks", label="paper")
+    ax.set_xlabel("band force command (N)")
+    ax.set_ylabel("resistance factor (opposing work at the knee)")
+    ax.legend(fontsize=8)
+    ax.set_title("Resistance against band force, every case", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def page() -> tuple[str, str]:
+    """(docs/sizing.md, headline line)."""
+    hdf, hidx, hrun = _load("hand_sensitivity")
+    ldf, lidx, lrun = _load("leg_sensitivity")
+    hok, lok = hdf[hdf["status"] == "ok"], ldf[ldf["status"] == "ok"]
+    _plot_hand(hok, RESULTS / "hand_forces.png")
+    _plot_leg(lok, RESULTS / "leg_forces.png")
+    hs = [stats(hok[f"required_force[{i + 1}]"]) for i in range(5)]
+    ls = [stats(lok[f"force_needed[{k + 1}]"]) for k in range(3)]
+    c180 = [stats(hok[f"closure_180[{i + 1}]"], no_answer_as=np.nan) for i in range(5)]
+    rise = [stats(lok[f"torque_rms_rise[{k + 1}]"], no_answer_as=np.nan) for k in range(3)]
+    extra = [int(pd.to_numeric(lok[f"force_extrapolated[{k + 1}]"].replace({"True": 1, "False": 0}), errors="coerce").fillna(0).sum())
+             for k in range(3)]
+    reg = {placeholders.factor_name(e): e for e in placeholders.load()}
+
+    headline = (
+        "Sizing (median [90 % interval] over the placeholders' ranges): tendon force for 90 % closure "
+        + ", ".join(f"{f} {_n(s['median'], HAND_RAMP_END)} [{_n(s['lo'], HAND_RAMP_END)}, {_n(s['hi'], HAND_RAMP_END)}] N" for f, s in zip(FINGERS, hs))
+        + f" (paper: up to {PAPER_HAND:.0f} N); band force for walking resistance "
+        + ", ".join(f"x{p:g} {_n(s['median'])} [{_n(s['lo'])}, {_n(s['hi'])}] N" for p, s in zip(FACTORS, ls))
+        + " (paper: 40 / 50 / 60 N)"
+    )
+
+    def counts(df, run):
+        ok = int((df["status"] == "ok").sum())
+        return f"{len(df)} cases, {ok} ok, {len(df) - ok} failed (solver or FMU errors, left out)"
+
+    lines = [
+        "# Sizing: the forces each device needs, with their uncertainty",
+        "",
+        "Generated by `scripts/sizing.py` from the committed study results in `docs/sizing/` (`scripts/demo`",
+        "writes it and prints its headline); do not edit by hand.",
+        "",
+        "The paper's goal 2 is to \"determine the required actuator forces for each targeted application\";",
+        "its answers are \"forces of up to 180 N for the hand exoskeleton\" and, for walking, band forces of",
+        "40, 50 and 60 N \"chosen to increase the resistance for walking by a factor of 2, 2.5 and 3\".",
+        "Our FMUs answer the same questions, but the answers rest on values no source gives",
+        "([placeholders.md](placeholders.md), the register `scripts/studies/placeholders.toml`). So each",
+        "answer here is a distribution over those values' plausible ranges: its median and 90 % interval",
+        "(5th to 95th percentile) over the cases of a Morris design (SALib) that samples every placeholder",
+        "uniformly on 4 levels of its range, and beside it the placeholders it rests on: their Morris",
+        "weight mu* / max mu* (1: the strongest; the full tables in `docs/sizing/*/indices.csv`, the",
+        "heat maps below). Values with a source (the paper's Tables I-V, Winter's gait, the ANSUR II",
+        "median hand, the cadaver knee and ankle moments, the Dynalloy wire) stay at their values.",
+        "",
+        "**Headline.** " + headline + ".",
+        "",
+        "## Hand: tendon force for 90 % closure",
+        "",
+        f"`scripts/studies/hand_sensitivity.toml`: {counts(hdf, hrun)}. The passive astronaut (no finger",
+        "torque, the worst case for the actuator) in the EVA glove at 29.6 kPa, every tendon ramped from 0",
+        f"at 60 N/s to {HAND_RAMP_END:.0f} N; the force is the tendon's when the finger's flexion joints",
+        "have travelled 90 % of the way from the relaxed pose to Table IV's limits. Median hand (0.193 m).",
+        "",
+        "| finger | median (N) | 90 % interval (N) | no 90 % by 1800 N | the paper | closure at 180 N, median [90 %] | rests on (Morris weight) |",
+        "|---|---:|---|---:|---|---|---|",
+    ]
+    for i, f in enumerate(FINGERS):
+        s, c = hs[i], c180[i]
+        lines.append(
+            f"| {f} | {_n(s['median'], HAND_RAMP_END)} | {_n(s['lo'], HAND_RAMP_END)} to {_n(s['hi'], HAND_RAMP_END)} | {s['no_answer']} of {s['n']} | "
+            f"up to 180 N (middle finger shown) | {c['median']:.2f} [{c['lo']:.2f}, {c['hi']:.2f}] | {rests_on(hidx, f'required_force[{i + 1}]')} |"
+        )
+    lines += [
+        "",
+        "![Hand: tendon force per finger](sizing/hand_forces.png)",
+        "",
+        "PIP fall back by the end of the ramp (Fig. 12, \"for the case of the PIP angle it will decrease\"), deg:",
+        ", ".join(
+            f"{f} {stats(hok[f'pip_fall[{k + 1}]'], np.nan)['median']:.1f} [{stats(hok[f'pip_fall[{k + 1}]'], np.nan)['lo']:.1f}, "
+            f"{stats(hok[f'pip_fall[{k + 1}]'], np.nan)['hi']:.1f}] (rests on {rests_on(hidx, f'pip_fall[{k + 1}]', 2)})"
+            for k, f in enumerate(FINGERS[1:])
+        )
+        + ".",
+        "",
+        "![Hand: weight of each placeholder on each outcome](sizing/hand_sensitivity/sensitivity.png)",
+        "",
+        "## Leg: band force for the paper's resistance factors",
+        "",
+        f"`scripts/studies/leg_sensitivity.toml`: {counts(ldf, lrun)}. The paper's walk (Fig. 9/10):",
+        "the compliant walker (Astronaut.fmu mode 3: the device-off walk's feed-forward torques plus",
+        "`compliant_gain` of the PD gains) in microgravity, the band command stepped at heel strikes",
+        "from device off to 40, 50, 60 and 120 N. The resistance factor is",
+        "`scripts/experiments/leg_walking.py`'s: the work per gait cycle the knee's loads take out of its",
+        "motion, relative to device off. The force each factor needs is interpolated between the levels",
+        "(beyond 120 N extrapolated along the 60-120 N segment).",
+        "",
+        "| resistance factor | the paper's force | median (N) | 90 % interval (N) | cases extrapolated beyond 120 N | rests on (Morris weight) |",
+        "|---|---:|---:|---|---:|---|",
+    ]
+    for k, p in enumerate(FACTORS):
+        s = ls[k]
+        lines.append(
+            f"| x{p:g} | {PAPER_LEVELS[k]:.0f} N | {_n(s['median'])} | {_n(s['lo'])} to {_n(s['hi'])} | {extra[k]} of {s['n']} | "
+            f"{rests_on(lidx, f'force_needed[{k + 1}]')} |"
+        )
+    lines += [
+        "",
+        "Rise of the human's knee torque RMS (the paper: the astronaut \"is impelled to apply higher torque",
+        "to the knee joint\") at the paper's forces: "
+        + ", ".join(
+            f"{PAPER_LEVELS[k]:.0f} N {100 * rise[k]['median']:+.1f} % [{100 * rise[k]['lo']:+.1f}, {100 * rise[k]['hi']:+.1f}] "
+            f"(rests on {rests_on(lidx, f'torque_rms_rise[{k + 1}]', 2)})"
+            for k in range(3)
+        )
+        + ". A factor of 2 to 3 on this measure is out of reach of any band force the device can apply.",
+        "",
+        "![Leg: band force for the paper's factors](sizing/leg_forces.png)",
+        "",
+        "![Leg: weight of each placeholder on each outcome](sizing/leg_sensitivity/sensitivity.png)",
+        "",
+        "## What the answers rest on",
+        "",
+    ]
+    for name, idx in (("hand_sensitivity", hidx), ("leg_sensitivity", lidx)):
+        top = idx.groupby("factor")["weight"].max().sort_values(ascending=False)
+        lines.append(
+            f"- `{name}`: largest weight of each placeholder over the outcomes: "
+            + ", ".join(f"`{f}` {w:.2f}" for f, w in top.items() if np.isfinite(w))
+            + "."
+        )
+    lines += [
+        "",
+        "A placeholder with a large weight decides the answer as much as anything the paper gives: it",
+        "is where a source (a measurement of the HEMS or the SEBS, a glove test) would narrow the",
+        "interval most. [placeholders.md](placeholders.md) lists for each what was searched for.",
+        "",
+        "## How to reproduce",
+        "",
+        "```sh",
+        ".venv/bin/python scripts/sizing.py         # this page from the committed results (scripts/demo runs it)",
+        f"scripts/sweep scripts/studies/hand_sensitivity.toml --cases {HAND_CASES}   # one study, into out/sweep/",
+        f".venv/bin/python scripts/sizing.py --run   # both studies at the committed sizes ({HAND_CASES} / {LEG_CASES} trajectories), then this page",
+        "```",
+        "",
+        f"Committed run: hand {hrun.get('cases')} cases in {hrun.get('seconds_cases', float('nan')):.0f} s, leg {lrun.get('cases')} cases in "
+        f"{lrun.get('seconds_cases', float('nan')):.0f} s ({hrun.get('mode', '?')}; the machine's 2 cores shared with other jobs).",
+        "",
+        "**The astronaut population (to come).** These answers are for the median male hand (0.193 m)",
+        "and Table I/II's leg. The subject-scaling work plugs in here: add its factors (e.g. `hand_length`",
+        "as in `hand_sizing.toml`, the leg's `size` and `mass` as in `leg_population.toml`) to the two",
+        "study files beside the placeholders (and list them in `tests/test_sensitivity.py`'s register",
+        "check as population factors); the intervals then cover the population too.",
+        "",
+    ]
+    return "\n".join(lines), headline
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--run", action="store_true", help="run both studies first (scripts/sweep)")
+    ap.add_argument("--hand-cases", type=int, default=HAND_CASES)
+    ap.add_argument("--leg-cases", type=int, default=LEG_CASES)
+    ap.add_argument("--workers", type=int, default=2)
+    a = ap.parse_args(argv)
+    if a.run:
+        run_studies(a.hand_cases, a.leg_cases, a.workers)
+    text, headline = page()
+    PAGE.write_text(text)
+    (REPO / "docs" / "placeholders.md").write_text(placeholders.render(placeholders.load()))
+    print(f"wrote {PAGE.relative_to(REPO)}, docs/placeholders.md")
+    print(headline)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
