@@ -4,11 +4,13 @@ The answers come from the two placeholder sensitivity studies (scripts/studies/
 hand_sensitivity.toml and leg_sensitivity.toml, Morris designs over every value without a
 source in its plausible range, scripts/studies/placeholders.toml): each answer's median and
 90 % interval over the studies' cases, and the placeholders it rests on (their Morris weights).
+A third, leg_extension_sensitivity.toml, shows how far the placeholders move the paper's Fig. 8.
 
     .venv/bin/python scripts/sizing.py           # docs/sizing.md and its plots from the committed results
-    .venv/bin/python scripts/sizing.py --run     # run both studies first (scripts/sweep), then commit-ready
-                                       # results into docs/sizing/<study>/ and the page
-    .venv/bin/python scripts/sizing.py --run --hand-cases 20 --leg-cases 20 --workers 2
+    .venv/bin/python scripts/sizing.py --run     # run the three studies first (scripts/sweep), then
+                                       # commit-ready results into docs/sizing/<study>/ and the page
+    .venv/bin/python scripts/sizing.py --run --hand-cases 20 --leg-cases 20 --extension-cases 6 --workers 2
+    .venv/bin/python scripts/sizing.py --run --only leg_extension_sensitivity
 
 The page is written from docs/sizing/<study>/{results.csv, indices.csv, run.json} (compact:
 factors, outcomes, status); it prints the headline line. Failed cases (solver or FMU errors)
@@ -44,12 +46,14 @@ HAND_RAMP_END = 1800.0
 #: Committed sample sizes (Morris trajectories) of `--run`.
 HAND_CASES = 20
 LEG_CASES = 20
+EXT_CASES = 6
+STUDY_CASES = {"hand_sensitivity": HAND_CASES, "leg_sensitivity": LEG_CASES, "leg_extension_sensitivity": EXT_CASES}
 
 
-def run_studies(hand_cases: int, leg_cases: int, workers: int) -> None:
+def run_studies(cases: dict[str, int], workers: int) -> None:
     env = {**os.environ}
     env.setdefault("PYTHON", sys.executable)
-    for name, n in (("hand_sensitivity", hand_cases), ("leg_sensitivity", leg_cases)):
+    for name, n in cases.items():
         out = REPO / "out" / "sweep" / name
         cmd = [str(REPO / "scripts" / "sweep"), str(REPO / "scripts" / "studies" / f"{name}.toml"), "--cases", str(n),
                "--workers", str(workers), "--out", str(out), "--no-progress", "--allow-failures"]
@@ -75,6 +79,13 @@ def keep(name: str, out: Path) -> None:
     (dest / "run.json").write_text(json.dumps(run, indent=1) + "\n")
 
 
+def _dims(name: str) -> int:
+    """The number of factors of a study."""
+    from sweeplib.study import load
+
+    return len(load(REPO / "scripts" / "studies" / f"{name}.toml").factors)
+
+
 def _load(name: str):
     d = RESULTS / name
     df = pd.read_csv(d / "results.csv", keep_default_na=False, na_values=[""])
@@ -87,8 +98,13 @@ def stats(v: pd.Series, no_answer_as: float = np.inf) -> dict:
     """Median and 90 % interval; a missing answer counts as ``no_answer_as`` (above any)."""
     x = pd.to_numeric(v, errors="coerce").to_numpy(dtype=float)
     n_nan = int((~np.isfinite(x)).sum())
-    x = np.where(np.isfinite(x), x, no_answer_as)
+    if np.isnan(no_answer_as):
+        x = x[np.isfinite(x)]
+    else:
+        # above every answer: a large stand-in, so that the interpolation stays finite
+        x = np.where(np.isfinite(x), x, 1e300)
     q = np.quantile(x, [0.05, 0.5, 0.95], method="linear") if len(x) else [np.nan] * 3
+    q = [float(no_answer_as) if v > 1e299 else v for v in q]
     return {"lo": float(q[0]), "median": float(q[1]), "hi": float(q[2]), "n": len(x), "no_answer": n_nan}
 
 
@@ -103,7 +119,26 @@ def rests_on(idx: pd.DataFrame, outcome: str, k: int = 3) -> str:
     g = g[np.isfinite(g["weight"])]
     if g.empty:
         return "no indices (too few whole trajectories)"
-    return ", ".join(f"`{r.factor}` {r.weight:.2f}" for r in g.head(k).itertuples())
+    return ", ".join(f"`{r.factor}` {r.weight:.2f} (mu* {r.mu_star:.3g})" for r in g.head(k).itertuples())
+
+
+def no_answer_cause(df: pd.DataFrame, col: str, factors: list[str]) -> str:
+    """Where the cases without an answer concentrate: the factor level that holds most of them."""
+    na = ~np.isfinite(pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float))
+    if not na.any():
+        return ""
+    best = None
+    for f in factors:
+        lv = df[f].round(9)
+        for v in np.unique(lv):
+            at = (lv == v).to_numpy()
+            share = na[at].mean()
+            cover = na[at].sum() / na.sum()
+            key = (cover * share, f, v, share, cover)
+            if best is None or key > best:
+                best = key
+    _, f, v, share, cover = best
+    return f"{100 * cover:.0f} % of them at `{f}` = {v:.4g} (where {100 * share:.0f} % of the cases fail to reach 90 %)"
 
 
 def _plot_hand(ok: pd.DataFrame, path: Path) -> Path:
@@ -123,6 +158,9 @@ def _plot_hand(ok: pd.DataFrame, path: Path) -> Path:
         ax.plot(np.full(len(x), i + 1) + jitter, x, ".", ms=3, alpha=0.35, color=f"C{i}")
     ax.axhline(PAPER_HAND, color="k", ls="--", lw=1)
     ax.text(5.45, PAPER_HAND, "paper: 180 N", va="bottom", ha="right", fontsize=8)
+    ax.axhline(HAND_RAMP_END, color="grey", ls=":", lw=1)
+    ax.text(0.55, HAND_RAMP_END, f"on this line: 90 % not reached by {HAND_RAMP_END:.0f} N", va="bottom", ha="left", fontsize=7, color="grey")
+    ax.set_ylim(0, HAND_RAMP_END * 1.07)
     ax.set_ylabel("tendon force for 90 % closure (N)")
     ax.set_title("Hand: tendon force per finger over the placeholders' ranges\n(box: median, quartiles; whiskers 5-95 %)", fontsize=9)
     fig.tight_layout()
@@ -182,7 +220,9 @@ def page() -> tuple[str, str]:
     rise = [stats(lok[f"torque_rms_rise[{k + 1}]"], no_answer_as=np.nan) for k in range(3)]
     extra = [int(pd.to_numeric(lok[f"force_extrapolated[{k + 1}]"].replace({"True": 1, "False": 0}), errors="coerce").fillna(0).sum())
              for k in range(3)]
-    reg = {placeholders.factor_name(e): e for e in placeholders.load()}
+    runs = {"hand_sensitivity": hrun, "leg_sensitivity": lrun}
+    if (RESULTS / "leg_extension_sensitivity" / "run.json").is_file():
+        runs["leg_extension_sensitivity"] = json.loads((RESULTS / "leg_extension_sensitivity" / "run.json").read_text())
 
     headline = (
         "Sizing (median [90 % interval] over the placeholders' ranges): tendon force for 90 % closure "
@@ -223,15 +263,28 @@ def page() -> tuple[str, str]:
         f"at 60 N/s to {HAND_RAMP_END:.0f} N; the force is the tendon's when the finger's flexion joints",
         "have travelled 90 % of the way from the relaxed pose to Table IV's limits. Median hand (0.193 m).",
         "",
-        "| finger | median (N) | 90 % interval (N) | no 90 % by 1800 N | the paper | closure at 180 N, median [90 %] | rests on (Morris weight) |",
-        "|---|---:|---|---:|---|---|---|",
+        "A finger that does not reach 90 % by the ramp's end has no force for 90 %: it counts as more",
+        "than 1800 N in the median and interval (shown as \"> 1800\"), and the Morris indices of the force",
+        "leave its trajectory out; the closure at 1800 N is defined in every case, so its indices use all.",
+        "",
+        "| finger | median (N) | 90 % interval (N) | no 90 % by 1800 N | the paper | rests on (Morris weight, mu* in N) | closure at 180 N, median [90 %] | closure at 1800 N, median [90 %]; rests on |",
+        "|---|---:|---|---:|---|---|---|---|",
     ]
+    hfactors = [c for c in hdf.columns if c.startswith("hand_")]
+    causes = []
     for i, f in enumerate(FINGERS):
         s, c = hs[i], c180[i]
+        ce = stats(hok[f"closure_end[{i + 1}]"], np.nan) if f"closure_end[{i + 1}]" in hok else None
+        cetxt = f"{ce['median']:.2f} [{ce['lo']:.2f}, {ce['hi']:.2f}]; {rests_on(hidx, f'closure_end[{i + 1}]', 2)}" if ce else "n/a"
         lines.append(
             f"| {f} | {_n(s['median'], HAND_RAMP_END)} | {_n(s['lo'], HAND_RAMP_END)} to {_n(s['hi'], HAND_RAMP_END)} | {s['no_answer']} of {s['n']} | "
-            f"up to 180 N (middle finger shown) | {c['median']:.2f} [{c['lo']:.2f}, {c['hi']:.2f}] | {rests_on(hidx, f'required_force[{i + 1}]')} |"
+            f"up to 180 N (middle finger shown) | {rests_on(hidx, f'required_force[{i + 1}]')} | {c['median']:.2f} [{c['lo']:.2f}, {c['hi']:.2f}] | {cetxt} |"
         )
+        cause = no_answer_cause(hok, f"required_force[{i + 1}]", hfactors)
+        if cause:
+            causes.append(f"{f} {s['no_answer']} ({cause})")
+    if causes:
+        lines += ["", "Cases that never reach 90 % closure: " + "; ".join(causes) + "."]
     lines += [
         "",
         "![Hand: tendon force per finger](sizing/hand_forces.png)",
@@ -280,13 +333,61 @@ def page() -> tuple[str, str]:
         "",
         "![Leg: weight of each placeholder on each outcome](sizing/leg_sensitivity/sensitivity.png)",
         "",
+    ]
+    studies = [("hand_sensitivity", hidx), ("leg_sensitivity", lidx)]
+    if (RESULTS / "leg_extension_sensitivity" / "results.csv").is_file():
+        edf, eidx, erun = _load("leg_extension_sensitivity")
+        studies.append(("leg_extension_sensitivity", eidx))
+        eok = edf[edf["status"] == "ok"]
+        rows = [
+            ("steady state, hip flexion (deg)", "steady_state[1]", "47"),
+            ("steady state, knee (deg)", "steady_state[2]", "-38"),
+            ("steady state, ankle flexion (deg)", "steady_state[3]", "-27"),
+            ("steady state, toes (deg)", "steady_state[4]", "0"),
+            ("knee at 40 N, human 14 N.m (deg)", "knee_angle[1]", "leg almost fully extended (Fig. 7 right)"),
+            ("knee at 80 N (deg)", "knee_angle[3]", "lower than at 40 N"),
+            ("knee change 40 -> 80 N (deg)", "knee_change", "negative (\"an angle decrease\")"),
+            ("band force at 40 N (N)", "band_force[1]", "about the command, almost fully extended"),
+            ("band force at 80 N (N)", "band_force[3]", "about the command"),
+            ("device knee torque at 40 N (N.m)", "device_knee_torque[1]", "not given"),
+            ("device knee torque at 80 N (N.m)", "device_knee_torque[3]", "higher than at 40 N"),
+        ]
+        lines += [
+            "## Leg: the paper's leg extension (Fig. 8) over the placeholders",
+            "",
+            f"`scripts/studies/leg_extension_sensitivity.toml`: {counts(edf, erun)}. The run of",
+            "`scripts/experiments/leg_extension.py`, compressed (steady state at 20 s under 50 N.m at the hip in",
+            "earth gravity, then 40 N with the human's knee torque ramped to 14 N.m, 60 N, 80 N; no cooling",
+            "tail). Not a sizing answer: how much of Fig. 8 the placeholders can move.",
+            "",
+            "| outcome | median [90 % interval] | the paper | rests on (Morris weight) |",
+            "|---|---|---|---|",
+        ]
+        for label, col, paper in rows:
+            st = stats(eok[col], np.nan)
+            lines.append(f"| {label} | {st['median']:.2f} [{st['lo']:.2f}, {st['hi']:.2f}] | {paper} | {rests_on(eidx, col)} |")
+        lines += [
+            "",
+            "![Leg extension: weight of each placeholder on each outcome](sizing/leg_extension_sensitivity/sensitivity.png)",
+            "",
+        ]
+    lines += [
         "## What the answers rest on",
         "",
     ]
-    for name, idx in (("hand_sensitivity", hidx), ("leg_sensitivity", lidx)):
+    answers = {"hand_sensitivity": "required_force", "leg_sensitivity": "force_needed"}
+    lines += [
+        "The placeholders ranked by their largest weight on the study's sizing answers (the hand's",
+        "tendon forces for 90 % closure, the leg's band forces for the factors; the Fig. 8 study: on",
+        "any of its outcomes). mu* is in the outcome's unit (N, deg) per the factor's whole range.",
+        "",
+    ]
+    for name, idx in studies:
+        if name in answers:
+            idx = idx[idx["outcome"].str.startswith(answers[name])]
         top = idx.groupby("factor")["weight"].max().sort_values(ascending=False)
         lines.append(
-            f"- `{name}`: largest weight of each placeholder over the outcomes: "
+            f"- `{name}`: "
             + ", ".join(f"`{f}` {w:.2f}" for f, w in top.items() if np.isfinite(w))
             + "."
         )
@@ -301,11 +402,16 @@ def page() -> tuple[str, str]:
         "```sh",
         ".venv/bin/python scripts/sizing.py         # this page from the committed results (scripts/demo runs it)",
         f"scripts/sweep scripts/studies/hand_sensitivity.toml --cases {HAND_CASES}   # one study, into out/sweep/",
-        f".venv/bin/python scripts/sizing.py --run   # both studies at the committed sizes ({HAND_CASES} / {LEG_CASES} trajectories), then this page",
+        f".venv/bin/python scripts/sizing.py --run   # the three studies at the committed sizes, then this page",
         "```",
         "",
-        f"Committed run: hand {hrun.get('cases')} cases in {hrun.get('seconds_cases', float('nan')):.0f} s, leg {lrun.get('cases')} cases in "
-        f"{lrun.get('seconds_cases', float('nan')):.0f} s ({hrun.get('mode', '?')}; the machine's 2 cores shared with other jobs).",
+        "Committed runs (Morris trajectories N, cases N (d + 1), the time the cases took; 2 Dask workers on",
+        "the 2-core machine, shared with other jobs at the time, so an idle machine is faster):",
+        "",
+        *[
+            f"- `{n}`: N = {r.get('cases', 0) // (_dims(n) + 1)}, {r.get('cases')} cases in {r.get('seconds_cases', float('nan')):.0f} s ({r.get('cases_per_second', float('nan')):.2f} cases/s)"
+            for n, r in runs.items()
+        ],
         "",
         "**The astronaut population (to come).** These answers are for the median male hand (0.193 m)",
         "and Table I/II's leg. The subject-scaling work plugs in here: add its factors (e.g. `hand_length`",
@@ -322,10 +428,13 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--run", action="store_true", help="run both studies first (scripts/sweep)")
     ap.add_argument("--hand-cases", type=int, default=HAND_CASES)
     ap.add_argument("--leg-cases", type=int, default=LEG_CASES)
+    ap.add_argument("--extension-cases", type=int, default=EXT_CASES)
+    ap.add_argument("--only", choices=sorted(STUDY_CASES), action="append", help="with --run: run only these studies")
     ap.add_argument("--workers", type=int, default=2)
     a = ap.parse_args(argv)
     if a.run:
-        run_studies(a.hand_cases, a.leg_cases, a.workers)
+        cases = {"hand_sensitivity": a.hand_cases, "leg_sensitivity": a.leg_cases, "leg_extension_sensitivity": a.extension_cases}
+        run_studies({k: v for k, v in cases.items() if not a.only or k in a.only}, a.workers)
     text, headline = page()
     PAGE.write_text(text)
     (REPO / "docs" / "placeholders.md").write_text(placeholders.render(placeholders.load()))

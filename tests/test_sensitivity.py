@@ -27,7 +27,7 @@ import placeholders  # noqa: E402
 from sweeplib import sensitivity, study as study_mod  # noqa: E402
 from sweeplib.study import StudyError  # noqa: E402
 
-STUDIES = {s: REPO / "scripts" / "studies" / f"{s}.toml" for s in placeholders.STUDIES}
+STUDIES = {s: REPO / "scripts" / "studies" / f"{s}.toml" for s in placeholders.ALL_STUDIES}
 
 
 def toy(design: str = "morris", cases: int = 20) -> study_mod.Study:
@@ -127,17 +127,22 @@ def test_study_files_refuse_what_salib_cannot_sample():
 
 
 @pytest.mark.parametrize("name", sorted(STUDIES))
-def test_the_studies_sample_exactly_the_registers_values_over_their_ranges(name):
+def test_the_studies_sample_the_registers_values_over_their_ranges(name):
+    """A study named in the register samples exactly its entries; the others a subset."""
     s = study_mod.load(STUDIES[name])
-    reg = {placeholders.factor_name(e): e for e in placeholders.load() if e["studied"] == name}
-    assert [f.name for f in s.factors] == list(reg), "factors and register entries differ"
+    reg = {placeholders.factor_name(e): e for e in placeholders.load() if e["studied"]}
+    mine = [k for k, e in reg.items() if e["studied"] == name]
+    if name in placeholders.STUDIES:
+        assert [f.name for f in s.factors] == mine, "factors and register entries differ"
     for f in s.factors:
+        assert f.name in reg, f"{f.name} is not a studied register entry"
         assert [f.low, f.high] == reg[f.name]["range"], f.name
 
 
 @pytest.mark.parametrize("name", sorted(STUDIES))
 def test_the_study_runs_small_through_scripts_sweep_with_finite_indices(name, tmp_path, dist_dir):
-    """2 Morris trajectories (hand: 26 cases of 30 s; leg: 30 cases of 15.8 s) on 2 workers."""
+    """2 Morris trajectories (hand: 26 cases of 30 s; leg: 30 of 15.8 s; leg extension: 26 of
+    40 s) on 2 workers."""
     out = tmp_path / name
     r = subprocess.run(
         [str(REPO / "scripts" / "sweep"), str(STUDIES[name]), "--cases", "2", "--workers", "2", "--out", str(out),
