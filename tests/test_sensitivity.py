@@ -139,10 +139,11 @@ def test_the_studies_sample_the_registers_values_over_their_ranges(name):
         assert [f.low, f.high] == reg[f.name]["range"], f.name
 
 
-@pytest.mark.parametrize("name", sorted(STUDIES))
+@pytest.mark.parametrize("name", placeholders.STUDIES)
 def test_the_study_runs_small_through_scripts_sweep_with_finite_indices(name, tmp_path, dist_dir):
-    """2 Morris trajectories (hand: 26 cases of 30 s; leg: 30 of 15.8 s; leg extension: 26 of
-    40 s) on 2 workers."""
+    """2 Morris trajectories (hand: 26 cases of 30 s; leg: 30 of 15.8 s) on 2 workers. (The Fig. 8
+    study, 26 cases of 40 s, takes minutes: it is checked against the register above and run by its
+    documented command, docs/sizing.md.)"""
     out = tmp_path / name
     r = subprocess.run(
         [str(REPO / "scripts" / "sweep"), str(STUDIES[name]), "--cases", "2", "--workers", "2", "--out", str(out),
