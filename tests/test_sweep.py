@@ -97,8 +97,8 @@ def test_grid_and_montecarlo():
     "edit, message",
     [
         (
-            lambda r: r["study"].update(design="sobol"),
-            "study.design: 'sobol' is not one of grid, lhs, montecarlo",
+            lambda r: r["study"].update(design="fast"),
+            "study.design: 'fast' is not one of grid, lhs, montecarlo, morris, sobol",
         ),
         (
             lambda r: r["factors"]["damping"].update(low=3.0),
