@@ -9,7 +9,7 @@ A third, leg_extension_sensitivity.toml, shows how far the placeholders move the
     .venv/bin/python scripts/sizing.py           # docs/sizing.md and its plots from the committed results
     .venv/bin/python scripts/sizing.py --run     # run the three studies first (scripts/sweep), then
                                        # commit-ready results into docs/sizing/<study>/ and the page
-    .venv/bin/python scripts/sizing.py --run --hand-cases 20 --leg-cases 20 --extension-cases 6 --workers 2
+    .venv/bin/python scripts/sizing.py --run --hand-cases 20 --leg-cases 20 --extension-cases 4 --workers 2
     .venv/bin/python scripts/sizing.py --run --only leg_extension_sensitivity
 
 The page is written from docs/sizing/<study>/{results.csv, indices.csv, run.json} (compact:
@@ -46,7 +46,7 @@ HAND_RAMP_END = 1800.0
 #: Committed sample sizes (Morris trajectories) of `--run`.
 HAND_CASES = 20
 LEG_CASES = 20
-EXT_CASES = 6
+EXT_CASES = 4
 STUDY_CASES = {"hand_sensitivity": HAND_CASES, "leg_sensitivity": LEG_CASES, "leg_extension_sensitivity": EXT_CASES}
 
 
@@ -207,13 +207,14 @@ def _plot_leg(ok: pd.DataFrame, path: Path) -> Path:
     return path
 
 
-def page() -> tuple[str, str]:
-    """(docs/sizing.md, headline line)."""
+def page(plots: bool = True) -> tuple[str, str]:
+    """(docs/sizing.md, headline line); with ``plots``, also writes the page's two plots."""
     hdf, hidx, hrun = _load("hand_sensitivity")
     ldf, lidx, lrun = _load("leg_sensitivity")
     hok, lok = hdf[hdf["status"] == "ok"], ldf[ldf["status"] == "ok"]
-    _plot_hand(hok, RESULTS / "hand_forces.png")
-    _plot_leg(lok, RESULTS / "leg_forces.png")
+    if plots:
+        _plot_hand(hok, RESULTS / "hand_forces.png")
+        _plot_leg(lok, RESULTS / "leg_forces.png")
     hs = [stats(hok[f"required_force[{i + 1}]"]) for i in range(5)]
     ls = [stats(lok[f"force_needed[{k + 1}]"]) for k in range(3)]
     c180 = [stats(hok[f"closure_180[{i + 1}]"], no_answer_as=np.nan) for i in range(5)]
@@ -224,6 +225,28 @@ def page() -> tuple[str, str]:
     if (RESULTS / "leg_extension_sensitivity" / "run.json").is_file():
         runs["leg_extension_sensitivity"] = json.loads((RESULTS / "leg_extension_sensitivity" / "run.json").read_text())
 
+    mid180 = stats(hok["closure_180[3]"], np.nan)
+    long180 = max(float(pd.to_numeric(hok[f"closure_180[{i}]"], errors="coerce").max()) for i in (2, 3, 4, 5))
+    findings = [
+        "**What follows.** "
+        f"(1) The paper's 180 N nearly closes no long finger here: at 180 N the middle finger's closure is "
+        f"{mid180['median']:.2f} [{mid180['lo']:.2f}, {mid180['hi']:.2f}], at most {long180:.2f} for any long finger in any case; "
+        f"90 % needs {_n(hs[2]['median'], HAND_RAMP_END)} N (median) for the middle finger and the answer is decided by "
+        "where the palm bearing sits (`tendon.metacarpal_fraction`) and how far the bearings stand from the bones: values "
+        "no source gives. (2) The walking levels need more band force than the paper's 40 / 50 / 60 N for the factors "
+        f"2 / 2.5 / 3 (medians {_n(ls[0]['median'])} / {_n(ls[1]['median'])} / {_n(ls[2]['median'])} N); the band's routing and "
+        "how compliant the walker is decide by how much, and x3 lies beyond the device's 150 N in "
+        f"{int((pd.to_numeric(lok['force_needed[3]'], errors='coerce') > 150).sum())} of {len(lok)} cases.",
+    ]
+    if (RESULTS / "leg_extension_sensitivity" / "results.csv").is_file():
+        e = pd.read_csv(RESULTS / "leg_extension_sensitivity" / "results.csv")
+        e = e[e["status"] == "ok"]
+        kc = stats(e["knee_change"], np.nan)
+        findings[0] += (
+            f" (3) Fig. 8's \"angle decrease\" from 40 to 80 N: the knee moves by {kc['median']:+.1f} deg "
+            f"[{kc['lo']:+.1f}, {kc['hi']:+.1f}] over the placeholders; the guides' distance behind the knee decides "
+            "whether the band can pull the knee off its extension wall (below)."
+        )
     headline = (
         "Sizing (median [90 % interval] over the placeholders' ranges): tendon force for 90 % closure "
         + ", ".join(f"{f} {_n(s['median'], HAND_RAMP_END)} [{_n(s['lo'], HAND_RAMP_END)}, {_n(s['hi'], HAND_RAMP_END)}] N" for f, s in zip(FINGERS, hs))
@@ -255,6 +278,8 @@ def page() -> tuple[str, str]:
         "median hand, the cadaver knee and ankle moments, the Dynalloy wire) stay at their values.",
         "",
         "**Headline.** " + headline + ".",
+        "",
+        *findings,
         "",
         "## Hand: tendon force for 90 % closure",
         "",
@@ -327,7 +352,10 @@ def page() -> tuple[str, str]:
             f"(rests on {rests_on(lidx, f'torque_rms_rise[{k + 1}]', 2)})"
             for k in range(3)
         )
-        + ". A factor of 2 to 3 on this measure is out of reach of any band force the device can apply.",
+        + f"; at 120 N {100 * stats(lok['torque_rms_rise[4]'], np.nan)['median']:+.1f} % "
+        f"[{100 * stats(lok['torque_rms_rise[4]'], np.nan)['lo']:+.1f}, {100 * stats(lok['torque_rms_rise[4]'], np.nan)['hi']:+.1f}]. "
+        "Read as the walker's torque, the paper's factors of 2 to 3 are far out of reach of the device's "
+        "150 N; the resistance factor above is the measure the levels can meet.",
         "",
         "![Leg: band force for the paper's factors](sizing/leg_forces.png)",
         "",
