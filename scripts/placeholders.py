@@ -108,9 +108,13 @@ def check(register: list[dict], md_dir: Path = MD_DIR) -> list[str]:
     return problems
 
 
-def weights(results: Path = RESULTS) -> dict[str, dict[str, tuple[float, str]]]:
-    """factor -> {outcome: (weight, study)} from the studies' sensitivity tables (docs/sizing)."""
-    out: dict[str, dict[str, tuple[float, str]]] = {}
+#: The outcomes that are the sizing answers (docs/sizing.md), by their output name.
+ANSWERS = ("required_force", "force_needed")
+
+
+def weights(results: Path = RESULTS) -> dict[str, dict[str, tuple[float, str, float]]]:
+    """factor -> {outcome: (weight, study, mu*)} from the studies' sensitivity tables (docs/sizing)."""
+    out: dict[str, dict[str, tuple[float, str, float]]] = {}
     for study in ALL_STUDIES:
         f = results / study / "indices.csv"
         if not f.is_file():
@@ -118,7 +122,8 @@ def weights(results: Path = RESULTS) -> dict[str, dict[str, tuple[float, str]]]:
         with f.open() as fh:
             for row in csv.DictReader(fh):
                 if row["weight"] not in ("", "nan"):
-                    out.setdefault(row["factor"], {})[row["outcome"]] = (float(row["weight"]), study)
+                    mu = float(row["mu_star"]) if row.get("mu_star") not in (None, "", "nan") else float("nan")
+                    out.setdefault(row["factor"], {})[row["outcome"]] = (float(row["weight"]), study, mu)
     return out
 
 
@@ -153,10 +158,12 @@ def render(register: list[dict], results: Path = RESULTS) -> str:
         "",
         "Every value of every FMU that no source available to us gives: its default, why no source was",
         "found, a plausible range and the range's source (`judgment` marks a range that is ours). The",
-        "last column is its weight on the answer: the largest normalised Morris index mu*/max(mu*)",
-        "(0 to 1, over the placeholders of its study) over the outcomes of the sensitivity study that",
-        "samples it, and the outcome where it is largest ([sizing.md](sizing.md) gives the answers and the",
-        "method). A value no study samples says why.",
+        "last column is its weight on the answer: the normalised Morris index mu* / max mu* (0 to 1: 1 is",
+        "the placeholder that moves the outcome most) on the sizing answers (the tendon forces for 90 %",
+        "closure, the band forces for the walking factors; bold from 0.2), and its largest on any outcome",
+        "of the studies, each with mu*, the mean effect over the value's whole range in the outcome's unit",
+        "(a weight of 1 with a tiny mu* is an outcome nothing moves much). [sizing.md](sizing.md) gives the",
+        "answers and the method. A value no study samples says why.",
         "",
         "| FMU | value | variables | default | range | range basis | range source | why no source | weight on the answer |",
         "|---|---|---|---|---|---|---|---|---|",
@@ -167,8 +174,14 @@ def render(register: list[dict], results: Path = RESULTS) -> str:
         if e["studied"]:
             ww = w.get(factor_name(e), {})
             if ww:
-                outcome, (val, where) = max(ww.items(), key=lambda kv: kv[1][0])
-                weight = f"**{val:.2f}** ({outcome}; {where})" if val >= 0.2 else f"{val:.2f} ({outcome}; {where})"
+                ans = {k: v for k, v in ww.items() if k.split("[")[0] in ANSWERS}
+                parts = []
+                if ans:
+                    o, (val, _, mu) = max(ans.items(), key=lambda kv: kv[1][0])
+                    parts.append(f"answers: {'**' if val >= 0.2 else ''}{val:.2f}{'**' if val >= 0.2 else ''} (`{o}`, mu* {mu:.3g} N)")
+                o, (val, where, mu) = max(ww.items(), key=lambda kv: (kv[1][0], kv[1][2]))
+                parts.append(f"any outcome: {val:.2f} (`{o}` of {where}, mu* {mu:.3g})")
+                weight = "; ".join(parts)
             else:
                 weight = f"sampled by {e['studied']}: no committed result yet"
         else:
@@ -183,7 +196,7 @@ def render(register: list[dict], results: Path = RESULTS) -> str:
     lines += [
         "",
         f"{len(register)} values; {n_studied} sampled by the sensitivity studies, {len(register) - n_studied} not (each with its reason).",
-        "Bold: a weight of 0.2 or more on some outcome.",
+        "Bold: a weight of 0.2 or more on a sizing answer.",
         "",
     ]
     return "\n".join(lines)
