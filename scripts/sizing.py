@@ -47,6 +47,8 @@ HAND_RAMP_END = 1800.0
 HAND_CASES = 20
 LEG_CASES = 20
 EXT_CASES = 4
+#: Latin hypercube sizes of the answer runs (the answers' medians and intervals).
+ANSWER_CASES = {"hand_sensitivity": 100, "leg_sensitivity": 100}
 STUDY_CASES = {"hand_sensitivity": HAND_CASES, "leg_sensitivity": LEG_CASES, "leg_extension_sensitivity": EXT_CASES}
 
 
@@ -60,6 +62,50 @@ def run_studies(cases: dict[str, int], workers: int) -> None:
         print("+", " ".join(cmd[1:]), flush=True)
         subprocess.run(cmd, check=True, env=env)
         keep(name, out)
+
+
+def answer_study(name: str, cases: int) -> str:
+    """The sensitivity study as a Latin hypercube over the same factors and ranges (its cases
+    are a uniform sample of the placeholders' box, for the answers' medians and intervals)."""
+    text = (REPO / "scripts" / "studies" / f"{name}.toml").read_text()
+    text = text[: text.index("\n[sensitivity]")] + "\n"
+    lines = []
+    for line in text.splitlines():
+        if line.startswith("design = "):
+            line = 'design = "lhs"'
+        elif line.startswith("cases = "):
+            line = f"cases = {cases}"
+        elif line.startswith("report = "):
+            continue
+        elif line.startswith("name = "):
+            line = f'name = "{name}_answer"'
+        lines.append(line)
+    return "\n".join(lines) + "\n"
+
+
+def run_answers(cases: dict[str, int], workers: int) -> None:
+    """The answer runs: each sensitivity study as a Latin hypercube (answer_study)."""
+    env = {**os.environ}
+    env.setdefault("PYTHON", sys.executable)
+    for name, n in cases.items():
+        out = REPO / "out" / "sweep" / f"{name}_answer"
+        out.mkdir(parents=True, exist_ok=True)
+        study = out / "study.toml"
+        study.write_text(answer_study(name, n))
+        cmd = [str(REPO / "scripts" / "sweep"), str(study), "--workers", str(workers), "--out", str(out),
+               "--root", str(REPO), "--no-progress", "--allow-failures", "--no-report"]
+        print("+", " ".join(cmd[1:]), flush=True)
+        subprocess.run(cmd, check=True, env=env)
+        from sweeplib.study import load
+
+        s = load(study)
+        df = pd.read_csv(out / "results.csv", keep_default_na=False, na_values=[""])
+        outs = [c for c in df.columns if c.split("[")[0] in s.outputs]
+        dest = RESULTS / name
+        dest.mkdir(parents=True, exist_ok=True)
+        df[["case", *[f.name for f in s.factors], *outs, "status", "error"]].to_csv(dest / "answer.csv", index=False, float_format="%.6g")
+        run = json.loads((out / "run.json").read_text())
+        (dest / "answer_run.json").write_text(json.dumps(run, indent=1) + "\n")
 
 
 def keep(name: str, out: Path) -> None:
@@ -87,10 +133,13 @@ def _dims(name: str) -> int:
 
 
 def _load(name: str):
+    """(answers' table, indices, run): the Latin hypercube's cases when committed, else the
+    Morris design's."""
     d = RESULTS / name
-    df = pd.read_csv(d / "results.csv", keep_default_na=False, na_values=[""])
+    f = d / "answer.csv" if (d / "answer.csv").is_file() else d / "results.csv"
+    df = pd.read_csv(f, keep_default_na=False, na_values=[""])
     idx = pd.read_csv(d / "indices.csv")
-    run = json.loads((d / "run.json").read_text())
+    run = json.loads((d / ("answer_run.json" if f.name == "answer.csv" else "run.json")).read_text())
     return df, idx, run
 
 
@@ -123,22 +172,32 @@ def rests_on(idx: pd.DataFrame, outcome: str, k: int = 3) -> str:
 
 
 def no_answer_cause(df: pd.DataFrame, col: str, factors: list[str]) -> str:
-    """Where the cases without an answer concentrate: the factor level that holds most of them."""
+    """Where the cases without an answer concentrate: the quarter of a factor's range (or, on a
+    Morris grid, the level) that holds most of them."""
     na = ~np.isfinite(pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float))
     if not na.any():
         return ""
     best = None
     for f in factors:
-        lv = df[f].round(9)
-        for v in np.unique(lv):
-            at = (lv == v).to_numpy()
+        x = df[f].to_numpy(dtype=float)
+        lo, hi = float(np.min(x)), float(np.max(x))
+        if not hi > lo:
+            continue
+        q = np.minimum(((x - lo) / (hi - lo) * 4).astype(int), 3)
+        for b in range(4):
+            at = q == b
+            if not at.any():
+                continue
             share = na[at].mean()
             cover = na[at].sum() / na.sum()
-            key = (cover * share, f, v, share, cover)
+            key = (cover * share, f, b, share, cover)
             if best is None or key > best:
                 best = key
-    _, f, v, share, cover = best
-    return f"{100 * cover:.0f} % of them at `{f}` = {v:.4g} (where {100 * share:.0f} % of the cases fail to reach 90 %)"
+    _, f, b, share, cover = best
+    x = df[f].to_numpy(dtype=float)
+    lo, hi = float(np.min(x)), float(np.max(x))
+    a, c = lo + b * (hi - lo) / 4, lo + (b + 1) * (hi - lo) / 4
+    return f"{100 * cover:.0f} % of them with `{f}` in [{a:.4g}, {c:.4g}] (where {100 * share:.0f} % of the cases fail to reach 90 %)"
 
 
 def _plot_hand(ok: pd.DataFrame, path: Path) -> Path:
@@ -221,9 +280,10 @@ def page(plots: bool = True) -> tuple[str, str]:
     rise = [stats(lok[f"torque_rms_rise[{k + 1}]"], no_answer_as=np.nan) for k in range(3)]
     extra = [int(pd.to_numeric(lok[f"force_extrapolated[{k + 1}]"].replace({"True": 1, "False": 0}), errors="coerce").fillna(0).sum())
              for k in range(3)]
-    runs = {"hand_sensitivity": hrun, "leg_sensitivity": lrun}
-    if (RESULTS / "leg_extension_sensitivity" / "run.json").is_file():
-        runs["leg_extension_sensitivity"] = json.loads((RESULTS / "leg_extension_sensitivity" / "run.json").read_text())
+    runs = {n: json.loads((RESULTS / n / "run.json").read_text()) for n in STUDY_CASES if (RESULTS / n / "run.json").is_file()}
+    answer_runs = {
+        n: json.loads((RESULTS / n / "answer_run.json").read_text()) for n in ANSWER_CASES if (RESULTS / n / "answer_run.json").is_file()
+    }
 
     mid180 = stats(hok["closure_180[3]"], np.nan)
     long180 = max(float(pd.to_numeric(hok[f"closure_180[{i}]"], errors="coerce").max()) for i in (2, 3, 4, 5))
@@ -257,7 +317,8 @@ def page(plots: bool = True) -> tuple[str, str]:
 
     def counts(df, run):
         ok = int((df["status"] == "ok").sum())
-        return f"{len(df)} cases, {ok} ok, {len(df) - ok} failed (solver or FMU errors, left out)"
+        what = "the answers from a Latin hypercube of its factors" if run.get("design") == "lhs" else "the answers from its Morris design"
+        return f"{what}, {len(df)} cases, {ok} ok, {len(df) - ok} failed (solver or FMU errors, left out)"
 
     lines = [
         "# Sizing: the forces each device needs, with their uncertainty",
@@ -271,10 +332,12 @@ def page(plots: bool = True) -> tuple[str, str]:
         "Our FMUs answer the same questions, but the answers rest on values no source gives",
         "([placeholders.md](placeholders.md), the register `scripts/studies/placeholders.toml`). So each",
         "answer here is a distribution over those values' plausible ranges: its median and 90 % interval",
-        "(5th to 95th percentile) over the cases of a Morris design (SALib) that samples every placeholder",
-        "uniformly on 4 levels of its range, and beside it the placeholders it rests on: their Morris",
-        "weight mu* / max mu* (1: the strongest; the full tables in `docs/sizing/*/indices.csv`, the",
-        "heat maps below). Values with a source (the paper's Tables I-V, Winter's gait, the ANSUR II",
+        "(5th to 95th percentile) over a Latin hypercube that samples every placeholder uniformly over its",
+        "range (`docs/sizing/*/answer.csv`: the sensitivity study's run with `design = \"lhs\"`), and beside",
+        "it the placeholders it rests on: their weight mu* / max mu* from the study's Morris design (SALib;",
+        "1: the strongest; the full tables in `docs/sizing/*/indices.csv`, the heat maps below). The",
+        "Morris design's own points are no uniform sample (4 levels per factor, one factor moved at a",
+        "time): two such designs of the same ranges gave medians up to 270 N apart for the little finger. Values with a source (the paper's Tables I-V, Winter's gait, the ANSUR II",
         "median hand, the cadaver knee and ankle moments, the Dynalloy wire) stay at their values.",
         "",
         "**Headline.** " + headline + ".",
@@ -440,6 +503,11 @@ def page(plots: bool = True) -> tuple[str, str]:
             f"- `{n}`: N = {r.get('cases', 0) // (_dims(n) + 1)}, {r.get('cases')} cases in {r.get('seconds_cases', float('nan')):.0f} s ({r.get('cases_per_second', float('nan')):.2f} cases/s)"
             for n, r in runs.items()
         ],
+        *[
+            f"- `{n}` as a Latin hypercube (the answers): {r.get('cases')} cases in {r.get('seconds_cases', float('nan')):.0f} s "
+            f"({r.get('cases_per_second', float('nan')):.2f} cases/s); `.venv/bin/python scripts/sizing.py --answers` reruns these"
+            for n, r in answer_runs.items()
+        ],
         "",
         "**The astronaut population (to come).** These answers are for the median male hand (0.193 m)",
         "and Table I/II's leg. The subject-scaling work plugs in here: add its factors (e.g. `hand_length`",
@@ -457,9 +525,12 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--hand-cases", type=int, default=HAND_CASES)
     ap.add_argument("--leg-cases", type=int, default=LEG_CASES)
     ap.add_argument("--extension-cases", type=int, default=EXT_CASES)
+    ap.add_argument("--answers", action="store_true", help="run only the answer runs (Latin hypercubes)")
     ap.add_argument("--only", choices=sorted(STUDY_CASES), action="append", help="with --run: run only these studies")
     ap.add_argument("--workers", type=int, default=2)
     a = ap.parse_args(argv)
+    if a.run or a.answers:
+        run_answers({k: v for k, v in ANSWER_CASES.items() if not a.only or k in a.only}, a.workers)
     if a.run:
         cases = {"hand_sensitivity": a.hand_cases, "leg_sensitivity": a.leg_cases, "leg_extension_sensitivity": a.extension_cases}
         run_studies({k: v for k, v in cases.items() if not a.only or k in a.only}, a.workers)

@@ -28,7 +28,7 @@ def test_the_page_is_the_one_the_committed_results_give():
 
 
 def test_the_answers_are_medians_and_intervals_of_the_ok_cases():
-    df = pd.read_csv(REPO / "docs" / "sizing" / "leg_sensitivity" / "results.csv")
+    df = pd.read_csv(REPO / "docs" / "sizing" / "leg_sensitivity" / "answer.csv")
     ok = df[df["status"] == "ok"]
     st = sizing.stats(ok["force_needed[1]"])
     x = ok["force_needed[1]"].to_numpy(dtype=float)
