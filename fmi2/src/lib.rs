@@ -33,6 +33,7 @@ pub mod instance;
 pub mod logger;
 pub mod meta;
 pub mod model;
+pub mod parameter_set;
 pub mod params;
 pub mod registry;
 pub mod resources;
@@ -52,6 +53,7 @@ pub use model::{
     Category, CollectCtx, Ctx, DocRun, Model, ModelInfo, StateReader, StateWriter, StepEnd,
     StepError, Values,
 };
+pub use parameter_set::ParameterSet;
 pub use vars::{Causality, Decl, Initial, StartValue, Store, Table, VarType, Variability};
 
 /// Emits every FMI 2.0 Co-Simulation entry point for a model type, plus a test that the
