@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{1d961ffd-473e-828d-d66c-4604cbf3ce4e}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{6dbdbf65-5c20-224a-990a-987c684d02b5}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -72,6 +72,12 @@
     </SimpleType>
     <SimpleType name="RotationalDamping">
       <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+    <SimpleType name="ParameterSet">
+      <Enumeration>
+        <Item name="anatomical" value="1" description="The shipped defaults: the paper&apos;s values and our sourced or placeholder values (fmu-hand/README.md)"/>
+        <Item name="paper_fit" value="2" description="The tendon geometry fitted to the paper&apos;s outcomes (section IV-B and Fig. 12: the hand nearly closed at 180 N, no further change above it, the PIP falling back) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: tendon.bearing_height = 0.016, tendon.metacarpal_fraction = 0.6, tendon.tip_height = 0.005"/>
+      </Enumeration>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -3118,6 +3124,10 @@
     <!-- index 759 -->
     <ScalarVariable name="limit_active[22]" valueReference="22" description="DIP5 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Boolean/>
+    </ScalarVariable>
+    <!-- index 760 -->
+    <ScalarVariable name="parameter_set" valueReference="1" description="Parameter set: anatomical (1), the shipped defaults; paper_fit (2): The tendon geometry fitted to the paper&apos;s outcomes (section IV-B and Fig. 12: the hand nearly closed at 180 N, no further change above it, the PIP falling back) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: tendon.bearing_height = 0.016, tendon.metacarpal_fraction = 0.6, tendon.tip_height = 0.005. With paper_fit, a covered parameter still at its anatomical start value takes the fitted value; one set to any other value keeps it" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ParameterSet" min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{2a27a50a-8e1e-cc28-aa2a-db090a8e51a6}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{b0112bdf-0fe0-bcf8-1093-8eaad02e3e42}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -186,6 +186,12 @@
       <Enumeration>
         <Item name="lag" value="1" description="first-order lag of the SMA force"/>
         <Item name="phase_fraction" value="2" description="SMA wire with hysteresis (thermal model, Liang-Rogers phase fraction)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ParameterSet">
+      <Enumeration>
+        <Item name="anatomical" value="1" description="The shipped defaults: the paper&apos;s values and our sourced or placeholder values (fmu-leg/README.md)"/>
+        <Item name="paper_fit" value="2" description="The band routing and the toe&apos;s stiffness fitted to the paper&apos;s outcomes (Fig. 8&apos;s steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: sebs.foot_anchor[3] = 0.09, sebs.full_length = 1.074496, sebs.shank_guide[1] = 0.25, sebs.shank_guide[2] = -0.08, sebs.thigh_guide[1] = 0.1, sebs.thigh_guide[2] = -0.09, sebs.waist_anchor[2] = 0.2, stiffness[8] = 15"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -1881,6 +1887,10 @@
     <!-- index 421 -->
     <ScalarVariable name="der(eapb_electrostatic_force)" valueReference="396" description="Rate of the EAP band&apos;s electrostatic force (its charging lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="N/s" derivative="285"/>
+    </ScalarVariable>
+    <!-- index 422 -->
+    <ScalarVariable name="parameter_set" valueReference="7" description="Parameter set: anatomical (1), the shipped defaults; paper_fit (2): The band routing and the toe&apos;s stiffness fitted to the paper&apos;s outcomes (Fig. 8&apos;s steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: sebs.foot_anchor[3] = 0.09, sebs.full_length = 1.074496, sebs.shank_guide[1] = 0.25, sebs.shank_guide[2] = -0.08, sebs.thigh_guide[1] = 0.1, sebs.thigh_guide[2] = -0.09, sebs.waist_anchor[2] = 0.2, stiffness[8] = 15. With paper_fit, a covered parameter still at its anatomical start value takes the fitted value; one set to any other value keeps it" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ParameterSet" min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Hand" instantiationToken="{bb313065-f172-75c3-2413-47cbda12c054}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Hand" instantiationToken="{5f4225f5-e2a2-b4e7-acca-b1e595381986}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -53,6 +53,10 @@
     <Float64Type name="Pressure" quantity="Pressure" unit="Pa" displayUnit="kPa"/>
     <Float64Type name="RotationalStiffness" quantity="RotationalSpringConstant" unit="N.m/rad"/>
     <Float64Type name="RotationalDamping" quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    <EnumerationType name="ParameterSet">
+      <Item name="anatomical" value="1" description="The shipped defaults: the paper&apos;s values and our sourced or placeholder values (fmu-hand/README.md)"/>
+      <Item name="paper_fit" value="2" description="The tendon geometry fitted to the paper&apos;s outcomes (section IV-B and Fig. 12: the hand nearly closed at 180 N, no further change above it, the PIP falling back) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: tendon.bearing_height = 0.016, tendon.metacarpal_fraction = 0.6, tendon.tip_height = 0.005"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Model events: limits reached, joints broken, safety stops"/>
@@ -203,6 +207,7 @@
     <Boolean name="limit_active" valueReference="72" description="limit_active[1]: CMC1.1 is beyond a limit (the wall acts); limit_active[2]: CMC1.2 is beyond a limit (the wall acts); limit_active[3]: MCP1.1 is beyond a limit (the wall acts); limit_active[4]: MCP1.2 is beyond a limit (the wall acts); limit_active[5]: IP1 is beyond a limit (the wall acts); limit_active[6]: MCP2.1 is beyond a limit (the wall acts); limit_active[7]: MCP2.2 is beyond a limit (the wall acts); limit_active[8]: PIP2 is beyond a limit (the wall acts); limit_active[9]: DIP2 is beyond a limit (the wall acts); limit_active[10]: MCP3.1 is beyond a limit (the wall acts); limit_active[11]: MCP3.2 is beyond a limit (the wall acts); limit_active[12]: PIP3 is beyond a limit (the wall acts); limit_active[13]: DIP3 is beyond a limit (the wall acts); limit_active[14]: MCP4.1 is beyond a limit (the wall acts); limit_active[15]: MCP4.2 is beyond a limit (the wall acts); limit_active[16]: PIP4 is beyond a limit (the wall acts); limit_active[17]: DIP4 is beyond a limit (the wall acts); limit_active[18]: IMC45 is beyond a limit (the wall acts); limit_active[19]: MCP5.1 is beyond a limit (the wall acts); limit_active[20]: MCP5.2 is beyond a limit (the wall acts); limit_active[21]: PIP5 is beyond a limit (the wall acts); limit_active[22]: DIP5 is beyond a limit (the wall acts)" causality="output" variability="discrete">
       <Dimension start="22"/>
     </Boolean>
+    <Enumeration name="parameter_set" valueReference="73" description="Parameter set: anatomical (1), the shipped defaults; paper_fit (2): The tendon geometry fitted to the paper&apos;s outcomes (section IV-B and Fig. 12: the hand nearly closed at 180 N, no further change above it, the PIP falling back) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: tendon.bearing_height = 0.016, tendon.metacarpal_fraction = 0.6, tendon.tip_height = 0.005. With paper_fit, a covered parameter still at its anatomical start value takes the fitted value; one set to any other value keeps it" causality="parameter" variability="fixed" declaredType="ParameterSet" min="1" max="2" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="54" dependencies=""/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Leg" instantiationToken="{9439fc87-d56d-dfe1-78b3-f330a3d3e1b0}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Leg" instantiationToken="{477e626f-cc2b-bef6-faac-3cde8ac0de52}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true"/>
   <UnitDefinitions>
@@ -147,6 +147,10 @@
     <EnumerationType name="SebsModel">
       <Item name="lag" value="1" description="first-order lag of the SMA force"/>
       <Item name="phase_fraction" value="2" description="SMA wire with hysteresis (thermal model, Liang-Rogers phase fraction)"/>
+    </EnumerationType>
+    <EnumerationType name="ParameterSet">
+      <Item name="anatomical" value="1" description="The shipped defaults: the paper&apos;s values and our sourced or placeholder values (fmu-leg/README.md)"/>
+      <Item name="paper_fit" value="2" description="The band routing and the toe&apos;s stiffness fitted to the paper&apos;s outcomes (Fig. 8&apos;s steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: sebs.foot_anchor[3] = 0.09, sebs.full_length = 1.074496, sebs.shank_guide[1] = 0.25, sebs.shank_guide[2] = -0.08, sebs.thigh_guide[1] = 0.1, sebs.thigh_guide[2] = -0.09, sebs.waist_anchor[2] = 0.2, stiffness[8] = 15"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -362,7 +366,8 @@
     <Float64 name="der(sebs_actuator_state)" valueReference="101" description="Rate of the SEBS actuator state (N/s for sebs.model 1, K/s for sebs.model 2) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous" derivative="100"/>
     <Float64 name="der(alas_torque)" valueReference="102" description="Rate of the ALAS torque (its SMA lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous" derivative="58" unit="N.m/s"/>
     <Float64 name="der(eapb_electrostatic_force)" valueReference="103" description="Rate of the EAP band&apos;s electrostatic force (its charging lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous" derivative="60" unit="N/s"/>
-    <Float64 name="event_indicator" valueReference="104" description="The event indicators: an event happens where one changes sign (fmi3GetEventIndicators; computed in Model Exchange, 0 in Co-Simulation)" causality="local" variability="continuous">
+    <Enumeration name="parameter_set" valueReference="104" description="Parameter set: anatomical (1), the shipped defaults; paper_fit (2): The band routing and the toe&apos;s stiffness fitted to the paper&apos;s outcomes (Fig. 8&apos;s steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: sebs.foot_anchor[3] = 0.09, sebs.full_length = 1.074496, sebs.shank_guide[1] = 0.25, sebs.shank_guide[2] = -0.08, sebs.thigh_guide[1] = 0.1, sebs.thigh_guide[2] = -0.09, sebs.waist_anchor[2] = 0.2, stiffness[8] = 15. With paper_fit, a covered parameter still at its anatomical start value takes the fitted value; one set to any other value keeps it" causality="parameter" variability="fixed" declaredType="ParameterSet" min="1" max="2" start="1"/>
+    <Float64 name="event_indicator" valueReference="105" description="The event indicators: an event happens where one changes sign (fmi3GetEventIndicators; computed in Model Exchange, 0 in Co-Simulation)" causality="local" variability="continuous">
       <Dimension start="24"/>
     </Float64>
   </ModelVariables>
@@ -442,6 +447,6 @@
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>
     <InitialUnknown valueReference="103"/>
-    <EventIndicator valueReference="104"/>
+    <EventIndicator valueReference="105"/>
   </ModelStructure>
 </fmiModelDescription>
