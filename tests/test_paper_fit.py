@@ -9,7 +9,8 @@
   parameter left alone (and the golden runs, fmu-*/tests/golden.rs, are today's defaults).
 - A value that is no item is refused, naming the variable and the allowed range, and changes
   nothing.
-- modelDescription.xml names the set and every value it covers with its source.
+- modelDescription.xml names the set and every value it covers with its source; the page
+  docs/paper_fit.md is generated from the committed result.
 """
 
 from __future__ import annotations
@@ -50,6 +51,11 @@ def test_the_set_files_hold_the_fitted_values():
             else:
                 flat[k] = v
         assert flat == RESULT[part]["values"], part
+
+
+def test_the_page_is_generated_from_the_result():
+    """docs/paper_fit.md is what the fit's page() makes of docs/paper_fit.json (no typed numbers)."""
+    assert pf.PAGE.read_text() == pf.page(RESULT), f"regenerate: {pf.COMMAND} --docs-only"
 
 
 def test_hand_paper_fit_reproduces_its_residuals(dist_dir):
