@@ -40,19 +40,92 @@ pub use c::{
 };
 
 /// Where the macro keeps a model's [`Meta`]: shared by the live instances, built by the first
-/// and dropped with the last, so that unloading the library after freeing every instance
+/// instantiation and kept until the library is unloaded ([`keep_until_unload`]): an
+/// instantiation then costs a copy of the start values, not a declaration, a parameter file
+/// and an XML with its hash; and unloading the library after freeing every instance still
 /// leaves no memory behind.
 pub type MetaCell<M> = Mutex<Weak<Meta<M>>>;
 
-/// The model's shared data: the live one, or a new one.
-pub fn meta_for<M: Model>(cell: &MetaCell<M>) -> Result<Arc<Meta<M>>, String> {
+/// The model's shared data: the live one, or a new one (kept until the library is
+/// unloaded).
+pub fn meta_for<M: Model>(cell: &'static MetaCell<M>) -> Result<Arc<Meta<M>>, String> {
     let mut weak = cell.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(m) = weak.upgrade() {
         return Ok(m);
     }
     let m = Arc::new(Meta::build()?);
     *weak = Arc::downgrade(&m);
+    let kept = Arc::clone(&m);
+    keep_until_unload(Box::new(move || {
+        drop(kept);
+        release_meta(cell);
+    }));
     Ok(m)
+}
+
+/// What the library lets go of when it is unloaded (each layer's shared model data).
+static KEPT: Mutex<Vec<Box<dyn FnOnce() + Send>>> = Mutex::new(Vec::new());
+
+/// Runs `release` when the library is unloaded (`dlclose`, `FreeLibrary`) or the process
+/// ends, whichever comes first: the shared data of a model is built once per library, not
+/// once per instantiation, and still freed with the library.
+pub fn keep_until_unload(release: Box<dyn FnOnce() + Send>) {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(unload::register);
+    KEPT.lock().unwrap_or_else(|e| e.into_inner()).push(release);
+}
+
+fn release_kept() {
+    let kept = std::mem::take(&mut *KEPT.lock().unwrap_or_else(|e| e.into_inner()));
+    // Nothing may unwind out of the C runtime's exit handlers.
+    let _ = catch_unwind(AssertUnwindSafe(move || kept.into_iter().for_each(|f| f())));
+}
+
+/// The C runtime's handlers of the library's own unloading: [`release_kept`] registered.
+mod unload {
+    use std::os::raw::c_int;
+
+    /// ELF (glibc): `__cxa_atexit` with this library's `__dso_handle` runs the handler at its
+    /// `dlclose`, or at exit if it is never unloaded.
+    #[cfg(target_os = "linux")]
+    pub fn register() {
+        use std::os::raw::c_void;
+        extern "C" {
+            static __dso_handle: u8;
+            fn __cxa_atexit(
+                f: extern "C" fn(*mut c_void),
+                arg: *mut c_void,
+                dso: *const c_void,
+            ) -> c_int;
+        }
+        extern "C" fn call(_: *mut c_void) {
+            super::release_kept()
+        }
+        // SAFETY: `call` lives as long as the library, which is when glibc runs its
+        // handlers; `__dso_handle` is the linker's symbol for this library.
+        unsafe {
+            __cxa_atexit(
+                call,
+                std::ptr::null_mut(),
+                std::ptr::addr_of!(__dso_handle).cast(),
+            );
+        }
+    }
+
+    /// Elsewhere (mingw-w64: a DLL's `atexit` runs at its `DLL_PROCESS_DETACH`).
+    #[cfg(not(target_os = "linux"))]
+    pub fn register() {
+        extern "C" {
+            fn atexit(f: extern "C" fn()) -> c_int;
+        }
+        extern "C" fn call() {
+            super::release_kept()
+        }
+        // SAFETY: `call` lives as long as the library.
+        unsafe {
+            atexit(call);
+        }
+    }
 }
 
 /// Lets go of the cell's weak reference once no instance uses the data any more, so the
@@ -1308,7 +1381,8 @@ mod tests {
     use crate::{Ctx, Decl, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 
     /// A model that discards or panics on demand: `mode` 1 discards the step, 2 panics, 3
-    /// writes its output and its internal count, then fails.
+    /// writes its output and its internal count, then fails, 4 ends the simulation half way
+    /// through the step with its output there.
     #[derive(Clone, Debug, Default)]
     struct Bomb {
         count: u64,
@@ -1332,8 +1406,8 @@ mod tests {
             t.real(
                 "mode",
                 Decl::input(0.0)
-                    .range(0.0, 3.0)
-                    .desc("0 step, 1 discard, 2 panic, 3 fail after writing"),
+                    .range(0.0, 4.0)
+                    .desc("0 step, 1 discard, 2 panic, 3 fail after writing, 4 end half way"),
             );
             t.real("y", Decl::output().desc("time after the step"));
         }
@@ -1358,6 +1432,11 @@ mod tests {
                     v.real[1] = 99.0;
                     self.count += 1000;
                     Err(StepError::Error("asked to fail".into()))
+                }
+                4 => {
+                    v.real[1] = t + h / 2.0;
+                    self.count += 1;
+                    Err(StepError::Terminate(t + h / 2.0, "asked to stop".into()))
                 }
                 _ => {
                     v.real[1] = t + h;
@@ -1471,6 +1550,48 @@ mod tests {
             assert!(last_logged("bomb-discard-2")
                 .1
                 .contains("illegal call in state StepFailed"));
+            free_instance::<Bomb>(&CELL, c);
+        }
+    }
+
+    #[test]
+    fn a_model_that_ends_the_simulation_discards_with_terminated_and_keeps_its_outputs() {
+        assert!(capture_logs(), "another log logger is installed");
+        let cb = c_logger();
+        let c = start(c"bomb-end", &cb);
+        let (vr, four, y) = ([0u32], [4.0], [1u32]);
+        // SAFETY: arrays and out-pointers of the stated length; `c` is live until freed.
+        unsafe {
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2OK);
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, four.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.1, 0.1, 0), c::fmi2Status_fmi2Discard);
+            assert!(last_logged("bomb-end").1.contains("asked to stop"));
+            let mut terminated = 0;
+            let s =
+                get_boolean_status::<Bomb>(c, c::fmi2StatusKind_fmi2Terminated, &mut terminated);
+            assert_eq!((s, terminated), (c::fmi2Status_fmi2OK, 1));
+            let mut t = 0.0;
+            let s = get_real_status::<Bomb>(c, c::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t);
+            assert_eq!((s, t), (c::fmi2Status_fmi2OK, 0.1 + 0.1 / 2.0));
+            // The outputs are those where the model ended, not rolled back.
+            let mut out = [0.0];
+            assert_eq!(
+                get_real::<Bomb>(c, y.as_ptr(), 1, out.as_mut_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(out[0], t);
+            assert_eq!(do_step::<Bomb>(c, t, 0.1, 0), c::fmi2Status_fmi2Error);
+            free_instance::<Bomb>(&CELL, c);
+            let c = start(c"bomb-end-2", &cb);
+            assert_eq!(
+                set_real::<Bomb>(c, vr.as_ptr(), 1, four.as_ptr()),
+                c::fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<Bomb>(c, 0.0, 0.1, 0), c::fmi2Status_fmi2Discard);
+            assert_eq!(terminate::<Bomb>(c), c::fmi2Status_fmi2OK);
             free_instance::<Bomb>(&CELL, c);
         }
     }

@@ -101,6 +101,7 @@ fn chain_from_the_data_file_is_limbs_table_i_leg() {
             assert!(close(x, y), "joint {i}: DH {x} vs {y}");
         }
         assert!(close(a.inertia.mass, b.inertia.mass), "joint {i} mass");
+        assert_eq!(a.armature, b.armature, "joint {i} armature");
         assert!(
             (a.inertia.com - b.inertia.com).norm() < 1e-15,
             "joint {i} com"
@@ -474,7 +475,13 @@ fn bad_parameters_are_errors_naming_the_parameter() {
         (
             "mass[3]",
             -1.0,
-            "mass[3]: joint 2 (hip_flexion): mass must be >= 0",
+            "mass[3]: joint 3 (hip_flexion): mass must be >= 0",
+        ),
+        // Joints are numbered as the variables are: mass[4] is the knee's link.
+        (
+            "mass[4]",
+            0.0,
+            "inertia[4,1..3]: joint 4 (knee_flexion): inertia must be zero for a massless frame",
         ),
         ("q_lower[4]", 1.0, "q_lower[4] / q_upper[4]"),
         (
@@ -592,7 +599,7 @@ fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
     // break torque): the elastic wall torque K x rises through 20 N.m and the wall breaks.
     // RK4 checks the walls after each internal step, so it breaks up to a step late; solver 2
     // stops at the break. Solver 2's answer is the same at every tolerance and communication
-    // step, and RK4's approaches it as max_step shrinks.
+    // step, and RK4's approaches it as max_step shrinks, to first order.
     let (t, mut v) = setup();
     loaded(&t, &mut v);
     // The SEBS lag: solver 2 updates the wire model's transformation history only at events
@@ -613,6 +620,10 @@ fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
     adaptive(&t, &mut w, 1e-7);
     let (loose, _) = run(&w, 0.01, 0.5);
     assert!((knee(&exact) - knee(&loose)).abs() < 1e-6);
+    // RK4 breaks up to one internal step late, so its error is first order in max_step with a
+    // factor that depends on where in its step the break falls: bounded by C max_step (the
+    // break torque acting up to max_step too long on the knee's 0.35 kg.m2 for the 0.4 s left
+    // gives C of order 10 rad/s), not falling by a fixed factor per decade.
     let mut last = f64::INFINITY;
     for max_step in [1e-3, 1e-4, 1e-5] {
         let mut r = v.clone();
@@ -624,8 +635,8 @@ fn at_a_wall_break_rk4_converges_to_the_adaptive_solvers_answer() {
             knee(&x).to_degrees()
         );
         assert!(
-            d < last / 5.0,
-            "RK4 at {max_step} s: knee off by {d} rad (before: {last})"
+            d < 10.0 * max_step,
+            "RK4 at {max_step} s: knee off by {d} rad"
         );
         last = d;
     }
@@ -684,19 +695,13 @@ fn splitmix(state: &mut u64) -> f64 {
 #[test]
 fn adaptive_solver_survives_a_leg_with_broken_joints_under_random_torques() {
     // Up to 60 N.m on every joint, changed every 0.2 s, under earth gravity for 2 s. The
-    // walls break on their elastic torque only; the toes' wall (30 N.m) gives way and the
-    // toes then spin freely, fast. Solver 2 must finish every run with a finite state and
-    // energies. The ankle's cadaver failure moments (33.1-69.5 N.m, limb::leg) would give
-    // way too under these loads (the toes' torque reacts on the foot about an axis parallel
-    // to ankle flexion), and a leg whose ankle-flexion (or hip-rotation) wall breaks can reach
-    // a gimbal pole, where M is singular and the step limit ends the run (see limb::leg); so
-    // this test, about surviving broken toes, holds the ankle walls at 150 N.m.
+    // walls break on their elastic torque only; the toes' wall (30 N.m) and the ankle's
+    // (33.1-69.5 N.m, cadaver failure moments, limb::leg) give way, and the broken joints are
+    // then held by their end stops. Solver 2 must finish every run with a finite state and
+    // energies.
     let (t, mut v) = setup();
     v.real[vr(&t, "gravity[2]")] = -9.81;
     adaptive(&t, &mut v, 1e-7);
-    for i in 5..=7 {
-        v.real[vr(&t, &format!("break_torque[{i}]"))] = 150.0;
-    }
     let tau0 = vr(&t, "tau_human[1]");
     let mut broken_runs = 0;
     for run_index in 0..5u64 {
@@ -784,14 +789,10 @@ fn a_300_nm_hyperextension_breaks_the_knee_and_100_nm_does_not() {
             }
             w.real[vr(&t, "tau_human[4]")] = torque;
             let (mut leg, mut ctx) = start(&mut w);
+            // (Driven on by 300 N.m, the broken knee then rests on its end stop.)
             for k in 0..500 {
                 leg.do_step(&mut w, k as f64 * 1e-3, 1e-3, &mut ctx)
                     .unwrap();
-                if w.boolean[vr(&t, "broken[4]")] {
-                    // (Driven on by 300 N.m, the broken knee would whirl the foot into an
-                    // ankle gimbal pose, where the massless frames leave M singular.)
-                    break;
-                }
             }
             assert_eq!(
                 w.boolean[vr(&t, "broken[4]")],
@@ -835,4 +836,33 @@ fn start_and_relaxed_angles_are_bounded_by_the_shipped_ranges_of_motion() {
             fmi2::Variability::Fixed
         )
     );
+}
+
+#[test]
+fn the_toe_spring_holds_the_toes_under_gravity_with_either_solver() {
+    // The leg hangs at its relaxed pose under 1 g with the foot horizontal: the toes' weight
+    // moment about their joint, m g c = 0.2166 kg 9.81 m/s2 0.0346 m = 0.0735 N.m, on the
+    // default 15 N.m/rad toe spring holds them 0.28 deg down (small-angle estimate), off their
+    // -30 deg wall, with either solver and after the foot's swing has settled.
+    let (t, mut v) = setup();
+    v.real[vr(&t, "gravity[2]")] = -9.81;
+    let k = v.real[vr(&t, "stiffness[8]")];
+    let sag = -(limb::leg::TOES_MASS * 9.81 * limb::leg::TOES_COM / k).to_degrees();
+    for solver in [1, 2] {
+        let mut w = v.clone();
+        if solver == 2 {
+            adaptive(&t, &mut w, 1e-8);
+        }
+        let (x, msgs) = run(&w, 0.01, 5.0);
+        assert!(
+            !msgs.iter().any(|(_, m)| m.contains("toe_flexion")),
+            "solver {solver}: {msgs:?}"
+        );
+        let toe = x[7].to_degrees();
+        assert!(
+            (toe - sag).abs() < 0.1 && x[N + 7].abs() < 1e-3,
+            "solver {solver}: toe at {toe} deg, {} rad/s (estimate {sag} deg)",
+            x[N + 7]
+        );
+    }
 }

@@ -15,6 +15,12 @@ import argparse
 import sys
 from pathlib import Path
 
+if __name__ == "__main__":  # under the project's Python, whichever python3 started this file
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts" / "lib"))
+    import use_venv
+
+    use_venv.reexec(__file__)
+
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "viewer"))
 
@@ -26,7 +32,7 @@ SKIP = {NAME, "screenshots"}
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=Path, default=Path("out"), help="results root (default: out)")
+    ap.add_argument("--out", type=Path, default=ROOT / "out", help="results root (default: out/ of the repository)")
     args = ap.parse_args(argv)
     out = args.out
     if not out.is_dir():
