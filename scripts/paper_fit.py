@@ -475,6 +475,14 @@ def write_set_file(path: Path, model: str, values: dict[str, float]) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
+def start_values(dist: Path, model: str) -> dict[str, float]:
+    """The FMU's shipped (anatomical) start values of its Real parameters."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(dist / f"{model}.fmu"))
+    return {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"}
+
+
 def leg_part(dist: Path, cycles: int, max_runs: int) -> dict:
     t0 = time.monotonic()
     print("leg: Fig. 8's steady state", flush=True)
@@ -493,7 +501,8 @@ def leg_part(dist: Path, cycles: int, max_runs: int) -> dict:
     values = {**toe_value, **routing}
     q_fit = steady_state(dist, values)
     f_fit = walking_factors(dist, values, cycles)
-    ranges = {n: {"default": d, "low": lo, "high": hi, "register": i} for n, d, lo, hi, i in LEG_ROUTING + [LEG_TOE]}
+    ranges = {n: {"default": start_values(dist, "Leg")[n], "register_default": d, "low": lo, "high": hi, "register": i}
+              for n, d, lo, hi, i in LEG_ROUTING + [LEG_TOE]}
     at_bound = [n for n, d in ranges.items() if n in values
                 and (abs(values[n] - d["low"]) < 1e-9 or abs(values[n] - d["high"]) < 1e-9)]
     return {
@@ -524,7 +533,8 @@ def hand_part(dist: Path, max_runs: int) -> dict:
     h = fit_hand(dist, max_runs)
     values = {n: float(fmt(v)) for n, v in zip(names(HAND), h["x"], strict=True)}
     fit = hand_outcomes(dist, values)
-    ranges = {n: {"default": d, "low": lo, "high": hi, "register": i} for n, d, lo, hi, i in HAND}
+    ranges = {n: {"default": start_values(dist, "Hand")[n], "register_default": d, "low": lo, "high": hi, "register": i}
+              for n, d, lo, hi, i in HAND}
     at_bound = [n for n, d in ranges.items() if abs(values[n] - d["low"]) < 1e-9 or abs(values[n] - d["high"]) < 1e-9]
     return {
         "values": values,
@@ -640,18 +650,20 @@ def page(result: dict) -> str:
               "flexion, the paper's stiffnesses k = [15, 15, 15, 9.5, 11, 15, 15] N.m/rad (inputs, not",
               "placeholders), the springs at rest at 0 and g from Table II's masses and centres of gravity (Leg.fmu's",
               "gradient of `E_pot`). The band routing does not enter it: the whole set and the toe's value alone give",
-              f"the same angles (largest difference {routing_effect:.1e} deg). The toe's stiffness moves the other",
-              "joints a little (the toe's weight hangs on the foot either way): "
+              f"the same angles (largest difference {routing_effect:.1e} deg); anatomical / paper_fit: "
               + ", ".join(f"q{i} {qa[f'fig8-steady-q{i}']:.2f} / {q[f'fig8-steady-q{i}']:.2f}" for i in (3, 4, 6))
-              + " deg, anatomical / paper_fit. At the paper's pose the gravity torques are "
+              + " deg. At the paper's pose the gravity torques are "
               f"g3 = {g[2]:.2f}, g4 = {g[3]:.2f}, g6 = {g[5]:.3f} N.m, so holding [47, -38, -27] deg would need",
               f"k3 = (50 - g3) / 47 deg = {k_req[0]:.1f}, k4 = -g4 / (-38 deg) = {k_req[1]:.2f} and",
               f"k6 = -g6 / (-27 deg) = {k_req[2]:.2f} N.m/rad, against the stated 15, 9.5 and 15. No value without a",
               "source stands between the paper's inputs and this outcome: the difference is between the paper's",
               "stated inputs (stiffnesses, Table II) and its stated result, a finding about the paper (or about an",
               "unstated detail of its run: spring rest angles, gravity direction). The one placeholder in the balance,",
-              f"the toe's stiffness, goes to {leg['values']['stiffness[8]']:g} N.m/rad and brings the toe from "
-              f"{qa['fig8-steady-q8']:.2f} to {q['fig8-steady-q8']:.2f} deg (the paper: 0).",
+              (f"the toe's stiffness, goes to {leg['values']['stiffness[8]']:g} N.m/rad and brings the toe from "
+               f"{qa['fig8-steady-q8']:.2f} to {q['fig8-steady-q8']:.2f} deg (the paper: 0)."
+               if leg["values"]["stiffness[8]"] != leg["ranges"]["stiffness[8]"]["default"] else
+               f"the toe's stiffness, fits to {leg['values']['stiffness[8]']:g} N.m/rad, its anatomical value "
+               f"already, which holds the toe at {q['fig8-steady-q8']:.2f} deg (the paper: 0)."),
               "", "### Walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N", "",
               f"The fit moved the routing to the values above ({', '.join(f'`{n}`' for n in leg['at_bound'] if n != 'stiffness[8]') or 'none'} at a bound of "
               "the range). Over every routing the optimizer tried, the largest factors reached were "
