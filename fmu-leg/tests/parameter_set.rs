@@ -64,8 +64,11 @@ fn paper_fit_is_the_defaults_with_the_fitted_values() {
     let b = run(&meta, by_hand);
     assert_eq!(outputs(&meta, &a), outputs(&meta, &b));
     let anatomical = run(&meta, meta.defaults.clone());
-    let q4 = index(&meta, "q[4]");
-    assert_ne!(a.real[q4], anatomical.real[q4], "the set changes the run");
+    let band = index(&meta, "band_length");
+    assert_ne!(
+        a.real[band], anatomical.real[band],
+        "the set changes the band"
+    );
 }
 
 #[test]
