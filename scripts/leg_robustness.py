@@ -1,29 +1,49 @@
-"""Random-torque robustness runs of Leg.fmu (fmu-leg/README.md, "Solvers").
+"""Random-overload robustness runs of Leg.fmu (issue 23; fmu-leg/README.md, "Broken joints").
 
-Each run: earth gravity, 1 ms communication steps, human torques drawn uniformly from
-[-AMPLITUDE, AMPLITUDE] N.m on every joint and held for 0.2 s, for SECONDS. Prints per solver
-how many runs broke a joint and how many ended in an fmi2DoStep error.
+Each run, as a controller engineer would push the leg too hard: earth gravity, human torques
+drawn uniformly from [-A, A] N.m on every joint, A drawn per run uniformly from [LOW, HIGH]
+(15-40 N.m), a new draw every 0.2 s, SECONDS at 10 ms communication steps, through fmpy's
+FMI 2.0 Co-Simulation interface, with the FMU's default solver settings but `solver`. A run
+fails if any fmi2DoStep returns other than fmi2OK or any Real output is not finite. Walls
+break under these loads; a broken joint is then held by its end stops and the run goes on.
+Prints per solver how many runs broke a joint and how many failed; exits 1 if any failed.
 
-usage: .venv/bin/python scripts/leg_robustness.py [RUNS] [AMPLITUDE] [SECONDS]
-       (defaults 20, 60, 5; run `cargo xtask dist` first)
+usage: .venv/bin/python scripts/leg_robustness.py [RUNS] [LOW] [HIGH] [SECONDS]
+       (defaults 200, 15, 40, 5: seeds 1000.. ; run `cargo xtask dist` first)
 """
 from __future__ import annotations
 
+import math
 import shutil
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 FMU = Path(__file__).resolve().parents[1] / "dist" / "Leg.fmu"
+STEP = 0.01
+HOLD = 20  # communication steps per torque draw (0.2 s)
 
 
-def run(unzipped: str, md, solver: int, seed: int, amplitude: float, seconds: float) -> tuple[bool, bool]:
-    """(failed, broke) of one run."""
+@dataclass
+class Run:
+    seed: int
+    amplitude: float
+    failed: str  # "" if the run completed
+    broke: bool
+    break_times: list[float]
+
+
+def run(unzipped: str, md, solver: int, seed: int, low: float, high: float, seconds: float) -> Run:
+    """One run (see the module docs)."""
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="Leg", instanceName="robustness")
+    reals = [v.valueReference for v in md.modelVariables if v.type == "Real"]
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="Leg",
+                  instanceName=f"robustness-{seed}")
     s.instantiate(loggingOn=False)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -31,40 +51,57 @@ def run(unzipped: str, md, solver: int, seed: int, amplitude: float, seconds: fl
     s.setInteger([vr["solver"]], [solver])
     s.exitInitializationMode()
     rng = np.random.default_rng(seed)
+    amplitude = float(rng.uniform(low, high))
     taus = [vr[f"tau_human[{i + 1}]"] for i in range(8)]
-    failed = False
-    steps = int(round(seconds / 1e-3))
-    for k in range(steps):
-        if k % 200 == 0:
+    failed = ""
+    for k in range(int(round(seconds / STEP))):
+        if k % HOLD == 0:
             s.setReal(taus, list(rng.uniform(-amplitude, amplitude, 8)))
         try:
-            s.doStep(k * 1e-3, 1e-3)
-        except Exception:  # fmpy raises on fmi2Error
-            failed = True
+            s.doStep(k * STEP, STEP)
+        except FMICallException as e:
+            failed = f"t = {k * STEP:.2f} s: {e}"
             break
-    broke = any(s.getBoolean([vr[f"broken[{i + 1}]"] for i in range(8)]))
+        bad = [r for r, x in zip(reals, s.getReal(reals)) if not math.isfinite(x)]
+        if bad:
+            failed = f"t = {(k + 1) * STEP:.2f} s: {len(bad)} Real outputs not finite"
+            break
+    broken = s.getBoolean([vr[f"broken[{i + 1}]"] for i in range(8)])
+    times = s.getReal([vr[f"break_time[{i + 1}]"] for i in range(8)])
     if not failed:
         s.terminate()
     s.freeInstance()
-    return failed, broke
+    return Run(seed, amplitude, failed, any(broken), [t for t, b in zip(times, broken) if b])
 
 
-def main() -> None:
-    runs = int(sys.argv[1]) if len(sys.argv) > 1 else 20
-    amplitude = float(sys.argv[2]) if len(sys.argv) > 2 else 60.0
-    seconds = float(sys.argv[3]) if len(sys.argv) > 3 else 5.0
-    md = read_model_description(str(FMU))
-    unzipped = extract(str(FMU))
+def runs(solver: int, n: int, low: float = 15.0, high: float = 40.0, seconds: float = 5.0,
+         fmu: Path = FMU) -> list[Run]:
+    """`n` runs with seeds 1000.. of one solver."""
+    md = read_model_description(str(fmu))
+    unzipped = extract(str(fmu))
     try:
-        for solver in (1, 2):
-            results = [run(unzipped, md, solver, seed, amplitude, seconds) for seed in range(runs)]
-            failed = sum(f for f, _ in results)
-            broke = sum(b for _, b in results)
-            print(f"solver {solver}: {runs} runs of {seconds:g} s, torques up to {amplitude:g} N.m: "
-                  f"{broke} broke a joint, {failed} failed")
+        return [run(unzipped, md, solver, seed, low, high, seconds) for seed in range(1000, 1000 + n)]
     finally:
         shutil.rmtree(unzipped, ignore_errors=True)
 
 
+def main() -> int:
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else 200
+    low = float(sys.argv[2]) if len(sys.argv) > 2 else 15.0
+    high = float(sys.argv[3]) if len(sys.argv) > 3 else 40.0
+    seconds = float(sys.argv[4]) if len(sys.argv) > 4 else 5.0
+    bad = 0
+    for solver in (1, 2):
+        results = runs(solver, n, low, high, seconds)
+        failed = [r for r in results if r.failed]
+        broke = sum(r.broke for r in results)
+        print(f"solver {solver}: {n} runs of {seconds:g} s, torques up to {low:g}-{high:g} N.m: "
+              f"{broke} broke a joint, {len(failed)} failed")
+        for r in failed:
+            print(f"  seed {r.seed} (A = {r.amplitude:.1f} N.m): {r.failed}")
+        bad += len(failed)
+    return 1 if bad else 0
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
