@@ -29,6 +29,9 @@ SEG = {2: (10.34, (0.1815, 0, 0), (0.04646, 0.16898, 0.17809)),
        3: (4.04, (0.1675, 0, 0), (0.0072, 0.06181, 0.06271)),
        6: (1.01, (-0.07, 0, 0), (0.00087, 0.00471, 0.00488)),
        7: (0.2166, (-0.0346, 0, 0), (0.0001, 0.0002, 0.0001))}
+# Joint armatures (kg.m2, added to M's diagonal; fmu-leg/README.md "Joint armature"): hip 1e-3,
+# ankle 1e-4, knee and toes 0.
+ARMATURE = [1e-3, 1e-3, 1e-3, 0.0, 1e-4, 1e-4, 1e-4, 0.0]
 
 
 @pytest.fixture(scope="module")
@@ -77,6 +80,7 @@ def pin_leg(gravity):
         m, c, diag = SEG.get(i, (0.0, (0, 0, 0), (0.0, 0.0, 0.0)))
         model.appendBodyToJoint(jid, pin.Inertia(m, np.array(c, float), np.diag(diag)), pin.SE3.Identity())
         parent = jid
+    model.armature = np.array(ARMATURE)
     model.gravity.linear = np.array(gravity, float)
     return model
 
@@ -114,9 +118,9 @@ def test_origins_and_energies_match_pinocchio(leg):
 def test_energy_is_conserved_without_damping_and_walls(leg):
     # The joint springs stay (conservative: E_pot includes them, and the EAP band's elastic
     # energy, which this swing stretches by hyperextending the knee). Without the springs the
-    # free hip rotation and ankle flexion of this swing reach their gimbal poles (90 deg),
-    # where the massless links between the concurrent axes leave M singular: the energy error
-    # then grows to 5e-4 of the peak at 0.1 ms.
+    # free hip rotation and ankle flexion of this swing pass their gimbal poles (90 deg), where
+    # only the joint armature holds the aligned joints, a fast mode: that free leg is checked
+    # with solver 2 at 1e-10 (fmu-leg's tests_broken.rs, 1.9e-8 of the peak over 10 s).
     params = {f"damping_ratio[{i + 1}]": 0.0 for i in range(N)}
     # RK4's energy error falls as max_step^4: at the default 1 ms it is about 1e-3 of the peak
     # kinetic energy over 10 s of this chaotic swing; 0.1 ms brings it under 1e-6.
@@ -239,14 +243,10 @@ def test_adaptive_solver_through_the_c_abi(leg):
     assert np.max(np.abs(a - rk4_fine)) < 1e-7
     assert np.max(np.abs(a - b)) < 1e-6
 
-    # The ankle's cadaver failure moments (33.1-69.5 N.m) give way under 60 N.m loads, and a
-    # broken ankle-flexion wall lets the foot reach the gimbal pole q6 = -90 deg, where the
-    # step limit ends the run (fmu-leg test
-    # adaptive_solver_survives_a_leg_with_broken_joints_under_random_torques): this check of
-    # surviving broken walls holds the ankle walls at 150 N.m.
+    # Under 60 N.m loads the toes' and the ankle's walls (30, 33.1-69.5 N.m) give way; the
+    # broken joints are then held by their end stops and the run goes on.
     rng = np.random.default_rng(3)
-    ankle_held = {f"break_torque[{i}]": 150.0 for i in (5, 6, 7)}
-    inst = start(leg, {**params, **ankle_held}, integers={"solver": 2})
+    inst = start(leg, params, integers={"solver": 2})
     vrs = [inst.md.var(f"tau_human[{i + 1}]").vr for i in range(N)]
     for k in range(1000):
         if k % 200 == 0:
