@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{967bd53f-c5ea-be2d-d0ef-33a586a5e073}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, constant and ramped joint torques, or compliant walking (feed-forward gait torques plus low-gain PD tracking)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Astronaut" guid="{c12efcc2-e1df-a234-e816-7bd9480e244c}" description="The astronaut&apos;s intent for the STAMAS leg: a walking pattern (Fourier fit to Winter&apos;s gait data) tracked by PD control, constant and ramped joint torques, or compliant walking (feed-forward gait torques plus low-gain PD tracking)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Astronaut" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -618,255 +618,255 @@
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="hip_torque_fourier[1]" valueReference="132" description="Compliant walking: Fourier coefficient 1 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.7972E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.7967E0"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="hip_torque_fourier[2]" valueReference="133" description="Compliant walking: Fourier coefficient 2 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.65883E1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.65627E1"/>
     </ScalarVariable>
     <!-- index 139 -->
     <ScalarVariable name="hip_torque_fourier[3]" valueReference="134" description="Compliant walking: Fourier coefficient 3 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-5.5724E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-5.5021E0"/>
     </ScalarVariable>
     <!-- index 140 -->
     <ScalarVariable name="hip_torque_fourier[4]" valueReference="135" description="Compliant walking: Fourier coefficient 4 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.42631E1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.41166E1"/>
     </ScalarVariable>
     <!-- index 141 -->
     <ScalarVariable name="hip_torque_fourier[5]" valueReference="136" description="Compliant walking: Fourier coefficient 5 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.1533E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.4839E0"/>
     </ScalarVariable>
     <!-- index 142 -->
     <ScalarVariable name="hip_torque_fourier[6]" valueReference="137" description="Compliant walking: Fourier coefficient 6 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="5.1939E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="5.426E0"/>
     </ScalarVariable>
     <!-- index 143 -->
     <ScalarVariable name="hip_torque_fourier[7]" valueReference="138" description="Compliant walking: Fourier coefficient 7 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="9.8165E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="9.9179E0"/>
     </ScalarVariable>
     <!-- index 144 -->
     <ScalarVariable name="hip_torque_fourier[8]" valueReference="139" description="Compliant walking: Fourier coefficient 8 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.182E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.3584E0"/>
     </ScalarVariable>
     <!-- index 145 -->
     <ScalarVariable name="hip_torque_fourier[9]" valueReference="140" description="Compliant walking: Fourier coefficient 9 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.0067E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.9372E0"/>
     </ScalarVariable>
     <!-- index 146 -->
     <ScalarVariable name="hip_torque_fourier[10]" valueReference="141" description="Compliant walking: Fourier coefficient 10 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.127E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.976E-1"/>
     </ScalarVariable>
     <!-- index 147 -->
     <ScalarVariable name="hip_torque_fourier[11]" valueReference="142" description="Compliant walking: Fourier coefficient 11 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.7322E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.6881E0"/>
     </ScalarVariable>
     <!-- index 148 -->
     <ScalarVariable name="hip_torque_fourier[12]" valueReference="143" description="Compliant walking: Fourier coefficient 12 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.2375E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.3093E0"/>
     </ScalarVariable>
     <!-- index 149 -->
     <ScalarVariable name="hip_torque_fourier[13]" valueReference="144" description="Compliant walking: Fourier coefficient 13 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.2792E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.1528E0"/>
     </ScalarVariable>
     <!-- index 150 -->
     <ScalarVariable name="hip_torque_fourier[14]" valueReference="145" description="Compliant walking: Fourier coefficient 14 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.242E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="6.102E-1"/>
     </ScalarVariable>
     <!-- index 151 -->
     <ScalarVariable name="hip_torque_fourier[15]" valueReference="146" description="Compliant walking: Fourier coefficient 15 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.0813E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.1822E0"/>
     </ScalarVariable>
     <!-- index 152 -->
     <ScalarVariable name="hip_torque_fourier[16]" valueReference="147" description="Compliant walking: Fourier coefficient 16 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.146E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="5.317E-1"/>
     </ScalarVariable>
     <!-- index 153 -->
     <ScalarVariable name="hip_torque_fourier[17]" valueReference="148" description="Compliant walking: Fourier coefficient 17 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.3261E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.1655E0"/>
     </ScalarVariable>
     <!-- index 154 -->
     <ScalarVariable name="hip_torque_fourier[18]" valueReference="149" description="Compliant walking: Fourier coefficient 18 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="9.074E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="7.899E-1"/>
     </ScalarVariable>
     <!-- index 155 -->
     <ScalarVariable name="hip_torque_fourier[19]" valueReference="150" description="Compliant walking: Fourier coefficient 19 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.0022E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.067E-1"/>
     </ScalarVariable>
     <!-- index 156 -->
     <ScalarVariable name="hip_torque_fourier[20]" valueReference="151" description="Compliant walking: Fourier coefficient 20 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.403E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.049E-1"/>
     </ScalarVariable>
     <!-- index 157 -->
     <ScalarVariable name="hip_torque_fourier[21]" valueReference="152" description="Compliant walking: Fourier coefficient 21 of the feed-forward hip torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.248E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="5.195E-1"/>
     </ScalarVariable>
     <!-- index 158 -->
     <ScalarVariable name="knee_torque_fourier[1]" valueReference="153" description="Compliant walking: Fourier coefficient 1 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.0195E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.0304E0"/>
     </ScalarVariable>
     <!-- index 159 -->
     <ScalarVariable name="knee_torque_fourier[2]" valueReference="154" description="Compliant walking: Fourier coefficient 2 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.9436E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.9267E0"/>
     </ScalarVariable>
     <!-- index 160 -->
     <ScalarVariable name="knee_torque_fourier[3]" valueReference="155" description="Compliant walking: Fourier coefficient 3 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-5.417E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.968E-1"/>
     </ScalarVariable>
     <!-- index 161 -->
     <ScalarVariable name="knee_torque_fourier[4]" valueReference="156" description="Compliant walking: Fourier coefficient 4 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.43931E1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.42798E1"/>
     </ScalarVariable>
     <!-- index 162 -->
     <ScalarVariable name="knee_torque_fourier[5]" valueReference="157" description="Compliant walking: Fourier coefficient 5 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.206E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.078E-1"/>
     </ScalarVariable>
     <!-- index 163 -->
     <ScalarVariable name="knee_torque_fourier[6]" valueReference="158" description="Compliant walking: Fourier coefficient 6 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.8082E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.8985E0"/>
     </ScalarVariable>
     <!-- index 164 -->
     <ScalarVariable name="knee_torque_fourier[7]" valueReference="159" description="Compliant walking: Fourier coefficient 7 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.5521E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.4522E0"/>
     </ScalarVariable>
     <!-- index 165 -->
     <ScalarVariable name="knee_torque_fourier[8]" valueReference="160" description="Compliant walking: Fourier coefficient 8 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="6.69E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="9.44E-2"/>
     </ScalarVariable>
     <!-- index 166 -->
     <ScalarVariable name="knee_torque_fourier[9]" valueReference="161" description="Compliant walking: Fourier coefficient 9 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.3354E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.2462E0"/>
     </ScalarVariable>
     <!-- index 167 -->
     <ScalarVariable name="knee_torque_fourier[10]" valueReference="162" description="Compliant walking: Fourier coefficient 10 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-6.23E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.52E-2"/>
     </ScalarVariable>
     <!-- index 168 -->
     <ScalarVariable name="knee_torque_fourier[11]" valueReference="163" description="Compliant walking: Fourier coefficient 11 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.7376E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.6066E0"/>
     </ScalarVariable>
     <!-- index 169 -->
     <ScalarVariable name="knee_torque_fourier[12]" valueReference="164" description="Compliant walking: Fourier coefficient 12 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="5.857E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.799E-1"/>
     </ScalarVariable>
     <!-- index 170 -->
     <ScalarVariable name="knee_torque_fourier[13]" valueReference="165" description="Compliant walking: Fourier coefficient 13 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.9037E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.0715E0"/>
     </ScalarVariable>
     <!-- index 171 -->
     <ScalarVariable name="knee_torque_fourier[14]" valueReference="166" description="Compliant walking: Fourier coefficient 14 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.84E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.564E-1"/>
     </ScalarVariable>
     <!-- index 172 -->
     <ScalarVariable name="knee_torque_fourier[15]" valueReference="167" description="Compliant walking: Fourier coefficient 15 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.2152E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.0202E0"/>
     </ScalarVariable>
     <!-- index 173 -->
     <ScalarVariable name="knee_torque_fourier[16]" valueReference="168" description="Compliant walking: Fourier coefficient 16 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.066E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.106E-1"/>
     </ScalarVariable>
     <!-- index 174 -->
     <ScalarVariable name="knee_torque_fourier[17]" valueReference="169" description="Compliant walking: Fourier coefficient 17 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.5108E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.561E0"/>
     </ScalarVariable>
     <!-- index 175 -->
     <ScalarVariable name="knee_torque_fourier[18]" valueReference="170" description="Compliant walking: Fourier coefficient 18 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-4.919E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-6.604E-1"/>
     </ScalarVariable>
     <!-- index 176 -->
     <ScalarVariable name="knee_torque_fourier[19]" valueReference="171" description="Compliant walking: Fourier coefficient 19 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.4541E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.3821E0"/>
     </ScalarVariable>
     <!-- index 177 -->
     <ScalarVariable name="knee_torque_fourier[20]" valueReference="172" description="Compliant walking: Fourier coefficient 20 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-9.873E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-9.072E-1"/>
     </ScalarVariable>
     <!-- index 178 -->
     <ScalarVariable name="knee_torque_fourier[21]" valueReference="173" description="Compliant walking: Fourier coefficient 21 of the feed-forward knee torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.0179E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-9.305E-1"/>
     </ScalarVariable>
     <!-- index 179 -->
     <ScalarVariable name="ankle_torque_fourier[1]" valueReference="174" description="Compliant walking: Fourier coefficient 1 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.0285E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.0149E0"/>
     </ScalarVariable>
     <!-- index 180 -->
     <ScalarVariable name="ankle_torque_fourier[2]" valueReference="175" description="Compliant walking: Fourier coefficient 2 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.639E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.646E-1"/>
     </ScalarVariable>
     <!-- index 181 -->
     <ScalarVariable name="ankle_torque_fourier[3]" valueReference="176" description="Compliant walking: Fourier coefficient 3 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="7.371E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="7.516E-1"/>
     </ScalarVariable>
     <!-- index 182 -->
     <ScalarVariable name="ankle_torque_fourier[4]" valueReference="177" description="Compliant walking: Fourier coefficient 4 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.38E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-2.972E-1"/>
     </ScalarVariable>
     <!-- index 183 -->
     <ScalarVariable name="ankle_torque_fourier[5]" valueReference="178" description="Compliant walking: Fourier coefficient 5 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.5626E0"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.5534E0"/>
     </ScalarVariable>
     <!-- index 184 -->
     <ScalarVariable name="ankle_torque_fourier[6]" valueReference="179" description="Compliant walking: Fourier coefficient 6 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-5.9E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-6.085E-1"/>
     </ScalarVariable>
     <!-- index 185 -->
     <ScalarVariable name="ankle_torque_fourier[7]" valueReference="180" description="Compliant walking: Fourier coefficient 7 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="3.751E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.684E-1"/>
     </ScalarVariable>
     <!-- index 186 -->
     <ScalarVariable name="ankle_torque_fourier[8]" valueReference="181" description="Compliant walking: Fourier coefficient 8 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.165E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-9.79E-2"/>
     </ScalarVariable>
     <!-- index 187 -->
     <ScalarVariable name="ankle_torque_fourier[9]" valueReference="182" description="Compliant walking: Fourier coefficient 9 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.59E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.08E-2"/>
     </ScalarVariable>
     <!-- index 188 -->
     <ScalarVariable name="ankle_torque_fourier[10]" valueReference="183" description="Compliant walking: Fourier coefficient 10 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.455E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-6.09E-2"/>
     </ScalarVariable>
     <!-- index 189 -->
     <ScalarVariable name="ankle_torque_fourier[11]" valueReference="184" description="Compliant walking: Fourier coefficient 11 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.036E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.775E-1"/>
     </ScalarVariable>
     <!-- index 190 -->
     <ScalarVariable name="ankle_torque_fourier[12]" valueReference="185" description="Compliant walking: Fourier coefficient 12 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="9.71E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-3.54E-2"/>
     </ScalarVariable>
     <!-- index 191 -->
     <ScalarVariable name="ankle_torque_fourier[13]" valueReference="186" description="Compliant walking: Fourier coefficient 13 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.503E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.701E-1"/>
     </ScalarVariable>
     <!-- index 192 -->
     <ScalarVariable name="ankle_torque_fourier[14]" valueReference="187" description="Compliant walking: Fourier coefficient 14 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.236E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.685E-1"/>
     </ScalarVariable>
     <!-- index 193 -->
     <ScalarVariable name="ankle_torque_fourier[15]" valueReference="188" description="Compliant walking: Fourier coefficient 15 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.882E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="7.3E-3"/>
     </ScalarVariable>
     <!-- index 194 -->
     <ScalarVariable name="ankle_torque_fourier[16]" valueReference="189" description="Compliant walking: Fourier coefficient 16 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.169E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.494E-1"/>
     </ScalarVariable>
     <!-- index 195 -->
     <ScalarVariable name="ankle_torque_fourier[17]" valueReference="190" description="Compliant walking: Fourier coefficient 17 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="9.93E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.84E-2"/>
     </ScalarVariable>
     <!-- index 196 -->
     <ScalarVariable name="ankle_torque_fourier[18]" valueReference="191" description="Compliant walking: Fourier coefficient 18 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="4.99E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.381E-1"/>
     </ScalarVariable>
     <!-- index 197 -->
     <ScalarVariable name="ankle_torque_fourier[19]" valueReference="192" description="Compliant walking: Fourier coefficient 19 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="-1.023E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.462E-1"/>
     </ScalarVariable>
     <!-- index 198 -->
     <ScalarVariable name="ankle_torque_fourier[20]" valueReference="193" description="Compliant walking: Fourier coefficient 20 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="2.9E-2"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.65E-2"/>
     </ScalarVariable>
     <!-- index 199 -->
     <ScalarVariable name="ankle_torque_fourier[21]" valueReference="194" description="Compliant walking: Fourier coefficient 21 of the feed-forward ankle torque (leg joint sign), order a0, a1, b1, a2, b2, ..." causality="parameter" variability="fixed">
-      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="1.237E-1"/>
+      <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="8.38E-2"/>
     </ScalarVariable>
     <!-- index 200 -->
     <ScalarVariable name="compliant_gain" valueReference="195" description="Compliant walking: fraction of kp and kd used for tracking on top of the feed-forward torques (1)" causality="parameter" variability="tunable">
