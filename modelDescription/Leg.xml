@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{22039326-a6de-bec9-f603-59fa2c68c4dd}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{08350d0c-08a5-a93a-04b0-b225d6473edc}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -2049,7 +2049,7 @@
       <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 462 -->
-    <ScalarVariable name="stop_on_break" valueReference="17" description="End the simulation at the first break: the step ends there with the outputs at the break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update&apos;s terminateSimulation). false: a broken joint goes on, held by its end stops" causality="parameter" variability="fixed">
+    <ScalarVariable name="terminate_on_break" valueReference="17" description="End the simulation at the first break: the step ends there with the outputs at the break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update&apos;s terminateSimulation). false: a broken joint goes on, held by its end stops" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 463 -->

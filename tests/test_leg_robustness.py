@@ -5,7 +5,7 @@
   seeds per solver: no fmi2DoStep returns other than fmi2OK, every Real output stays finite,
   and joints do break (fmu-leg's Rust test `random_overloads_never_fail_with_solver_*` runs
   the full 200 seeds against the model directly);
-- ``stop_on_break``: the step that breaks a joint returns fmi2Discard, fmi2Terminated is true,
+- ``terminate_on_break``: the step that breaks a joint returns fmi2Discard, fmi2Terminated is true,
   fmi2LastSuccessfulTime and ``break_time`` are the break's time and the outputs are those at
   the break; fmi2Terminate then succeeds.
 """
@@ -38,7 +38,7 @@ def test_random_overloads_break_joints_and_never_end_a_run(fmu_path, solver):
 
 
 @pytest.mark.parametrize("solver", [1, 2])
-def test_stop_on_break_discards_with_terminated_at_the_break(unpack_fmu, solver):
+def test_terminate_on_break_discards_with_terminated_at_the_break(unpack_fmu, solver):
     leg = unpack_fmu("Leg")
     inst = fmi2c.Instance(leg.dir)
     assert inst.ok
@@ -49,7 +49,7 @@ def test_stop_on_break_discards_with_terminated_at_the_break(unpack_fmu, solver)
     # The knee thrown into its extension wall at 8 rad/s, its break torque lowered to 5 N.m.
     assert inst.set_real([v("qd_start[4]"), v("break_torque[4]")], [8.0, 5.0]) == fmi2c.OK
     assert inst.set_integer([v("solver")], [solver]) == fmi2c.OK
-    assert inst.set_boolean([v("stop_on_break")], [1]) == fmi2c.OK
+    assert inst.set_boolean([v("terminate_on_break")], [1]) == fmi2c.OK
     assert inst.exit_init() == fmi2c.OK
     statuses = []
     for k in range(30):

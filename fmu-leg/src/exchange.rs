@@ -57,7 +57,7 @@ impl ModelExchange for Leg {
         self.outputs(v);
         self.derivative_outputs(v, t)?;
         // A break or a contact changes the right-hand side, not the state: q and qd go on
-        // continuously. A break with stop_on_break asks the master to end the simulation.
+        // continuously. A break with terminate_on_break asks the master to end the simulation.
         Ok(EventUpdate {
             terminate,
             ..EventUpdate::default()

@@ -142,7 +142,7 @@ pub struct Vrs {
     pub end_stop_upper: usize,
     pub broken_damping: usize,
     pub break_time: usize,
-    pub stop_on_break: usize,
+    pub terminate_on_break: usize,
     // The parameter set (Integer store, declared last).
     pub parameter_set: usize,
 }
@@ -782,8 +782,8 @@ fn joint_layout(t: &mut Table, r: &mut Vrs) {
             jn(i)
         ))
     }) as usize;
-    r.stop_on_break = t.boolean(
-        "stop_on_break",
+    r.terminate_on_break = t.boolean(
+        "terminate_on_break",
         Decl::parameter().desc(
             "End the simulation at the first break: the step ends there with the outputs at the \
              break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with \
@@ -1202,7 +1202,7 @@ impl Leg {
             end_stop_lower: jv(v, vr.end_stop_lower),
             end_stop_upper: jv(v, vr.end_stop_upper),
             broken_damping: jv(v, vr.broken_damping),
-            stop_on_break: v.boolean[vr.stop_on_break],
+            terminate_on_break: v.boolean[vr.terminate_on_break],
             limits_enabled: v.boolean[vr.limits_enabled],
             max_step: re[vr.max_step],
             solver: if v.integer[vr.solver] == SolverItem::DormandPrince as i32 {
@@ -1365,7 +1365,7 @@ impl Leg {
         }
     }
 
-    /// The message of a step that `stop_on_break` ended at `tb`.
+    /// The message of a step that `terminate_on_break` ended at `tb`.
     fn break_stop(&self, tb: f64) -> StepError {
         let joints: Vec<String> = (0..N)
             .filter(|&i| self.model.walls()[i].is_broken() && self.model.break_time()[i] == tb)
@@ -1374,7 +1374,7 @@ impl Leg {
         StepError::Terminate(
             tb,
             format!(
-                "{} broke at t = {tb} s and stop_on_break is set",
+                "{} broke at t = {tb} s and terminate_on_break is set",
                 joints.join(", ")
             ),
         )
@@ -1461,7 +1461,7 @@ impl Model for Leg {
 
     /// FMI 3.0's early return: with solver 2 a step ends at the first wall event (contact,
     /// release or break), located by Dopri5 to its event tolerance (1e-9 s); a break with
-    /// `stop_on_break` ends the simulation there with either solver.
+    /// `terminate_on_break` ends the simulation there with either solver.
     const STOPS_AT_EVENTS: bool = true;
 
     fn do_step_until_event(

@@ -78,7 +78,7 @@ pub struct LegParams {
     /// Residual damping of the broken joints (N.m.s/rad).
     pub broken_damping: JointVector,
     /// Whether a step ends at the first break ([`StepStop::Break`]).
-    pub stop_on_break: bool,
+    pub terminate_on_break: bool,
     /// Whether the walls act.
     pub limits_enabled: bool,
     /// Largest internal step (s).
@@ -141,7 +141,7 @@ pub(crate) struct Constants {
     q_relaxed: JointVector,
     pub(crate) damping: JointVector,
     pub(crate) limits_enabled: bool,
-    stop_on_break: bool,
+    terminate_on_break: bool,
     max_step: f64,
     pub(crate) solver: Solver,
     pub(crate) sebs: Sebs,
@@ -394,7 +394,7 @@ pub enum StepStop {
     End,
     /// At a wall event inside the step (solver 2, [`LegModel::step_until_event`]).
     Event(f64),
-    /// At the first break, with `stop_on_break` (solver 2: located; solver 1: at the end of
+    /// At the first break, with `terminate_on_break` (solver 2: located; solver 1: at the end of
     /// the internal step in which it broke).
     Break(f64),
 }
@@ -446,7 +446,7 @@ impl LegModel {
             q_relaxed: p.q_relaxed,
             damping,
             limits_enabled: p.limits_enabled,
-            stop_on_break: p.stop_on_break,
+            terminate_on_break: p.terminate_on_break,
             max_step: p.max_step,
             solver: p.solver,
             sebs: p.sebs,
@@ -577,7 +577,7 @@ impl LegModel {
 
     /// Advances the state over `[t, t + h]` with the inputs `u` held, by the parameters'
     /// solver; the walls are updated on the way (`event` gets their messages). With
-    /// `stop_on_break` the step ends at the first break ([`StepStop::Break`]), else at `t + h`.
+    /// `terminate_on_break` the step ends at the first break ([`StepStop::Break`]), else at `t + h`.
     /// On `Err` the state, the walls and the contacts are where they were at `t`.
     pub fn step(
         &mut self,
@@ -591,7 +591,7 @@ impl LegModel {
 
     /// As [`LegModel::step`], but with solver 2 the step ends at the first wall event inside
     /// `(t, t + h)` (a contact, a release or a break, located by Dopri5 to its event
-    /// tolerance): returns [`StepStop::Event`] (a break with `stop_on_break`:
+    /// tolerance): returns [`StepStop::Event`] (a break with `terminate_on_break`:
     /// [`StepStop::Break`]) with the state, the walls and the SMA history those at the event;
     /// [`StepStop::End`] when the step reached `t + h`. Solver 1 takes the full step unless it
     /// stops at a break (its walls are updated on its grid, not located).
@@ -635,7 +635,7 @@ impl LegModel {
     /// Solver 1 over `[t, t + h]`: [`limb::rk4_grid`] step by step on the grid of
     /// [`limb::grid_steps`] (`ceil(h / max_step)` equal steps up to a relative 1e-9; a
     /// non-finite step is refused), the walls and the SMA history updated after each step; with
-    /// `stop_on_break` it ends after the step in which a wall broke. On `Err` the caller
+    /// `terminate_on_break` it ends after the step in which a wall broke. On `Err` the caller
     /// restores the walls and the history.
     fn step_rk4(
         &mut self,
@@ -678,7 +678,7 @@ impl LegModel {
                 broke = sv.update(y, t + (k + 1) as f64 * dt, event);
             })
             .map_err(|e| format!("integration failed: {e}"))?;
-            if broke && self.p.stop_on_break {
+            if broke && self.p.terminate_on_break {
                 stop = StepStop::Break(t + (k + 1) as f64 * dt);
                 break;
             }
@@ -724,7 +724,7 @@ impl LegModel {
             self.x = x;
             self.p.sebs.settle(self.x[I_SEBS], &mut self.sma);
             let broke = self.supervise(tt, event);
-            if broke && self.p.stop_on_break {
+            if broke && self.p.terminate_on_break {
                 return Ok(StepStop::Break(tt));
             }
             if out == Dopri5Outcome::Reached {
@@ -780,10 +780,10 @@ impl LegModel {
 
     /// The event update at the current state and time `t`: the SMA history settles, the walls
     /// break or change contact ([`LegModel::supervise`]). Returns whether the master should
-    /// end the simulation: a wall broke and `stop_on_break` is set.
+    /// end the simulation: a wall broke and `terminate_on_break` is set.
     pub fn event_update(&mut self, t: f64, event: &mut dyn FnMut(&str)) -> bool {
         self.p.sebs.settle(self.x[I_SEBS], &mut self.sma);
-        self.supervise(t, event) && self.p.stop_on_break
+        self.supervise(t, event) && self.p.terminate_on_break
     }
 
     /// After an accepted integrator step: the SMA history settles (as after each step of

@@ -1,5 +1,5 @@
 //! Issue 23: a broken joint is a state (held by its end stops, damped, reported with its time),
-//! `stop_on_break` ends a simulation the FMI way, and no reachable state ends in an error.
+//! `terminate_on_break` ends a simulation the FMI way, and no reachable state ends in an error.
 
 use crate::fmu::SolverItem;
 use crate::model::N;
@@ -104,11 +104,11 @@ fn a_restored_state_with_a_break_time_on_a_standing_wall_is_refused() {
 }
 
 #[test]
-fn stop_on_break_ends_the_step_at_the_break_with_the_outputs_there() {
+fn terminate_on_break_ends_the_step_at_the_break_with_the_outputs_there() {
     let (t, _) = setup();
     for solver in [1, 2] {
         let mut v = thrown_knee(&t, solver);
-        v.boolean[vr(&t, "stop_on_break")] = true;
+        v.boolean[vr(&t, "terminate_on_break")] = true;
         let mut leg = new_leg(&v).unwrap();
         let mut ctx = CollectCtx::default();
         leg.initialize(&mut v, &mut ctx).unwrap();
@@ -119,7 +119,8 @@ fn stop_on_break_ends_the_step_at_the_break_with_the_outputs_there() {
         };
         assert!(tb > 0.0 && tb < 0.1, "solver {solver}: {tb}");
         assert!(
-            msg.contains("joint 4 (knee_flexion) broke at t =") && msg.contains("stop_on_break"),
+            msg.contains("joint 4 (knee_flexion) broke at t =")
+                && msg.contains("terminate_on_break"),
             "{msg}"
         );
         assert!(v.boolean[vr(&t, "broken[4]")]);
@@ -144,7 +145,7 @@ fn stop_on_break_ends_the_step_at_the_break_with_the_outputs_there() {
             );
         }
         assert_eq!(leg.state()[3], q);
-        // Without stop_on_break the same step goes on to its end.
+        // Without terminate_on_break the same step goes on to its end.
         let mut w = thrown_knee(&t, solver);
         let (mut leg, mut ctx) = start(&mut w);
         leg.do_step(&mut w, 0.0, 0.3, &mut ctx).unwrap();
@@ -153,11 +154,11 @@ fn stop_on_break_ends_the_step_at_the_break_with_the_outputs_there() {
 }
 
 #[test]
-fn stop_on_break_asks_model_exchange_to_terminate_at_the_break_event() {
+fn terminate_on_break_asks_model_exchange_to_terminate_at_the_break_event() {
     use fmi2::ModelExchange;
     let (t, _) = setup();
     let mut v = thrown_knee(&t, 1);
-    v.boolean[vr(&t, "stop_on_break")] = true;
+    v.boolean[vr(&t, "terminate_on_break")] = true;
     let (mut leg, mut ctx) = start(&mut v);
     // Move the knee past its break point by hand, as a master's integrator would, and run the
     // event update there.
@@ -169,7 +170,7 @@ fn stop_on_break_asks_model_exchange_to_terminate_at_the_break_event() {
     let u = leg.update_discrete_states(&mut v, 0.05, &mut ctx).unwrap();
     assert!(u.terminate && v.boolean[vr(&t, "broken[4]")]);
     assert_eq!(v.real[vr(&t, "break_time[4]")], 0.05);
-    // Without stop_on_break the break is an event like another.
+    // Without terminate_on_break the break is an event like another.
     let mut w = thrown_knee(&t, 1);
     let (mut leg, mut ctx) = start(&mut w);
     leg.set_continuous_states(&x).unwrap();
