@@ -114,11 +114,10 @@ fn chain_from_the_data_file_is_limbs_table_i_leg() {
             a.limits.max_torque, b.limits.max_torque,
             "joint {i} max torque"
         );
-        // Documented differences (README "Ranges of motion"): ankle flexion with dorsiflexion
-        // positive (the paper's steady state has -27 deg there, beyond a -20 deg limit), and
-        // the ankle rotation widened to -20 deg to hold the paper's relaxed pose (-18 deg).
+        // The documented difference (README "Ranges of motion"): the ankle rotation widened
+        // to -20 deg to hold the paper's relaxed pose (-18 deg). Ankle flexion is limb's
+        // [-35, 20] deg too (dorsiflexion positive).
         let (lo, hi) = match i {
-            5 => ((-35f64).to_radians(), 20f64.to_radians()),
             6 => ((-20f64).to_radians(), 10f64.to_radians()),
             _ => (b.limits.lower, b.limits.upper),
         };
