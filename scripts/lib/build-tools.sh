@@ -12,16 +12,26 @@
 #   - target/build-tools: a venv with the pinned scripts/lib/build-tools.txt (cargo-zigbuild
 #     and ziglang, for linux64 binaries that need at most GLIBC_2.17), rebuilt only when that
 #     file changes.
+# With --host (what a host-only `cargo xtask dist` runs), only what the linux64 build needs:
+# libclang-dev, binutils and target/build-tools; no cross compiler, no other Rust target.
 # Prints nothing but what it installs, unless BUILD_TOOLS_VERBOSE is set.
 set -euo pipefail
+host_only=0
+for arg in "$@"; do
+    case "$arg" in
+        --host) host_only=1 ;;
+        *) echo "scripts/lib/build-tools.sh: unknown argument $arg (allowed: --host)" >&2; exit 2 ;;
+    esac
+done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 say() { printf '[build-tools] %s\n' "$*" >&2; }
 
 # shellcheck source=as_root.sh
 source "$(dirname "${BASH_SOURCE[0]}")/as_root.sh"
 
-apt_packages=(libclang-dev binutils gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-arm64-cross
-    libc6-dev-arm64-cross qemu-user)
+apt_packages=(libclang-dev binutils)
+cross_packages=(gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-arm64-cross libc6-dev-arm64-cross qemu-user)
+[ "$host_only" -eq 1 ] || apt_packages+=("${cross_packages[@]}")
 missing=()
 for p in "${apt_packages[@]}"; do
     dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -34,7 +44,9 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 
 installed="$(rustup target list --installed 2>/dev/null)"
-for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+cross_targets=(x86_64-pc-windows-gnu aarch64-unknown-linux-gnu)
+[ "$host_only" -eq 1 ] && cross_targets=()
+for t in "${cross_targets[@]}"; do
     if ! grep -qx "$t" <<<"$installed"; then
         say "adding the Rust target $t"
         rustup target add "$t" >&2

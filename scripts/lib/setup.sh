@@ -93,7 +93,8 @@ venv_current() {
     [ -x "$VENV_PY" ] && [ "$1" = "$(cat "$VENV_DIR/requirements.sha256" 2>/dev/null)" ]
 }
 
-# ensure_venv: .venv from tests/requirements.txt, unless it is current. It is built beside
+# ensure_venv: VENV_DIR (.venv) from REQUIREMENTS (tests/requirements.txt), unless it is
+# current (scripts/demo sets both to .venv-demo and scripts/requirements-demo.txt). It is built beside
 # .venv in .venv.partial.<pid> and moved into place only when complete (its hash file written
 # last), so an interrupted build never leaves a venv without packages where the scripts look;
 # a build that fails leaves the old .venv as it was. One build at a time (flock on .venv.lock):
@@ -102,25 +103,25 @@ ensure_venv() {
     local want lock_fd
     want="$(sha256sum "$REQUIREMENTS" | cut -d' ' -f1)"
     if venv_current "$want"; then
-        log "venv up to date (.venv, requirements $want)"
+        log "venv up to date ($(basename "$VENV_DIR"), requirements $want)"
         return 0
     fi
     exec {lock_fd}>"$VENV_DIR.lock"
     flock "$lock_fd"
     if venv_current "$want"; then
         exec {lock_fd}>&-
-        log "venv up to date (.venv, made by another script meanwhile)"
+        log "venv up to date ($(basename "$VENV_DIR"), made by another script meanwhile)"
         return 0
     fi
     local py="${PYTHON:-python3}" tmp="$VENV_DIR.partial.$$" old="$VENV_DIR.old.$$" d
     if ! "$py" -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else 1)'; then
-        log "warning: $("$py" --version 2>&1) found; tests/requirements.txt is pinned for CPython 3.11"
+        log "warning: $("$py" --version 2>&1) found; ${REQUIREMENTS#"$REPO_ROOT"/} is pinned for CPython 3.11"
     fi
     # Builds that were interrupted (no other build runs while the lock is held).
     for d in "$VENV_DIR".partial.* "$VENV_DIR".old.*; do
         [ -e "$d" ] && rm -rf "$d"
     done
-    log "creating .venv from tests/requirements.txt (in $(basename "$tmp"), moved into place when complete)"
+    log "creating $(basename "$VENV_DIR") from ${REQUIREMENTS#"$REPO_ROOT"/} (in $(basename "$tmp"), moved into place when complete)"
     # A chain rather than errexit: ensure_venv also runs on the left of || (stage, venv-python).
     "$py" -m venv "$tmp" &&
         "$tmp/bin/python" -m pip install -q --disable-pip-version-check --upgrade pip &&
@@ -128,7 +129,7 @@ ensure_venv() {
         "$tmp/bin/python" -m pip check &&
         venv_relocate "$tmp" "$VENV_DIR" &&
         echo "$want" >"$tmp/requirements.sha256" || {
-        log "could not make the venv: .venv left as it was"
+        log "could not make the venv: $(basename "$VENV_DIR") left as it was"
         rm -rf "$tmp"
         exec {lock_fd}>&-
         return 1
@@ -175,6 +176,31 @@ report_disk_space() {
     if [ "$free_kb" -lt $((DISK_NEEDED_GB * 1024 * 1024)) ]; then
         log "WARNING: less than $DISK_NEEDED_GB GB free; the build may fail with 'No space left on device'"
     fi
+}
+
+# setup_demo: what scripts/demo runs, and nothing else: the Debian packages of the host build
+# (no valgrind, no mingw-w64, no wine), the host's build tools (build-tools.sh --host: no cross
+# compiler, no other Rust target), the viewer's bundle without a browser, and a Python
+# venv of scripts/requirements-demo.txt (no Pinocchio, no robotics toolbox, no pytest). That
+# venv is .venv when .venv is the current test venv (tests/requirements.txt pins every package
+# of requirements-demo.txt to the same version, a test checks it), else .venv-demo, a venv of
+# its own: each venv keeps its own requirements and hash, so scripts/demo and scripts/test,
+# run in any order and again, rebuild neither. Sets VENV_DIR and VENV_PY to the venv chosen
+# and exports PYTHON (scripts/lib/venv-python) so the experiments' children use it too.
+DEMO_APT_PACKAGES=(libclang-dev gcc libc6-dev binutils)
+setup_demo() {
+    cd "$REPO_ROOT"
+    APT_PACKAGES=("${DEMO_APT_PACKAGES[@]}")
+    stage "debian packages" ensure_apt_packages
+    stage "build tools (zig; host platform only)" bash "$REPO_ROOT/scripts/lib/build-tools.sh" --host
+    if ! venv_current "$(sha256sum "$REQUIREMENTS" | cut -d' ' -f1)"; then
+        VENV_DIR="$REPO_ROOT/.venv-demo"
+        VENV_PY="$VENV_DIR/bin/python"
+        REQUIREMENTS="$REPO_ROOT/scripts/requirements-demo.txt"
+    fi
+    stage "python venv" ensure_venv
+    export PYTHON="$VENV_PY"
+    stage "viewer (node, bundle)" bash "$REPO_ROOT/viewer/setup.sh" --no-browser
 }
 
 setup_all() {

@@ -1,10 +1,14 @@
-//! `cargo xtask dist`: builds every FMU crate in release mode for every platform and packs
-//! `dist/<Model>.fmu`.
+//! `cargo xtask dist`: builds every FMU crate in release mode for the host's platform (linux64
+//! on an x86-64 Linux machine) and packs `dist/<Model>.fmu`; `cargo xtask dist --all` builds
+//! them for every platform below (what `scripts/test` and CI run: their tests load the win64
+//! and aarch64 binaries too). The host-only build needs neither the cross compilers nor the
+//! other Rust targets, and takes a third of the time.
 //!
 //! An FMU crate is any workspace package with `[package.metadata.fmu] model = "<Id>"` in its
 //! manifest (no list to keep here). The build tools are installed first, when missing, by
 //! `scripts/lib/build-tools.sh` (Debian packages, the Rust target, cargo-zigbuild and zig in
-//! `target/build-tools`). Each FMU archive holds:
+//! `target/build-tools`; with `--host` for a host-only build, which skips the cross tools).
+//! Each FMU archive holds (the platforms built):
 //!
 //! - `modelDescription.xml`: the checked-in `modelDescription/<Id>.xml` (a test in the crate
 //!   proves it equals what the code generates);
@@ -168,10 +172,15 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The stripped binaries of an FMU crate, one per platform of [`PLATFORMS`] (the same files
-/// go into the FMI 2.0 and the FMI 3.0 archive).
-fn stripped(fmu: &FmuCrate, root: &Path, target: &Path) -> Result<Vec<Vec<u8>>, String> {
-    PLATFORMS
+/// The stripped binaries of an FMU crate, one per platform of `platforms` (the same files go
+/// into the FMI 2.0 and the FMI 3.0 archive).
+fn stripped(
+    fmu: &FmuCrate,
+    root: &Path,
+    target: &Path,
+    platforms: &[&Platform],
+) -> Result<Vec<Vec<u8>>, String> {
+    platforms
         .iter()
         .map(|p| {
             let built = target
@@ -189,6 +198,7 @@ fn stripped(fmu: &FmuCrate, root: &Path, target: &Path) -> Result<Vec<Vec<u8>>, 
 fn pack(
     fmu: &FmuCrate,
     root: &Path,
+    platforms: &[&Platform],
     bins: &[Vec<u8>],
     out: &Path,
     fmi3: bool,
@@ -210,7 +220,7 @@ fn pack(
     }
     let doc = read(&root.join("modelDescription").join(format!("{id}.html")))?;
     let mut files: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml)];
-    for (p, bin) in PLATFORMS.iter().zip(bins) {
+    for (p, bin) in platforms.iter().zip(bins) {
         let folder = if fmi3 { p.fmi3 } else { p.fmi };
         files.push((
             format!("binaries/{folder}/{}", (p.shipped)(id)),
@@ -324,13 +334,38 @@ fn cargo_status(cmd: &mut Command, what: &str) -> Result<(), String> {
     }
 }
 
-/// Installs the build tools (when missing) and builds every FMU crate for every platform.
-fn build_all(fmus: &[FmuCrate], root: &Path) -> Result<(), String> {
+/// The platforms to build: every one of [`PLATFORMS`] (`all`), else the host's alone (the one
+/// whose architecture and system this xtask was built for).
+fn platforms(all: bool) -> Result<Vec<&'static Platform>, String> {
+    if all {
+        return Ok(PLATFORMS.iter().collect());
+    }
+    let host = format!("{}-{}", std::env::consts::ARCH, std::env::consts::OS);
+    PLATFORMS
+        .iter()
+        .find(|p| p.fmi3 == host)
+        .map(|p| vec![p])
+        .ok_or_else(|| {
+            format!(
+                "no platform of this host ({host}) among {}: use `cargo xtask dist --all`",
+                PLATFORMS
+                    .iter()
+                    .map(|p| p.fmi3)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        })
+}
+
+/// Installs the build tools (when missing) and builds every FMU crate for `platforms`.
+fn build_all(fmus: &[FmuCrate], root: &Path, platforms: &[&Platform]) -> Result<(), String> {
     let tools = root.join("scripts").join("lib").join("build-tools.sh");
-    cargo_status(
-        Command::new("bash").arg(&tools),
-        "scripts/lib/build-tools.sh",
-    )?;
+    let mut tools_cmd = Command::new("bash");
+    tools_cmd.arg(&tools);
+    if platforms.len() < PLATFORMS.len() {
+        tools_cmd.arg("--host");
+    }
+    cargo_status(&mut tools_cmd, "scripts/lib/build-tools.sh")?;
     let bin = root.join("target").join("build-tools").join("bin");
     let path = std::env::join_paths(std::iter::once(bin.clone()).chain(std::env::split_paths(
         &std::env::var_os("PATH").unwrap_or_default(),
@@ -362,13 +397,12 @@ fn build_all(fmus: &[FmuCrate], root: &Path) -> Result<(), String> {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let clang_args = format!("-I{}", clang_include()?.display());
     let bindgen = |p: &Platform| format!("BINDGEN_EXTRA_CLANG_ARGS_{}", p.triple);
     let packages: Vec<String> = fmus
         .iter()
         .flat_map(|f| ["-p".to_string(), f.package.clone()])
         .collect();
-    for p in &PLATFORMS {
+    for p in platforms {
         match p.zig {
             // zig links against the glibc 2.17 symbol versions and libgcc statically.
             Some(arch) => {
@@ -386,7 +420,7 @@ fn build_all(fmus: &[FmuCrate], root: &Path) -> Result<(), String> {
             // win64: mingw-w64 links.
             None => cargo_status(
                 cargo()
-                    .env(bindgen(p), &clang_args)
+                    .env(bindgen(p), format!("-I{}", clang_include()?.display()))
                     .args(["build", "--release", "--target", p.triple])
                     .args(&packages),
                 &format!("cargo build --release --target {}", p.triple),
@@ -463,23 +497,33 @@ fn pack_ssp(root: &Path, name: &str, ssd: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn dist() -> Result<(), String> {
+fn dist(all: bool) -> Result<(), String> {
     let (fmus, root, target) = discover()?;
     if fmus.is_empty() {
         return Err("no workspace package declares [package.metadata.fmu] model".into());
     }
-    build_all(&fmus, &root)?;
+    let platforms = platforms(all)?;
+    build_all(&fmus, &root, &platforms)?;
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist).map_err(|e| format!("{}: {e}", dist.display()))?;
     std::fs::create_dir_all(dist.join("fmi3"))
         .map_err(|e| format!("{}: {e}", dist.join("fmi3").display()))?;
     for f in &fmus {
-        let bins = stripped(f, &root, &target)?;
+        let bins = stripped(f, &root, &target, &platforms)?;
         let out = dist.join(format!("{}.fmu", f.model));
-        pack(f, &root, &bins, &out, false)?;
-        println!("wrote dist/{}.fmu (from {})", f.model, f.package);
+        pack(f, &root, &platforms, &bins, &out, false)?;
+        println!(
+            "wrote dist/{}.fmu (from {}; {})",
+            f.model,
+            f.package,
+            platforms
+                .iter()
+                .map(|p| p.fmi)
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
         let out = dist.join("fmi3").join(format!("{}.fmu", f.model));
-        pack(f, &root, &bins, &out, true)?;
+        pack(f, &root, &platforms, &bins, &out, true)?;
         println!(
             "wrote dist/fmi3/{}.fmu (FMI 3.0, the same binaries)",
             f.model
@@ -494,8 +538,8 @@ fn dist() -> Result<(), String> {
 /// `cargo xtask cross-check`: `dist`, then the FMI cross-check layout of every FMU in
 /// `dist/cross-check/` (`scripts/cross_check.py`, run with the project's Python that
 /// `scripts/lib/venv-python` names: `$PYTHON`, else `.venv`, made when missing or incomplete).
-fn cross_check() -> Result<(), String> {
-    dist()?;
+fn cross_check(all: bool) -> Result<(), String> {
+    dist(all)?;
     let (_, root, _) = discover()?;
     let found = Command::new(root.join("scripts").join("lib").join("venv-python"))
         .stderr(Stdio::inherit())
@@ -519,12 +563,18 @@ fn cross_check() -> Result<(), String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let r = match args.first().map(String::as_str) {
-        Some("dist") => dist(),
-        Some("cross-check") => cross_check(),
+    let all = match args.get(1).map(String::as_str) {
+        None => Some(false),
+        Some("--all") if args.len() == 2 => Some(true),
+        Some(_) => None,
+    };
+    let r = match (args.first().map(String::as_str), all) {
+        (Some("dist"), Some(all)) => dist(all),
+        (Some("cross-check"), Some(all)) => cross_check(all),
         _ => Err(
-            "usage: cargo xtask dist          (builds and packs dist/<Model>.fmu)\n       \
-                  cargo xtask cross-check   (dist, then the FMI cross-check tree in \
+            "usage: cargo xtask dist [--all]         (builds and packs dist/<Model>.fmu: \
+                  the host's platform, or every platform)\n       \
+                  cargo xtask cross-check [--all]  (dist, then the FMI cross-check tree in \
                   dist/cross-check/)"
                 .into(),
         ),
