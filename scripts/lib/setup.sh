@@ -15,6 +15,7 @@
 #     interrupted build of an older setup) or the file's hash (stored in
 #     `.venv/requirements.sha256`) has changed; built beside it and moved into place when
 #     complete (ensure_venv).
+# scripts/test runs all of it (setup_all); scripts/demo only what it runs (setup_demo, below).
 #
 # After sourcing: REPO_ROOT (absolute), VENV_PY (the venv's python), and the functions
 # `stage NAME CMD...` (runs CMD, prints a timing line) and `log MSG`.
@@ -188,17 +189,21 @@ report_disk_space() {
 # run in any order and again, rebuild neither. Sets VENV_DIR and VENV_PY to the venv chosen
 # and exports PYTHON (scripts/lib/venv-python) so the experiments' children use it too.
 DEMO_APT_PACKAGES=(libclang-dev gcc libc6-dev binutils)
-setup_demo() {
-    cd "$REPO_ROOT"
-    APT_PACKAGES=("${DEMO_APT_PACKAGES[@]}")
-    stage "debian packages" ensure_apt_packages
-    stage "build tools (zig; host platform only)" bash "$REPO_ROOT/scripts/lib/build-tools.sh" --host
+select_demo_venv() {
     if ! venv_current "$(sha256sum "$REQUIREMENTS" | cut -d' ' -f1)"; then
         VENV_DIR="$REPO_ROOT/.venv-demo"
         VENV_PY="$VENV_DIR/bin/python"
         REQUIREMENTS="$REPO_ROOT/scripts/requirements-demo.txt"
     fi
+}
+setup_demo() {
+    cd "$REPO_ROOT"
+    APT_PACKAGES=("${DEMO_APT_PACKAGES[@]}")
+    stage "debian packages" ensure_apt_packages
+    stage "build tools (zig; host platform only)" bash "$REPO_ROOT/scripts/lib/build-tools.sh" --host
+    select_demo_venv
     stage "python venv" ensure_venv
+    # After the build: ensure_venv makes a venv with $PYTHON when it is set.
     export PYTHON="$VENV_PY"
     stage "viewer (node, bundle)" bash "$REPO_ROOT/viewer/setup.sh" --no-browser
 }

@@ -607,3 +607,21 @@ mod tests {
         assert!(ssd_for_archive(r#"<a source="x.dll"/>"#).is_err());
     }
 }
+
+#[cfg(test)]
+mod platform_tests {
+    use super::*;
+
+    #[test]
+    fn dist_builds_the_host_platform_alone_and_every_one_with_all() {
+        let host = platforms(false).expect("this host is one of the platforms");
+        assert_eq!(host.len(), 1);
+        assert_eq!(
+            host[0].triple.split('-').next(),
+            Some(std::env::consts::ARCH)
+        );
+        assert!(host[0].triple.contains(std::env::consts::OS));
+        let all: Vec<&str> = platforms(true).unwrap().iter().map(|p| p.fmi).collect();
+        assert_eq!(all, ["linux64", "win64", "aarch64-linux"]);
+    }
+}
