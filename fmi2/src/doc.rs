@@ -8,6 +8,73 @@ use crate::xml::escape;
 use std::fmt::Write;
 use std::sync::Arc;
 
+/// The Python code that makes the example run of [`Model::DOC_RUN`] again with fmpy:
+/// parameters as `start_values`, inputs as an `input` array held from start to stop, and the
+/// plotted values at the stop time (`t`, `s`: the run) in its last comment.
+fn fmpy_call<M: Model>(
+    meta: &Arc<Meta<M>>,
+    id: &str,
+    stop: f64,
+    t: &[f64],
+    s: &[(String, Vec<f64>)],
+) -> String {
+    let is_input = |n: &str| {
+        meta.table
+            .by_name(n)
+            .is_some_and(|v| v.decl.causality == Causality::Input)
+    };
+    let (inputs, params): (Vec<_>, Vec<_>) = M::DOC_RUN.set.iter().partition(|(n, _)| is_input(n));
+    let mut py = String::from("import numpy as np\nfrom fmpy import simulate_fmu\n\n");
+    let mut args = vec![format!("    \"{id}.fmu\",")];
+    if !params.is_empty() {
+        let sv: Vec<String> = params
+            .iter()
+            .map(|(n, x)| format!("\"{n}\": {x:?}"))
+            .collect();
+        args.push(format!("    start_values={{{}}},", sv.join(", ")));
+    }
+    if !inputs.is_empty() {
+        let row = |time: f64| {
+            let xs: Vec<String> = inputs.iter().map(|(_, x)| format!("{x:?}")).collect();
+            format!("({time:?}, {})", xs.join(", "))
+        };
+        let dtype: Vec<String> = std::iter::once("(\"time\", float)".to_string())
+            .chain(inputs.iter().map(|(n, _)| format!("(\"{n}\", float)")))
+            .collect();
+        let _ = writeln!(
+            py,
+            "signals = np.array([{}, {}], dtype=[{}])",
+            row(M::INFO.start_time),
+            row(stop),
+            dtype.join(", ")
+        );
+        args.push("    input=signals,".into());
+    }
+    // The plot's series are named "<variable> (<unit>)".
+    let var = |n: &str| n.split(" (").next().unwrap_or(n).to_string();
+    let names: Vec<String> = s.iter().map(|(n, _)| format!("\"{}\"", var(n))).collect();
+    args.push(format!("    output=[{}],", names.join(", ")));
+    let _ = writeln!(py, "result = simulate_fmu(\n{}\n)", args.join("\n"));
+    let _ = writeln!(
+        py,
+        "print({{name: result[name][-1] for name in result.dtype.names[1:]}})"
+    );
+    let last: Vec<String> = s
+        .iter()
+        .map(|(n, v)| {
+            let x = v.last().copied().unwrap_or(f64::NAN);
+            format!("{} = {x:?}", var(n))
+        })
+        .collect();
+    let _ = write!(
+        py,
+        "# at {:?} s: {}",
+        t.last().copied().unwrap_or(stop),
+        last.join(", ")
+    );
+    py
+}
+
 /// How many Real outputs the default-run plot shows at most (the first ones declared).
 pub const PLOT_MAX_CURVES: usize = 8;
 
@@ -316,8 +383,14 @@ pub fn documentation<M: Model>(meta: &Arc<Meta<M>>) -> Result<String, String> {
     if !M::EQUATIONS_HTML.is_empty() {
         let _ = write!(h, "<h2>Model</h2>\n{}\n", M::EQUATIONS_HTML);
     }
-    h.push_str("<h2>Default run</h2>\n");
     let run = M::DOC_RUN;
+    // With nothing set, the page's run is the default experiment, what a tool runs; else it
+    // is an example run, and the page gives the fmpy call that makes it again.
+    h.push_str(if run.set.is_empty() {
+        "<h2>Default run</h2>\n"
+    } else {
+        "<h2>Example run</h2>\n"
+    });
     let mut what = format!(
         "The default experiment, {} s to {} s at a communication step of {} s",
         info.start_time, info.stop_time, info.step_size
@@ -334,7 +407,8 @@ pub fn documentation<M: Model>(meta: &Arc<Meta<M>>) -> Result<String, String> {
             .collect();
         let _ = write!(
             what,
-            ", with {} (set in initialization mode, held)",
+            ", with {} (not their declared start values: set in initialization mode, inputs \
+             held)",
             set.join(", ")
         );
     }
@@ -343,6 +417,17 @@ pub fn documentation<M: Model>(meta: &Arc<Meta<M>>) -> Result<String, String> {
         Ok((t, s)) => {
             h.push_str(&svg_plot(&t, &s));
             h.push('\n');
+            if !run.set.is_empty() {
+                let _ = writeln!(
+                    h,
+                    "<p>The same run in fmpy (Python), from the folder of <code>{id}.fmu</code>; \
+                     parameters through <code>start_values</code>, inputs through \
+                     <code>input</code> (fmpy interpolates between the rows); it prints the \
+                     values of the last comment:</p>\n<pre class=\"fmpy-example\"><code>{}</code></pre>",
+                    e(&fmpy_call(meta, info.model_identifier, info.stop_time, &t, &s)),
+                    id = e(info.model_identifier)
+                );
+            }
         }
         Err(err) => {
             let _ = writeln!(h, "<p>The default run failed: {}</p>", e(&err));

@@ -223,9 +223,10 @@ pub trait Model: Clone + Send + Sized + 'static {
     const PARAMETERS: &'static str = "";
     /// HTML fragment with the model's equations, for `documentation/index.html`.
     const EQUATIONS_HTML: &'static str = "";
-    /// The documentation page's example run ("Default run"): the default experiment with
-    /// these values set, and these variables plotted. The default sets nothing and plots the
-    /// first Real outputs.
+    /// The documentation page's run: the default experiment with these values set, and these
+    /// variables plotted. The default sets nothing and plots the first Real outputs (the page
+    /// calls it "Default run", what a tool runs); with values set it is an "Example run", and
+    /// the page gives the fmpy call that makes it again.
     const DOC_RUN: DocRun = DocRun {
         set: &[],
         plot: &[],
