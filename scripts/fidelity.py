@@ -58,6 +58,10 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 COMMAND = ".venv/bin/python scripts/fidelity.py"
+# The paper, cited where it is cited in full (README.md, "The paper").
+PAPER_LINE = (
+    'The paper: González Camarero, Hulin, Vodermayer, "The STAMAS Simulator: A Kinematics and Dynamics Simulator for an Astronaut\'s Leg and Hand Exoskeleton" (cited in full in [the README](../README.md#the-paper)).'
+)
 KINDS = ("input", "outcome", "computation")
 
 # Every figure, table and quantitative statement of the paper, with a pattern that finds the
@@ -495,6 +499,8 @@ def render(docs: list[dict], tables: list[dict], figure: str | None = "fidelity.
         "",
         "<!-- Generated; do not edit. Regenerate with `scripts/demo` (runs every experiment, then "
         f"this) or, after the experiments, `{COMMAND}`. -->",
+        "",
+        PAPER_LINE,
         "",
         f"Regenerate: `scripts/demo`, which runs every experiment and then `{COMMAND}`. Sources: "
         + ", ".join(f"`out/{d['_path'].split('/')[-2]}/fidelity.json`" for d in docs)

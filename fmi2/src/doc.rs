@@ -506,9 +506,19 @@ pub fn documentation<M: Model>(meta: &Arc<Meta<M>>) -> Result<String, String> {
         }
         h.push_str("</table>\n");
     }
+    if h.to_lowercase().contains("the paper") {
+        h.push_str(&format!("<h2>The paper</h2>\n<p>{}</p>\n", e(PAPER)));
+    }
     h.push_str("</body>\n</html>\n");
     Ok(h)
 }
+
+/// The paper the models follow, cited in full on every page that names it (its text names no
+/// venue or year).
+pub const PAPER: &str = "\"The paper\" is Ricardo González Camarero, Thomas Hulin, Bernhard \
+    Vodermayer, \"The STAMAS Simulator: A Kinematics and Dynamics Simulator for an Astronaut's \
+    Leg and Hand Exoskeleton\" (research funded by the EU Seventh Framework Programme \
+    FP7/2007-2013, grant 312815 STAMAS).";
 
 #[cfg(test)]
 mod tests {
