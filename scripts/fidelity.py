@@ -531,6 +531,14 @@ def render(docs: list[dict], tables: list[dict], figure: str | None = "fidelity.
             "",
         ]
     lines += [
+        "What these outcomes rest on, and what the model answers: the values no source gives, each with "
+        "its plausible range and its weight on the answers ([placeholders.md](placeholders.md)); the "
+        "best set of them inside those ranges fitted to these outcomes, with each outcome's residual, "
+        "selectable in Leg.fmu and Hand.fmu as `parameter_set = paper_fit` ([paper_fit.md](paper_fit.md)); "
+        "and the forces each device needs, with their intervals over those ranges ([sizing.md](sizing.md)).",
+        "",
+    ]
+    lines += [
         "## Outcomes",
         "",
         "What the model computes that the paper reports. *Read as*: how the paper's words were taken where "
