@@ -39,6 +39,8 @@ def build(joints):
         model.appendBodyToJoint(
             jid, pin.Inertia(j["mass"], np.array(j["com"]), np.array(j["inertia"])), pin.SE3.Identity()
         )
+    # limb adds each joint's armature to M_ii and `armature qdd_i` to the RNEA, as Pinocchio's.
+    model.armature = np.array([j.get("armature", 0.0) for j in joints])
     model.gravity.linear = np.array([0.0, 0.0, -9.81])
     return model, model.createData()
 

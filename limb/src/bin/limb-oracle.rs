@@ -53,6 +53,7 @@ fn describe<const N: usize>(chain: &Chain<N>) -> Value {
                 "mass": li.mass,
                 "com": [li.com.x, li.com.y, li.com.z],
                 "inertia": (0..3).map(|r| (0..3).map(|c| li.inertia[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+                "armature": chain.specs()[i].armature,
             })
         })
         .collect();
