@@ -11,7 +11,68 @@
 
 use crate::model::Values;
 use crate::params;
-use crate::vars::{Store, Table, Variability};
+use crate::vars::{Decl, Store, Table, Variability};
+use std::borrow::Cow;
+
+/// The items of a model's `parameter_set` Enumeration parameter (type `ParameterSet`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetItem {
+    /// The shipped defaults: the paper's values and, where it gives none, our placeholders.
+    Anatomical = 1,
+    /// The placeholders fitted to the paper's outcomes (`scripts/paper_fit.py`).
+    PaperFit = 2,
+}
+
+/// Declares the Enumeration type `ParameterSet` and the fixed parameter `parameter_set`
+/// (items `anatomical`, `paper_fit`) and returns its value reference. `fitted` says what the
+/// fit set and to which of the paper's outcomes ("The band routing ... fitted to the paper's
+/// outcomes (...)"), `readme` where the shipped defaults are documented; the `paper_fit`
+/// item's description lists the values of the set `text` (file `file`).
+pub fn declare(t: &mut Table, fitted: &str, readme: &str, text: &str, file: &str) -> usize {
+    let values =
+        ParameterSet::describe(t, text, file).unwrap_or_else(|e| format!("(invalid: {e})"));
+    let fit = format!(
+        "{fitted} within the placeholders' plausible ranges (scripts/studies/placeholders.toml) by \
+         scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source \
+         of every value: that fit. Values: {values}"
+    );
+    let anatomical = format!(
+        "The shipped defaults: the paper's values and our sourced or placeholder values ({readme})"
+    );
+    t.enumeration_type_values(
+        "ParameterSet",
+        &[
+            ("anatomical", SetItem::Anatomical as i32, &anatomical),
+            ("paper_fit", SetItem::PaperFit as i32, &fit),
+        ],
+    );
+    t.enumeration(
+        "parameter_set",
+        "ParameterSet",
+        Decl::parameter().desc(format!(
+            "Parameter set: anatomical (1), the shipped defaults; paper_fit (2): {fit}. With \
+             paper_fit, a covered parameter still at its anatomical start value takes the fitted \
+             value; one set to any other value keeps it"
+        )),
+    ) as usize
+}
+
+/// The values a model builds its physics from: `v` itself when `parameter_set` (value
+/// reference `vr`) is `anatomical`, `v` with the set `paper_fit()` applied when it is
+/// `paper_fit`; any other item is an error naming the parameter and its range.
+pub fn select<'a>(
+    v: &'a Values,
+    vr: usize,
+    paper_fit: impl FnOnce() -> Result<&'static ParameterSet, String>,
+) -> Result<Cow<'a, Values>, String> {
+    match v.integer[vr] {
+        s if s == SetItem::Anatomical as i32 => Ok(Cow::Borrowed(v)),
+        s if s == SetItem::PaperFit as i32 => Ok(Cow::Owned(paper_fit()?.applied(v))),
+        s => Err(format!(
+            "parameter_set: {s} is outside the allowed range [1, 2]"
+        )),
+    }
+}
 
 /// One covered parameter.
 #[derive(Clone, Debug, PartialEq)]

@@ -89,52 +89,20 @@ pub struct Vr {
     parameter_set: usize,
 }
 
-/// The items of the `parameter_set` parameter (Enumeration `ParameterSet`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ParameterSetItem {
-    /// The shipped defaults: the paper's values and, where it gives none, our placeholders.
-    Anatomical = 1,
-    /// The placeholders fitted to the paper's outcomes ([`PAPER_FIT`]).
-    PaperFit = 2,
-}
-
 /// The `paper_fit` parameter set: the tendon geometry fitted to the paper's outcomes, written
 /// by `scripts/paper_fit.py` (docs/paper_fit.md gives the fit, its command and its residuals).
 pub const PAPER_FIT: &str = include_str!("../paper_fit.toml");
 
-/// Declares `parameter_set` and its Enumeration type (last, so that every value reference
-/// before it stays as it was); the `paper_fit` item's description lists the set's values.
+/// Declares `parameter_set` (last, so that every value reference before it stays as it was).
 fn parameter_set_layout(t: &mut Table) -> usize {
-    let values = fmi2::ParameterSet::describe(t, PAPER_FIT, "paper_fit.toml")
-        .unwrap_or_else(|e| format!("(invalid: {e})"));
-    let fit = format!(
+    fmi2::parameter_set::declare(
+        t,
         "The tendon geometry fitted to the paper's outcomes (section IV-B and Fig. 12: the hand \
-         nearly closed at 180 N, no further change above it, the PIP falling back) within the \
-         placeholders' plausible ranges (scripts/studies/placeholders.toml) by \
-         scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source \
-         of every value: that fit. Values: {values}"
-    );
-    t.enumeration_type_values(
-        "ParameterSet",
-        &[
-            (
-                "anatomical",
-                ParameterSetItem::Anatomical as i32,
-                "The shipped defaults: the paper's values and our sourced or placeholder values \
-                 (fmu-hand/README.md)",
-            ),
-            ("paper_fit", ParameterSetItem::PaperFit as i32, &fit),
-        ],
-    );
-    t.enumeration(
-        "parameter_set",
-        "ParameterSet",
-        Decl::parameter().desc(format!(
-            "Parameter set: anatomical (1), the shipped defaults; paper_fit (2): {fit}. With \
-             paper_fit, a covered parameter still at its anatomical start value takes the fitted \
-             value; one set to any other value keeps it"
-        )),
-    ) as usize
+         nearly closed at 180 N, no further change above it, the PIP falling back)",
+        "fmu-hand/README.md",
+        PAPER_FIT,
+        "paper_fit.toml",
+    )
 }
 
 /// The fitted set, parsed once against the Hand's table and shipped defaults.
@@ -650,19 +618,8 @@ impl Model for HandFmu {
         let vr = *vars;
         // The set covers fixed parameters only (fmi2::ParameterSet), so applying it here, where
         // the physics is built, is enough: the steps re-read tunable parameters alone.
-        let fitted;
-        let v = match v.integer[vr.parameter_set] {
-            s if s == ParameterSetItem::Anatomical as i32 => v,
-            s if s == ParameterSetItem::PaperFit as i32 => {
-                fitted = paper_fit()?.applied(v);
-                &fitted
-            }
-            s => {
-                return Err(format!(
-                    "parameter_set: {s} is outside the allowed range [1, 2]"
-                ))
-            }
-        };
+        let selected = fmi2::parameter_set::select(v, vr.parameter_set, paper_fit)?;
+        let v: &Values = &selected;
         let hand = Hand::new(Self::params(&vr, v))?;
         let state = HandState {
             q: jv(&v.real, vr.q_start),
