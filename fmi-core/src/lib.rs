@@ -26,6 +26,7 @@ pub mod doc;
 pub mod exchange;
 pub mod face;
 pub mod golden;
+pub mod handle;
 pub mod instance;
 pub mod logger;
 pub mod meta;

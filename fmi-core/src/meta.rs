@@ -431,9 +431,9 @@ mod tests {
     #[test]
     fn dependencies_text_reads_back_and_refuses_unknown_names() {
         let mut t = Table::new();
-        let x = t.real("x", Decl::output().desc("x"));
-        let u = t.real("u[1]", Decl::input(0.0).desc("u"));
-        let y = t.real("der(x)", Decl::local().desc("dx"));
+        let x = t.real_vr("x", Decl::output().desc("x"));
+        let u = t.real_vr("u[1]", Decl::input(0.0).desc("u"));
+        let y = t.real_vr("der(x)", Decl::local().desc("dx"));
         let mut deps = std::collections::BTreeMap::new();
         deps.insert(x, vec![x]);
         deps.insert(y, vec![x, u]);
@@ -467,8 +467,8 @@ mod tests {
         const PARAMETERS: &'static str = "";
         type Vars = (u32, u32);
         fn declare(t: &mut Table) -> (u32, u32) {
-            let b = t.boolean("b", Decl::discrete_input().desc("b"));
-            let y = t.real("y", Decl::output().desc("y"));
+            let b = t.boolean_vr("b", Decl::discrete_input().desc("b"));
+            let y = t.real_vr("y", Decl::output().desc("y"));
             (b, y)
         }
         fn new(_: &(u32, u32), _: &Values) -> Result<Self, String> {
@@ -546,9 +546,9 @@ mod tests {
         fn declare(t: &mut Table) -> PVars {
             t.enumeration_type("Pick", &[("a", "the first"), ("b", "the second")]);
             PVars {
-                k: t.real("k", Decl::parameter().range(0.0, 10.0).desc("k")) as usize,
-                pick: t.enumeration("pick", "Pick", Decl::parameter().desc("pick")) as usize,
-                y: t.real("y", Decl::output().desc("y")) as usize,
+                k: t.real_vr("k", Decl::parameter().range(0.0, 10.0).desc("k")) as usize,
+                pick: t.enumeration_vr("pick", "Pick", Decl::parameter().desc("pick")) as usize,
+                y: t.real_vr("y", Decl::output().desc("y")) as usize,
             }
         }
         fn new(vars: &PVars, _: &Values) -> Result<Self, String> {
@@ -667,8 +667,8 @@ mod tests {
         type Vars = ();
         fn declare(t: &mut Table) {
             t.enumeration_type("Pick", &[("a", "the first"), ("b", "the second")]);
-            t.real("k", Decl::parameter().start(1.0).desc("k"));
-            t.enumeration("pick", "Pick", Decl::parameter().desc("pick"));
+            t.real_vr("k", Decl::parameter().start(1.0).desc("k"));
+            t.enumeration_vr("pick", "Pick", Decl::parameter().desc("pick"));
         }
         fn new(_: &(), _: &Values) -> Result<Self, String> {
             Ok(Q)

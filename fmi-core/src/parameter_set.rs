@@ -9,6 +9,7 @@
 //! changed.) Only fixed parameters may be covered, so that a model applies the set once, when
 //! it builds its physics from the parameters, and never in a step.
 
+use crate::handle::Enumeration;
 use crate::model::Values;
 use crate::params;
 use crate::vars::{Decl, Store, Table, Variability};
@@ -24,11 +25,11 @@ pub enum SetItem {
 }
 
 /// Declares the Enumeration type `ParameterSet` and the fixed parameter `parameter_set`
-/// (items `anatomical`, `paper_fit`) and returns its value reference. `fitted` says what the
+/// (items `anatomical`, `paper_fit`) and returns its handle. `fitted` says what the
 /// fit set and to which of the paper's outcomes ("The band routing ... fitted to the paper's
 /// outcomes (...)"), `readme` where the shipped defaults are documented; the `paper_fit`
 /// item's description lists the values of the set `text` (file `file`).
-pub fn declare(t: &mut Table, fitted: &str, readme: &str, text: &str, file: &str) -> usize {
+pub fn declare(t: &mut Table, fitted: &str, readme: &str, text: &str, file: &str) -> Enumeration {
     let values =
         ParameterSet::describe(t, text, file).unwrap_or_else(|e| format!("(invalid: {e})"));
     let fit = format!(
@@ -54,7 +55,7 @@ pub fn declare(t: &mut Table, fitted: &str, readme: &str, text: &str, file: &str
              paper_fit, a covered parameter still at its anatomical start value takes the fitted \
              value; one set to any other value keeps it"
         )),
-    ) as usize
+    )
 }
 
 /// The values a model builds its physics from: `v` itself when `parameter_set` (value
@@ -181,8 +182,8 @@ mod tests {
 
     fn table() -> Table {
         let mut t = Table::new();
-        t.real_array("a", 2, |_| Decl::parameter().range(0.0, 10.0).desc("a"));
-        t.real("k", Decl::tunable().desc("k"));
+        t.real_array_vr("a", 2, |_| Decl::parameter().range(0.0, 10.0).desc("a"));
+        t.real_vr("k", Decl::tunable().desc("k"));
         t
     }
 

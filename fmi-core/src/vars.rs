@@ -2,12 +2,15 @@
 //!
 //! Value references are assigned by the table, densely and per base type (Real,
 //! Integer/Enumeration, Boolean, String), in declaration order, starting at 0. A model
-//! keeps the base references the builder returns (`let q = t.real_array(...)`) and
+//! keeps the base references the builder returns (`let q = t.real_array_vr(...)`) and
 //! addresses its values in [`Values`](crate::Values) as `v.real[q + i]`.
 //!
 //! Arrays follow FMI's structured naming convention: `q[1]`..`q[n]`, and matrices
 //! `origin[i,k]` stored row-major (`vr = base + (i-1)*m + (k-1)`).
 
+use crate::handle::{
+    Boolean, BooleanArray, Enumeration, Integer, IntegerArray, Real, RealArray, RealMatrix, Str,
+};
 use std::fmt;
 
 /// Causality of a variable (FMI 2.0 and 3.0 alike).
@@ -524,19 +527,19 @@ impl Table {
     }
 
     /// Declares a Real variable.
-    pub fn real(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+    pub fn real_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
         self.add(name, VarType::Real, decl)
     }
     /// Declares an Integer variable.
-    pub fn integer(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+    pub fn integer_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
         self.add(name, VarType::Integer, decl)
     }
     /// Declares a Boolean variable.
-    pub fn boolean(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+    pub fn boolean_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
         self.add(name, VarType::Boolean, decl)
     }
     /// Declares a String variable.
-    pub fn string(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
+    pub fn string_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
         self.add(name, VarType::String, decl)
     }
     /// Declares an Enumeration type with items named in order (values 1, 2, ...).
@@ -604,7 +607,12 @@ impl Table {
     /// Declares an Enumeration variable of a declared enumeration type. Unless given, its
     /// `[min, max]` is that of the type's item values (written to the XML, so a master that
     /// treats the variable as an Integer sees its range too).
-    pub fn enumeration(&mut self, name: impl Into<String>, type_name: &str, mut decl: Decl) -> u32 {
+    pub fn enumeration_vr(
+        &mut self,
+        name: impl Into<String>,
+        type_name: &str,
+        mut decl: Decl,
+    ) -> u32 {
         if let Some(e) = self.enum_type(type_name) {
             let values = e.items.iter().map(|it| it.1 as f64);
             let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
@@ -620,19 +628,19 @@ impl Table {
 
     /// Declares `name[1]..name[n]` (Real); `f(i)` gives the declaration of element `i`
     /// (1-based). Returns the value reference of element 1; element i is `base + i - 1`.
-    pub fn real_array(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
-        self.array(name, n, VarType::Real, f)
+    pub fn real_array_vr(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
+        self.array_vr(name, n, VarType::Real, f)
     }
     /// As [`Table::real_array`] for Booleans.
-    pub fn boolean_array(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
-        self.array(name, n, VarType::Boolean, f)
+    pub fn boolean_array_vr(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
+        self.array_vr(name, n, VarType::Boolean, f)
     }
     /// As [`Table::real_array`] for Integers.
-    pub fn integer_array(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
-        self.array(name, n, VarType::Integer, f)
+    pub fn integer_array_vr(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
+        self.array_vr(name, n, VarType::Integer, f)
     }
 
-    fn array(&mut self, name: &str, n: usize, t: VarType, f: impl Fn(usize) -> Decl) -> u32 {
+    fn array_vr(&mut self, name: &str, n: usize, t: VarType, f: impl Fn(usize) -> Decl) -> u32 {
         let base = self.counts[store_index(t.store())];
         for i in 1..=n {
             self.add(format!("{name}[{i}]"), t.clone(), f(i));
@@ -642,7 +650,7 @@ impl Table {
 
     /// Declares `name[i,k]` for i in 1..=n, k in 1..=m (Real), row-major: element (i, k)
     /// has value reference `base + (i-1)*m + (k-1)`.
-    pub fn real_matrix(
+    pub fn real_matrix_vr(
         &mut self,
         name: &str,
         n: usize,
@@ -656,6 +664,68 @@ impl Table {
             }
         }
         base
+    }
+
+    /// Declares a Real variable.
+    pub fn real(&mut self, name: impl Into<String>, decl: Decl) -> Real {
+        Real::new(self.add(name, VarType::Real, decl))
+    }
+    /// Declares an Integer variable.
+    pub fn integer(&mut self, name: impl Into<String>, decl: Decl) -> Integer {
+        Integer::new(self.add(name, VarType::Integer, decl))
+    }
+    /// Declares a Boolean variable.
+    pub fn boolean(&mut self, name: impl Into<String>, decl: Decl) -> Boolean {
+        Boolean::new(self.add(name, VarType::Boolean, decl))
+    }
+    /// Declares a String variable.
+    pub fn string(&mut self, name: impl Into<String>, decl: Decl) -> Str {
+        Str::new(self.add(name, VarType::String, decl))
+    }
+    /// Declares an Enumeration variable of a declared enumeration type. Unless given, its
+    /// `[min, max]` is that of the type's item values (written to the XML, so a master that
+    /// treats the variable as an Integer sees its range too).
+    pub fn enumeration(
+        &mut self,
+        name: impl Into<String>,
+        type_name: &str,
+        decl: Decl,
+    ) -> Enumeration {
+        Enumeration::new(self.enumeration_vr(name, type_name, decl))
+    }
+    /// Declares `name[1]..name[N]` (Real); `f(i)` gives the declaration of element `i`
+    /// (1-based). `N` is the handle's: usually the type of the field it is assigned to.
+    pub fn real_array<const N: usize>(
+        &mut self,
+        name: &str,
+        f: impl Fn(usize) -> Decl,
+    ) -> RealArray<N> {
+        RealArray::new(self.array_vr(name, N, VarType::Real, f))
+    }
+    /// As [`Table::real_array`] for Booleans.
+    pub fn boolean_array<const N: usize>(
+        &mut self,
+        name: &str,
+        f: impl Fn(usize) -> Decl,
+    ) -> BooleanArray<N> {
+        BooleanArray::new(self.array_vr(name, N, VarType::Boolean, f))
+    }
+    /// As [`Table::real_array`] for Integers.
+    pub fn integer_array<const N: usize>(
+        &mut self,
+        name: &str,
+        f: impl Fn(usize) -> Decl,
+    ) -> IntegerArray<N> {
+        IntegerArray::new(self.array_vr(name, N, VarType::Integer, f))
+    }
+    /// Declares `name[i,k]` for i in 1..=R, k in 1..=C (Real), row-major; `f(i, k)` gives the
+    /// declaration of element `(i, k)` (1-based).
+    pub fn real_matrix<const R: usize, const C: usize>(
+        &mut self,
+        name: &str,
+        f: impl Fn(usize, usize) -> Decl,
+    ) -> RealMatrix<R, C> {
+        RealMatrix::new(self.real_matrix_vr(name, R, C, f))
     }
 
     /// Finds a variable by name.
@@ -824,10 +894,10 @@ mod tests {
     #[test]
     fn references_are_dense_per_store() {
         let mut t = Table::new();
-        let a = t.real("a", Decl::input(0.0).desc("a"));
-        let b = t.boolean("b", Decl::discrete_input().start(true).desc("b"));
-        let q = t.real_array("q", 3, |_| Decl::output().desc("q"));
-        let o = t.real_matrix("o", 2, 3, |_, _| Decl::output().desc("o"));
+        let a = t.real_vr("a", Decl::input(0.0).desc("a"));
+        let b = t.boolean_vr("b", Decl::discrete_input().start(true).desc("b"));
+        let q = t.real_array_vr("q", 3, |_| Decl::output().desc("q"));
+        let o = t.real_matrix_vr("o", 2, 3, |_, _| Decl::output().desc("o"));
         assert_eq!((a, b, q, o), (0, 0, 1, 4));
         assert_eq!(t.vars[5].name, "o[1,1]");
         assert_eq!(t.by_name("o[2,3]").unwrap().vr, o + 5);
@@ -838,19 +908,19 @@ mod tests {
     #[test]
     fn validation_names_the_variable() {
         let mut t = Table::new();
-        t.real("x", Decl::input(5.0).range(0.0, 1.0).desc("x"));
+        t.real_vr("x", Decl::input(5.0).range(0.0, 1.0).desc("x"));
         let e = t.validate().unwrap_err();
         assert!(e.contains("variable x") && e.contains("outside"), "{e}");
         let mut t = Table::new();
         t.enumeration_type_values("Pick", &[("none", 0, "nothing"), ("two", 2, "the second")]);
-        t.enumeration("p", "Pick", Decl::parameter().start(1).desc("p"));
+        t.enumeration_vr("p", "Pick", Decl::parameter().start(1).desc("p"));
         let e = t.validate().unwrap_err();
         assert_eq!(
             e,
             "variable p: start value 1 is not an item of Pick (allowed: 0 (none), 2 (two))"
         );
         let mut t = Table::new();
-        t.real("y", Decl::output());
+        t.real_vr("y", Decl::output());
         assert!(t.validate().unwrap_err().contains("no description"));
     }
 

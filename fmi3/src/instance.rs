@@ -992,9 +992,9 @@ mod tests {
         };
         type Vars = (usize, usize);
         fn declare(t: &mut Table) -> (usize, usize) {
-            t.real("k", Decl::parameter().start(1.0).range(0.0, 2.0).desc("k"));
-            let u = t.real_array("u", 3, |i| Decl::input(0.0).range(-1.0, i as f64).desc("u"));
-            let y = t.real_array("y", 3, |_| Decl::output().desc("y"));
+            t.real_vr("k", Decl::parameter().start(1.0).range(0.0, 2.0).desc("k"));
+            let u = t.real_array_vr("u", 3, |i| Decl::input(0.0).range(-1.0, i as f64).desc("u"));
+            let y = t.real_array_vr("y", 3, |_| Decl::output().desc("y"));
             (u as usize, y as usize)
         }
         fn new(v: &(usize, usize), _: &Values) -> Result<Self, String> {
@@ -1170,9 +1170,9 @@ mod tests {
         };
         type Vars = ();
         fn declare(t: &mut Table) {
-            let x = t.real_array("x", 2, |_| Decl::output().desc("x"));
+            let x = t.real_array_vr("x", 2, |_| Decl::output().desc("x"));
             for i in 0..2 {
-                t.real(
+                t.real_vr(
                     format!("der(x[{}])", i + 1),
                     Decl::local().desc("dx/dt").derivative_of(x + i),
                 );

@@ -231,13 +231,13 @@ mod tests {
     #[test]
     fn vectors_and_matrices_become_arrays_and_the_rest_stays_scalar() {
         let mut t = Table::new();
-        t.real("k", Decl::parameter().start(1.0).desc("k"));
-        t.real_array("q", 3, |i| Decl::output().desc(format!("q {i}")));
-        t.real_matrix("origin", 2, 3, |_, _| Decl::output().desc("o"));
-        t.boolean_array("hit", 2, |_| Decl::discrete_output().desc("h"));
+        t.real_vr("k", Decl::parameter().start(1.0).desc("k"));
+        t.real_array_vr("q", 3, |i| Decl::output().desc(format!("q {i}")));
+        t.real_matrix_vr("origin", 2, 3, |_, _| Decl::output().desc("o"));
+        t.boolean_array_vr("hit", 2, |_| Decl::discrete_output().desc("h"));
         // Elements with different causality do not group.
-        t.real("u[1]", Decl::input(0.0).desc("u1"));
-        t.real("u[2]", Decl::output().desc("u2"));
+        t.real_vr("u[1]", Decl::input(0.0).desc("u1"));
+        t.real_vr("u[2]", Decl::output().desc("u2"));
         let l = Layout::new(&t);
         let shown: Vec<String> = l.vars.iter().map(Var3::shown).collect();
         assert_eq!(
@@ -256,11 +256,11 @@ mod tests {
     #[test]
     fn element_derivatives_become_one_array_derivative() {
         let mut t = Table::new();
-        let q = t.real_array("q", 3, |_| Decl::output().desc("q"));
-        let qd = t.real_array("qd", 3, |_| Decl::output().desc("qd"));
+        let q = t.real_array_vr("q", 3, |_| Decl::output().desc("q"));
+        let qd = t.real_array_vr("qd", 3, |_| Decl::output().desc("qd"));
         for i in 0..3 {
             t.set_derivative_of(qd + i, q + i);
-            t.real(
+            t.real_vr(
                 format!("der(qd[{}])", i + 1),
                 Decl::local().desc("a").derivative_of(qd + i),
             );
@@ -275,9 +275,9 @@ mod tests {
         assert_eq!(l.event_indicators, Some((4, 4)));
         // Derivatives of elements out of order do not group.
         let mut t = Table::new();
-        let q = t.real_array("q", 2, |_| Decl::output().desc("q"));
-        t.real("der(q[1])", Decl::local().desc("a").derivative_of(q + 1));
-        t.real("der(q[2])", Decl::local().desc("a").derivative_of(q));
+        let q = t.real_array_vr("q", 2, |_| Decl::output().desc("q"));
+        t.real_vr("der(q[1])", Decl::local().desc("a").derivative_of(q + 1));
+        t.real_vr("der(q[2])", Decl::local().desc("a").derivative_of(q));
         let l = Layout::new(&t);
         assert_eq!(l.vars.len(), 3);
     }

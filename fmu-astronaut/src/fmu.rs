@@ -99,7 +99,7 @@ pub fn layout(t: &mut Table) -> Vrs {
         .map(|(i, (n, d))| (*n, i as i32 + 1, d.as_str()))
         .collect();
     t.enumeration_type_values("LegJoint", &items);
-    let period = t.real(
+    let period = t.real_vr(
         "period",
         Decl::tunable()
             .typ("Time")
@@ -113,52 +113,52 @@ pub fn layout(t: &mut Table) -> Vrs {
             ))
         }
     };
-    let hip_fourier = t.real_array(
+    let hip_fourier = t.real_array_vr(
         "hip_flexion_fourier",
         HIP_KNEE_TERMS,
         fourier_decl("hip flexion gait angle"),
     ) as usize;
-    let knee_fourier = t.real_array(
+    let knee_fourier = t.real_array_vr(
         "knee_flexion_fourier",
         HIP_KNEE_TERMS,
         fourier_decl("knee flexion gait angle"),
     ) as usize;
-    let ankle_fourier = t.real_array(
+    let ankle_fourier = t.real_array_vr(
         "ankle_dorsiflexion_fourier",
         ANKLE_TERMS,
         fourier_decl("ankle dorsiflexion gait angle"),
     ) as usize;
-    let signs = t.real(
+    let signs = t.real_vr(
         "hip_sign",
         Decl::parameter()
             .range(-1.0, 1.0)
             .desc("Sign from gait-lab hip flexion to the leg joint angle (+1 or -1)"),
     ) as usize;
-    t.real(
+    t.real_vr(
         "knee_sign",
         Decl::parameter()
             .range(-1.0, 1.0)
             .desc("Sign from gait-lab knee flexion to the leg joint angle (+1 or -1)"),
     );
-    t.real(
+    t.real_vr(
         "ankle_sign",
         Decl::parameter()
             .range(-1.0, 1.0)
             .desc("Sign from gait-lab ankle dorsiflexion to the leg joint angle (+1 or -1)"),
     );
-    let ramp_time = t.real(
+    let ramp_time = t.real_vr(
         "ramp_time",
         Decl::parameter()
             .typ("Time")
             .range(0.0, 1000.0)
             .desc("Time over which the reference blends from hold_pose into the gait"),
     ) as usize;
-    let hold_pose = t.real_array("hold_pose", N, |i| {
+    let hold_pose = t.real_array_vr("hold_pose", N, |i| {
         Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
             "Angle held by joint {i} when the gait does not drive it"
         ))
     }) as usize;
-    let kp = t.real_array("kp", N, |i| {
+    let kp = t.real_array_vr("kp", N, |i| {
         Decl::tunable()
             .typ("RotationalStiffness")
             .range(0.0, 1e5)
@@ -166,7 +166,7 @@ pub fn layout(t: &mut Table) -> Vrs {
                 "Proportional gain of the human's PD control of joint {i}"
             ))
     }) as usize;
-    let kd = t.real_array("kd", N, |i| {
+    let kd = t.real_array_vr("kd", N, |i| {
         Decl::tunable()
             .typ("RotationalDamping")
             .range(0.0, 1e4)
@@ -174,19 +174,19 @@ pub fn layout(t: &mut Table) -> Vrs {
                 "Derivative gain of the human's PD control of joint {i}"
             ))
     }) as usize;
-    let tau_max = t.real_array("tau_max", N, |i| {
+    let tau_max = t.real_array_vr("tau_max", N, |i| {
         Decl::tunable()
             .typ("Torque")
             .range(0.0, 1e4)
             .desc(format!("Saturation of the human's PD torque at joint {i}"))
     }) as usize;
-    let tau_constant = t.real_array("tau_constant", N, |i| {
+    let tau_constant = t.real_array_vr("tau_constant", N, |i| {
         Decl::tunable()
             .typ("Torque")
             .range(-1e4, 1e4)
             .desc(format!("Human torque at joint {i} in constant-torque mode"))
     }) as usize;
-    let hold_kp = t.real_array("hold_kp", N, |i| {
+    let hold_kp = t.real_array_vr("hold_kp", N, |i| {
         Decl::tunable()
             .typ("RotationalStiffness")
             .range(0.0, 1e5)
@@ -194,7 +194,7 @@ pub fn layout(t: &mut Table) -> Vrs {
                 "Constant-torque mode: posture stiffness holding joint {i} at hold_pose"
             ))
     }) as usize;
-    let hold_kd = t.real_array("hold_kd", N, |i| {
+    let hold_kd = t.real_array_vr("hold_kd", N, |i| {
         Decl::tunable()
             .typ("RotationalDamping")
             .range(0.0, 1e4)
@@ -202,34 +202,34 @@ pub fn layout(t: &mut Table) -> Vrs {
                 "Constant-torque mode: posture damping of joint {i}"
             ))
     }) as usize;
-    let q = t.real_array("q", N, |i| {
+    let q = t.real_array_vr("q", N, |i| {
         Decl::input(0.0)
             .typ("Angle")
             .range(-2.0 * PI, 2.0 * PI)
             .desc(format!("Leg joint angle {i} (from the leg)"))
     }) as usize;
-    let qd = t.real_array("qd", N, |i| {
+    let qd = t.real_array_vr("qd", N, |i| {
         Decl::input(0.0)
             .typ("AngularVelocity")
             .range(-1e4, 1e4)
             .desc(format!("Leg joint velocity {i} (from the leg)"))
     }) as usize;
-    let tau_human = t.real_array("tau_human", N, |i| {
+    let tau_human = t.real_array_vr("tau_human", N, |i| {
         Decl::output()
             .typ("Torque")
             .desc(format!("Human joint torque at joint {i} (to the leg)"))
     }) as usize;
-    let q_ref = t.real_array("q_ref", N, |i| {
+    let q_ref = t.real_array_vr("q_ref", N, |i| {
         Decl::output()
             .typ("Angle")
             .desc(format!("Reference angle of joint {i} (walking mode)"))
     }) as usize;
-    let qd_ref = t.real_array("qd_ref", N, |i| {
+    let qd_ref = t.real_array_vr("qd_ref", N, |i| {
         Decl::output()
             .typ("AngularVelocity")
             .desc(format!("Reference velocity of joint {i} (walking mode)"))
     }) as usize;
-    let mode = t.enumeration(
+    let mode = t.enumeration_vr(
         "mode",
         "Mode",
         Decl::tunable().desc(
@@ -237,17 +237,17 @@ pub fn layout(t: &mut Table) -> Vrs {
              (feed-forward gait torques plus low-gain PD tracking)",
         ),
     ) as usize;
-    let joints = t.enumeration(
+    let joints = t.enumeration_vr(
         "hip_joint",
         "LegJoint",
         Decl::parameter().desc("Leg joint driven by the hip flexion gait angle"),
     ) as usize;
-    let knee = t.enumeration(
+    let knee = t.enumeration_vr(
         "knee_joint",
         "LegJoint",
         Decl::parameter().desc("Leg joint driven by the knee flexion gait angle"),
     ) as usize;
-    let ankle = t.enumeration(
+    let ankle = t.enumeration_vr(
         "ankle_joint",
         "LegJoint",
         Decl::parameter().desc("Leg joint driven by the ankle dorsiflexion gait angle"),
@@ -268,30 +268,30 @@ pub fn layout(t: &mut Table) -> Vrs {
         }
     };
     let torque_fourier =
-        t.real_array("hip_torque_fourier", TORQUE_TERMS, torque_decl("hip")) as usize;
-    t.real_array("knee_torque_fourier", TORQUE_TERMS, torque_decl("knee"));
-    t.real_array("ankle_torque_fourier", TORQUE_TERMS, torque_decl("ankle"));
-    let compliant_gain = t.real(
+        t.real_array_vr("hip_torque_fourier", TORQUE_TERMS, torque_decl("hip")) as usize;
+    t.real_array_vr("knee_torque_fourier", TORQUE_TERMS, torque_decl("knee"));
+    t.real_array_vr("ankle_torque_fourier", TORQUE_TERMS, torque_decl("ankle"));
+    let compliant_gain = t.real_vr(
         "compliant_gain",
         Decl::tunable().range(0.0, 1.0).desc(
             "Compliant walking: fraction of kp and kd used for tracking on top of the \
              feed-forward torques (1)",
         ),
     ) as usize;
-    let tau_ramp = t.real_array("tau_ramp", N, |i| {
+    let tau_ramp = t.real_array_vr("tau_ramp", N, |i| {
         Decl::tunable().typ("Torque").range(-1e4, 1e4).desc(format!(
             "Constant-torque mode: torque at joint {i} reached by the linear ramp \
              (0 at tau_ramp_start, full at tau_ramp_start + tau_ramp_duration, then held)"
         ))
     }) as usize;
-    let tau_ramp_time = t.real(
+    let tau_ramp_time = t.real_vr(
         "tau_ramp_start",
         Decl::tunable()
             .typ("Time")
             .range(0.0, 1e6)
             .desc("Constant-torque mode: time at which the linear torque ramp tau_ramp starts"),
     ) as usize;
-    t.real(
+    t.real_vr(
         "tau_ramp_duration",
         Decl::tunable()
             .typ("Time")

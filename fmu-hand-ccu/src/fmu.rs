@@ -161,58 +161,58 @@ impl Model for HandCcu {
         let items: Vec<(&str, i32, &str)> =
             items.iter().map(|(n, v, d)| (*n, *v, d.as_str())).collect();
         t.enumeration_type_values("HandJoint", &items);
-        let gain = u(t.real(
+        let gain = u(t.real_vr(
             "gain",
             Decl::tunable().unit("1").range(0.0, 100.0).desc(
                 "Feedforward gain: tendon force command per newton of fingertip sensor force",
             ),
         ));
-        let force_max = u(t.real(
+        let force_max = u(t.real_vr(
             "force_max",
             Decl::tunable()
                 .typ("Force")
                 .range(0.0, 1000.0)
                 .desc("Saturation of each tendon force command"),
         ));
-        let tip_sensor_force = u(t.real_array("tip_sensor_force", FINGERS, |f| {
+        let tip_sensor_force = u(t.real_array_vr("tip_sensor_force", FINGERS, |f| {
             Decl::input(0.0).typ("Force").range(-1e4, 1e4).desc(format!(
                 "Fingertip force sensor reading, {} (from Hand.fmu tip_sensor_force[{f}])",
                 FINGER_NAMES[f - 1]
             ))
         }));
-        let tendon_force_command = u(t.real_array("tendon_force_command", FINGERS, |f| {
+        let tendon_force_command = u(t.real_array_vr("tendon_force_command", FINGERS, |f| {
             Decl::output().typ("Force").desc(format!(
                 "Tendon force command to the SMA actuator, {} (to Hand.fmu tendon_force_command[{f}])",
                 FINGER_NAMES[f - 1]
             ))
         }));
-        let stop_on_limit = u(t.boolean(
+        let stop_on_limit = u(t.boolean_vr(
             "stop_on_limit",
             Decl::parameter().desc("Latch a safety stop when any joint reaches its limit"),
         ));
-        let enable = u(t.boolean(
+        let enable = u(t.boolean_vr(
             "enable",
             Decl::discrete_input().start(true).desc(
                 "Controller enabled; false commands zero, a rising edge clears a safety stop",
             ),
         ));
-        let limit_active = u(t.boolean_array("limit_active", JOINTS, |j| {
+        let limit_active = u(t.boolean_array_vr("limit_active", JOINTS, |j| {
             Decl::discrete_input().start(false).desc(format!(
                 "Joint {} is at its limit (from Hand.fmu limit_active[{j}])",
                 JOINT_NAMES[j - 1]
             ))
         }));
-        let safety_stop = u(t.boolean(
+        let safety_stop = u(t.boolean_vr(
             "safety_stop",
             Decl::discrete_output().desc("Safety stop latched: all tendon force commands are zero"),
         ));
-        let stopped_by = u(t.enumeration(
+        let stopped_by = u(t.enumeration_vr(
             "stopped_by",
             "HandJoint",
             Decl::discrete_output()
                 .desc("Joint (Table IV order) whose limit latched the safety stop (none: no stop)"),
         ));
-        let saturated = u(t.boolean_array("saturated", FINGERS, |f| {
+        let saturated = u(t.boolean_array_vr("saturated", FINGERS, |f| {
             Decl::discrete_output().desc(format!(
                 "Command of the {} tendon is clamped at force_max",
                 FINGER_NAMES[f - 1]

@@ -110,6 +110,7 @@ fn parameter_set_layout(t: &mut Table) -> usize {
         PAPER_FIT,
         "paper_fit.toml",
     )
+    .vr() as usize
 }
 
 /// Declares `body_height`, `scaling` (Enumeration `Scaling`, as the Leg's) and the calculated
@@ -133,7 +134,7 @@ fn body_layout(t: &mut Table, r: &mut Vr) {
             ),
         ],
     );
-    r.body_height = t.real(
+    r.body_height = t.real_vr(
         "body_height",
         Decl::parameter().typ("Length").range(lo, hi).desc(format!(
             "Body height (stature), used with scaling = from_body; default {HAND_BODY_HEIGHT} m, \
@@ -141,7 +142,7 @@ fn body_layout(t: &mut Table, r: &mut Vr) {
                  stature of ANSUR II (1.409-1.993 m) with a margin"
         )),
     ) as usize;
-    r.scaling = t.enumeration(
+    r.scaling = t.enumeration_vr(
         "scaling",
         "Scaling",
         Decl::parameter().desc(
@@ -151,7 +152,7 @@ fn body_layout(t: &mut Table, r: &mut Vr) {
              0.0225 m + 0.097285 body_height. derived.hand_length shows the value used",
         ),
     ) as usize;
-    r.derived_hand_length = t.real(
+    r.derived_hand_length = t.real_vr(
         "derived.hand_length",
         Decl::calculated_parameter().typ("Length").desc(
             "Hand length as the model uses it: hand_length with scaling = explicit, from \
@@ -378,7 +379,7 @@ impl Model for HandFmu {
         // A start or relaxed pose lies within the joint's range of motion (Table IV); the
         // limits themselves may be moved anywhere on the circle.
         let rom = |j: usize| (TABLE_IV_Q_MIN[j - 1], TABLE_IV_Q_MAX[j - 1]);
-        r.q_start = u(t.real_array("q_start", JOINTS, |j| {
+        r.q_start = u(t.real_array_vr("q_start", JOINTS, |j| {
             Decl::parameter()
                 .typ("Angle")
                 .range(rom(j).0, rom(j).1)
@@ -387,7 +388,7 @@ impl Model for HandFmu {
                     joint(j)
                 ))
         }));
-        r.q_rest = u(t.real_array("q_rest", JOINTS, |j| {
+        r.q_rest = u(t.real_array_vr("q_rest", JOINTS, |j| {
             Decl::tunable()
                 .typ("Angle")
                 .range(rom(j).0, rom(j).1)
@@ -396,31 +397,31 @@ impl Model for HandFmu {
                     joint(j)
                 ))
         }));
-        r.q_min = u(t.real_array("q_min", JOINTS, |j| {
+        r.q_min = u(t.real_array_vr("q_min", JOINTS, |j| {
             Decl::parameter()
                 .typ("Angle")
                 .range(-pi, pi)
                 .desc(format!("Lower limit of {} (Table IV)", joint(j)))
         }));
-        r.q_max = u(t.real_array("q_max", JOINTS, |j| {
+        r.q_max = u(t.real_array_vr("q_max", JOINTS, |j| {
             Decl::parameter()
                 .typ("Angle")
                 .range(-pi, pi)
                 .desc(format!("Upper limit of {} (Table IV)", joint(j)))
         }));
-        r.glove_stiffness = u(t.real_array("glove_stiffness", JOINTS, |j| {
+        r.glove_stiffness = u(t.real_array_vr("glove_stiffness", JOINTS, |j| {
             Decl::tunable()
                 .typ("RotationalStiffness")
                 .range(0.0, 1000.0)
                 .desc(format!("EVA glove stiffness K at {} (Table V)", joint(j)))
         }));
-        r.glove_damping = u(t.real_array("glove_damping", JOINTS, |j| {
+        r.glove_damping = u(t.real_array_vr("glove_damping", JOINTS, |j| {
             Decl::tunable()
                 .typ("RotationalDamping")
                 .range(1e-3, 1000.0)
                 .desc(format!("EVA glove damping D at {} (Table V)", joint(j)))
         }));
-        r.pressure_coefficient = u(t.real_array("pressure_coefficient", JOINTS, |j| {
+        r.pressure_coefficient = u(t.real_array_vr("pressure_coefficient", JOINTS, |j| {
             Decl::tunable()
                 .unit("N.m/Pa")
                 .range(0.0, 1e-3)
@@ -429,25 +430,25 @@ impl Model for HandFmu {
                     joint(j)
                 ))
         }));
-        r.suit_pressure = u(t.real(
+        r.suit_pressure = u(t.real_vr(
             "suit_pressure",
             Decl::tunable()
                 .typ("Pressure")
                 .range(0.0, 1e5)
                 .desc("Suit pressure (29.6 kPa for the EVA suit)"),
         ));
-        r.limits_enabled = u(t.boolean(
+        r.limits_enabled = u(t.boolean_vr(
             "limits_enabled",
             Decl::parameter().desc("Joint-limit walls (Table IV ranges) active"),
         ));
-        r.wall_stiffness = u(t.real(
+        r.wall_stiffness = u(t.real_vr(
             "wall_stiffness",
             Decl::parameter()
                 .typ("RotationalStiffness")
                 .range(1.0, 1e4)
                 .desc("Stiffness of the one-sided joint-limit walls (placeholder)"),
         ));
-        r.max_substep = u(t.real(
+        r.max_substep = u(t.real_vr(
             "max_substep",
             Decl::parameter()
                 .typ("Time")
@@ -455,7 +456,7 @@ impl Model for HandFmu {
                 .desc("Largest internal RK4 step"),
         ));
         // ---- geometry
-        r.hand_length = u(t.real(
+        r.hand_length = u(t.real_vr(
             "hand_length",
             Decl::parameter()
                 .typ("Length")
@@ -472,7 +473,7 @@ impl Model for HandFmu {
                 "MC2" | "MC3" | "MC4" | "MC5" => "palm placement, see README",
                 _ => "Buchholz et al. 1992 proportion",
             };
-            let vr = t.real(
+            let vr = t.real_vr(
                 format!("length.{s}"),
                 Decl::parameter()
                     .typ("Length")
@@ -487,7 +488,7 @@ impl Model for HandFmu {
             }
         }
         r.base = u(
-            t.real_matrix("geometry.metacarpal_base", FINGERS, 3, |f, k| {
+            t.real_matrix_vr("geometry.metacarpal_base", FINGERS, 3, |f, k| {
                 Decl::parameter()
                     .typ("Position")
                     .range(-0.2, 0.2)
@@ -498,21 +499,21 @@ impl Model for HandFmu {
                 ))
             }),
         );
-        r.angle = u(t.real_array("geometry.metacarpal_angle", FINGERS, |f| {
+        r.angle = u(t.real_array_vr("geometry.metacarpal_angle", FINGERS, |f| {
             Decl::parameter().typ("Angle").range(-pi, pi).desc(format!(
                 "Direction of the {} metacarpal in the palm plane, from +x toward +y",
                 finger(f)
             ))
         }));
         // ---- tendons
-        r.bearing_height = u(t.real(
+        r.bearing_height = u(t.real_vr(
             "tendon.bearing_height",
             Decl::parameter().typ("Length").range(0.0, 0.05).desc(
                 "Distance of the roller bearings from the bone axis, flexion side (not scaled)",
             ),
         ));
         for (i, s) in BEARING_SEGMENTS.iter().enumerate() {
-            let vr = t.real(
+            let vr = t.real_vr(
                 format!("tendon.bearing_distance.{s}"),
                 Decl::parameter()
                     .typ("Length")
@@ -526,20 +527,20 @@ impl Model for HandFmu {
                 r.bearing_distance = u(vr);
             }
         }
-        r.metacarpal_fraction = u(t.real(
+        r.metacarpal_fraction = u(t.real_vr(
             "tendon.metacarpal_fraction",
             Decl::parameter().unit("1").range(0.0, 1.0).desc(
                 "Position of the long fingers' palm bearings along their metacarpal (fraction)",
             ),
         ));
-        r.tip_height = u(t.real(
+        r.tip_height = u(t.real_vr(
             "tendon.tip_height",
             Decl::parameter()
                 .typ("Length")
                 .range(0.0, 0.05)
                 .desc("Distance of the tendon's end from the distal phalanx's axis"),
         ));
-        r.anchor = u(t.real_matrix("tendon.anchor", FINGERS, 3, |f, k| {
+        r.anchor = u(t.real_matrix_vr("tendon.anchor", FINGERS, 3, |f, k| {
             Decl::parameter()
                 .typ("Position")
                 .range(-0.2, 0.2)
@@ -549,21 +550,21 @@ impl Model for HandFmu {
                     finger(f)
                 ))
         }));
-        r.heating_time = u(t.real(
+        r.heating_time = u(t.real_vr(
             "tendon.heating_time",
             Decl::tunable()
                 .typ("Time")
                 .range(1e-3, 100.0)
                 .desc("SMA actuator time constant while the force rises (heating)"),
         ));
-        r.cooling_time = u(t.real(
+        r.cooling_time = u(t.real_vr(
             "tendon.cooling_time",
             Decl::tunable()
                 .typ("Time")
                 .range(1e-3, 100.0)
                 .desc("SMA actuator time constant while the force falls (cooling)"),
         ));
-        r.force_max = u(t.real(
+        r.force_max = u(t.real_vr(
             "tendon.force_max",
             Decl::tunable()
                 .typ("Force")
@@ -571,13 +572,13 @@ impl Model for HandFmu {
                 .desc("Largest tendon force the actuator delivers"),
         ));
         // ---- inputs
-        r.tau_human = u(t.real_array("tau_human", JOINTS, |j| {
+        r.tau_human = u(t.real_array_vr("tau_human", JOINTS, |j| {
             Decl::input(0.0)
                 .typ("Torque")
                 .range(-50.0, 50.0)
                 .desc(format!("Torque the astronaut applies at {}", joint(j)))
         }));
-        r.tip_force = u(t.real_array("tip_force", FINGERS, |f| {
+        r.tip_force = u(t.real_array_vr("tip_force", FINGERS, |f| {
             Decl::input(0.0)
                 .typ("Force")
                 .range(0.0, 500.0)
@@ -586,19 +587,19 @@ impl Model for HandFmu {
                     finger(f)
                 ))
         }));
-        r.command = u(t.real_array("tendon_force_command", FINGERS, |f| {
+        r.command = u(t.real_array_vr("tendon_force_command", FINGERS, |f| {
             Decl::input(0.0).typ("Force").range(0.0, 1e4).desc(format!(
                 "Tendon force command of the {} SMA actuator (clamped to tendon.force_max)",
                 finger(f)
             ))
         }));
         // ---- outputs
-        r.q = u(t.real_array("q", JOINTS, |j| {
+        r.q = u(t.real_array_vr("q", JOINTS, |j| {
             Decl::output()
                 .typ("Angle")
                 .desc(format!("Angle of {}", joint(j)))
         }));
-        r.qd = u(t.real_array("qd", JOINTS, |j| {
+        r.qd = u(t.real_array_vr("qd", JOINTS, |j| {
             Decl::output()
                 .typ("AngularVelocity")
                 .desc(format!("Angular velocity of {}", joint(j)))
@@ -610,77 +611,77 @@ impl Model for HandFmu {
                     .desc(format!("{what} at {}", joint(j)))
             }
         };
-        r.tau_human_total = u(t.real_array(
+        r.tau_human_total = u(t.real_array_vr(
             "tau_human_total",
             JOINTS,
             torque("astronaut torque: tau_human plus the tip-sensor push"),
         ));
-        r.tau_tip = u(t.real_array(
+        r.tau_tip = u(t.real_array_vr(
             "tau_tip",
             JOINTS,
             torque("part of tau_human_total from the tip-sensor push"),
         ));
-        r.tau_device = u(t.real_array("tau_device", JOINTS, torque("HEMS tendon torque")));
-        r.tau_glove = u(t.real_array(
+        r.tau_device = u(t.real_array_vr("tau_device", JOINTS, torque("HEMS tendon torque")));
+        r.tau_glove = u(t.real_array_vr(
             "tau_glove",
             JOINTS,
             torque("EVA glove torque -K (q - q_rest) - D qd"),
         ));
-        r.tau_pressure = u(t.real_array("tau_pressure", JOINTS, torque("suit pressure torque")));
-        r.tau_wall = u(t.real_array("tau_wall", JOINTS, torque("joint-limit wall torque")));
-        r.residual = u(t.real(
+        r.tau_pressure = u(t.real_array_vr("tau_pressure", JOINTS, torque("suit pressure torque")));
+        r.tau_wall = u(t.real_array_vr("tau_wall", JOINTS, torque("joint-limit wall torque")));
+        r.residual = u(t.real_vr(
             "torque_residual",
             Decl::output()
                 .typ("Torque")
                 .desc("max over joints of |tau_human_total + tau_device + tau_glove + tau_pressure + tau_wall|"),
         ));
-        r.tendon_force = u(t.real_array("tendon_force", FINGERS, |f| {
+        r.tendon_force = u(t.real_array_vr("tendon_force", FINGERS, |f| {
             Decl::output().typ("Force").desc(format!(
                 "Actual {} tendon force (after the SMA actuator)",
                 finger(f)
             ))
         }));
-        r.tendon_length = u(t.real_array("tendon_length", FINGERS, |f| {
+        r.tendon_length = u(t.real_array_vr("tendon_length", FINGERS, |f| {
             Decl::output().typ("Length").desc(format!(
                 "Length of the {} tendon from its anchor to the tip",
                 finger(f)
             ))
         }));
-        r.tip_sensor = u(t.real_array("tip_sensor_force", FINGERS, |f| {
+        r.tip_sensor = u(t.real_array_vr("tip_sensor_force", FINGERS, |f| {
             Decl::output().typ("Force").desc(format!(
                 "Reading of the {} fingertip force sensor (tip_force sampled at the step)",
                 finger(f)
             ))
         }));
-        r.tip_position = u(t.real_matrix("tip_position", FINGERS, 3, |f, k| {
+        r.tip_position = u(t.real_matrix_vr("tip_position", FINGERS, 3, |f, k| {
             Decl::output().typ("Position").desc(format!(
                 "{} of the {} fingertip, palm frame",
                 XYZ[k - 1],
                 finger(f)
             ))
         }));
-        r.attack_point = u(t.real_matrix("attack_point", ATTACK_POINTS, 3, |p, k| {
+        r.attack_point = u(t.real_matrix_vr("attack_point", ATTACK_POINTS, 3, |p, k| {
             Decl::output().typ("Position").desc(format!(
                 "{} of tendon attack point {p} ({}), palm frame",
                 XYZ[k - 1],
                 ATTACK_POINT_NAMES[p - 1]
             ))
         }));
-        r.attack_force = u(t.real_matrix("attack_force", ATTACK_POINTS, 3, |p, k| {
+        r.attack_force = u(t.real_matrix_vr("attack_force", ATTACK_POINTS, 3, |p, k| {
             Decl::output().typ("Force").desc(format!(
                 "{} of the tendon force at attack point {p} ({}), palm frame",
                 XYZ[k - 1],
                 ATTACK_POINT_NAMES[p - 1]
             ))
         }));
-        r.origin = u(t.real_matrix("origin", JOINTS, 3, |j, k| {
+        r.origin = u(t.real_matrix_vr("origin", JOINTS, 3, |j, k| {
             Decl::output().typ("Position").desc(format!(
                 "{} of the origin of link frame {} (joint axis = its z), palm frame",
                 XYZ[k - 1],
                 joint(j)
             ))
         }));
-        r.orientation = u(t.real_matrix("orientation", JOINTS, 4, |j, k| {
+        r.orientation = u(t.real_matrix_vr("orientation", JOINTS, 4, |j, k| {
             Decl::output().unit("1").desc(format!(
                 "Unit quaternion ({}) of link frame {} in the palm frame",
                 ["w", "x", "y", "z"][k - 1],
@@ -689,18 +690,21 @@ impl Model for HandFmu {
         }));
         // The forces between device and hand: the magnitude of each attack point's force
         // (after the last Real, so that every Real value reference before it stays).
-        r.attack_force_magnitude = u(t.real_array("attack_force_magnitude", ATTACK_POINTS, |p| {
-            Decl::output().typ("Force").desc(format!(
+        r.attack_force_magnitude =
+            u(
+                t.real_array_vr("attack_force_magnitude", ATTACK_POINTS, |p| {
+                    Decl::output().typ("Force").desc(format!(
                 "Magnitude of the tendon's force on the hand at attack point {p} ({}), the norm \
                  of attack_force[{p},1..3]",
                 ATTACK_POINT_NAMES[p - 1]
             ))
-        }));
-        r.substeps = u(t.integer(
+                }),
+            );
+        r.substeps = u(t.integer_vr(
             "substeps",
             Decl::discrete_output().desc("Number of RK4 substeps the last doStep took"),
         ));
-        r.limit_active = u(t.boolean_array("limit_active", JOINTS, |j| {
+        r.limit_active = u(t.boolean_array_vr("limit_active", JOINTS, |j| {
             Decl::discrete_output().desc(format!("{} is beyond a limit (the wall acts)", joint(j)))
         }));
         r.parameter_set = parameter_set_layout(t);

@@ -73,20 +73,20 @@ pub fn layout(t: &mut Table) -> Vrs {
             .map(|(i, (n, d))| (*n, i as i32 + 1, d.as_str())),
     );
     t.enumeration_type_values("LegJoint", &items);
-    let max_band_force = t.real(
+    let max_band_force = t.real_vr(
         "max_band_force",
         Decl::parameter()
             .typ("Force")
             .range(0.0, 1e4)
             .desc("Largest band force the CCU commands at any level (the device's rating)"),
     ) as usize;
-    let level_force = t.real_array("level_force", 3, |k| {
+    let level_force = t.real_array_vr("level_force", 3, |k| {
         Decl::parameter()
             .typ("Force")
             .range(0.0, 500.0)
             .desc(format!("Commanded band force at exercise level {k}"))
     }) as usize;
-    let torque_threshold = t.real_array("torque_threshold", N, |i| {
+    let torque_threshold = t.real_array_vr("torque_threshold", N, |i| {
         Decl::tunable()
             .typ("Torque")
             .range(0.0, 1000.0)
@@ -94,58 +94,58 @@ pub fn layout(t: &mut Table) -> Vrs {
                 "Safety stop when |tau_device[{i}]| exceeds this torque (joint {i})"
             ))
     }) as usize;
-    let tau_device = t.real_array("tau_device", N, |i| {
+    let tau_device = t.real_array_vr("tau_device", N, |i| {
         Decl::input(0.0)
             .typ("Torque")
             .range(-1e5, 1e5)
             .desc(format!("Device torque at joint {i}, from the leg"))
     }) as usize;
-    let band_force_command = t.real(
+    let band_force_command = t.real_vr(
         "band_force_command",
         Decl::output()
             .typ("Force")
             .desc("Commanded compression force of the elastic band (SEBS)"),
     ) as usize;
-    let exercise_level = t.integer(
+    let exercise_level = t.integer_vr(
         "exercise_level",
         Decl::discrete_input()
             .start(0)
             .range(0.0, 3.0)
             .desc("Exercise level: 0 off, 1..3 (0 also releases a latched safety stop)"),
     ) as usize;
-    let stop_reason = t.enumeration(
+    let stop_reason = t.enumeration_vr(
         "stop_reason",
         "StopReason",
         Decl::discrete_output().desc("Why the safety stop latched"),
     ) as usize;
-    let stop_joint = t.enumeration(
+    let stop_joint = t.enumeration_vr(
         "stop_joint",
         "LegJoint",
         Decl::discrete_output().desc("Joint that caused the safety stop (none: no stop)"),
     ) as usize;
-    let safety_enabled = t.boolean(
+    let safety_enabled = t.boolean_vr(
         "safety_enabled",
         Decl::tunable().desc("Enables the safety stop"),
     ) as usize;
-    let stop_on_limit = t.boolean(
+    let stop_on_limit = t.boolean_vr(
         "stop_on_limit",
         Decl::tunable().desc("Stop when a joint reports its range-of-motion limit"),
     ) as usize;
-    let stop_on_break = t.boolean(
+    let stop_on_break = t.boolean_vr(
         "stop_on_break",
         Decl::tunable().desc("Stop when a joint reports broken"),
     ) as usize;
-    let limit_active = t.boolean_array("limit_active", N, |i| {
+    let limit_active = t.boolean_array_vr("limit_active", N, |i| {
         Decl::discrete_input().start(false).desc(format!(
             "Joint {i} is at its range-of-motion limit (from the leg)"
         ))
     }) as usize;
-    let broken = t.boolean_array("broken", N, |i| {
+    let broken = t.boolean_array_vr("broken", N, |i| {
         Decl::discrete_input()
             .start(false)
             .desc(format!("Joint {i} is broken (from the leg)"))
     }) as usize;
-    let safety_stop = t.boolean(
+    let safety_stop = t.boolean_vr(
         "safety_stop",
         Decl::discrete_output().desc("The safety stop is latched: the band force command is 0"),
     ) as usize;

@@ -50,7 +50,7 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
             ),
         ],
     );
-    r.body_height = t.real(
+    r.body_height = t.real_vr(
         "body_height",
         Decl::parameter()
             .typ("Length")
@@ -61,7 +61,7 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
                  allowed: every stature of ANSUR II (1.409-1.993 m) with a margin"
             )),
     ) as usize;
-    r.body_mass = t.real(
+    r.body_mass = t.real_vr(
         "body_mass",
         Decl::parameter()
             .typ("Mass")
@@ -72,7 +72,7 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
                  body mass of ANSUR II (35.8-144.2 kg) with a margin"
             )),
     ) as usize;
-    r.scaling = t.enumeration(
+    r.scaling = t.enumeration_vr(
         "scaling",
         "Scaling",
         Decl::parameter().desc(
@@ -90,20 +90,20 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
         ))
     };
     const XYZ: [&str; 3] = ["x", "y", "z"];
-    r.derived_dh_a = t.real_array("derived.dh_a", N, |i| {
+    r.derived_dh_a = t.real_array_vr("derived.dh_a", N, |i| {
         used(&format!("Modified-DH length a_(i-1) before joint {i}")).typ("Length")
     }) as usize;
-    r.derived_mass = t.real_array("derived.mass", N, |i| {
+    r.derived_mass = t.real_array_vr("derived.mass", N, |i| {
         used(&format!("Mass of link {i}")).typ("Mass")
     }) as usize;
-    r.derived_com = t.real_matrix("derived.com", N, 3, |i, k| {
+    r.derived_com = t.real_matrix_vr("derived.com", N, 3, |i, k| {
         used(&format!(
             "Centre of gravity of link {i}, {} in the link frame",
             XYZ[k - 1]
         ))
         .typ("Length")
     }) as usize;
-    r.derived_inertia = t.real_matrix("derived.inertia", N, 3, |i, k| {
+    r.derived_inertia = t.real_matrix_vr("derived.inertia", N, 3, |i, k| {
         used(&format!(
             "Principal moment of inertia of link {i} about its centre of gravity, link-frame {} axis",
             XYZ[k - 1]
@@ -111,7 +111,7 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
         .typ("Inertia")
     }) as usize;
     let point = |t: &mut Table, name: &str, what: &str| {
-        t.real_array(name, 3, |k| {
+        t.real_array_vr(name, 3, |k| {
             used(&format!("{what}, {}", XYZ[k - 1])).typ("Position")
         }) as usize
     };
@@ -135,11 +135,11 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
         "derived.sebs.foot_anchor",
         "Elastic band's foot anchor in the frame of link sebs.foot_link",
     );
-    r.derived_sebs_rest_length = t.real(
+    r.derived_sebs_rest_length = t.real_vr(
         "derived.sebs.rest_length",
         used("Elastic band's rest length").typ("Length"),
     ) as usize;
-    r.derived_sebs_full_length = t.real(
+    r.derived_sebs_full_length = t.real_vr(
         "derived.sebs.full_length",
         used("Elastic band's path length at full extension").typ("Length"),
     ) as usize;
@@ -153,11 +153,11 @@ pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
         "derived.eapb.shank_anchor",
         "EAP band's distal anchor in the frame of link eapb.shank_link",
     );
-    r.derived_eapb_rest_length = t.real(
+    r.derived_eapb_rest_length = t.real_vr(
         "derived.eapb.rest_length",
         used("EAP band's rest length").typ("Length"),
     ) as usize;
-    r.derived_alas_lever_arm = t.real(
+    r.derived_alas_lever_arm = t.real_vr(
         "derived.alas.lever_arm",
         used("ALAS cuffs' lever arm").typ("Length"),
     ) as usize;

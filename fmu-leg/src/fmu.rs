@@ -273,31 +273,31 @@ pub fn layout(t: &mut Table) -> Vrs {
     const LINK: f64 = 1.0;
     use std::f64::consts::PI;
     let mut r = Vrs {
-        dh_alpha: t.real_array("dh_alpha", N, |i| {
+        dh_alpha: t.real_array_vr("dh_alpha", N, |i| {
             par().typ("Angle").range(-PI, PI).desc(format!(
                 "Table I modified-DH twist alpha_(i-1) before joint {i} ({})",
                 jn(i)
             ))
         }) as usize,
-        dh_a: t.real_array("dh_a", N, |i| {
+        dh_a: t.real_array_vr("dh_a", N, |i| {
             par().typ("Length").range(-LINK, LINK).desc(format!(
                 "Table I modified-DH length a_(i-1) before joint {i} ({}); at most 1 m (Table I's longest is 0.393 m)",
                 jn(i)
             ))
         }) as usize,
-        dh_theta: t.real_array("dh_theta", N, |i| {
+        dh_theta: t.real_array_vr("dh_theta", N, |i| {
             par().typ("Angle").range(-PI, PI).desc(format!(
                 "Table I modified-DH angle offset theta of joint {i} ({})",
                 jn(i)
             ))
         }) as usize,
-        dh_d: t.real_array("dh_d", N, |i| {
+        dh_d: t.real_array_vr("dh_d", N, |i| {
             par().typ("Length").range(-LINK, LINK).desc(format!(
                 "Table I modified-DH offset d of joint {i} ({}); at most 1 m",
                 jn(i)
             ))
         }) as usize,
-        mass: t.real_array("mass", N, |i| {
+        mass: t.real_array_vr("mass", N, |i| {
             par()
                 .typ("Mass")
                 .range(0.0, 50.0)
@@ -306,84 +306,84 @@ pub fn layout(t: &mut Table) -> Vrs {
                     jn(i)
                 ))
         }) as usize,
-        com: t.real_matrix("com", N, 3, |i, k| {
+        com: t.real_matrix_vr("com", N, 3, |i, k| {
             par().typ("Length").range(-LINK, LINK).desc(format!(
                 "Centre of gravity of link {i}, {} in the link frame; at most 1 m (Table II's farthest: 0.1815 m)",
                 XYZ[k - 1]
             ))
         }) as usize,
-        inertia: t.real_matrix("inertia", N, 3, |i, k| {
+        inertia: t.real_matrix_vr("inertia", N, 3, |i, k| {
             par().typ("Inertia").range(0.0, 5.0).desc(format!(
                 "Principal moment of inertia of link {i} about its centre of gravity, link-frame {} axis; at most 5 kg.m2 (Table II's largest: 0.178 kg.m2)",
                 XYZ[k - 1]
             ))
         }) as usize,
-        gravity: t.real_array("gravity", 3, |k| {
+        gravity: t.real_array_vr("gravity", 3, |k| {
             par()
                 .typ("Acceleration")
                 .range(-100.0, 100.0)
                 .desc(format!("Gravity, {} in the hip base frame", XYZ[k - 1]))
         }) as usize,
-        stiffness: t.real_array("stiffness", N, |i| {
+        stiffness: t.real_array_vr("stiffness", N, |i| {
             par()
                 .typ("RotationalStiffness")
                 .range(0.0, 1e5)
                 .desc(format!("Passive stiffness of joint {i} ({})", jn(i)))
         }) as usize,
-        damping_ratio: t.real_array("damping_ratio", N, |i| {
+        damping_ratio: t.real_array_vr("damping_ratio", N, |i| {
             par().unit("1").range(0.0, 10.0).desc(format!(
                 "Passive damping of joint {i} as a fraction of critical, 2 sqrt(k M_ii)"
             ))
         }) as usize,
-        q_relaxed: t.real_array("q_relaxed", N, |i| {
+        q_relaxed: t.real_array_vr("q_relaxed", N, |i| {
             par()
                 .typ("Angle")
                 .range(rom(i).0, rom(i).1)
                 .desc(format!("Relaxed pose: rest angle of joint {i}'s passive spring, within its range of motion (Table II)"))
         }) as usize,
-        q_start: t.real_array("q_start", N, |i| {
+        q_start: t.real_array_vr("q_start", N, |i| {
             par()
                 .typ("Angle")
                 .range(rom(i).0, rom(i).1)
                 .desc(format!("Initial angle of joint {i} ({}), within its range of motion (Table II)", jn(i)))
         }) as usize,
-        qd_start: t.real_array("qd_start", N, |i| {
+        qd_start: t.real_array_vr("qd_start", N, |i| {
             par()
                 .typ("AngularVelocity")
                 .range(-1000.0, 1000.0)
                 .desc(format!("Initial velocity of joint {i} ({})", jn(i)))
         }) as usize,
-        q_lower: t.real_array("q_lower", N, |i| {
+        q_lower: t.real_array_vr("q_lower", N, |i| {
             par()
                 .typ("Angle")
                 .range(-PI, PI)
                 .desc(format!("Lower range-of-motion limit of joint {i} (wall)"))
         }) as usize,
-        q_upper: t.real_array("q_upper", N, |i| {
+        q_upper: t.real_array_vr("q_upper", N, |i| {
             par()
                 .typ("Angle")
                 .range(-PI, PI)
                 .desc(format!("Upper range-of-motion limit of joint {i} (wall)"))
         }) as usize,
-        wall_stiffness: t.real_array("wall_stiffness", N, |i| {
+        wall_stiffness: t.real_array_vr("wall_stiffness", N, |i| {
             par()
                 .typ("RotationalStiffness")
                 .range(1e-6, 1e7)
                 .desc(format!("Stiffness of joint {i}'s limit walls"))
         }) as usize,
-        break_torque: t.real_array("break_torque", N, |i| {
+        break_torque: t.real_array_vr("break_torque", N, |i| {
             par().typ("Torque").range(1e-6, 1e6).desc(format!(
                 "Maximum torque of joint {i}: its wall breaks above it"
             ))
         }) as usize,
-        max_step: t.real(
+        max_step: t.real_vr(
             "max_step",
             par()
                 .typ("Time")
                 .range(1e-6, 0.1)
                 .desc("Largest internal step: solver 1 splits a communication step into equal RK4 steps of at most this; solver 2 never steps further"),
         ) as usize,
-        solver: t.enumeration(
+        solver: t.enumeration_vr(
             "solver",
             "Solver",
             par().desc(
@@ -392,333 +392,333 @@ pub fn layout(t: &mut Table) -> Vrs {
                  (robust when broken joints let the leg reach stiff poses)",
             ),
         ) as usize,
-        solver_tolerance: t.real(
+        solver_tolerance: t.real_vr(
             "solver_tolerance",
             par().range(1e-12, 1e-3).desc(
                 "Relative error tolerance of solver 2 per step; the absolute tolerance is 1 % of it (in rad, rad/s, N, N.m)",
             ),
         ) as usize,
-        sebs_waist_anchor: t.real_array("sebs.waist_anchor", 3, |k| {
+        sebs_waist_anchor: t.real_array_vr("sebs.waist_anchor", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
                 "Elastic band's waist anchor, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_foot_anchor: t.real_array("sebs.foot_anchor", 3, |k| {
+        sebs_foot_anchor: t.real_array_vr("sebs.foot_anchor", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
                 "Elastic band's foot anchor, {} in the frame of link sebs.foot_link",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_thigh_guide: t.real_array("sebs.thigh_guide", 3, |k| {
+        sebs_thigh_guide: t.real_array_vr("sebs.thigh_guide", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
                 "Elastic band's guide behind the knee on the thigh, {} in the frame of link 3",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_shank_guide: t.real_array("sebs.shank_guide", 3, |k| {
+        sebs_shank_guide: t.real_array_vr("sebs.shank_guide", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
                 "Elastic band's guide behind the knee on the shank, {} in the frame of link 4",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_rest_length: t.real(
+        sebs_rest_length: t.real_vr(
             "sebs.rest_length",
             par()
                 .typ("Length")
                 .range(0.0, 5.0)
                 .desc("Elastic band path length waist - guides - foot below which the band is slack"),
         ) as usize,
-        sebs_full_length: t.real(
+        sebs_full_length: t.real_vr(
             "sebs.full_length",
             par()
                 .typ("Length")
                 .range(1e-3, 5.0)
                 .desc("Elastic band path length at full leg extension (commanded force reached)"),
         ) as usize,
-        sebs_heating_time: t.real(
+        sebs_heating_time: t.real_vr(
             "sebs.heating_time",
             par()
                 .typ("Time")
                 .range(1e-4, 1000.0)
                 .desc("SMA lag time constant while the band force rises (heating; sebs.model 1)"),
         ) as usize,
-        sebs_cooling_time: t.real(
+        sebs_cooling_time: t.real_vr(
             "sebs.cooling_time",
             par()
                 .typ("Time")
                 .range(1e-4, 1000.0)
                 .desc("SMA lag time constant while the band force falls (cooling; sebs.model 1)"),
         ) as usize,
-        sebs_max_force: t.real(
+        sebs_max_force: t.real_vr(
             "sebs.max_force",
             par()
                 .typ("Force")
                 .range(0.0, 1e4)
                 .desc("Largest band force the SMA actuators produce (sebs.model 2: the force of fully austenitic wires)"),
         ) as usize,
-        alas_heating_time: t.real(
+        alas_heating_time: t.real_vr(
             "alas.heating_time",
             par()
                 .typ("Time")
                 .range(1e-4, 1000.0)
                 .desc("ALAS SMA time constant while its torque magnitude rises (heating)"),
         ) as usize,
-        alas_cooling_time: t.real(
+        alas_cooling_time: t.real_vr(
             "alas.cooling_time",
             par()
                 .typ("Time")
                 .range(1e-4, 1000.0)
                 .desc("ALAS SMA time constant while its torque falls (cooling)"),
         ) as usize,
-        alas_max_torque: t.real(
+        alas_max_torque: t.real_vr(
             "alas.max_torque",
             par()
                 .typ("Torque")
                 .range(0.0, 1e4)
                 .desc("Largest ALAS torque magnitude"),
         ) as usize,
-        eapb_thigh_anchor: t.real_array("eapb.thigh_anchor", 3, |k| {
+        eapb_thigh_anchor: t.real_array_vr("eapb.thigh_anchor", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
                 "EAP band's proximal anchor, {} in the frame of link eapb.thigh_link",
                 XYZ[k - 1]
             ))
         }) as usize,
-        eapb_shank_anchor: t.real_array("eapb.shank_anchor", 3, |k| {
+        eapb_shank_anchor: t.real_array_vr("eapb.shank_anchor", 3, |k| {
             par().typ("Position").range(-2.0, 2.0).desc(format!(
                 "EAP band's distal anchor, {} in the frame of link eapb.shank_link",
                 XYZ[k - 1]
             ))
         }) as usize,
-        eapb_stiffness: t.real(
+        eapb_stiffness: t.real_vr(
             "eapb.stiffness",
             par()
                 .unit("N/m")
                 .range(0.0, 1e6)
                 .desc("Stiffness of the dielectric-elastomer band: tension k (L - rest_length) at 0 V"),
         ) as usize,
-        eapb_rest_length: t.real(
+        eapb_rest_length: t.real_vr(
             "eapb.rest_length",
             par()
                 .typ("Length")
                 .range(0.0, 5.0)
                 .desc("Rest length of the dielectric-elastomer band (slack below it at 0 V)"),
         ) as usize,
-        eapb_gain: t.real(
+        eapb_gain: t.real_vr(
             "eapb.gain",
             par().unit("N/V2").range(1e-15, 1.0).desc(
                 "Electrostatic (Maxwell) force per squared voltage, F_M = gain V^2 = n eps0 eps_r w V^2 / z; \
                  it lowers the band's tension",
             ),
         ) as usize,
-        eapb_time_constant: t.real(
+        eapb_time_constant: t.real_vr(
             "eapb.time_constant",
             par()
                 .typ("Time")
                 .range(1e-5, 100.0)
                 .desc("Time constant of the electrostatic force's first-order lag"),
         ) as usize,
-        eapb_max_voltage: t.real(
+        eapb_max_voltage: t.real_vr(
             "eapb.max_voltage",
             par()
                 .typ("Voltage")
                 .range(1e-3, 1e6)
                 .desc("EAP voltage saturation"),
         ) as usize,
-        tau_human: t.real_array("tau_human", N, |i| {
+        tau_human: t.real_array_vr("tau_human", N, |i| {
             Decl::input(0.0)
                 .typ("Torque")
                 .range(-1e4, 1e4)
                 .desc(format!("Human torque at joint {i} ({})", jn(i)))
         }) as usize,
-        band_force_command: t.real(
+        band_force_command: t.real_vr(
             "band_force_command",
             Decl::input(0.0)
                 .typ("Force")
                 .range(0.0, 1e4)
                 .desc("Commanded elastic-band force (from the CCU)"),
         ) as usize,
-        alas_command: t.real(
+        alas_command: t.real_vr(
             "alas_command",
             Decl::input(0.0)
                 .typ("Torque")
                 .range(-1e4, 1e4)
                 .desc("Commanded ALAS torque on the ankle ab/adduction"),
         ) as usize,
-        eapb_voltage: t.real(
+        eapb_voltage: t.real_vr(
             "eapb_voltage",
             Decl::input(0.0)
                 .typ("Voltage")
                 .range(-1e6, 1e6)
                 .desc("EAP band voltage"),
         ) as usize,
-        f_ext: t.real_array("f_ext", 3, |k| {
+        f_ext: t.real_array_vr("f_ext", 3, |k| {
             Decl::input(0.0).typ("Force").range(-1e5, 1e5).desc(format!(
                 "External force on link f_ext_link, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        f_ext_point: t.real_array("f_ext_point", 3, |k| {
+        f_ext_point: t.real_array_vr("f_ext_point", 3, |k| {
             Decl::input(0.0).typ("Position").range(-2.0, 2.0).desc(format!(
                 "Attack point of the external force, {} in the frame of link f_ext_link",
                 XYZ[k - 1]
             ))
         }) as usize,
-        q: t.real_array("q", N, |i| {
+        q: t.real_array_vr("q", N, |i| {
             Decl::output()
                 .typ("Angle")
                 .desc(format!("Angle of joint {i} ({})", jn(i)))
         }) as usize,
-        qd: t.real_array("qd", N, |i| {
+        qd: t.real_array_vr("qd", N, |i| {
             Decl::output()
                 .typ("AngularVelocity")
                 .desc(format!("Velocity of joint {i} ({})", jn(i)))
         }) as usize,
-        tau_device: t.real_array("tau_device", N, |i| {
+        tau_device: t.real_array_vr("tau_device", N, |i| {
             Decl::output()
                 .typ("Torque")
                 .desc(format!("Device torque (SEBS + ALAS + EAPB) at joint {i}"))
         }) as usize,
-        tau_passive: t.real_array("tau_passive", N, |i| {
+        tau_passive: t.real_array_vr("tau_passive", N, |i| {
             Decl::output()
                 .typ("Torque")
                 .desc(format!("Passive spring-damper torque at joint {i}"))
         }) as usize,
-        tau_wall: t.real_array("tau_wall", N, |i| {
+        tau_wall: t.real_array_vr("tau_wall", N, |i| {
             Decl::output()
                 .typ("Torque")
                 .desc(format!("Limit-wall torque at joint {i}"))
         }) as usize,
-        tau_wall_elastic: t.real_array("tau_wall_elastic", N, |i| {
+        tau_wall_elastic: t.real_array_vr("tau_wall_elastic", N, |i| {
             Decl::output().typ("Torque").desc(format!(
                 "Elastic part -K x of the limit-wall torque at joint {i}: the wall breaks when its magnitude exceeds break_torque[{i}]"
             ))
         }) as usize,
-        tau_ext: t.real_array("tau_ext", N, |i| {
+        tau_ext: t.real_array_vr("tau_ext", N, |i| {
             Decl::output()
                 .typ("Torque")
                 .desc(format!("Torque of the external force at joint {i}"))
         }) as usize,
-        damping: t.real_array("damping", N, |i| {
+        damping: t.real_array_vr("damping", N, |i| {
             Decl::calculated_parameter().typ("RotationalDamping").desc(format!(
                 "Passive damping of joint {i}, damping_ratio[{i}] 2 sqrt(k M_ii(q_start)): computed from the parameters at initialization"
             ))
         }) as usize,
-        band_length: t.real(
+        band_length: t.real_vr(
             "band_length",
             Decl::output()
                 .typ("Length")
                 .desc("Elastic band length, waist anchor to foot anchor"),
         ) as usize,
-        band_extension: t.real(
+        band_extension: t.real_vr(
             "band_extension",
             Decl::output().unit("1").desc(
                 "Band extension (L - rest_length) / (full_length - rest_length), in [0, 1]",
             ),
         ) as usize,
-        band_force: t.real(
+        band_force: t.real_vr(
             "band_force",
             Decl::output()
                 .typ("Force")
                 .desc("Elastic band tension force"),
         ) as usize,
-        sma_force: t.real(
+        sma_force: t.real_vr(
             "sma_force",
             Decl::output()
                 .typ("Force")
                 .desc("SMA actuator force of the band: the band force at full extension"),
         ) as usize,
-        alas_torque: t.real(
+        alas_torque: t.real_vr(
             "alas_torque",
             Decl::output()
                 .typ("Torque")
                 .desc("ALAS SMA actuator state: torque on the ankle ab/adduction"),
         ) as usize,
-        eapb_force: t.real(
+        eapb_force: t.real_vr(
             "eapb_force",
             Decl::output().typ("Force").desc(
                 "Tension of the EAP band, max(0, stiffness (L - rest_length) - eapb_electrostatic_force)",
             ),
         ) as usize,
-        eapb_electrostatic_force: t.real(
+        eapb_electrostatic_force: t.real_vr(
             "eapb_electrostatic_force",
             Decl::output().typ("Force").desc(
                 "EAP actuator state: electrostatic (Maxwell) force by which the voltage lowers the band's tension",
             ),
         ) as usize,
-        origin: t.real_matrix("origin", N, 3, |i, k| {
+        origin: t.real_matrix_vr("origin", N, 3, |i, k| {
             Decl::output().typ("Position").desc(format!(
                 "Origin of joint frame {i}, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        orientation: t.real_matrix("orientation", N, 4, |i, k| {
+        orientation: t.real_matrix_vr("orientation", N, 4, |i, k| {
             Decl::output().unit("1").desc(format!(
                 "Orientation of link frame {i} in the hip base frame, unit quaternion {}",
                 ["w", "x", "y", "z"][k - 1]
             ))
         }) as usize,
-        sebs_waist: t.real_array("sebs_waist", 3, |k| {
+        sebs_waist: t.real_array_vr("sebs_waist", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "Elastic band waist attachment point, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_foot: t.real_array("sebs_foot", 3, |k| {
+        sebs_foot: t.real_array_vr("sebs_foot", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "Elastic band foot attachment point, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_thigh: t.real_array("sebs_thigh", 3, |k| {
+        sebs_thigh: t.real_array_vr("sebs_thigh", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "Elastic band's thigh guide, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_shank: t.real_array("sebs_shank", 3, |k| {
+        sebs_shank: t.real_array_vr("sebs_shank", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "Elastic band's shank guide, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        sebs_force_vector: t.real_array("sebs_force_vector", 3, |k| {
+        sebs_force_vector: t.real_array_vr("sebs_force_vector", 3, |k| {
             Decl::output().typ("Force").desc(format!(
                 "Band force on the foot attachment point, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        eapb_thigh: t.real_array("eapb_thigh", 3, |k| {
+        eapb_thigh: t.real_array_vr("eapb_thigh", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "EAP band proximal attachment point, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        eapb_shank: t.real_array("eapb_shank", 3, |k| {
+        eapb_shank: t.real_array_vr("eapb_shank", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "EAP band distal attachment point, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        eapb_force_vector: t.real_array("eapb_force_vector", 3, |k| {
+        eapb_force_vector: t.real_array_vr("eapb_force_vector", 3, |k| {
             Decl::output().typ("Force").desc(format!(
                 "EAP band force on the distal attachment point, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        f_ext_position: t.real_array("f_ext_position", 3, |k| {
+        f_ext_position: t.real_array_vr("f_ext_position", 3, |k| {
             Decl::output().typ("Position").desc(format!(
                 "Attack point of the external force, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize,
-        e_kin: t.real(
+        e_kin: t.real_vr(
             "E_kin",
             Decl::output()
                 .typ("Energy")
                 .desc("Kinetic energy of the leg, 1/2 qd^T M(q) qd"),
         ) as usize,
-        e_pot: t.real(
+        e_pot: t.real_vr(
             "E_pot",
             Decl::output().typ("Energy").desc(
                 "Potential energy: gravity (zero at the hip) + joint springs + wall springs + the EAP band's elastic energy",
@@ -726,44 +726,44 @@ pub fn layout(t: &mut Table) -> Vrs {
         ) as usize,
         ..Vrs::default()
     };
-    r.sebs_foot_link = t.enumeration(
+    r.sebs_foot_link = t.enumeration_vr(
         "sebs.foot_link",
         "LegLink",
         par().desc("Link carrying the band's foot anchor; distal of the shank (links 5 to 8)"),
     ) as usize;
-    r.alas_joint = t.enumeration(
+    r.alas_joint = t.enumeration_vr(
         "alas.joint",
         "LegJoint",
         par().desc("Joint the ALAS torque acts on (ankle ab/adduction)"),
     ) as usize;
-    r.eapb_thigh_link = t.enumeration(
+    r.eapb_thigh_link = t.enumeration_vr(
         "eapb.thigh_link",
         "LegLink",
         par().desc("Link carrying the EAP band's proximal anchor"),
     ) as usize;
-    r.eapb_shank_link = t.enumeration(
+    r.eapb_shank_link = t.enumeration_vr(
         "eapb.shank_link",
         "LegLink",
         par().desc("Link carrying the EAP band's distal anchor"),
     ) as usize;
-    r.f_ext_link = t.enumeration(
+    r.f_ext_link = t.enumeration_vr(
         "f_ext_link",
         "ForceLink",
         Decl::discrete_input()
             .start(0)
             .desc("Link the external force acts on; none (0): no external force"),
     ) as usize;
-    r.limits_enabled = t.boolean(
+    r.limits_enabled = t.boolean_vr(
         "limits_enabled",
         par().desc("Range-of-motion walls active (false: no walls, nothing breaks)"),
     ) as usize;
-    r.limit_active = t.boolean_array("limit_active", N, |i| {
+    r.limit_active = t.boolean_array_vr("limit_active", N, |i| {
         Decl::discrete_output().desc(format!(
             "Joint {i} ({}) is beyond a range-of-motion limit, against its wall",
             jn(i)
         ))
     }) as usize;
-    r.broken = t.boolean_array("broken", N, |i| {
+    r.broken = t.boolean_array_vr("broken", N, |i| {
         Decl::discrete_output().desc(format!(
             "Joint {i} ({}) is broken (its wall gave way)",
             jn(i)
@@ -783,7 +783,7 @@ pub fn layout(t: &mut Table) -> Vrs {
 fn joint_layout(t: &mut Table, r: &mut Vrs) {
     use std::f64::consts::PI;
     let jn = |i: usize| JOINT_NAMES[i - 1];
-    r.armature = t.real_array("armature", N, |i| {
+    r.armature = t.real_array_vr("armature", N, |i| {
         Decl::parameter().typ("Inertia").range(0.0, 1.0).desc(format!(
             "Armature of joint {i} ({}): inertia added to its own diagonal entry M_ii of the mass matrix \
              (as MuJoCo's joint armature); it keeps M positive-definite where the hip's or the ankle's axes \
@@ -792,7 +792,7 @@ fn joint_layout(t: &mut Table, r: &mut Vrs) {
             JOINT_NAMES[i - 1]
         ))
     }) as usize;
-    r.end_stop_lower = t.real_array("end_stop_lower", N, |i| {
+    r.end_stop_lower = t.real_array_vr("end_stop_lower", N, |i| {
         Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
             "Lower end stop of joint {i} ({}) once its wall has broken (bone on bone beyond the torn \
              structures; the wall's stiffness and damping, unbreakable); <= q_lower[{i}]. A placeholder: \
@@ -800,14 +800,14 @@ fn joint_layout(t: &mut Table, r: &mut Vrs) {
             jn(i)
         ))
     }) as usize;
-    r.end_stop_upper = t.real_array("end_stop_upper", N, |i| {
+    r.end_stop_upper = t.real_array_vr("end_stop_upper", N, |i| {
         Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
             "Upper end stop of joint {i} ({}) once its wall has broken; >= q_upper[{i}]. A placeholder: \
              the range of motion widened by 20 deg",
             jn(i)
         ))
     }) as usize;
-    r.broken_damping = t.real_array("broken_damping", N, |i| {
+    r.broken_damping = t.real_array_vr("broken_damping", N, |i| {
         Decl::parameter()
             .typ("RotationalDamping")
             .range(0.0, 1e4)
@@ -817,13 +817,13 @@ fn joint_layout(t: &mut Table, r: &mut Vrs) {
             jn(i)
         ))
     }) as usize;
-    r.break_time = t.real_array("break_time", N, |i| {
+    r.break_time = t.real_array_vr("break_time", N, |i| {
         Decl::output().typ("Time").desc(format!(
             "When joint {i} ({}) broke; 0 while broken[{i}] is false",
             jn(i)
         ))
     }) as usize;
-    r.terminate_on_break = t.boolean(
+    r.terminate_on_break = t.boolean_vr(
         "terminate_on_break",
         Decl::parameter().desc(
             "End the simulation at the first break: the step ends there with the outputs at the \
@@ -841,7 +841,7 @@ fn joint_layout(t: &mut Table, r: &mut Vrs) {
 /// `eapb_shank`). Declared after the joints' block (Real store), so that every value
 /// reference before them stays what it was.
 fn interface_layout(t: &mut Table, r: &mut Vrs) {
-    r.alas_lever_arm = t.real(
+    r.alas_lever_arm = t.real_vr(
         "alas.lever_arm",
         Decl::parameter().typ("Length").range(0.01, 0.5).desc(
             "Lever arm of each of the two ALAS cuffs: the distance between the two pads by \
@@ -850,13 +850,13 @@ fn interface_layout(t: &mut Table, r: &mut Vrs) {
         ),
     ) as usize;
     let mut place = |name: &str, what: &str| -> (usize, usize) {
-        let force = t.real_array(&format!("{name}_force"), 3, |k| {
+        let force = t.real_array_vr(&format!("{name}_force"), 3, |k| {
             Decl::output().typ("Force").desc(format!(
                 "Force of the leg device on the leg at {what}, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize;
-        let magnitude = t.real(
+        let magnitude = t.real_vr(
             format!("{name}_force_magnitude"),
             Decl::output().typ("Force").desc(format!(
                 "Magnitude of the leg device's force on the leg at {what}"
@@ -909,20 +909,20 @@ fn interface_layout(t: &mut Table, r: &mut Vrs) {
             false,
         ),
     ] {
-        let point = t.real_matrix(name, 2, 3, |p, k| {
+        let point = t.real_matrix_vr(name, 2, 3, |p, k| {
             Decl::output().typ("Position").desc(format!(
                 "Pad {p} of {what}, {} in the hip base frame",
                 XYZ[k - 1]
             ))
         }) as usize;
-        let force = t.real_matrix(&format!("{name}_force"), 2, 3, |p, k| {
+        let force = t.real_matrix_vr(&format!("{name}_force"), 2, 3, |p, k| {
             Decl::output().typ("Force").desc(format!(
                 "Force of the leg device on the leg at pad {p} of {what}, {} in the hip base \
                  frame (the two pads' forces are opposite: a couple)",
                 XYZ[k - 1]
             ))
         }) as usize;
-        let magnitude = t.real(
+        let magnitude = t.real_vr(
             format!("{name}_force_magnitude"),
             Decl::output().typ("Force").desc(format!(
                 "Magnitude of the leg device's force on the leg at each pad of {what}, \
@@ -1099,6 +1099,7 @@ fn parameter_set_layout(t: &mut Table) -> usize {
         PAPER_FIT,
         "paper_fit.toml",
     )
+    .vr() as usize
 }
 
 /// The fitted set, parsed once against the Leg's table and shipped defaults.
@@ -1125,7 +1126,7 @@ fn exchange_layout(t: &mut Table, r: &mut Vrs) {
     for i in 0..N {
         t.set_derivative_of((r.qd + i) as u32, (r.q + i) as u32);
     }
-    r.der_qd = t.real(
+    r.der_qd = t.real_vr(
         "der(qd[1])",
         Decl::local()
             .unit("rad/s2")
@@ -1136,7 +1137,7 @@ fn exchange_layout(t: &mut Table, r: &mut Vrs) {
             .derivative_of(r.qd as u32),
     ) as usize;
     for (i, name) in JOINT_NAMES.iter().enumerate().skip(1) {
-        t.real(
+        t.real_vr(
             format!("der(qd[{}])", i + 1),
             Decl::local()
                 .unit("rad/s2")
@@ -1144,14 +1145,14 @@ fn exchange_layout(t: &mut Table, r: &mut Vrs) {
                 .derivative_of((r.qd + i) as u32),
         );
     }
-    r.sebs_actuator_state = t.real(
+    r.sebs_actuator_state = t.real_vr(
         "sebs_actuator_state",
         Decl::local().desc(
             "SEBS actuator state: the band's SMA force F_sma in N (sebs.model 1, lag) or the SMA \
              wire temperature in K (sebs.model 2, phase fraction)",
         ),
     ) as usize;
-    r.der_sebs_actuator_state = t.real(
+    r.der_sebs_actuator_state = t.real_vr(
         "der(sebs_actuator_state)",
         Decl::local()
             .desc(format!(
@@ -1159,14 +1160,14 @@ fn exchange_layout(t: &mut Table, r: &mut Vrs) {
             ))
             .derivative_of(r.sebs_actuator_state as u32),
     ) as usize;
-    r.der_alas_torque = t.real(
+    r.der_alas_torque = t.real_vr(
         "der(alas_torque)",
         Decl::local()
             .unit("N.m/s")
             .desc(format!("Rate of the ALAS torque (its SMA lag){ME_ONLY}"))
             .derivative_of(r.alas_torque as u32),
     ) as usize;
-    r.der_eapb_electrostatic_force = t.real(
+    r.der_eapb_electrostatic_force = t.real_vr(
         "der(eapb_electrostatic_force)",
         Decl::local()
             .unit("N/s")
@@ -1186,7 +1187,7 @@ fn sma_layout(t: &mut Table, r: &mut Vrs) {
     let par = || Decl::parameter();
     let model2 = " (sebs.model 2)";
     let mut real = |name: &str, d: Decl, what: &str| -> usize {
-        t.real(name, d.desc(format!("{what}{model2}"))) as usize
+        t.real_vr(name, d.desc(format!("{what}{model2}"))) as usize
     };
     r.sebs_wire_diameter = real(
         "sebs.wire_diameter",
@@ -1255,7 +1256,7 @@ fn sma_layout(t: &mut Table, r: &mut Vrs) {
         "SMA driver: force error below the command at which it heats with its full current",
     );
     let mut out = |name: &str, d: Decl, what: &str| -> usize {
-        t.real(name, d.desc(what.to_string())) as usize
+        t.real_vr(name, d.desc(what.to_string())) as usize
     };
     r.sma_temperature = out(
         "sma_temperature",
@@ -1283,7 +1284,7 @@ fn sma_layout(t: &mut Table, r: &mut Vrs) {
             ),
         ],
     );
-    r.sebs_model = t.enumeration(
+    r.sebs_model = t.enumeration_vr(
         "sebs.model",
         "SebsModel",
         par().range(1.0, 2.0).desc(

@@ -3,6 +3,7 @@
 //! [`fmi_core::ModelExchange`] impls.
 
 use crate::model::{self, Inputs, Ode, OscillatorJacobians, OscillatorParams};
+use fmi_core::handle::{Boolean, Integer, Real, Str};
 use fmi_core::{
     Ctx, Decl, EventUpdate, Jacobian, Model, ModelExchange, ModelInfo, StateReader, StateWriter,
     StepError, Table, Values,
@@ -10,28 +11,110 @@ use fmi_core::{
 use limb::OdeSystem;
 use nalgebra::Vector2;
 
-/// The value references, as the declaration returned them (Real store unless noted).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[allow(missing_docs)] // one field per variable of the same name
-pub struct Vars {
-    pub mass: usize,
-    pub stiffness: usize,
-    pub damping: usize,
-    pub x_start: usize,
-    pub v_start: usize,
-    pub force: usize,
-    pub x: usize,
-    pub v: usize,
-    pub energy: usize,
-    pub der_v: usize,
-    /// Integer store.
-    pub substeps: usize,
-    /// Integer store.
-    pub steps: usize,
-    /// Boolean store.
-    pub brake: usize,
-    /// Boolean store.
-    pub moving: usize,
+fmi_core::variables! {
+    /// The oscillator's variables, each declared once here (value references in this order).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Vars;
+    /// Declares every variable and returns the handles (what [`Model::declare`] does).
+    pub fn declare(t) {} {
+        /// Mass m.
+        mass: Real = t.real(
+            "mass",
+            Decl::parameter()
+                .typ("Mass")
+                .range(1e-6, 1e6)
+                .desc("Mass m"),
+        ),
+        /// Spring stiffness k.
+        stiffness: Real = t.real(
+            "stiffness",
+            Decl::tunable()
+                .unit("N/m")
+                .range(0.0, 1e9)
+                .desc("Spring stiffness k"),
+        ),
+        /// Damping coefficient d.
+        damping: Real = t.real(
+            "damping",
+            Decl::tunable()
+                .unit("N.s/m")
+                .range(0.0, 1e6)
+                .desc("Damping coefficient d"),
+        ),
+        /// Initial position.
+        x_start: Real = t.real(
+            "x_start",
+            Decl::parameter()
+                .typ("Position")
+                .range(-1e3, 1e3)
+                .desc("Initial position"),
+        ),
+        /// Initial velocity.
+        v_start: Real = t.real(
+            "v_start",
+            Decl::parameter()
+                .unit("m/s")
+                .range(-1e3, 1e3)
+                .desc("Initial velocity"),
+        ),
+        /// External force F.
+        force: Real = t.real(
+            "force",
+            Decl::input(0.0)
+                .typ("Force")
+                .range(-1e6, 1e6)
+                .desc("External force F"),
+        ),
+        /// Position.
+        x: Real = t.real("x", Decl::output().typ("Position").desc("Position")),
+        /// Velocity.
+        v: Real = t.real(
+            "v",
+            Decl::output().unit("m/s").desc("Velocity").derivative_of(x.vr()),
+        ),
+        /// Kinetic plus spring energy.
+        energy: Real = t.real(
+            "energy",
+            Decl::output()
+                .typ("Energy")
+                .desc("Kinetic plus spring energy"),
+        ),
+        /// RK4 substeps per communication step.
+        substeps: Integer = t.integer(
+            "substeps",
+            Decl::parameter()
+                .range(1.0, 1000.0)
+                .desc("RK4 substeps per communication step"),
+        ),
+        /// Number of communication steps taken.
+        steps: Integer = t.integer(
+            "steps",
+            Decl::discrete_output().desc("Number of communication steps taken"),
+        ),
+        /// Multiplies the damping by 10 while true.
+        brake: Boolean = t.boolean(
+            "brake",
+            Decl::discrete_input()
+                .start(false)
+                .desc("Multiplies the damping by 10 while true"),
+        ),
+        /// `|v| > 1e-6` m/s.
+        moving: Boolean = t.boolean("moving", Decl::discrete_output().desc("|v| > 1e-6 m/s")),
+        /// A free-form label.
+        label: Str = t.string(
+            "label",
+            Decl::parameter().desc("A free-form label (exercises fmi2String)"),
+        ),
+        /// Acceleration (the Model Exchange state derivative); declared last, so that the
+        /// value references before it are those of the Co-Simulation-only Oscillator.
+        der_v: Real = t.real(
+            "der(v)",
+            Decl::local()
+                .unit("m/s2")
+                .desc("Acceleration dv/dt = (-k x - d v + F) / m (Model Exchange state derivative)")
+                .derivative_of(v.vr()),
+        ),
+    }
 }
 
 /// The oscillator's internal state.
@@ -50,17 +133,17 @@ impl Oscillator {
     /// The parameters in `v`.
     fn params(vr: &Vars, v: &Values) -> OscillatorParams {
         OscillatorParams {
-            mass: v.real[vr.mass],
-            stiffness: v.real[vr.stiffness],
-            damping: v.real[vr.damping],
+            mass: vr.mass.get(v),
+            stiffness: vr.stiffness.get(v),
+            damping: vr.damping.get(v),
         }
     }
 
     /// The inputs in `v`.
     fn inputs(vr: &Vars, v: &Values) -> Inputs {
         Inputs {
-            force: v.real[vr.force],
-            brake: v.boolean[vr.brake],
+            force: vr.force.get(v),
+            brake: vr.brake.get(v),
         }
     }
 
@@ -68,17 +151,17 @@ impl Oscillator {
     fn continuous_outputs(&self, v: &mut Values) {
         let vr = &self.vr;
         let (p, u) = (Self::params(vr, v), Self::inputs(vr, v));
-        v.real[vr.x] = self.x;
-        v.real[vr.v] = self.v;
-        v.real[vr.energy] = model::energy(&p, self.x, self.v);
-        v.real[vr.der_v] = model::accel(&p, &u, self.x, self.v);
+        vr.x.set(v, self.x);
+        vr.v.set(v, self.v);
+        vr.energy.set(v, model::energy(&p, self.x, self.v));
+        vr.der_v.set(v, model::accel(&p, &u, self.x, self.v));
     }
 
     fn outputs(&mut self, v: &mut Values) {
         self.moving = self.v.abs() > 1e-6;
         self.continuous_outputs(v);
-        v.integer[self.vr.steps] = self.steps;
-        v.boolean[self.vr.moving] = self.moving;
+        self.vr.steps.set(v, self.steps);
+        self.vr.moving.set(v, self.moving);
     }
 }
 
@@ -113,107 +196,9 @@ impl Model for Oscillator {
     type Vars = Vars;
 
     fn declare(t: &mut Table) -> Vars {
-        let mass = t.real(
-            "mass",
-            Decl::parameter()
-                .typ("Mass")
-                .range(1e-6, 1e6)
-                .desc("Mass m"),
-        );
-        let stiffness = t.real(
-            "stiffness",
-            Decl::tunable()
-                .unit("N/m")
-                .range(0.0, 1e9)
-                .desc("Spring stiffness k"),
-        );
-        let damping = t.real(
-            "damping",
-            Decl::tunable()
-                .unit("N.s/m")
-                .range(0.0, 1e6)
-                .desc("Damping coefficient d"),
-        );
-        let x_start = t.real(
-            "x_start",
-            Decl::parameter()
-                .typ("Position")
-                .range(-1e3, 1e3)
-                .desc("Initial position"),
-        );
-        let v_start = t.real(
-            "v_start",
-            Decl::parameter()
-                .unit("m/s")
-                .range(-1e3, 1e3)
-                .desc("Initial velocity"),
-        );
-        let force = t.real(
-            "force",
-            Decl::input(0.0)
-                .typ("Force")
-                .range(-1e6, 1e6)
-                .desc("External force F"),
-        );
-        let x = t.real("x", Decl::output().typ("Position").desc("Position"));
-        let v = t.real(
-            "v",
-            Decl::output().unit("m/s").desc("Velocity").derivative_of(x),
-        );
-        let energy = t.real(
-            "energy",
-            Decl::output()
-                .typ("Energy")
-                .desc("Kinetic plus spring energy"),
-        );
-        let substeps = t.integer(
-            "substeps",
-            Decl::parameter()
-                .range(1.0, 1000.0)
-                .desc("RK4 substeps per communication step"),
-        );
-        let steps = t.integer(
-            "steps",
-            Decl::discrete_output().desc("Number of communication steps taken"),
-        );
-        let brake = t.boolean(
-            "brake",
-            Decl::discrete_input()
-                .start(false)
-                .desc("Multiplies the damping by 10 while true"),
-        );
-        let moving = t.boolean("moving", Decl::discrete_output().desc("|v| > 1e-6 m/s"));
-        t.string(
-            "label",
-            Decl::parameter().desc("A free-form label (exercises fmi2String)"),
-        );
-        // Declared last, so that the value references before it are those of the
-        // Co-Simulation-only Oscillator.
-        let der_v = t.real(
-            "der(v)",
-            Decl::local()
-                .unit("m/s2")
-                .desc("Acceleration dv/dt = (-k x - d v + F) / m (Model Exchange state derivative)")
-                .derivative_of(v),
-        );
+        let vars = Vars::declare(t);
         t.model_exchange(0);
-        let u = |vr: u32| vr as usize;
-        Vars {
-            mass: u(mass),
-            stiffness: u(stiffness),
-            damping: u(damping),
-            x_start: u(x_start),
-            v_start: u(v_start),
-            force: u(force),
-            x: u(x),
-            v: u(v),
-            energy: u(energy),
-            der_v: u(der_v),
-            substeps: u(substeps),
-            steps: u(steps),
-            brake: u(brake),
-            moving: u(moving),
-        }
+        vars
     }
 
     fn new(vars: &Vars, _v: &Values) -> Result<Self, String> {
@@ -227,8 +212,8 @@ impl Model for Oscillator {
     }
 
     fn initialize(&mut self, v: &mut Values, _ctx: &mut dyn Ctx) -> Result<(), String> {
-        self.x = v.real[self.vr.x_start];
-        self.v = v.real[self.vr.v_start];
+        self.x = self.vr.x_start.get(v);
+        self.v = self.vr.v_start.get(v);
         self.steps = 0;
         self.outputs(v);
         Ok(())
@@ -242,7 +227,7 @@ impl Model for Oscillator {
         _ctx: &mut dyn Ctx,
     ) -> Result<(), StepError> {
         let vr = self.vr;
-        let n = v.integer[vr.substeps].max(1) as usize;
+        let n = vr.substeps.get(v).max(1) as usize;
         let (p, u) = (Self::params(&vr, v), Self::inputs(&vr, v));
         let mut x = Vector2::new(self.x, self.v);
         model::step(&p, &u, &mut x, t, h, n)
@@ -257,10 +242,10 @@ impl Model for Oscillator {
     /// may set it after the step).
     fn state_outputs(&self, v: &mut Values) {
         let vr = &self.vr;
-        v.real[vr.x] = self.x;
-        v.real[vr.v] = self.v;
-        v.integer[vr.steps] = self.steps;
-        v.boolean[vr.moving] = self.moving;
+        vr.x.set(v, self.x);
+        vr.v.set(v, self.v);
+        vr.steps.set(v, self.steps);
+        vr.moving.set(v, self.moving);
     }
 
     const DIRECTIONAL_DERIVATIVES: bool = true;
@@ -270,10 +255,9 @@ impl Model for Oscillator {
     fn jacobian(&mut self, v: &Values, _t: f64) -> Result<Jacobian, String> {
         let vr = &self.vr;
         let j = self.jacobians(v);
-        let u = |i: usize| i as u32;
         let mut out = Jacobian::zeros(
-            vec![u(vr.v), u(vr.der_v), u(vr.x), u(vr.energy)],
-            vec![u(vr.x), u(vr.v), u(vr.force)],
+            vec![vr.v.vr(), vr.der_v.vr(), vr.x.vr(), vr.energy.vr()],
+            vec![vr.x.vr(), vr.v.vr(), vr.force.vr()],
         );
         let rows = [
             ([j.a[0][0], j.a[0][1]], j.b[0]),
@@ -294,11 +278,9 @@ impl Model for Oscillator {
     /// `energy` on `x`, `v`; `x` and `v` on themselves.
     fn dependencies(vars: &Vars, v: &Values) -> Result<Jacobian, String> {
         let mut v = v.clone();
-        (
-            v.real[vars.mass],
-            v.real[vars.stiffness],
-            v.real[vars.damping],
-        ) = (2.5, 40.0, 0.7);
+        vars.mass.set(&mut v, 2.5);
+        vars.stiffness.set(&mut v, 40.0);
+        vars.damping.set(&mut v, 0.7);
         let mut o = Oscillator::new(vars, &v)?;
         (o.x, o.v) = (0.3, -1.2);
         o.jacobian(&v, 0.0)
@@ -310,7 +292,7 @@ impl Model for Oscillator {
         vars: &Vars,
         _real: &std::collections::BTreeMap<u32, Vec<u32>>,
     ) -> Vec<(&'static str, Vec<u32>)> {
-        vec![("brake", vec![vars.der_v as u32])]
+        vec![("brake", vec![vars.der_v.vr()])]
     }
 
     fn save(&self, w: &mut StateWriter) {
