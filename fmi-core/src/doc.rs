@@ -676,7 +676,7 @@ mod tests {
         assert_eq!(sig5(10.34), "10.34");
         assert_eq!(sig5(2.5e-7), "2.5000e-7");
         let mut t = Table::new();
-        t.real_vr(
+        let _ = t.real(
             "q",
             Decl::parameter()
                 .typ("Angle")
@@ -684,7 +684,7 @@ mod tests {
                 .range(-std::f64::consts::PI, std::f64::consts::PI)
                 .desc("q"),
         );
-        t.real_vr(
+        let _ = t.real(
             "m",
             Decl::parameter()
                 .typ("Mass")

@@ -198,9 +198,9 @@ mod tests {
 
     fn table() -> Table {
         let mut t = Table::new();
-        t.real_vr("p", Decl::parameter().start(1.0));
-        t.real_vr("x", Decl::output());
-        t.boolean_vr("b", Decl::discrete_output());
+        let _ = t.real("p", Decl::parameter().start(1.0));
+        let _ = t.real("x", Decl::output());
+        let _ = t.boolean("b", Decl::discrete_output());
         t
     }
 

@@ -1085,13 +1085,13 @@ mod tests {
         };
         type Vars = ();
         fn declare(t: &mut crate::Table) {
-            t.real_vr(
+            let _ = t.real(
                 "rate",
                 Decl::parameter().start(1.0).range(0.0, 10.0).desc("rate"),
             );
-            t.real_vr("gain", Decl::tunable().start(1.0).desc("gain"));
-            t.real_vr("u", Decl::input(0.0).range(-1.0, 1.0).desc("u"));
-            t.real_vr("n", Decl::output().desc("n"));
+            let _ = t.real("gain", Decl::tunable().start(1.0).desc("gain"));
+            let _ = t.real("u", Decl::input(0.0).range(-1.0, 1.0).desc("u"));
+            let _ = t.real("n", Decl::output().desc("n"));
         }
         fn new(_: &(), _: &Values) -> Result<Self, String> {
             Ok(Counter::default())

@@ -425,15 +425,16 @@ fn discrete_dependencies<M: Model>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::handle::{Boolean, Enumeration, Real};
     use crate::model::{Ctx, ModelInfo, StateReader, StateWriter, StepError};
     use crate::Decl;
 
     #[test]
     fn dependencies_text_reads_back_and_refuses_unknown_names() {
         let mut t = Table::new();
-        let x = t.real_vr("x", Decl::output().desc("x"));
-        let u = t.real_vr("u[1]", Decl::input(0.0).desc("u"));
-        let y = t.real_vr("der(x)", Decl::local().desc("dx"));
+        let x = t.real("x", Decl::output().desc("x")).vr();
+        let u = t.real("u[1]", Decl::input(0.0).desc("u")).vr();
+        let y = t.real("der(x)", Decl::local().desc("dx")).vr();
         let mut deps = std::collections::BTreeMap::new();
         deps.insert(x, vec![x]);
         deps.insert(y, vec![x, u]);
@@ -465,23 +466,23 @@ mod tests {
             tolerance: 1e-6,
         };
         const PARAMETERS: &'static str = "";
-        type Vars = (u32, u32);
-        fn declare(t: &mut Table) -> (u32, u32) {
-            let b = t.boolean_vr("b", Decl::discrete_input().desc("b"));
-            let y = t.real_vr("y", Decl::output().desc("y"));
+        type Vars = (Boolean, Real);
+        fn declare(t: &mut Table) -> (Boolean, Real) {
+            let b = t.boolean("b", Decl::discrete_input().desc("b"));
+            let y = t.real("y", Decl::output().desc("y"));
             (b, y)
         }
-        fn new(_: &(u32, u32), _: &Values) -> Result<Self, String> {
+        fn new(_: &(Boolean, Real), _: &Values) -> Result<Self, String> {
             Ok(D)
         }
         fn discrete_dependencies(
-            vars: &(u32, u32),
+            vars: &(Boolean, Real),
             _: &std::collections::BTreeMap<u32, Vec<u32>>,
         ) -> Vec<(&'static str, Vec<u32>)> {
             if NAMED {
-                vec![("b", vec![vars.1])]
+                vec![("b", vec![vars.1.vr()])]
             } else {
-                vec![("y", vec![vars.1])]
+                vec![("y", vec![vars.1.vr()])]
             }
         }
         fn initialize(&mut self, _: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
@@ -506,10 +507,13 @@ mod tests {
     fn discrete_dependencies_are_by_position_and_every_non_real_input_is_named() {
         let mut t = Table::new();
         let (b, y) = D::<true>::declare(&mut t);
-        let real = std::collections::BTreeMap::from([(y, vec![])]);
+        let real = std::collections::BTreeMap::from([(y.vr(), vec![])]);
         let out = discrete_dependencies::<D<true>>(&t, &(b, y), &real).unwrap();
         let b_pos = t.vars.iter().position(|v| v.name == "b").unwrap();
-        assert_eq!(out, std::collections::BTreeMap::from([(y, vec![b_pos])]));
+        assert_eq!(
+            out,
+            std::collections::BTreeMap::from([(y.vr(), vec![b_pos])])
+        );
         // `y` is no non-Real input, and `b` is then left unnamed.
         let err = discrete_dependencies::<D<false>>(&t, &(b, y), &real).unwrap_err();
         assert!(err.contains("y is no non-Real input"), "{err}");
@@ -520,9 +524,9 @@ mod tests {
     /// References of [`P`]'s variables, as its declaration returns them.
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
     struct PVars {
-        k: usize,
-        pick: usize,
-        y: usize,
+        k: Real,
+        pick: Enumeration,
+        y: Real,
     }
 
     #[derive(Clone, Debug)]
@@ -546,16 +550,16 @@ mod tests {
         fn declare(t: &mut Table) -> PVars {
             t.enumeration_type("Pick", &[("a", "the first"), ("b", "the second")]);
             PVars {
-                k: t.real_vr("k", Decl::parameter().range(0.0, 10.0).desc("k")) as usize,
-                pick: t.enumeration_vr("pick", "Pick", Decl::parameter().desc("pick")) as usize,
-                y: t.real_vr("y", Decl::output().desc("y")) as usize,
+                k: t.real("k", Decl::parameter().range(0.0, 10.0).desc("k")),
+                pick: t.enumeration("pick", "Pick", Decl::parameter().desc("pick")),
+                y: t.real("y", Decl::output().desc("y")),
             }
         }
         fn new(vars: &PVars, _: &Values) -> Result<Self, String> {
             Ok(P(*vars))
         }
         fn initialize(&mut self, v: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
-            v.real[self.0.y] = v.real[self.0.k];
+            self.0.y.set(v, self.0.k.get(v));
             Ok(())
         }
         fn do_step(
@@ -576,14 +580,7 @@ mod tests {
     #[test]
     fn declaring_returns_the_references_and_the_file_gives_the_starts() {
         let m = Meta::<P>::build().unwrap();
-        assert_eq!(
-            m.vars,
-            PVars {
-                k: 0,
-                pick: 0,
-                y: 1
-            }
-        );
+        assert_eq!((m.vars.k.vr(), m.vars.pick.vr(), m.vars.y.vr()), (0, 0, 1));
         assert_eq!((m.defaults.real[0], m.defaults.integer[0]), (2.5, 2));
         // The face's XML writer writes the declared start the file gave.
         assert_eq!(m.table.vars[1].decl.start, Some(2.into()));
@@ -667,8 +664,8 @@ mod tests {
         type Vars = ();
         fn declare(t: &mut Table) {
             t.enumeration_type("Pick", &[("a", "the first"), ("b", "the second")]);
-            t.real_vr("k", Decl::parameter().start(1.0).desc("k"));
-            t.enumeration_vr("pick", "Pick", Decl::parameter().desc("pick"));
+            let _ = t.real("k", Decl::parameter().start(1.0).desc("k"));
+            let _ = t.enumeration("pick", "Pick", Decl::parameter().desc("pick"));
         }
         fn new(_: &(), _: &Values) -> Result<Self, String> {
             Ok(Q)

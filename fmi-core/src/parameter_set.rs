@@ -182,8 +182,8 @@ mod tests {
 
     fn table() -> Table {
         let mut t = Table::new();
-        t.real_array_vr("a", 2, |_| Decl::parameter().range(0.0, 10.0).desc("a"));
-        t.real_vr("k", Decl::tunable().desc("k"));
+        let _ = t.real_array::<2>("a", |_| Decl::parameter().range(0.0, 10.0).desc("a"));
+        let _ = t.real("k", Decl::tunable().desc("k"));
         t
     }
 

@@ -164,12 +164,12 @@ mod tests {
 
     fn table() -> Table {
         let mut t = Table::new();
-        t.real_vr("k", Decl::parameter().start(1.0).range(0.0, 10.0).desc("k"));
-        t.real_array_vr("s", 3, |_| Decl::parameter().start(0.0).desc("s"));
-        t.real_matrix_vr("o", 2, 2, |_, _| Decl::parameter().start(0.0).desc("o"));
-        t.boolean_vr("on", Decl::parameter().start(false).desc("on"));
-        t.real_vr("band.rest_length", Decl::parameter().start(0.5).desc("l"));
-        t.real_vr("y", Decl::output().desc("y"));
+        let _ = t.real("k", Decl::parameter().start(1.0).range(0.0, 10.0).desc("k"));
+        let _ = t.real_array::<3>("s", |_| Decl::parameter().start(0.0).desc("s"));
+        let _ = t.real_matrix::<2, 2>("o", |_, _| Decl::parameter().start(0.0).desc("o"));
+        let _ = t.boolean("on", Decl::parameter().start(false).desc("on"));
+        let _ = t.real("band.rest_length", Decl::parameter().start(0.5).desc("l"));
+        let _ = t.real("y", Decl::output().desc("y"));
         t
     }
 

@@ -1,9 +1,10 @@
 //! The variable table: every model declares each variable exactly once here.
 //!
 //! Value references are assigned by the table, densely and per base type (Real,
-//! Integer/Enumeration, Boolean, String), in declaration order, starting at 0. A model
-//! keeps the base references the builder returns (`let q = t.real_array_vr(...)`) and
-//! addresses its values in [`Values`](crate::Values) as `v.real[q + i]`.
+//! Integer/Enumeration, Boolean, String), in declaration order, starting at 0. Declaring
+//! returns a typed handle ([`crate::handle`]: `let q: RealArray<8> = t.real_array("q", ..)`),
+//! through which the model reads and writes the variable's values in
+//! [`Values`](crate::Values): `q.at(i).get(v)`.
 //!
 //! Arrays follow FMI's structured naming convention: `q[1]`..`q[n]`, and matrices
 //! `origin[i,k]` stored row-major (`vr = base + (i-1)*m + (k-1)`).
@@ -894,13 +895,13 @@ mod tests {
     #[test]
     fn references_are_dense_per_store() {
         let mut t = Table::new();
-        let a = t.real_vr("a", Decl::input(0.0).desc("a"));
-        let b = t.boolean_vr("b", Decl::discrete_input().start(true).desc("b"));
-        let q = t.real_array_vr("q", 3, |_| Decl::output().desc("q"));
-        let o = t.real_matrix_vr("o", 2, 3, |_, _| Decl::output().desc("o"));
-        assert_eq!((a, b, q, o), (0, 0, 1, 4));
+        let a = t.real("a", Decl::input(0.0).desc("a"));
+        let b = t.boolean("b", Decl::discrete_input().start(true).desc("b"));
+        let q = t.real_array::<3>("q", |_| Decl::output().desc("q"));
+        let o = t.real_matrix::<2, 3>("o", |_, _| Decl::output().desc("o"));
+        assert_eq!((a.vr(), b.vr(), q.vr(), o.vr()), (0, 0, 1, 4));
         assert_eq!(t.vars[5].name, "o[1,1]");
-        assert_eq!(t.by_name("o[2,3]").unwrap().vr, o + 5);
+        assert_eq!(t.by_name("o[2,3]").unwrap().vr, o.at(1, 2).vr());
         assert_eq!(t.count(Store::Real), 10);
         t.validate().unwrap();
     }
@@ -908,19 +909,19 @@ mod tests {
     #[test]
     fn validation_names_the_variable() {
         let mut t = Table::new();
-        t.real_vr("x", Decl::input(5.0).range(0.0, 1.0).desc("x"));
+        let _ = t.real("x", Decl::input(5.0).range(0.0, 1.0).desc("x"));
         let e = t.validate().unwrap_err();
         assert!(e.contains("variable x") && e.contains("outside"), "{e}");
         let mut t = Table::new();
         t.enumeration_type_values("Pick", &[("none", 0, "nothing"), ("two", 2, "the second")]);
-        t.enumeration_vr("p", "Pick", Decl::parameter().start(1).desc("p"));
+        let _ = t.enumeration("p", "Pick", Decl::parameter().start(1).desc("p"));
         let e = t.validate().unwrap_err();
         assert_eq!(
             e,
             "variable p: start value 1 is not an item of Pick (allowed: 0 (none), 2 (two))"
         );
         let mut t = Table::new();
-        t.real_vr("y", Decl::output());
+        let _ = t.real("y", Decl::output());
         assert!(t.validate().unwrap_err().contains("no description"));
     }
 

@@ -1232,13 +1232,13 @@ mod tests {
         };
         type Vars = ();
         fn declare(t: &mut Table) {
-            t.real_vr(
+            let _ = t.real(
                 "mode",
                 Decl::input(0.0)
                     .range(0.0, 4.0)
                     .desc("0 step, 1 discard, 2 panic, 3 fail after writing, 4 end half way"),
             );
-            t.real_vr("y", Decl::output().desc("time after the step"));
+            let _ = t.real("y", Decl::output().desc("time after the step"));
         }
         fn new(_: &(), _: &Values) -> Result<Self, String> {
             Ok(Bomb::default())

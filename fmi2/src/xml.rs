@@ -327,12 +327,12 @@ mod tests {
     #[test]
     fn guid_follows_the_interface() {
         let mut t = Table::new();
-        t.real_vr("q", Decl::output().typ("Angle").desc("angle"));
+        let _ = t.real("q", Decl::output().typ("Angle").desc("angle"));
         let (x1, g1) = model_description(&info(), &t);
         let (x2, g2) = model_description(&info(), &t);
         assert_eq!((x1.clone(), g1.clone()), (x2, g2));
         assert!(x1.contains(&format!(r#"guid="{g1}""#)));
-        t.real_vr("tau", Decl::input(0.0).typ("Torque").desc("torque"));
+        let _ = t.real("tau", Decl::input(0.0).typ("Torque").desc("torque"));
         let (x3, g3) = model_description(&info(), &t);
         assert_ne!(g1, g3);
         assert!(x3.contains(r#"<Unit name="N.m">"#) && x3.contains(r#"name="Torque""#));

@@ -965,6 +965,7 @@ fn store_index(s: fmi_core::Store) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi_core::handle::RealArray;
     use fmi_core::{
         Ctx, Decl, ModelInfo, StateReader, StateWriter, StepError, Table, Values, VecSink,
     };
@@ -973,8 +974,8 @@ mod tests {
     /// `y[i] += u[i] * h` per step, with a gain parameter.
     #[derive(Clone, Debug)]
     struct Acc {
-        u: usize,
-        y: usize,
+        u: RealArray<3>,
+        y: RealArray<3>,
     }
 
     impl Model for Acc {
@@ -990,20 +991,18 @@ mod tests {
             step_size: 0.1,
             tolerance: 1e-6,
         };
-        type Vars = (usize, usize);
-        fn declare(t: &mut Table) -> (usize, usize) {
-            t.real_vr("k", Decl::parameter().start(1.0).range(0.0, 2.0).desc("k"));
-            let u = t.real_array_vr("u", 3, |i| Decl::input(0.0).range(-1.0, i as f64).desc("u"));
-            let y = t.real_array_vr("y", 3, |_| Decl::output().desc("y"));
-            (u as usize, y as usize)
+        type Vars = (RealArray<3>, RealArray<3>);
+        fn declare(t: &mut Table) -> (RealArray<3>, RealArray<3>) {
+            let _ = t.real("k", Decl::parameter().start(1.0).range(0.0, 2.0).desc("k"));
+            let u = t.real_array("u", |i| Decl::input(0.0).range(-1.0, i as f64).desc("u"));
+            let y = t.real_array("y", |_| Decl::output().desc("y"));
+            (u, y)
         }
-        fn new(v: &(usize, usize), _: &Values) -> Result<Self, String> {
+        fn new(v: &(RealArray<3>, RealArray<3>), _: &Values) -> Result<Self, String> {
             Ok(Acc { u: v.0, y: v.1 })
         }
         fn initialize(&mut self, v: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
-            for i in 0..3 {
-                v.real[self.y + i] = 0.0;
-            }
+            self.y.set(v, [0.0; 3]);
             Ok(())
         }
         fn do_step(
@@ -1017,7 +1016,8 @@ mod tests {
             let end = v.real[0] > 1.5;
             let h = if end { h / 2.0 } else { h };
             for i in 0..3 {
-                v.real[self.y + i] += v.real[self.u + i] * h;
+                let y = self.y.at(i);
+                y.set(v, y.get(v) + self.u.at(i).get(v) * h);
             }
             if end {
                 return Err(StepError::Terminate(t + h, "k > 1.5".into()));
@@ -1170,11 +1170,11 @@ mod tests {
         };
         type Vars = ();
         fn declare(t: &mut Table) {
-            let x = t.real_array_vr("x", 2, |_| Decl::output().desc("x"));
+            let x = t.real_array::<2>("x", |_| Decl::output().desc("x"));
             for i in 0..2 {
-                t.real_vr(
+                let _ = t.real(
                     format!("der(x[{}])", i + 1),
-                    Decl::local().desc("dx/dt").derivative_of(x + i),
+                    Decl::local().desc("dx/dt").derivative_of(x.at(i).vr()),
                 );
             }
             t.model_exchange(1);

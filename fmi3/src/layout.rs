@@ -231,13 +231,13 @@ mod tests {
     #[test]
     fn vectors_and_matrices_become_arrays_and_the_rest_stays_scalar() {
         let mut t = Table::new();
-        t.real_vr("k", Decl::parameter().start(1.0).desc("k"));
-        t.real_array_vr("q", 3, |i| Decl::output().desc(format!("q {i}")));
-        t.real_matrix_vr("origin", 2, 3, |_, _| Decl::output().desc("o"));
-        t.boolean_array_vr("hit", 2, |_| Decl::discrete_output().desc("h"));
+        let _ = t.real("k", Decl::parameter().start(1.0).desc("k"));
+        let _ = t.real_array::<3>("q", |i| Decl::output().desc(format!("q {i}")));
+        let _ = t.real_matrix::<2, 3>("origin", |_, _| Decl::output().desc("o"));
+        let _ = t.boolean_array::<2>("hit", |_| Decl::discrete_output().desc("h"));
         // Elements with different causality do not group.
-        t.real_vr("u[1]", Decl::input(0.0).desc("u1"));
-        t.real_vr("u[2]", Decl::output().desc("u2"));
+        let _ = t.real("u[1]", Decl::input(0.0).desc("u1"));
+        let _ = t.real("u[2]", Decl::output().desc("u2"));
         let l = Layout::new(&t);
         let shown: Vec<String> = l.vars.iter().map(Var3::shown).collect();
         assert_eq!(
@@ -256,13 +256,13 @@ mod tests {
     #[test]
     fn element_derivatives_become_one_array_derivative() {
         let mut t = Table::new();
-        let q = t.real_array_vr("q", 3, |_| Decl::output().desc("q"));
-        let qd = t.real_array_vr("qd", 3, |_| Decl::output().desc("qd"));
+        let q = t.real_array::<3>("q", |_| Decl::output().desc("q"));
+        let qd = t.real_array::<3>("qd", |_| Decl::output().desc("qd"));
         for i in 0..3 {
-            t.set_derivative_of(qd + i, q + i);
-            t.real_vr(
+            t.set_derivative_of(qd.at(i).vr(), q.at(i).vr());
+            let _ = t.real(
                 format!("der(qd[{}])", i + 1),
-                Decl::local().desc("a").derivative_of(qd + i),
+                Decl::local().desc("a").derivative_of(qd.at(i).vr()),
             );
         }
         t.model_exchange(4);
@@ -275,9 +275,15 @@ mod tests {
         assert_eq!(l.event_indicators, Some((4, 4)));
         // Derivatives of elements out of order do not group.
         let mut t = Table::new();
-        let q = t.real_array_vr("q", 2, |_| Decl::output().desc("q"));
-        t.real_vr("der(q[1])", Decl::local().desc("a").derivative_of(q + 1));
-        t.real_vr("der(q[2])", Decl::local().desc("a").derivative_of(q));
+        let q = t.real_array::<2>("q", |_| Decl::output().desc("q"));
+        let _ = t.real(
+            "der(q[1])",
+            Decl::local().desc("a").derivative_of(q.at(1).vr()),
+        );
+        let _ = t.real(
+            "der(q[2])",
+            Decl::local().desc("a").derivative_of(q.at(0).vr()),
+        );
         let l = Layout::new(&t);
         assert_eq!(l.vars.len(), 3);
     }

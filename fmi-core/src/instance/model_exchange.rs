@@ -308,18 +308,18 @@ mod tests {
         };
         type Vars = ();
         fn declare(t: &mut Table) {
-            t.real_vr(
+            let _ = t.real(
                 "k",
                 Decl::tunable().start(1.0).range(0.0, 10.0).desc("rate"),
             );
-            t.real_vr(
+            let _ = t.real(
                 "u",
                 Decl::input(0.0)
                     .variability(crate::Variability::Discrete)
                     .desc("discrete input"),
             );
-            let x = t.real_vr("x", Decl::output().desc("x"));
-            t.real_vr("der(x)", Decl::local().desc("dx/dt").derivative_of(x));
+            let x = t.real("x", Decl::output().desc("x"));
+            let _ = t.real("der(x)", Decl::local().desc("dx/dt").derivative_of(x.vr()));
             t.model_exchange(1);
         }
         fn new(_: &(), _: &Values) -> Result<Self, String> {
