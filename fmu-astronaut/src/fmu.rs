@@ -4,375 +4,311 @@
 use crate::model::{
     outputs, AstronautParams, Inputs, Mode, ANKLE_TERMS, HIP_KNEE_TERMS, N, TORQUE_TERMS,
 };
+use fmi_core::handle::{Enumeration, Real, RealArray};
 use fmi_core::{Ctx, Decl, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values};
 use std::f64::consts::PI;
 
-/// Value references (bases of arrays) of every variable.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Vrs {
-    /// `period` (Real).
-    pub period: usize,
-    /// `hip_flexion_fourier[1..9]`.
-    pub hip_fourier: usize,
-    /// `knee_flexion_fourier[1..9]`.
-    pub knee_fourier: usize,
-    /// `ankle_dorsiflexion_fourier[1..13]`.
-    pub ankle_fourier: usize,
-    /// `hip_sign`, `knee_sign`, `ankle_sign` (consecutive).
-    pub signs: usize,
-    /// `ramp_time`.
-    pub ramp_time: usize,
-    /// `hold_pose[1..8]`.
-    pub hold_pose: usize,
-    /// `kp[1..8]`.
-    pub kp: usize,
-    /// `kd[1..8]`.
-    pub kd: usize,
-    /// `tau_max[1..8]`.
-    pub tau_max: usize,
-    /// `tau_constant[1..8]`.
-    pub tau_constant: usize,
-    /// `hold_kp[1..8]`.
-    pub hold_kp: usize,
-    /// `hold_kd[1..8]`.
-    pub hold_kd: usize,
-    /// `q[1..8]` input.
-    pub q: usize,
-    /// `qd[1..8]` input.
-    pub qd: usize,
-    /// `tau_human[1..8]` output.
-    pub tau_human: usize,
-    /// `q_ref[1..8]` output.
-    pub q_ref: usize,
-    /// `qd_ref[1..8]` output.
-    pub qd_ref: usize,
-    /// `mode` (Integer store, Enumeration [`Mode`]).
-    pub mode: usize,
-    /// `hip_joint`, `knee_joint`, `ankle_joint` (Integer store, Enumeration `LegJoint`,
-    /// consecutive).
-    pub joints: usize,
-    /// `hip_torque_fourier[1..21]`, then `knee_torque_fourier`, `ankle_torque_fourier`
-    /// (consecutive, `TORQUE_TERMS` each).
-    pub torque_fourier: usize,
-    /// `compliant_gain` (Real).
-    pub compliant_gain: usize,
-    /// `tau_ramp[1..8]` (Real).
-    pub tau_ramp: usize,
-    /// `tau_ramp_start`, `tau_ramp_duration` (Real, consecutive).
-    pub tau_ramp_time: usize,
-}
-
-/// Declares every variable and returns their value references (what [`Model::declare`]
-/// does).
-pub fn layout(t: &mut Table) -> Vrs {
-    t.enumeration_type_values(
-        "Mode",
-        &[
-            (
-                "walking",
-                Mode::Walking as i32,
-                "Gait pattern (Fourier fit to Winter's data) tracked by PD control",
-            ),
-            (
-                "constant_torques",
-                Mode::ConstantTorques as i32,
-                "Constant joint torques tau_constant, ramped in, plus the linear ramp tau_ramp \
-                 and posture control",
-            ),
-            (
-                "compliant_walking",
-                Mode::CompliantWalking as i32,
-                "The gait driven by the feed-forward torque pattern plus compliant_gain of the \
-                 PD tracking",
-            ),
-        ],
-    );
-    let joint_desc: Vec<String> = limb::leg::JOINT_NAMES
-        .iter()
-        .enumerate()
-        .map(|(i, n)| format!("Leg joint {} ({n}, Table I order)", i + 1))
-        .collect();
-    let items: Vec<(&str, i32, &str)> = limb::leg::JOINT_NAMES
-        .iter()
-        .zip(&joint_desc)
-        .enumerate()
-        .map(|(i, (n, d))| (*n, i as i32 + 1, d.as_str()))
-        .collect();
-    t.enumeration_type_values("LegJoint", &items);
-    let period = t.real_vr(
-        "period",
-        Decl::tunable()
-            .typ("Time")
-            .range(0.1, 100.0)
-            .desc("Gait period"),
-    ) as usize;
-    let fourier_decl = |what: &'static str| {
-        move |k: usize| {
-            Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
-                "Fourier coefficient {k} of the {what}, order a0, a1, b1, a2, b2, ..."
-            ))
-        }
-    };
-    let hip_fourier = t.real_array_vr(
-        "hip_flexion_fourier",
-        HIP_KNEE_TERMS,
-        fourier_decl("hip flexion gait angle"),
-    ) as usize;
-    let knee_fourier = t.real_array_vr(
-        "knee_flexion_fourier",
-        HIP_KNEE_TERMS,
-        fourier_decl("knee flexion gait angle"),
-    ) as usize;
-    let ankle_fourier = t.real_array_vr(
-        "ankle_dorsiflexion_fourier",
-        ANKLE_TERMS,
-        fourier_decl("ankle dorsiflexion gait angle"),
-    ) as usize;
-    let signs = t.real_vr(
-        "hip_sign",
-        Decl::parameter()
-            .range(-1.0, 1.0)
-            .desc("Sign from gait-lab hip flexion to the leg joint angle (+1 or -1)"),
-    ) as usize;
-    t.real_vr(
-        "knee_sign",
-        Decl::parameter()
-            .range(-1.0, 1.0)
-            .desc("Sign from gait-lab knee flexion to the leg joint angle (+1 or -1)"),
-    );
-    t.real_vr(
-        "ankle_sign",
-        Decl::parameter()
-            .range(-1.0, 1.0)
-            .desc("Sign from gait-lab ankle dorsiflexion to the leg joint angle (+1 or -1)"),
-    );
-    let ramp_time = t.real_vr(
-        "ramp_time",
-        Decl::parameter()
-            .typ("Time")
-            .range(0.0, 1000.0)
-            .desc("Time over which the reference blends from hold_pose into the gait"),
-    ) as usize;
-    let hold_pose = t.real_array_vr("hold_pose", N, |i| {
-        Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
-            "Angle held by joint {i} when the gait does not drive it"
-        ))
-    }) as usize;
-    let kp = t.real_array_vr("kp", N, |i| {
-        Decl::tunable()
-            .typ("RotationalStiffness")
-            .range(0.0, 1e5)
-            .desc(format!(
-                "Proportional gain of the human's PD control of joint {i}"
-            ))
-    }) as usize;
-    let kd = t.real_array_vr("kd", N, |i| {
-        Decl::tunable()
-            .typ("RotationalDamping")
-            .range(0.0, 1e4)
-            .desc(format!(
-                "Derivative gain of the human's PD control of joint {i}"
-            ))
-    }) as usize;
-    let tau_max = t.real_array_vr("tau_max", N, |i| {
-        Decl::tunable()
-            .typ("Torque")
-            .range(0.0, 1e4)
-            .desc(format!("Saturation of the human's PD torque at joint {i}"))
-    }) as usize;
-    let tau_constant = t.real_array_vr("tau_constant", N, |i| {
-        Decl::tunable()
-            .typ("Torque")
-            .range(-1e4, 1e4)
-            .desc(format!("Human torque at joint {i} in constant-torque mode"))
-    }) as usize;
-    let hold_kp = t.real_array_vr("hold_kp", N, |i| {
-        Decl::tunable()
-            .typ("RotationalStiffness")
-            .range(0.0, 1e5)
-            .desc(format!(
-                "Constant-torque mode: posture stiffness holding joint {i} at hold_pose"
-            ))
-    }) as usize;
-    let hold_kd = t.real_array_vr("hold_kd", N, |i| {
-        Decl::tunable()
-            .typ("RotationalDamping")
-            .range(0.0, 1e4)
-            .desc(format!(
-                "Constant-torque mode: posture damping of joint {i}"
-            ))
-    }) as usize;
-    let q = t.real_array_vr("q", N, |i| {
-        Decl::input(0.0)
-            .typ("Angle")
-            .range(-2.0 * PI, 2.0 * PI)
-            .desc(format!("Leg joint angle {i} (from the leg)"))
-    }) as usize;
-    let qd = t.real_array_vr("qd", N, |i| {
-        Decl::input(0.0)
-            .typ("AngularVelocity")
-            .range(-1e4, 1e4)
-            .desc(format!("Leg joint velocity {i} (from the leg)"))
-    }) as usize;
-    let tau_human = t.real_array_vr("tau_human", N, |i| {
-        Decl::output()
-            .typ("Torque")
-            .desc(format!("Human joint torque at joint {i} (to the leg)"))
-    }) as usize;
-    let q_ref = t.real_array_vr("q_ref", N, |i| {
-        Decl::output()
-            .typ("Angle")
-            .desc(format!("Reference angle of joint {i} (walking mode)"))
-    }) as usize;
-    let qd_ref = t.real_array_vr("qd_ref", N, |i| {
-        Decl::output()
-            .typ("AngularVelocity")
-            .desc(format!("Reference velocity of joint {i} (walking mode)"))
-    }) as usize;
-    let mode = t.enumeration_vr(
-        "mode",
-        "Mode",
-        Decl::tunable().desc(
-            "walking (PD tracking of the gait), constant_torques, or compliant_walking \
-             (feed-forward gait torques plus low-gain PD tracking)",
-        ),
-    ) as usize;
-    let joints = t.enumeration_vr(
-        "hip_joint",
-        "LegJoint",
-        Decl::parameter().desc("Leg joint driven by the hip flexion gait angle"),
-    ) as usize;
-    let knee = t.enumeration_vr(
-        "knee_joint",
-        "LegJoint",
-        Decl::parameter().desc("Leg joint driven by the knee flexion gait angle"),
-    ) as usize;
-    let ankle = t.enumeration_vr(
-        "ankle_joint",
-        "LegJoint",
-        Decl::parameter().desc("Leg joint driven by the ankle dorsiflexion gait angle"),
-    ) as usize;
-    debug_assert!(
-        knee == joints + 1 && ankle == joints + 2,
-        "hip_joint, knee_joint, ankle_joint are consecutive"
-    );
-    let torque_decl = |what: &'static str| {
-        move |k: usize| {
-            Decl::parameter()
-                .typ("Torque")
-                .range(-1000.0, 1000.0)
-                .desc(format!(
-                    "Compliant walking: Fourier coefficient {k} of the feed-forward {what} torque \
-                 (leg joint sign), order a0, a1, b1, a2, b2, ..."
+fmi_core::variables! {
+    /// The Astronaut's variables, each declared once here (value references in this order).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Vars;
+    /// Declares the enumeration types `Mode` and `LegJoint` and every variable and returns
+    /// the handles (what [`Model::declare`] does).
+    pub fn declare(t) {
+        t.enumeration_type_values(
+            "Mode",
+            &[
+                (
+                    "walking",
+                    Mode::Walking as i32,
+                    "Gait pattern (Fourier fit to Winter's data) tracked by PD control",
+                ),
+                (
+                    "constant_torques",
+                    Mode::ConstantTorques as i32,
+                    "Constant joint torques tau_constant, ramped in, plus the linear ramp tau_ramp \
+                     and posture control",
+                ),
+                (
+                    "compliant_walking",
+                    Mode::CompliantWalking as i32,
+                    "The gait driven by the feed-forward torque pattern plus compliant_gain of the \
+                     PD tracking",
+                ),
+            ],
+        );
+        let joint_desc: Vec<String> = limb::leg::JOINT_NAMES
+            .iter()
+            .enumerate()
+            .map(|(i, n)| format!("Leg joint {} ({n}, Table I order)", i + 1))
+            .collect();
+        let items: Vec<(&str, i32, &str)> = limb::leg::JOINT_NAMES
+            .iter()
+            .zip(&joint_desc)
+            .enumerate()
+            .map(|(i, (n, d))| (*n, i as i32 + 1, d.as_str()))
+            .collect();
+        t.enumeration_type_values("LegJoint", &items);
+        let fourier_decl = |what: &'static str| {
+            move |k: usize| {
+                Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+                    "Fourier coefficient {k} of the {what}, order a0, a1, b1, a2, b2, ..."
                 ))
-        }
-    };
-    let torque_fourier =
-        t.real_array_vr("hip_torque_fourier", TORQUE_TERMS, torque_decl("hip")) as usize;
-    t.real_array_vr("knee_torque_fourier", TORQUE_TERMS, torque_decl("knee"));
-    t.real_array_vr("ankle_torque_fourier", TORQUE_TERMS, torque_decl("ankle"));
-    let compliant_gain = t.real_vr(
-        "compliant_gain",
-        Decl::tunable().range(0.0, 1.0).desc(
-            "Compliant walking: fraction of kp and kd used for tracking on top of the \
-             feed-forward torques (1)",
+            }
+        };
+        let sign_decl = |what: &str| {
+            Decl::parameter()
+                .range(-1.0, 1.0)
+                .desc(format!("Sign from gait-lab {what} to the leg joint angle (+1 or -1)"))
+        };
+        let torque_decl = |what: &'static str| {
+            move |k: usize| {
+                Decl::parameter()
+                    .typ("Torque")
+                    .range(-1000.0, 1000.0)
+                    .desc(format!(
+                        "Compliant walking: Fourier coefficient {k} of the feed-forward {what} torque \
+                 (leg joint sign), order a0, a1, b1, a2, b2, ..."
+                    ))
+            }
+        };
+    } {
+        /// Gait period.
+        period: Real = t.real(
+            "period",
+            Decl::tunable()
+                .typ("Time")
+                .range(0.1, 100.0)
+                .desc("Gait period"),
         ),
-    ) as usize;
-    let tau_ramp = t.real_array_vr("tau_ramp", N, |i| {
-        Decl::tunable().typ("Torque").range(-1e4, 1e4).desc(format!(
-            "Constant-torque mode: torque at joint {i} reached by the linear ramp \
-             (0 at tau_ramp_start, full at tau_ramp_start + tau_ramp_duration, then held)"
-        ))
-    }) as usize;
-    let tau_ramp_time = t.real_vr(
-        "tau_ramp_start",
-        Decl::tunable()
-            .typ("Time")
-            .range(0.0, 1e6)
-            .desc("Constant-torque mode: time at which the linear torque ramp tau_ramp starts"),
-    ) as usize;
-    t.real_vr(
-        "tau_ramp_duration",
-        Decl::tunable()
-            .typ("Time")
-            .range(0.0, 1e6)
-            .desc("Constant-torque mode: duration of the linear torque ramp tau_ramp"),
-    );
-    Vrs {
-        torque_fourier,
-        compliant_gain,
-        tau_ramp,
-        tau_ramp_time,
-        period,
-        hip_fourier,
-        knee_fourier,
-        ankle_fourier,
-        signs,
-        ramp_time,
-        hold_pose,
-        kp,
-        kd,
-        tau_max,
-        tau_constant,
-        hold_kp,
-        hold_kd,
-        q,
-        qd,
-        tau_human,
-        q_ref,
-        qd_ref,
-        mode,
-        joints,
+        /// Fourier coefficients of the hip flexion gait angle.
+        hip_flexion_fourier: RealArray<HIP_KNEE_TERMS> =
+            t.real_array("hip_flexion_fourier", fourier_decl("hip flexion gait angle")),
+        /// Fourier coefficients of the knee flexion gait angle.
+        knee_flexion_fourier: RealArray<HIP_KNEE_TERMS> =
+            t.real_array("knee_flexion_fourier", fourier_decl("knee flexion gait angle")),
+        /// Fourier coefficients of the ankle dorsiflexion gait angle.
+        ankle_dorsiflexion_fourier: RealArray<ANKLE_TERMS> = t.real_array(
+            "ankle_dorsiflexion_fourier",
+            fourier_decl("ankle dorsiflexion gait angle"),
+        ),
+        /// Sign from gait-lab hip flexion to the leg joint angle.
+        hip_sign: Real = t.real("hip_sign", sign_decl("hip flexion")),
+        /// Sign from gait-lab knee flexion to the leg joint angle.
+        knee_sign: Real = t.real("knee_sign", sign_decl("knee flexion")),
+        /// Sign from gait-lab ankle dorsiflexion to the leg joint angle.
+        ankle_sign: Real = t.real("ankle_sign", sign_decl("ankle dorsiflexion")),
+        /// Time over which the reference blends from `hold_pose` into the gait.
+        ramp_time: Real = t.real(
+            "ramp_time",
+            Decl::parameter()
+                .typ("Time")
+                .range(0.0, 1000.0)
+                .desc("Time over which the reference blends from hold_pose into the gait"),
+        ),
+        /// Angle held by each joint the gait does not drive.
+        hold_pose: RealArray<N> = t.real_array("hold_pose", |i| {
+            Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+                "Angle held by joint {i} when the gait does not drive it"
+            ))
+        }),
+        /// Proportional gains of the human's PD control.
+        kp: RealArray<N> = t.real_array("kp", |i| {
+            Decl::tunable()
+                .typ("RotationalStiffness")
+                .range(0.0, 1e5)
+                .desc(format!(
+                    "Proportional gain of the human's PD control of joint {i}"
+                ))
+        }),
+        /// Derivative gains of the human's PD control.
+        kd: RealArray<N> = t.real_array("kd", |i| {
+            Decl::tunable()
+                .typ("RotationalDamping")
+                .range(0.0, 1e4)
+                .desc(format!(
+                    "Derivative gain of the human's PD control of joint {i}"
+                ))
+        }),
+        /// Saturation of the human's PD torque.
+        tau_max: RealArray<N> = t.real_array("tau_max", |i| {
+            Decl::tunable()
+                .typ("Torque")
+                .range(0.0, 1e4)
+                .desc(format!("Saturation of the human's PD torque at joint {i}"))
+        }),
+        /// Constant-torque mode: the constant torques.
+        tau_constant: RealArray<N> = t.real_array("tau_constant", |i| {
+            Decl::tunable()
+                .typ("Torque")
+                .range(-1e4, 1e4)
+                .desc(format!("Human torque at joint {i} in constant-torque mode"))
+        }),
+        /// Constant-torque mode: posture stiffness.
+        hold_kp: RealArray<N> = t.real_array("hold_kp", |i| {
+            Decl::tunable()
+                .typ("RotationalStiffness")
+                .range(0.0, 1e5)
+                .desc(format!(
+                    "Constant-torque mode: posture stiffness holding joint {i} at hold_pose"
+                ))
+        }),
+        /// Constant-torque mode: posture damping.
+        hold_kd: RealArray<N> = t.real_array("hold_kd", |i| {
+            Decl::tunable()
+                .typ("RotationalDamping")
+                .range(0.0, 1e4)
+                .desc(format!(
+                    "Constant-torque mode: posture damping of joint {i}"
+                ))
+        }),
+        /// Leg joint angles, from the leg.
+        q: RealArray<N> = t.real_array("q", |i| {
+            Decl::input(0.0)
+                .typ("Angle")
+                .range(-2.0 * PI, 2.0 * PI)
+                .desc(format!("Leg joint angle {i} (from the leg)"))
+        }),
+        /// Leg joint velocities, from the leg.
+        qd: RealArray<N> = t.real_array("qd", |i| {
+            Decl::input(0.0)
+                .typ("AngularVelocity")
+                .range(-1e4, 1e4)
+                .desc(format!("Leg joint velocity {i} (from the leg)"))
+        }),
+        /// Human joint torques, to the leg.
+        tau_human: RealArray<N> = t.real_array("tau_human", |i| {
+            Decl::output()
+                .typ("Torque")
+                .desc(format!("Human joint torque at joint {i} (to the leg)"))
+        }),
+        /// Reference angles.
+        q_ref: RealArray<N> = t.real_array("q_ref", |i| {
+            Decl::output()
+                .typ("Angle")
+                .desc(format!("Reference angle of joint {i} (walking mode)"))
+        }),
+        /// Reference velocities.
+        qd_ref: RealArray<N> = t.real_array("qd_ref", |i| {
+            Decl::output()
+                .typ("AngularVelocity")
+                .desc(format!("Reference velocity of joint {i} (walking mode)"))
+        }),
+        /// Which of the three modes.
+        mode: Enumeration = t.enumeration(
+            "mode",
+            "Mode",
+            Decl::tunable().desc(
+                "walking (PD tracking of the gait), constant_torques, or compliant_walking \
+                 (feed-forward gait torques plus low-gain PD tracking)",
+            ),
+        ),
+        /// Leg joint driven by the hip flexion gait angle.
+        hip_joint: Enumeration = t.enumeration(
+            "hip_joint",
+            "LegJoint",
+            Decl::parameter().desc("Leg joint driven by the hip flexion gait angle"),
+        ),
+        /// Leg joint driven by the knee flexion gait angle.
+        knee_joint: Enumeration = t.enumeration(
+            "knee_joint",
+            "LegJoint",
+            Decl::parameter().desc("Leg joint driven by the knee flexion gait angle"),
+        ),
+        /// Leg joint driven by the ankle dorsiflexion gait angle.
+        ankle_joint: Enumeration = t.enumeration(
+            "ankle_joint",
+            "LegJoint",
+            Decl::parameter().desc("Leg joint driven by the ankle dorsiflexion gait angle"),
+        ),
+        /// Compliant walking: feed-forward hip torque series.
+        hip_torque_fourier: RealArray<TORQUE_TERMS> =
+            t.real_array("hip_torque_fourier", torque_decl("hip")),
+        /// Compliant walking: feed-forward knee torque series.
+        knee_torque_fourier: RealArray<TORQUE_TERMS> =
+            t.real_array("knee_torque_fourier", torque_decl("knee")),
+        /// Compliant walking: feed-forward ankle torque series.
+        ankle_torque_fourier: RealArray<TORQUE_TERMS> =
+            t.real_array("ankle_torque_fourier", torque_decl("ankle")),
+        /// Compliant walking: fraction of `kp` and `kd` used for tracking.
+        compliant_gain: Real = t.real(
+            "compliant_gain",
+            Decl::tunable().range(0.0, 1.0).desc(
+                "Compliant walking: fraction of kp and kd used for tracking on top of the \
+                 feed-forward torques (1)",
+            ),
+        ),
+        /// Constant-torque mode: torques reached by the linear ramp.
+        tau_ramp: RealArray<N> = t.real_array("tau_ramp", |i| {
+            Decl::tunable().typ("Torque").range(-1e4, 1e4).desc(format!(
+                "Constant-torque mode: torque at joint {i} reached by the linear ramp \
+                 (0 at tau_ramp_start, full at tau_ramp_start + tau_ramp_duration, then held)"
+            ))
+        }),
+        /// Constant-torque mode: start of the linear torque ramp.
+        tau_ramp_start: Real = t.real(
+            "tau_ramp_start",
+            Decl::tunable()
+                .typ("Time")
+                .range(0.0, 1e6)
+                .desc("Constant-torque mode: time at which the linear torque ramp tau_ramp starts"),
+        ),
+        /// Constant-torque mode: duration of the linear torque ramp.
+        tau_ramp_duration: Real = t.real(
+            "tau_ramp_duration",
+            Decl::tunable()
+                .typ("Time")
+                .range(0.0, 1e6)
+                .desc("Constant-torque mode: duration of the linear torque ramp tau_ramp"),
+        ),
     }
 }
 
 /// The astronaut (no continuous state; it remembers the time of its outputs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Astronaut {
-    vr: Vrs,
+    vr: Vars,
     time: f64,
 }
 
-/// `K` consecutive Reals of `v` from `base`.
-fn reals<const K: usize>(v: &Values, base: usize) -> [f64; K] {
-    let mut x = [0.0; K];
-    x.copy_from_slice(&v.real[base..base + K]);
-    x
-}
-
 impl Astronaut {
-    /// The value references.
-    pub fn vrs(&self) -> &Vrs {
+    /// The handles.
+    pub fn vars(&self) -> &Vars {
         &self.vr
     }
 
     /// The model's parameters, as now in `v`.
     pub fn params(&self, v: &Values) -> AstronautParams {
         let r = &self.vr;
-        let tf = |k: usize| reals::<TORQUE_TERMS>(v, r.torque_fourier + k * TORQUE_TERMS);
-        let mut joints = [0; 3];
-        joints.copy_from_slice(&v.integer[r.joints..r.joints + 3]);
         AstronautParams {
-            mode: Mode::from_value(v.integer[r.mode]),
-            period: v.real[r.period],
-            hip_flexion_fourier: reals(v, r.hip_fourier),
-            knee_flexion_fourier: reals(v, r.knee_fourier),
-            ankle_dorsiflexion_fourier: reals(v, r.ankle_fourier),
-            signs: reals(v, r.signs),
-            joints,
-            ramp_time: v.real[r.ramp_time],
-            hold_pose: reals(v, r.hold_pose),
-            kp: reals(v, r.kp),
-            kd: reals(v, r.kd),
-            tau_max: reals(v, r.tau_max),
-            tau_constant: reals(v, r.tau_constant),
-            hold_kp: reals(v, r.hold_kp),
-            hold_kd: reals(v, r.hold_kd),
-            torque_fourier: [tf(0), tf(1), tf(2)],
-            compliant_gain: v.real[r.compliant_gain],
-            tau_ramp: reals(v, r.tau_ramp),
-            tau_ramp_start: v.real[r.tau_ramp_time],
-            tau_ramp_duration: v.real[r.tau_ramp_time + 1],
+            mode: Mode::from_value(r.mode.get(v)),
+            period: r.period.get(v),
+            hip_flexion_fourier: r.hip_flexion_fourier.get(v),
+            knee_flexion_fourier: r.knee_flexion_fourier.get(v),
+            ankle_dorsiflexion_fourier: r.ankle_dorsiflexion_fourier.get(v),
+            signs: [r.hip_sign.get(v), r.knee_sign.get(v), r.ankle_sign.get(v)],
+            joints: [
+                r.hip_joint.get(v),
+                r.knee_joint.get(v),
+                r.ankle_joint.get(v),
+            ],
+            ramp_time: r.ramp_time.get(v),
+            hold_pose: r.hold_pose.get(v),
+            kp: r.kp.get(v),
+            kd: r.kd.get(v),
+            tau_max: r.tau_max.get(v),
+            tau_constant: r.tau_constant.get(v),
+            hold_kp: r.hold_kp.get(v),
+            hold_kd: r.hold_kd.get(v),
+            torque_fourier: [
+                r.hip_torque_fourier.get(v),
+                r.knee_torque_fourier.get(v),
+                r.ankle_torque_fourier.get(v),
+            ],
+            compliant_gain: r.compliant_gain.get(v),
+            tau_ramp: r.tau_ramp.get(v),
+            tau_ramp_start: r.tau_ramp_start.get(v),
+            tau_ramp_duration: r.tau_ramp_duration.get(v),
         }
     }
 
@@ -383,13 +319,13 @@ impl Astronaut {
     fn outputs(&self, v: &mut Values, t: f64) {
         let r = self.vr;
         let u = Inputs {
-            q: reals(v, r.q),
-            qd: reals(v, r.qd),
+            q: r.q.get(v),
+            qd: r.qd.get(v),
         };
         let y = outputs(&self.params(v), &u, t);
-        v.real[r.q_ref..r.q_ref + N].copy_from_slice(&y.q_ref);
-        v.real[r.qd_ref..r.qd_ref + N].copy_from_slice(&y.qd_ref);
-        v.real[r.tau_human..r.tau_human + N].copy_from_slice(&y.tau_human);
+        r.q_ref.set(v, y.q_ref);
+        r.qd_ref.set(v, y.qd_ref);
+        r.tau_human.set(v, y.tau_human);
     }
 }
 
@@ -422,13 +358,13 @@ impl Model for Astronaut {
         ankle_torque_fourier, N.m) on hip_joint, knee_joint, ankle_joint.</p><p>Outputs after \
         doStep(t, h) use the reference at t + h and the inputs held during the step.</p>";
 
-    type Vars = Vrs;
+    type Vars = Vars;
 
-    fn declare(t: &mut Table) -> Vrs {
-        layout(t)
+    fn declare(t: &mut Table) -> Vars {
+        Vars::declare(t)
     }
 
-    fn new(vars: &Vrs, v: &Values) -> Result<Self, String> {
+    fn new(vars: &Vars, v: &Values) -> Result<Self, String> {
         let a = Astronaut {
             vr: *vars,
             time: 0.0,
@@ -499,7 +435,8 @@ mod tests {
     }
 
     #[test]
-    fn the_gait_coefficients_are_angles_in_rad_winters_degrees_converted() {
+    fn the_gait_coefficients_are_angles_in_rad_winters_degrees_converted_and_handles_cover_the_table(
+    ) {
         // Winter's (2009) fits in deg, as the parameter file's comments give them.
         let winter: [(&str, &[f64]); 3] = [
             (
@@ -518,14 +455,32 @@ mod tests {
                 ],
             ),
         ];
-        let (table, v, _) = setup();
-        for (name, deg) in winter {
+        let (table, v, a) = setup();
+        let r = a.vr;
+        let handles = [
+            (
+                r.hip_flexion_fourier.vrs().to_vec(),
+                r.hip_flexion_fourier.slice(&v),
+            ),
+            (
+                r.knee_flexion_fourier.vrs().to_vec(),
+                r.knee_flexion_fourier.slice(&v),
+            ),
+            (
+                r.ankle_dorsiflexion_fourier.vrs().to_vec(),
+                r.ankle_dorsiflexion_fourier.slice(&v),
+            ),
+        ];
+        for ((name, deg), (vrs, got)) in winter.into_iter().zip(handles) {
+            assert_eq!((vrs.len(), got.len()), (deg.len(), deg.len()), "{name}");
             for (k, d) in deg.iter().enumerate() {
                 let var = table.by_name(&format!("{name}[{}]", k + 1)).unwrap();
+                assert_eq!(var.vr, vrs[k], "{}", var.name);
                 assert_eq!(var.decl.declared_type, Some("Angle"), "{}", var.name);
-                assert_eq!(v.real[var.vr as usize], d.to_radians(), "{}", var.name);
+                assert_eq!(got[k], d.to_radians(), "{}", var.name);
             }
         }
+        fmi_core::handle::check(&table, &r).unwrap();
     }
 
     #[test]
@@ -536,7 +491,7 @@ mod tests {
                 .unwrap();
         }
         let mut want = v.clone();
-        want.real[a.vr.tau_human] = 1e308;
+        a.vr.tau_human.at(0).set(&mut want, 1e308);
         a.state_outputs(&mut want);
         assert_eq!(
             want.real.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
@@ -596,7 +551,7 @@ mod tests {
         // Before any ramp: the hold pose, at rest.
         let (q0, qd0) = reference(&a.params(&v), 0.0);
         assert_eq!(q0[6], -18f64.to_radians());
-        assert!(q0.iter().zip(&v.real[r.hold_pose..]).all(|(a, b)| a == b));
+        assert!(q0.iter().zip(r.hold_pose.slice(&v)).all(|(a, b)| a == b));
         assert!(qd0.iter().all(|x| *x == 0.0));
     }
 
@@ -607,62 +562,62 @@ mod tests {
         let mut ctx = CollectCtx::default();
         a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
         let (q_ref, _) = reference(&a.params(&v), 5.001);
-        assert_eq!(v.real[r.q_ref..r.q_ref + N], q_ref);
+        assert_eq!(r.q_ref.get(&v), q_ref);
         // knee lagging behind its reference by 0.01 rad -> restoring torque kp * 0.01.
-        v.real[r.q + 3] = q_ref[3] - 0.01;
-        v.real[r.qd + 3] = v.real[r.qd_ref + 3];
+        r.q.at(3).set(&mut v, q_ref[3] - 0.01);
+        let qd_ref = r.qd_ref.at(3).get(&v);
+        r.qd.at(3).set(&mut v, qd_ref);
         a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
-        assert!((v.real[r.tau_human + 3] - 200.0 * 0.01).abs() < 1e-9);
-        v.real[r.q + 3] = q_ref[3] - 10.0;
+        assert!((r.tau_human.at(3).get(&v) - 200.0 * 0.01).abs() < 1e-9);
+        r.q.at(3).set(&mut v, q_ref[3] - 10.0);
         a.do_step(&mut v, 5.0, 0.001, &mut ctx).unwrap();
-        assert_eq!(v.real[r.tau_human + 3], 100.0);
+        assert_eq!(r.tau_human.at(3).get(&v), 100.0);
     }
 
     #[test]
     fn constant_mode_outputs_the_constant_torques() {
         let (_t, mut v, mut a) = setup();
         let r = a.vr;
-        v.integer[r.mode] = Mode::ConstantTorques as i32;
-        v.real[r.q + 2] = 1.0;
+        r.mode.set(&mut v, Mode::ConstantTorques as i32);
+        r.q.at(2).set(&mut v, 1.0);
         a.do_step(&mut v, 0.0, 0.5, &mut CollectCtx::default())
             .unwrap();
-        assert_eq!(v.real[r.tau_human + 2], 25.0);
+        assert_eq!(r.tau_human.at(2).get(&v), 25.0);
         a.do_step(&mut v, 0.5, 0.5, &mut CollectCtx::default())
             .unwrap();
-        assert_eq!(
-            v.real[r.tau_human..r.tau_human + N],
-            [0., 0., 50., 0., 0., 0., 0., 0.]
-        );
+        assert_eq!(r.tau_human.get(&v), [0., 0., 50., 0., 0., 0., 0., 0.]);
         // Posture hold on joint 1: restoring spring and damper.
-        v.real[r.hold_kp] = 200.0;
-        v.real[r.hold_kd] = 10.0;
-        v.real[r.q] = 0.01;
-        v.real[r.qd] = 0.1;
+        r.hold_kp.at(0).set(&mut v, 200.0);
+        r.hold_kd.at(0).set(&mut v, 10.0);
+        r.q.at(0).set(&mut v, 0.01);
+        r.qd.at(0).set(&mut v, 0.1);
         a.do_step(&mut v, 1.0, 0.5, &mut CollectCtx::default())
             .unwrap();
-        assert!((v.real[r.tau_human] - (-2.0 - 1.0)).abs() < 1e-12);
+        assert!((r.tau_human.at(0).get(&v) - (-2.0 - 1.0)).abs() < 1e-12);
     }
 
     #[test]
     fn constant_mode_ramps_tau_ramp_in_linearly_and_holds_it() {
         let (_t, mut v, mut a) = setup();
         let r = a.vr;
-        v.integer[r.mode] = 2;
-        v.real[r.tau_constant + 2] = 0.0;
-        v.real[r.tau_ramp + 3] = 14.0;
-        v.real[r.tau_ramp_time] = 30.0;
-        v.real[r.tau_ramp_time + 1] = 15.0;
+        r.mode.set(&mut v, 2);
+        r.tau_constant.at(2).set(&mut v, 0.0);
+        r.tau_ramp.at(3).set(&mut v, 14.0);
+        r.tau_ramp_start.set(&mut v, 30.0);
+        r.tau_ramp_duration.set(&mut v, 15.0);
         let mut ctx = CollectCtx::default();
         let mut knee_at = |a: &mut Astronaut, v: &mut Values, t: f64| {
             a.do_step(v, t - 0.5, 0.5, &mut ctx).unwrap();
-            v.real[r.tau_human + 3]
+            r.tau_human.at(3).get(v)
         };
         assert_eq!(knee_at(&mut a, &mut v, 29.5), 0.0);
         assert!((knee_at(&mut a, &mut v, 37.5) - 7.0).abs() < 1e-12);
         assert_eq!(knee_at(&mut a, &mut v, 45.0), 14.0);
         assert_eq!(knee_at(&mut a, &mut v, 90.0), 14.0);
         // Only the knee.
-        assert!(v.real[r.tau_human..r.tau_human + N]
+        assert!(r
+            .tau_human
+            .get(&v)
             .iter()
             .enumerate()
             .all(|(i, x)| i == 3 || *x == 0.0));
@@ -672,34 +627,38 @@ mod tests {
     fn compliant_walking_adds_the_feed_forward_pattern_to_scaled_pd() {
         let (_t, mut v, mut a) = setup();
         let r = a.vr;
-        v.integer[r.mode] = 3;
-        v.real[r.compliant_gain] = 0.3;
+        r.mode.set(&mut v, 3);
+        r.compliant_gain.set(&mut v, 0.3);
         // Knee pattern 2 + 3 cos(2 pi t / period); hip and ankle 0.
-        for k in 0..3 * TORQUE_TERMS {
-            v.real[r.torque_fourier + k] = 0.0;
+        for series in [
+            r.hip_torque_fourier,
+            r.knee_torque_fourier,
+            r.ankle_torque_fourier,
+        ] {
+            series.set(&mut v, [0.0; TORQUE_TERMS]);
         }
-        v.real[r.torque_fourier + TORQUE_TERMS] = 2.0;
-        v.real[r.torque_fourier + TORQUE_TERMS + 1] = 3.0;
-        let period = v.real[r.period];
+        r.knee_torque_fourier.at(0).set(&mut v, 2.0);
+        r.knee_torque_fourier.at(1).set(&mut v, 3.0);
+        let period = r.period.get(&v);
         let t = 10.0 * period; // after the ramp, phi = 0
         let (q_ref, qd_ref) = reference(&a.params(&v), t);
         for i in 0..N {
-            v.real[r.q + i] = q_ref[i] - 0.01;
-            v.real[r.qd + i] = qd_ref[i];
+            r.q.at(i).set(&mut v, q_ref[i] - 0.01);
+            r.qd.at(i).set(&mut v, qd_ref[i]);
         }
         a.do_step(&mut v, t - 0.001, 0.001, &mut CollectCtx::default())
             .unwrap();
-        let tau = &v.real[r.tau_human..r.tau_human + N];
+        let tau = r.tau_human.get(&v);
         // knee: 5 N.m of pattern plus 0.3 * 200 * 0.01; hip: 0.3 * 300 * 0.01.
         assert!((tau[3] - (5.0 + 0.6)).abs() < 1e-9, "{}", tau[3]);
         assert!((tau[2] - 0.9).abs() < 1e-9, "{}", tau[2]);
         let ff = feed_forward(&a.params(&v), t);
         assert!((ff[3] - 5.0).abs() < 1e-12 && ff[2] == 0.0 && ff[5] == 0.0);
         // Saturation applies to the sum.
-        v.real[r.torque_fourier + TORQUE_TERMS] = 500.0;
+        r.knee_torque_fourier.at(0).set(&mut v, 500.0);
         a.do_step(&mut v, t, 0.001, &mut CollectCtx::default())
             .unwrap();
-        assert_eq!(v.real[r.tau_human + 3], v.real[r.tau_max + 3]);
+        assert_eq!(r.tau_human.at(3).get(&v), r.tau_max.at(3).get(&v));
     }
 
     #[test]
@@ -708,13 +667,17 @@ mod tests {
         // torque stays within the PD saturation over a cycle.
         let (_t, v, a) = setup();
         let r = a.vr;
-        let c = &v.real[r.torque_fourier..r.torque_fourier + 3 * TORQUE_TERMS];
-        assert!(c.iter().any(|x| *x != 0.0));
-        let period = v.real[r.period];
+        let series = [
+            r.hip_torque_fourier,
+            r.knee_torque_fourier,
+            r.ankle_torque_fourier,
+        ];
+        assert!(series.iter().flat_map(|s| s.get(&v)).any(|x| x != 0.0));
+        let period = r.period.get(&v);
         for k in 0..200 {
             let ff = feed_forward(&a.params(&v), k as f64 * period / 200.0);
             for (j, x) in ff.iter().enumerate() {
-                assert!(x.abs() <= v.real[r.tau_max + j], "joint {j}: {x}");
+                assert!(x.abs() <= r.tau_max.at(j).get(&v), "joint {j}: {x}");
             }
         }
     }
@@ -723,11 +686,11 @@ mod tests {
     fn bad_joint_mapping_and_signs_are_refused_by_name() {
         let (_t, mut v, a) = setup();
         let r = a.vr;
-        v.integer[r.joints + 1] = 3;
+        r.knee_joint.set(&mut v, 3);
         let e = Astronaut::new(&r, &v).unwrap_err();
         assert!(e.contains("hip_joint, knee_joint, ankle_joint"), "{e}");
-        v.integer[r.joints + 1] = 4;
-        v.real[r.signs + 2] = 0.5;
+        r.knee_joint.set(&mut v, 4);
+        r.ankle_sign.set(&mut v, 0.5);
         let e = Astronaut::new(&r, &v).unwrap_err();
         assert!(e.contains("ankle_sign must be +1 or -1, got 0.5"), "{e}");
     }

@@ -62,7 +62,7 @@
 pub mod fmu;
 pub mod model;
 
-pub use fmu::{layout, Astronaut, Vrs};
+pub use fmu::{Astronaut, Vars};
 pub use model::{
     feed_forward, fourier_series, linear_ramp, outputs, ramp, reference, AstronautParams, Inputs,
     Mode, Outputs, ANKLE_TERMS, HIP_KNEE_TERMS, N, TORQUE_TERMS,

@@ -13,7 +13,7 @@ fn golden_run_default_intent_against_a_swinging_leg() {
     let meta = fmi_core::Meta::<Astronaut>::build().unwrap();
     let t = &meta.table;
     let mut v = meta.defaults.clone();
-    let vr = |n: &str| t.by_name(n).unwrap().vr as usize;
+    let r = meta.vars;
     let mut m = meta.model(&v).unwrap();
     let mut ctx = CollectCtx::default();
     m.initialize(&mut v, &mut ctx).unwrap();
@@ -24,8 +24,9 @@ fn golden_run_default_intent_against_a_swinging_leg() {
         for j in 1..=8 {
             let w = 2.0 * std::f64::consts::PI;
             let phase = j as f64 * 0.4;
-            v.real[vr(&format!("q[{j}]"))] = 0.3 * (w * time + phase).sin();
-            v.real[vr(&format!("qd[{j}]"))] = 0.3 * w * (w * time + phase).cos();
+            r.q.at(j - 1).set(&mut v, 0.3 * (w * time + phase).sin());
+            r.qd.at(j - 1)
+                .set(&mut v, 0.3 * w * (w * time + phase).cos());
         }
         m.do_step(&mut v, time, 0.01, &mut ctx).unwrap();
         if (k + 1) % 20 == 0 {

@@ -2,175 +2,147 @@
 //! and inputs, writing outputs, the [`fmi_core::Model`] impl.
 
 use crate::model::{CcuParams, Inputs, Latch, StopReason, N};
+use fmi_core::handle::{Boolean, BooleanArray, Enumeration, Integer, Real, RealArray};
 use fmi_core::{
     Ctx, Decl, DocRun, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values,
 };
 
-/// Value references of every variable (bases of arrays), in declaration order.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Vrs {
-    /// `max_band_force` (Real).
-    pub max_band_force: usize,
-    /// `level_force[1..3]` (Real).
-    pub level_force: usize,
-    /// `torque_threshold[1..8]` (Real).
-    pub torque_threshold: usize,
-    /// `tau_device[1..8]` input (Real).
-    pub tau_device: usize,
-    /// `band_force_command` output (Real).
-    pub band_force_command: usize,
-    /// `exercise_level` input (Integer).
-    pub exercise_level: usize,
-    /// `stop_reason` output (Integer).
-    pub stop_reason: usize,
-    /// `stop_joint` output (Integer).
-    pub stop_joint: usize,
-    /// `safety_enabled` (Boolean).
-    pub safety_enabled: usize,
-    /// `stop_on_limit` (Boolean).
-    pub stop_on_limit: usize,
-    /// `stop_on_break` (Boolean).
-    pub stop_on_break: usize,
-    /// `limit_active[1..8]` input (Boolean).
-    pub limit_active: usize,
-    /// `broken[1..8]` input (Boolean).
-    pub broken: usize,
-    /// `safety_stop` output (Boolean).
-    pub safety_stop: usize,
-}
-
-/// Declares every variable and returns their value references (what [`Model::declare`]
-/// does).
-pub fn layout(t: &mut Table) -> Vrs {
-    t.enumeration_type_values(
-        "StopReason",
-        &[
-            ("none", StopReason::None as i32, "No safety stop"),
-            (
-                "limit",
-                StopReason::Limit as i32,
-                "A joint reached its range-of-motion limit",
-            ),
-            ("break", StopReason::Break as i32, "A joint broke"),
-            (
-                "torque",
-                StopReason::Torque as i32,
-                "A device torque exceeded its threshold",
-            ),
-        ],
-    );
-    let joints: Vec<String> = limb::leg::JOINT_NAMES
-        .iter()
-        .enumerate()
-        .map(|(i, n)| format!("Leg joint {} ({n}, Table I order)", i + 1))
-        .collect();
-    let mut items = vec![("none", 0, "No joint")];
-    items.extend(
-        limb::leg::JOINT_NAMES
+fmi_core::variables! {
+    /// The CCU's variables, each declared once here (value references in this order).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Vars;
+    /// Declares the enumeration types and every variable and returns the handles (what
+    /// [`Model::declare`] does).
+    pub fn declare(t) {
+        t.enumeration_type_values(
+            "StopReason",
+            &[
+                ("none", StopReason::None as i32, "No safety stop"),
+                (
+                    "limit",
+                    StopReason::Limit as i32,
+                    "A joint reached its range-of-motion limit",
+                ),
+                ("break", StopReason::Break as i32, "A joint broke"),
+                (
+                    "torque",
+                    StopReason::Torque as i32,
+                    "A device torque exceeded its threshold",
+                ),
+            ],
+        );
+        let joints: Vec<String> = limb::leg::JOINT_NAMES
             .iter()
-            .zip(&joints)
             .enumerate()
-            .map(|(i, (n, d))| (*n, i as i32 + 1, d.as_str())),
-    );
-    t.enumeration_type_values("LegJoint", &items);
-    let max_band_force = t.real_vr(
-        "max_band_force",
-        Decl::parameter()
-            .typ("Force")
-            .range(0.0, 1e4)
-            .desc("Largest band force the CCU commands at any level (the device's rating)"),
-    ) as usize;
-    let level_force = t.real_array_vr("level_force", 3, |k| {
-        Decl::parameter()
-            .typ("Force")
-            .range(0.0, 500.0)
-            .desc(format!("Commanded band force at exercise level {k}"))
-    }) as usize;
-    let torque_threshold = t.real_array_vr("torque_threshold", N, |i| {
-        Decl::tunable()
-            .typ("Torque")
-            .range(0.0, 1000.0)
-            .desc(format!(
-                "Safety stop when |tau_device[{i}]| exceeds this torque (joint {i})"
+            .map(|(i, n)| format!("Leg joint {} ({n}, Table I order)", i + 1))
+            .collect();
+        let mut items = vec![("none", 0, "No joint")];
+        items.extend(
+            limb::leg::JOINT_NAMES
+                .iter()
+                .zip(&joints)
+                .enumerate()
+                .map(|(i, (n, d))| (*n, i as i32 + 1, d.as_str())),
+        );
+        t.enumeration_type_values("LegJoint", &items);
+    } {
+        /// Largest band force the CCU commands at any level.
+        max_band_force: Real = t.real(
+            "max_band_force",
+            Decl::parameter()
+                .typ("Force")
+                .range(0.0, 1e4)
+                .desc("Largest band force the CCU commands at any level (the device's rating)"),
+        ),
+        /// Commanded band force at exercise levels 1..3.
+        level_force: RealArray<3> = t.real_array("level_force", |k| {
+            Decl::parameter()
+                .typ("Force")
+                .range(0.0, 500.0)
+                .desc(format!("Commanded band force at exercise level {k}"))
+        }),
+        /// Safety stop threshold of each joint's device torque.
+        torque_threshold: RealArray<N> = t.real_array("torque_threshold", |i| {
+            Decl::tunable()
+                .typ("Torque")
+                .range(0.0, 1000.0)
+                .desc(format!(
+                    "Safety stop when |tau_device[{i}]| exceeds this torque (joint {i})"
+                ))
+        }),
+        /// Device torque per joint, from the leg.
+        tau_device: RealArray<N> = t.real_array("tau_device", |i| {
+            Decl::input(0.0)
+                .typ("Torque")
+                .range(-1e5, 1e5)
+                .desc(format!("Device torque at joint {i}, from the leg"))
+        }),
+        /// Commanded compression force of the elastic band (to the leg).
+        band_force_command: Real = t.real(
+            "band_force_command",
+            Decl::output()
+                .typ("Force")
+                .desc("Commanded compression force of the elastic band (SEBS)"),
+        ),
+        /// Exercise level 0..3.
+        exercise_level: Integer = t.integer(
+            "exercise_level",
+            Decl::discrete_input()
+                .start(0)
+                .range(0.0, 3.0)
+                .desc("Exercise level: 0 off, 1..3 (0 also releases a latched safety stop)"),
+        ),
+        /// Why the safety stop latched.
+        stop_reason: Enumeration = t.enumeration(
+            "stop_reason",
+            "StopReason",
+            Decl::discrete_output().desc("Why the safety stop latched"),
+        ),
+        /// Joint that caused the safety stop.
+        stop_joint: Enumeration = t.enumeration(
+            "stop_joint",
+            "LegJoint",
+            Decl::discrete_output().desc("Joint that caused the safety stop (none: no stop)"),
+        ),
+        /// Enables the safety stop.
+        safety_enabled: Boolean = t.boolean(
+            "safety_enabled",
+            Decl::tunable().desc("Enables the safety stop"),
+        ),
+        /// Stop on a joint's range-of-motion limit.
+        stop_on_limit: Boolean = t.boolean(
+            "stop_on_limit",
+            Decl::tunable().desc("Stop when a joint reports its range-of-motion limit"),
+        ),
+        /// Stop on a broken joint.
+        stop_on_break: Boolean = t.boolean(
+            "stop_on_break",
+            Decl::tunable().desc("Stop when a joint reports broken"),
+        ),
+        /// Joint at its range-of-motion limit, from the leg.
+        limit_active: BooleanArray<N> = t.boolean_array("limit_active", |i| {
+            Decl::discrete_input().start(false).desc(format!(
+                "Joint {i} is at its range-of-motion limit (from the leg)"
             ))
-    }) as usize;
-    let tau_device = t.real_array_vr("tau_device", N, |i| {
-        Decl::input(0.0)
-            .typ("Torque")
-            .range(-1e5, 1e5)
-            .desc(format!("Device torque at joint {i}, from the leg"))
-    }) as usize;
-    let band_force_command = t.real_vr(
-        "band_force_command",
-        Decl::output()
-            .typ("Force")
-            .desc("Commanded compression force of the elastic band (SEBS)"),
-    ) as usize;
-    let exercise_level = t.integer_vr(
-        "exercise_level",
-        Decl::discrete_input()
-            .start(0)
-            .range(0.0, 3.0)
-            .desc("Exercise level: 0 off, 1..3 (0 also releases a latched safety stop)"),
-    ) as usize;
-    let stop_reason = t.enumeration_vr(
-        "stop_reason",
-        "StopReason",
-        Decl::discrete_output().desc("Why the safety stop latched"),
-    ) as usize;
-    let stop_joint = t.enumeration_vr(
-        "stop_joint",
-        "LegJoint",
-        Decl::discrete_output().desc("Joint that caused the safety stop (none: no stop)"),
-    ) as usize;
-    let safety_enabled = t.boolean_vr(
-        "safety_enabled",
-        Decl::tunable().desc("Enables the safety stop"),
-    ) as usize;
-    let stop_on_limit = t.boolean_vr(
-        "stop_on_limit",
-        Decl::tunable().desc("Stop when a joint reports its range-of-motion limit"),
-    ) as usize;
-    let stop_on_break = t.boolean_vr(
-        "stop_on_break",
-        Decl::tunable().desc("Stop when a joint reports broken"),
-    ) as usize;
-    let limit_active = t.boolean_array_vr("limit_active", N, |i| {
-        Decl::discrete_input().start(false).desc(format!(
-            "Joint {i} is at its range-of-motion limit (from the leg)"
-        ))
-    }) as usize;
-    let broken = t.boolean_array_vr("broken", N, |i| {
-        Decl::discrete_input()
-            .start(false)
-            .desc(format!("Joint {i} is broken (from the leg)"))
-    }) as usize;
-    let safety_stop = t.boolean_vr(
-        "safety_stop",
-        Decl::discrete_output().desc("The safety stop is latched: the band force command is 0"),
-    ) as usize;
-    Vrs {
-        max_band_force,
-        level_force,
-        torque_threshold,
-        tau_device,
-        band_force_command,
-        exercise_level,
-        stop_reason,
-        stop_joint,
-        safety_enabled,
-        stop_on_limit,
-        stop_on_break,
-        limit_active,
-        broken,
-        safety_stop,
+        }),
+        /// Joint broken, from the leg.
+        broken: BooleanArray<N> = t.boolean_array("broken", |i| {
+            Decl::discrete_input()
+                .start(false)
+                .desc(format!("Joint {i} is broken (from the leg)"))
+        }),
+        /// The safety stop is latched.
+        safety_stop: Boolean = t.boolean(
+            "safety_stop",
+            Decl::discrete_output().desc("The safety stop is latched: the band force command is 0"),
+        ),
     }
 }
 
-/// The CCU instance: its value references and the latched safety stop.
+/// The CCU instance: its handles and the latched safety stop.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LegCcu {
-    vr: Vrs,
+    vr: Vars,
     latch: Latch,
 }
 
@@ -179,12 +151,12 @@ impl LegCcu {
     fn params(&self, v: &Values) -> CcuParams {
         let r = &self.vr;
         CcuParams {
-            max_band_force: v.real[r.max_band_force],
-            level_force: std::array::from_fn(|k| v.real[r.level_force + k]),
-            torque_threshold: std::array::from_fn(|i| v.real[r.torque_threshold + i]),
-            safety_enabled: v.boolean[r.safety_enabled],
-            stop_on_limit: v.boolean[r.stop_on_limit],
-            stop_on_break: v.boolean[r.stop_on_break],
+            max_band_force: r.max_band_force.get(v),
+            level_force: r.level_force.get(v),
+            torque_threshold: r.torque_threshold.get(v),
+            safety_enabled: r.safety_enabled.get(v),
+            stop_on_limit: r.stop_on_limit.get(v),
+            stop_on_break: r.stop_on_break.get(v),
         }
     }
 
@@ -192,10 +164,10 @@ impl LegCcu {
     fn inputs(&self, v: &Values) -> Inputs {
         let r = &self.vr;
         Inputs {
-            exercise_level: v.integer[r.exercise_level],
-            tau_device: std::array::from_fn(|i| v.real[r.tau_device + i]),
-            limit_active: std::array::from_fn(|i| v.boolean[r.limit_active + i]),
-            broken: std::array::from_fn(|i| v.boolean[r.broken + i]),
+            exercise_level: r.exercise_level.get(v),
+            tau_device: r.tau_device.get(v),
+            limit_active: r.limit_active.get(v),
+            broken: r.broken.get(v),
         }
     }
 
@@ -209,13 +181,11 @@ impl LegCcu {
 
     fn outputs(&self, v: &mut Values) {
         let r = &self.vr;
-        let o = self
-            .latch
-            .outputs(&self.params(v), v.integer[r.exercise_level]);
-        v.real[r.band_force_command] = o.band_force_command;
-        v.integer[r.stop_reason] = o.stop_reason as i32;
-        v.integer[r.stop_joint] = o.stop_joint;
-        v.boolean[r.safety_stop] = o.safety_stop;
+        let o = self.latch.outputs(&self.params(v), r.exercise_level.get(v));
+        r.band_force_command.set(v, o.band_force_command);
+        r.stop_reason.set(v, o.stop_reason as i32);
+        r.stop_joint.set(v, o.stop_joint);
+        r.safety_stop.set(v, o.safety_stop);
     }
 }
 
@@ -273,13 +243,13 @@ impl Model for LegCcu {
             level 1 again the command is 40 N.",
     };
 
-    type Vars = Vrs;
+    type Vars = Vars;
 
-    fn declare(t: &mut Table) -> Vrs {
-        layout(t)
+    fn declare(t: &mut Table) -> Vars {
+        Vars::declare(t)
     }
 
-    fn new(vars: &Vrs, _v: &Values) -> Result<Self, String> {
+    fn new(vars: &Vars, _v: &Values) -> Result<Self, String> {
         Ok(LegCcu {
             vr: *vars,
             latch: Latch::default(),
@@ -340,21 +310,27 @@ mod tests {
     }
 
     #[test]
+    fn every_variable_has_one_handle() {
+        let (t, _v, m, _ctx) = setup();
+        fmi_core::handle::check(&t, &m.vr).unwrap();
+    }
+
+    #[test]
     fn levels_map_to_the_parameter_forces() {
         let (_t, mut v, mut m, mut ctx) = setup();
         let r = m.vr;
         for (level, f) in [(0, 0.0), (1, 40.0), (2, 50.0), (3, 60.0), (0, 0.0)] {
-            v.integer[r.exercise_level] = level;
+            r.exercise_level.set(&mut v, level);
             m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
-            assert_eq!(v.real[r.band_force_command], f, "level {level}");
+            assert_eq!(r.band_force_command.get(&v), f, "level {level}");
         }
-        v.real[r.level_force + 2] = 80.0;
-        v.integer[r.exercise_level] = 3;
+        r.level_force.at(2).set(&mut v, 80.0);
+        r.exercise_level.set(&mut v, 3);
         m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
-        assert_eq!(v.real[r.band_force_command], 80.0);
-        v.real[r.max_band_force] = 70.0;
+        assert_eq!(r.band_force_command.get(&v), 80.0);
+        r.max_band_force.set(&mut v, 70.0);
         m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
-        assert_eq!(v.real[r.band_force_command], 70.0);
+        assert_eq!(r.band_force_command.get(&v), 70.0);
         assert!(ctx.messages.is_empty());
     }
 
@@ -363,20 +339,20 @@ mod tests {
         for case in 0..3 {
             let (_t, mut v, mut m, mut ctx) = setup();
             let r = m.vr;
-            v.integer[r.exercise_level] = 2;
+            r.exercise_level.set(&mut v, 2);
             m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
-            assert_eq!(v.real[r.band_force_command], 50.0);
+            assert_eq!(r.band_force_command.get(&v), 50.0);
             let (want, text) = match case {
                 0 => {
-                    v.boolean[r.limit_active + 3] = true;
+                    r.limit_active.at(3).set(&mut v, true);
                     (StopReason::Limit, "joint 4 is at its range-of-motion limit")
                 }
                 1 => {
-                    v.boolean[r.broken + 3] = true;
+                    r.broken.at(3).set(&mut v, true);
                     (StopReason::Break, "joint 4 is broken")
                 }
                 _ => {
-                    v.real[r.tau_device + 3] = -120.0;
+                    r.tau_device.at(3).set(&mut v, -120.0);
                     (
                         StopReason::Torque,
                         "joint 4 device torque -120.000 N.m exceeds",
@@ -384,25 +360,25 @@ mod tests {
                 }
             };
             m.do_step(&mut v, 0.001, 0.001, &mut ctx).unwrap();
-            assert_eq!(v.real[r.band_force_command], 0.0);
-            assert!(v.boolean[r.safety_stop]);
-            assert_eq!(v.integer[r.stop_reason], want as i32);
-            assert_eq!(v.integer[r.stop_joint], 4);
+            assert_eq!(r.band_force_command.get(&v), 0.0);
+            assert!(r.safety_stop.get(&v));
+            assert_eq!(r.stop_reason.get(&v), want as i32);
+            assert_eq!(r.stop_joint.get(&v), 4);
             assert_eq!(ctx.messages.len(), 1);
             assert!(ctx.messages[0].1.contains(text), "{:?}", ctx.messages);
             // Latched: the cause going away does not release it ...
-            v.boolean[r.limit_active + 3] = false;
-            v.boolean[r.broken + 3] = false;
-            v.real[r.tau_device + 3] = 0.0;
+            r.limit_active.at(3).set(&mut v, false);
+            r.broken.at(3).set(&mut v, false);
+            r.tau_device.at(3).set(&mut v, 0.0);
             m.do_step(&mut v, 0.002, 0.001, &mut ctx).unwrap();
-            assert_eq!(v.real[r.band_force_command], 0.0);
+            assert_eq!(r.band_force_command.get(&v), 0.0);
             // ... level 0 does.
-            v.integer[r.exercise_level] = 0;
+            r.exercise_level.set(&mut v, 0);
             m.do_step(&mut v, 0.003, 0.001, &mut ctx).unwrap();
-            assert!(!v.boolean[r.safety_stop]);
-            v.integer[r.exercise_level] = 2;
+            assert!(!r.safety_stop.get(&v));
+            r.exercise_level.set(&mut v, 2);
             m.do_step(&mut v, 0.004, 0.001, &mut ctx).unwrap();
-            assert_eq!(v.real[r.band_force_command], 50.0);
+            assert_eq!(r.band_force_command.get(&v), 50.0);
             assert_eq!(ctx.messages.len(), 1);
         }
     }
@@ -411,12 +387,12 @@ mod tests {
     fn disabled_safety_never_stops() {
         let (_t, mut v, mut m, mut ctx) = setup();
         let r = m.vr;
-        v.boolean[r.safety_enabled] = false;
-        v.integer[r.exercise_level] = 1;
-        v.boolean[r.broken] = true;
-        v.real[r.tau_device] = 1e4;
+        r.safety_enabled.set(&mut v, false);
+        r.exercise_level.set(&mut v, 1);
+        r.broken.at(0).set(&mut v, true);
+        r.tau_device.at(0).set(&mut v, 1e4);
         m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
-        assert_eq!(v.real[r.band_force_command], 40.0);
+        assert_eq!(r.band_force_command.get(&v), 40.0);
         assert!(ctx.messages.is_empty());
     }
 
@@ -424,8 +400,8 @@ mod tests {
     fn state_round_trips_and_corrupt_state_is_refused() {
         let (_t, mut v, mut m, mut ctx) = setup();
         let r = m.vr;
-        v.integer[r.exercise_level] = 1;
-        v.boolean[r.broken + 7] = true;
+        r.exercise_level.set(&mut v, 1);
+        r.broken.at(7).set(&mut v, true);
         m.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
         let mut w = StateWriter::default();
         m.save(&mut w);
@@ -449,7 +425,7 @@ mod tests {
         // Every output follows from the latch and the values of the step, the band force
         // command too.
         let mut want = v.clone();
-        want.real[r.band_force_command] = 1e308;
+        r.band_force_command.set(&mut want, 1e308);
         m.state_outputs(&mut want);
         assert_eq!(want.real, v.real);
         assert_eq!((&want.integer, &want.boolean), (&v.integer, &v.boolean));

@@ -24,10 +24,9 @@
 //! let mut ccu = meta.model(&v).unwrap();
 //! let mut ctx = CollectCtx::default();
 //! ccu.initialize(&mut v, &mut ctx).unwrap();
-//! let (level, cmd) = (meta.vars.exercise_level, meta.vars.band_force_command);
-//! v.integer[level] = 2;
+//! meta.vars.exercise_level.set(&mut v, 2);
 //! ccu.do_step(&mut v, 0.0, 0.01, &mut ctx).unwrap();
-//! assert_eq!(v.real[cmd], 50.0);
+//! assert_eq!(meta.vars.band_force_command.get(&v), 50.0);
 //! ```
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
@@ -35,7 +34,7 @@
 pub mod fmu;
 pub mod model;
 
-pub use fmu::{layout, LegCcu, Vrs};
+pub use fmu::{LegCcu, Vars};
 pub use model::{CcuParams, Inputs, Latch, Outputs, StopReason, N};
 
 fmi2::export_fmi2!(LegCcu);

@@ -14,7 +14,7 @@ fn golden_run_levels_limit_break_and_release() {
     let meta = fmi_core::Meta::<LegCcu>::build().unwrap();
     let t = &meta.table;
     let mut v = meta.defaults.clone();
-    let vr = |n: &str| t.by_name(n).unwrap().vr as usize;
+    let r = meta.vars;
     let mut m = meta.model(&v).unwrap();
     let mut ctx = CollectCtx::default();
     m.initialize(&mut v, &mut ctx).unwrap();
@@ -22,17 +22,19 @@ fn golden_run_levels_limit_break_and_release() {
     rec.sample(0.0, &v);
     for k in 0..400 {
         let time = k as f64 * 0.01;
-        v.integer[vr("exercise_level")] = match k {
+        let level = match k {
             0..=99 => 1,
             100..=199 => 2,
             200..=349 => 3,
             _ => 0,
         };
+        r.exercise_level.set(&mut v, level);
         for j in 1..=8 {
-            v.real[vr(&format!("tau_device[{j}]"))] = (2.0 * time + j as f64).sin() * j as f64;
+            let tau = (2.0 * time + j as f64).sin() * j as f64;
+            r.tau_device.at(j - 1).set(&mut v, tau);
         }
-        v.boolean[vr("limit_active[4]")] = (150..200).contains(&k);
-        v.boolean[vr("broken[3]")] = (250..260).contains(&k);
+        r.limit_active.at(3).set(&mut v, (150..200).contains(&k));
+        r.broken.at(2).set(&mut v, (250..260).contains(&k));
         m.do_step(&mut v, time, 0.01, &mut ctx).unwrap();
         if (k + 1) % 20 == 0 {
             rec.sample(time + 0.01, &v);
