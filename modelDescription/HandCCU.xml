@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{69e0dde2-731c-b788-b9de-a127d749c488}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{94f78502-3f6e-87c2-d099-b86d4a0f5aa7}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandCCU" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -200,7 +200,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="stopped_by" valueReference="0" description="Joint (Table IV order) whose limit latched the safety stop (none: no stop)" causality="output" variability="discrete">
+    <ScalarVariable name="stop_joint" valueReference="0" description="Joint (Table IV order) whose limit latched the safety stop (none: no stop)" causality="output" variability="discrete">
       <Enumeration declaredType="HandJoint" min="0" max="22"/>
     </ScalarVariable>
     <!-- index 39 -->

@@ -3,33 +3,104 @@
 
 use crate::model::{Ccu, CcuInputs, CcuParams};
 use crate::{FINGERS, FINGER_NAMES, JOINTS, JOINT_NAMES};
+use fmi_core::handle::{Boolean, BooleanArray, Enumeration, Real, RealArray};
 use fmi_core::{
     Ctx, Decl, DocRun, Model, ModelInfo, StateReader, StateWriter, StepError, Table, Values,
 };
 
-/// The value references, as the declaration returned them (bases of arrays).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[allow(missing_docs)] // one field per variable of the same name
-pub struct Vars {
-    // Real store.
-    pub gain: usize,
-    pub force_max: usize,
-    pub tip_sensor_force: usize,
-    pub tendon_force_command: usize,
-    // Boolean store.
-    pub stop_on_limit: usize,
-    pub enable: usize,
-    pub limit_active: usize,
-    pub safety_stop: usize,
-    pub saturated: usize,
-    // Integer store (Enumeration `HandJoint`).
-    pub stopped_by: usize,
+fmi_core::variables! {
+    /// The HandCCU's variables, each declared once here (value references in this order).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Vars;
+    /// Declares the enumeration type `HandJoint` and every variable and returns the handles
+    /// (what [`Model::declare`] does).
+    pub fn declare(t) {
+        let mut items = vec![("none", 0, "No joint: no safety stop latched".to_string())];
+        items.extend(JOINT_NAMES.iter().enumerate().map(|(j, n)| {
+            (
+                *n,
+                j as i32 + 1,
+                format!("Joint {n} (Table IV order {})", j + 1),
+            )
+        }));
+        let items: Vec<(&str, i32, &str)> =
+            items.iter().map(|(n, v, d)| (*n, *v, d.as_str())).collect();
+        t.enumeration_type_values("HandJoint", &items);
+    } {
+        /// Feedforward gain.
+        gain: Real = t.real(
+            "gain",
+            Decl::tunable().unit("1").range(0.0, 100.0).desc(
+                "Feedforward gain: tendon force command per newton of fingertip sensor force",
+            ),
+        ),
+        /// Saturation of each tendon force command.
+        force_max: Real = t.real(
+            "force_max",
+            Decl::tunable()
+                .typ("Force")
+                .range(0.0, 1000.0)
+                .desc("Saturation of each tendon force command"),
+        ),
+        /// Fingertip force sensor readings, from the hand.
+        tip_sensor_force: RealArray<FINGERS> = t.real_array("tip_sensor_force", |f| {
+            Decl::input(0.0).typ("Force").range(-1e4, 1e4).desc(format!(
+                "Fingertip force sensor reading, {} (from Hand.fmu tip_sensor_force[{f}])",
+                FINGER_NAMES[f - 1]
+            ))
+        }),
+        /// Tendon force commands, to the hand.
+        tendon_force_command: RealArray<FINGERS> = t.real_array("tendon_force_command", |f| {
+            Decl::output().typ("Force").desc(format!(
+                "Tendon force command to the SMA actuator, {} (to Hand.fmu tendon_force_command[{f}])",
+                FINGER_NAMES[f - 1]
+            ))
+        }),
+        /// Latch a safety stop on a joint limit.
+        stop_on_limit: Boolean = t.boolean(
+            "stop_on_limit",
+            Decl::parameter().desc("Latch a safety stop when any joint reaches its limit"),
+        ),
+        /// Controller enabled.
+        enable: Boolean = t.boolean(
+            "enable",
+            Decl::discrete_input().start(true).desc(
+                "Controller enabled; false commands zero, a rising edge clears a safety stop",
+            ),
+        ),
+        /// Each joint at its limit, from the hand.
+        limit_active: BooleanArray<JOINTS> = t.boolean_array("limit_active", |j| {
+            Decl::discrete_input().start(false).desc(format!(
+                "Joint {} is at its limit (from Hand.fmu limit_active[{j}])",
+                JOINT_NAMES[j - 1]
+            ))
+        }),
+        /// Safety stop latched.
+        safety_stop: Boolean = t.boolean(
+            "safety_stop",
+            Decl::discrete_output().desc("Safety stop latched: all tendon force commands are zero"),
+        ),
+        /// Joint whose limit latched the safety stop.
+        stop_joint: Enumeration = t.enumeration(
+            "stop_joint",
+            "HandJoint",
+            Decl::discrete_output()
+                .desc("Joint (Table IV order) whose limit latched the safety stop (none: no stop)"),
+        ),
+        /// Command clamped at `force_max`, per finger.
+        saturated: BooleanArray<FINGERS> = t.boolean_array("saturated", |f| {
+            Decl::discrete_output().desc(format!(
+                "Command of the {} tendon is clamped at force_max",
+                FINGER_NAMES[f - 1]
+            ))
+        }),
+    }
 }
 
-/// The HandCCU as an FMU: the value references and the controller.
-#[derive(Clone, Debug, Default, PartialEq)]
+/// The HandCCU as an FMU: the handles and the controller.
+#[derive(Clone, Debug, PartialEq)]
 pub struct HandCcu {
-    /// The value references.
+    /// The handles.
     vr: Vars,
     /// The controller.
     ccu: Ccu,
@@ -40,25 +111,20 @@ impl HandCcu {
     fn params(&self, v: &Values) -> CcuParams {
         let vr = &self.vr;
         CcuParams {
-            gain: v.real[vr.gain],
-            force_max: v.real[vr.force_max],
-            stop_on_limit: v.boolean[vr.stop_on_limit],
+            gain: vr.gain.get(v),
+            force_max: vr.force_max.get(v),
+            stop_on_limit: vr.stop_on_limit.get(v),
         }
     }
 
     /// The controller's inputs, as now in `v`.
     fn inputs(&self, v: &Values) -> CcuInputs {
         let vr = &self.vr;
-        let mut u = CcuInputs {
-            enable: v.boolean[vr.enable],
-            tip_sensor_force: [0.0; FINGERS],
-            limit_active: [false; JOINTS],
-        };
-        u.tip_sensor_force
-            .copy_from_slice(&v.real[vr.tip_sensor_force..vr.tip_sensor_force + FINGERS]);
-        u.limit_active
-            .copy_from_slice(&v.boolean[vr.limit_active..vr.limit_active + JOINTS]);
-        u
+        CcuInputs {
+            enable: vr.enable.get(v),
+            tip_sensor_force: vr.tip_sensor_force.get(v),
+            limit_active: vr.limit_active.get(v),
+        }
     }
 
     /// Computes the commands from the inputs now in `v`, logging what changed in the latch.
@@ -80,11 +146,10 @@ impl HandCcu {
 
     fn outputs(&self, v: &mut Values) {
         let (vr, c) = (&self.vr, &self.ccu);
-        let u = vr.tendon_force_command;
-        v.real[u..u + FINGERS].copy_from_slice(&c.command);
-        v.boolean[vr.safety_stop] = c.stopped;
-        v.integer[vr.stopped_by] = c.stopped_by;
-        v.boolean[vr.saturated..vr.saturated + FINGERS].copy_from_slice(&c.saturated);
+        vr.tendon_force_command.set(v, c.command);
+        vr.safety_stop.set(v, c.stopped);
+        vr.stop_joint.set(v, c.stop_joint);
+        vr.saturated.set(v, c.saturated);
     }
 }
 
@@ -149,98 +214,18 @@ impl Model for HandCcu {
     type Vars = Vars;
 
     fn declare(t: &mut Table) -> Vars {
-        let u = |vr: u32| vr as usize;
-        let mut items = vec![("none", 0, "No joint: no safety stop latched".to_string())];
-        items.extend(JOINT_NAMES.iter().enumerate().map(|(j, n)| {
-            (
-                *n,
-                j as i32 + 1,
-                format!("Joint {n} (Table IV order {})", j + 1),
-            )
-        }));
-        let items: Vec<(&str, i32, &str)> =
-            items.iter().map(|(n, v, d)| (*n, *v, d.as_str())).collect();
-        t.enumeration_type_values("HandJoint", &items);
-        let gain = u(t.real_vr(
-            "gain",
-            Decl::tunable().unit("1").range(0.0, 100.0).desc(
-                "Feedforward gain: tendon force command per newton of fingertip sensor force",
-            ),
-        ));
-        let force_max = u(t.real_vr(
-            "force_max",
-            Decl::tunable()
-                .typ("Force")
-                .range(0.0, 1000.0)
-                .desc("Saturation of each tendon force command"),
-        ));
-        let tip_sensor_force = u(t.real_array_vr("tip_sensor_force", FINGERS, |f| {
-            Decl::input(0.0).typ("Force").range(-1e4, 1e4).desc(format!(
-                "Fingertip force sensor reading, {} (from Hand.fmu tip_sensor_force[{f}])",
-                FINGER_NAMES[f - 1]
-            ))
-        }));
-        let tendon_force_command = u(t.real_array_vr("tendon_force_command", FINGERS, |f| {
-            Decl::output().typ("Force").desc(format!(
-                "Tendon force command to the SMA actuator, {} (to Hand.fmu tendon_force_command[{f}])",
-                FINGER_NAMES[f - 1]
-            ))
-        }));
-        let stop_on_limit = u(t.boolean_vr(
-            "stop_on_limit",
-            Decl::parameter().desc("Latch a safety stop when any joint reaches its limit"),
-        ));
-        let enable = u(t.boolean_vr(
-            "enable",
-            Decl::discrete_input().start(true).desc(
-                "Controller enabled; false commands zero, a rising edge clears a safety stop",
-            ),
-        ));
-        let limit_active = u(t.boolean_array_vr("limit_active", JOINTS, |j| {
-            Decl::discrete_input().start(false).desc(format!(
-                "Joint {} is at its limit (from Hand.fmu limit_active[{j}])",
-                JOINT_NAMES[j - 1]
-            ))
-        }));
-        let safety_stop = u(t.boolean_vr(
-            "safety_stop",
-            Decl::discrete_output().desc("Safety stop latched: all tendon force commands are zero"),
-        ));
-        let stopped_by = u(t.enumeration_vr(
-            "stopped_by",
-            "HandJoint",
-            Decl::discrete_output()
-                .desc("Joint (Table IV order) whose limit latched the safety stop (none: no stop)"),
-        ));
-        let saturated = u(t.boolean_array_vr("saturated", FINGERS, |f| {
-            Decl::discrete_output().desc(format!(
-                "Command of the {} tendon is clamped at force_max",
-                FINGER_NAMES[f - 1]
-            ))
-        }));
-        Vars {
-            gain,
-            force_max,
-            tip_sensor_force,
-            tendon_force_command,
-            stop_on_limit,
-            enable,
-            limit_active,
-            safety_stop,
-            stopped_by,
-            saturated,
-        }
+        Vars::declare(t)
     }
 
     fn new(vars: &Vars, _v: &Values) -> Result<Self, String> {
         Ok(HandCcu {
             vr: *vars,
-            ..HandCcu::default()
+            ccu: Ccu::default(),
         })
     }
 
     fn initialize(&mut self, v: &mut Values, ctx: &mut dyn Ctx) -> Result<(), String> {
-        self.ccu = Ccu::new(v.boolean[self.vr.enable]);
+        self.ccu = Ccu::new(self.vr.enable.get(v));
         let t = ctx.time();
         self.update(v, ctx, t);
         self.outputs(v);
@@ -267,7 +252,7 @@ impl Model for HandCcu {
     fn save(&self, w: &mut StateWriter) {
         let c = &self.ccu;
         w.bool(c.stopped);
-        w.u64(c.stopped_by as u32 as u64);
+        w.u64(c.stop_joint as u32 as u64);
         w.bool(c.enable_prev);
         w.f64s(&c.command);
         w.bools(&c.saturated);
@@ -275,13 +260,13 @@ impl Model for HandCcu {
 
     fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
         let stopped = r.bool()?;
-        let stopped_by = r.u64()?;
-        if stopped_by > JOINTS as u64 {
-            return Err(format!("state corrupt: stopped_by {stopped_by} > {JOINTS}"));
+        let stop_joint = r.u64()?;
+        if stop_joint > JOINTS as u64 {
+            return Err(format!("state corrupt: stop_joint {stop_joint} > {JOINTS}"));
         }
         let mut s = Ccu {
             stopped,
-            stopped_by: stopped_by as i32,
+            stop_joint: stop_joint as i32,
             enable_prev: r.bool()?,
             ..Ccu::default()
         };
@@ -321,22 +306,9 @@ mod tests {
                 ctx,
             }
         }
-        fn vr(&self, name: &str) -> usize {
-            self.t.by_name(name).unwrap().vr as usize
-        }
-        fn set(&mut self, name: &str, x: f64) {
-            let i = self.vr(name);
-            self.v.real[i] = x;
-        }
-        fn set_b(&mut self, name: &str, x: bool) {
-            let i = self.vr(name);
-            self.v.boolean[i] = x;
-        }
-        fn get(&self, name: &str) -> f64 {
-            self.v.real[self.vr(name)]
-        }
-        fn get_b(&self, name: &str) -> bool {
-            self.v.boolean[self.vr(name)]
+        /// The handles.
+        fn h(&self) -> Vars {
+            self.ccu.vr
         }
         fn step(&mut self) {
             self.ccu
@@ -346,91 +318,100 @@ mod tests {
     }
 
     #[test]
-    fn interface_names_match_the_hand() {
+    fn interface_names_match_the_hand_and_every_variable_has_one_handle() {
         let r = Rig::new();
+        let vr = |name: String| r.t.by_name(&name).unwrap().vr;
+        let h = r.h();
         for f in 1..=FINGERS {
-            r.vr(&format!("tip_sensor_force[{f}]"));
-            r.vr(&format!("tendon_force_command[{f}]"));
+            let sensor = vr(format!("tip_sensor_force[{f}]"));
+            assert_eq!(sensor, h.tip_sensor_force.at(f - 1).vr());
+            let command = vr(format!("tendon_force_command[{f}]"));
+            assert_eq!(command, h.tendon_force_command.at(f - 1).vr());
         }
         for j in 1..=JOINTS {
-            r.vr(&format!("limit_active[{j}]"));
+            let limit = vr(format!("limit_active[{j}]"));
+            assert_eq!(limit, h.limit_active.at(j - 1).vr());
         }
-        assert_eq!(r.get("gain"), 3.0);
+        assert_eq!(h.gain.get(&r.v), 3.0);
+        fmi_core::handle::check(&r.t, &h).unwrap();
     }
 
     #[test]
     fn command_is_gain_times_sensor_per_finger_and_saturates() {
         let mut r = Rig::new();
         for f in 1..=FINGERS {
-            r.set(&format!("tip_sensor_force[{f}]"), 10.0 * f as f64);
+            r.h()
+                .tip_sensor_force
+                .at(f - 1)
+                .set(&mut r.v, 10.0 * f as f64);
         }
         r.step();
         for f in 1..=FINGERS {
             assert_eq!(
-                r.get(&format!("tendon_force_command[{f}]")),
+                r.h().tendon_force_command.at(f - 1).get(&r.v),
                 30.0 * f as f64
             );
-            assert!(!r.get_b(&format!("saturated[{f}]")));
+            assert!(!r.h().saturated.at(f - 1).get(&r.v));
         }
-        r.set("tip_sensor_force[2]", 200.0);
-        r.set("tip_sensor_force[4]", -3.0);
+        r.h().tip_sensor_force.at(1).set(&mut r.v, 200.0);
+        r.h().tip_sensor_force.at(3).set(&mut r.v, -3.0);
         r.step();
-        assert_eq!(r.get("tendon_force_command[2]"), 250.0);
-        assert!(r.get_b("saturated[2]"));
-        assert_eq!(r.get("tendon_force_command[4]"), 0.0);
-        r.set("gain", 1.5);
+        assert_eq!(r.h().tendon_force_command.at(1).get(&r.v), 250.0);
+        assert!(r.h().saturated.at(1).get(&r.v));
+        assert_eq!(r.h().tendon_force_command.at(3).get(&r.v), 0.0);
+        r.h().gain.set(&mut r.v, 1.5);
         r.step();
-        assert_eq!(r.get("tendon_force_command[1]"), 15.0);
+        assert_eq!(r.h().tendon_force_command.at(0).get(&r.v), 15.0);
     }
 
     #[test]
     fn a_limit_latches_the_safety_stop_until_enable_is_cycled() {
         let mut r = Rig::new();
-        r.set("tip_sensor_force[3]", 20.0);
+        r.h().tip_sensor_force.at(2).set(&mut r.v, 20.0);
         r.step();
-        assert_eq!(r.get("tendon_force_command[3]"), 60.0);
-        r.set_b("limit_active[12]", true); // PIP3
+        assert_eq!(r.h().tendon_force_command.at(2).get(&r.v), 60.0);
+        r.h().limit_active.at(11).set(&mut r.v, true); // PIP3
         r.step();
-        assert!(r.get_b("safety_stop"));
-        assert_eq!(r.v.integer[r.vr("stopped_by")], 12);
-        assert_eq!(r.get("tendon_force_command[3]"), 0.0);
+        assert!(r.h().safety_stop.get(&r.v));
+        assert_eq!(r.h().stop_joint.get(&r.v), 12);
+        assert_eq!(r.h().tendon_force_command.at(2).get(&r.v), 0.0);
         assert!(r
             .ctx
             .messages
             .iter()
             .any(|(c, m)| *c == Category::Events && m.contains("PIP3")));
         // The limit going away does not clear the latch.
-        r.set_b("limit_active[12]", false);
+        r.h().limit_active.at(11).set(&mut r.v, false);
         r.step();
-        assert!(r.get_b("safety_stop"));
-        assert_eq!(r.get("tendon_force_command[3]"), 0.0);
+        assert!(r.h().safety_stop.get(&r.v));
+        assert_eq!(r.h().tendon_force_command.at(2).get(&r.v), 0.0);
         // Enable false -> true clears it.
-        r.set_b("enable", false);
+        r.h().enable.set(&mut r.v, false);
         r.step();
-        assert_eq!(r.get("tendon_force_command[3]"), 0.0);
-        r.set_b("enable", true);
+        assert_eq!(r.h().tendon_force_command.at(2).get(&r.v), 0.0);
+        r.h().enable.set(&mut r.v, true);
         r.step();
-        assert!(!r.get_b("safety_stop"));
-        assert_eq!(r.v.integer[r.vr("stopped_by")], 0);
-        assert_eq!(r.get("tendon_force_command[3]"), 60.0);
+        assert!(!r.h().safety_stop.get(&r.v));
+        assert_eq!(r.h().stop_joint.get(&r.v), 0);
+        assert_eq!(r.h().tendon_force_command.at(2).get(&r.v), 60.0);
     }
 
     #[test]
     fn without_stop_on_limit_a_limit_does_not_stop() {
         let mut r = Rig::new();
-        r.set_b("stop_on_limit", false);
-        r.set("tip_sensor_force[1]", 1.0);
-        r.set_b("limit_active[1]", true);
+        r.h().stop_on_limit.set(&mut r.v, false);
+        r.h().tip_sensor_force.at(0).set(&mut r.v, 1.0);
+        r.h().limit_active.at(0).set(&mut r.v, true);
         r.step();
-        assert!(!r.get_b("safety_stop"));
-        assert_eq!(r.get("tendon_force_command[1]"), 3.0);
+        assert!(!r.h().safety_stop.get(&r.v));
+        assert_eq!(r.h().tendon_force_command.at(0).get(&r.v), 3.0);
     }
 
     #[test]
     fn state_round_trips_and_corrupt_state_is_refused() {
         let mut r = Rig::new();
-        r.set("tip_sensor_force[5]", 7.0);
-        r.set_b("limit_active[22]", true);
+        r.h().tip_sensor_force.at(4).set(&mut r.v, 7.0);
+        r.h().limit_active.at(21).set(&mut r.v, true);
         r.step();
         let mut w = StateWriter::default();
         r.ccu.save(&mut w);

@@ -28,11 +28,11 @@
 //! let mut ccu = meta.model(&v).unwrap();
 //! let mut ctx = CollectCtx::default();
 //! ccu.initialize(&mut v, &mut ctx).unwrap();
-//! let s = meta.vars.tip_sensor_force + 2;     // tip_sensor_force[3]
-//! let u = meta.vars.tendon_force_command + 2; // tendon_force_command[3]
-//! v.real[s] = 10.0;                       // the astronaut pushes the middle tip sensor
+//! let s = meta.vars.tip_sensor_force.at(2);     // tip_sensor_force[3]
+//! let u = meta.vars.tendon_force_command.at(2); // tendon_force_command[3]
+//! s.set(&mut v, 10.0); // the astronaut pushes the middle tip sensor
 //! ccu.do_step(&mut v, 0.0, 0.001, &mut ctx).unwrap();
-//! assert_eq!(v.real[u], 30.0);            // gain 3
+//! assert_eq!(u.get(&v), 30.0); // gain 3
 //! ```
 #![deny(missing_docs)]
 #![deny(unsafe_code)]

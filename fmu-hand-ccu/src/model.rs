@@ -40,7 +40,7 @@ pub struct Ccu {
     /// Latched safety stop.
     pub stopped: bool,
     /// Joint (1-based, Table IV order) whose limit latched the stop; 0 for none.
-    pub stopped_by: i32,
+    pub stop_joint: i32,
     /// `enable` as seen at the previous step (for the rising edge that clears the latch).
     pub enable_prev: bool,
     /// Commands held over the current step (N).
@@ -81,14 +81,14 @@ impl Ccu {
         let mut events = LatchEvents::default();
         if u.enable && !self.enable_prev && self.stopped {
             self.stopped = false;
-            self.stopped_by = 0;
+            self.stop_joint = 0;
             events.cleared = true;
         }
         self.enable_prev = u.enable;
         if p.stop_on_limit && !self.stopped {
             if let Some(j) = (0..JOINTS).find(|&j| u.limit_active[j]) {
                 self.stopped = true;
-                self.stopped_by = j as i32 + 1;
+                self.stop_joint = j as i32 + 1;
                 events.stopped_at = Some(j);
             }
         }
@@ -132,7 +132,7 @@ mod tests {
         u.limit_active[4] = true;
         let e = c.update(&p, &u);
         assert_eq!(e.stopped_at, Some(4));
-        assert_eq!(c.stopped_by, 5);
+        assert_eq!(c.stop_joint, 5);
         u.enable = false;
         assert_eq!(c.update(&p, &u), LatchEvents::default());
         u.enable = true;

@@ -13,7 +13,7 @@ fn golden_run_ramps_limit_disable_enable() {
     let meta = fmi_core::Meta::<HandCcu>::build().unwrap();
     let t = &meta.table;
     let mut v = meta.defaults.clone();
-    let vr = |n: &str| t.by_name(n).unwrap().vr as usize;
+    let r = meta.vars;
     let mut m = meta.model(&v).unwrap();
     let mut ctx = CollectCtx::default();
     m.initialize(&mut v, &mut ctx).unwrap();
@@ -22,10 +22,10 @@ fn golden_run_ramps_limit_disable_enable() {
     for k in 0..400 {
         let time = k as f64 * 0.01;
         for f in 1..=5 {
-            v.real[vr(&format!("tip_sensor_force[{f}]"))] = time * f as f64;
+            r.tip_sensor_force.at(f - 1).set(&mut v, time * f as f64);
         }
-        v.boolean[vr("limit_active[7]")] = (120..220).contains(&k);
-        v.boolean[vr("enable")] = !(280..320).contains(&k);
+        r.limit_active.at(6).set(&mut v, (120..220).contains(&k));
+        r.enable.set(&mut v, !(280..320).contains(&k));
         m.do_step(&mut v, time, 0.01, &mut ctx).unwrap();
         if (k + 1) % 20 == 0 {
             rec.sample(time + 0.01, &v);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandCCU" instantiationToken="{fbace16a-0b42-a1cd-061e-6a4810915617}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandCCU" instantiationToken="{db980613-c417-1c10-d3d5-e948fdf224fc}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandCCU" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -62,7 +62,7 @@
       <Dimension start="22"/>
     </Boolean>
     <Boolean name="safety_stop" valueReference="8" description="Safety stop latched: all tendon force commands are zero" causality="output" variability="discrete"/>
-    <Enumeration name="stopped_by" valueReference="9" description="Joint (Table IV order) whose limit latched the safety stop (none: no stop)" causality="output" variability="discrete" declaredType="HandJoint" min="0" max="22"/>
+    <Enumeration name="stop_joint" valueReference="9" description="Joint (Table IV order) whose limit latched the safety stop (none: no stop)" causality="output" variability="discrete" declaredType="HandJoint" min="0" max="22"/>
     <Boolean name="saturated" valueReference="10" description="saturated[1]: Command of the thumb tendon is clamped at force_max; saturated[2]: Command of the index tendon is clamped at force_max; saturated[3]: Command of the middle tendon is clamped at force_max; saturated[4]: Command of the ring tendon is clamped at force_max; saturated[5]: Command of the little tendon is clamped at force_max" causality="output" variability="discrete">
       <Dimension start="5"/>
     </Boolean>
