@@ -162,13 +162,13 @@ impl Model for HandCcu {
                       latched safety stop on a joint limit",
         version: env!("CARGO_PKG_VERSION"),
         author: "stamas-fmu developers",
-        parameter_file: Some("handccu.toml"),
+        parameter_file: Some("hand_ccu.toml"),
         start_time: 0.0,
         stop_time: 10.0,
         step_size: 0.01,
         tolerance: 1e-6,
     };
-    const PARAMETERS: &'static str = include_str!("../resources/handccu.toml");
+    const PARAMETERS: &'static str = include_str!("../resources/hand_ccu.toml");
     const EQUATIONS_HTML: &'static str = "<p>Per finger f: u<sub>f</sub> = clamp(gain &middot; \
         max(s<sub>f</sub>, 0), 0, force_max) while running, u<sub>f</sub> = 0 while stopped or \
         not enabled; s<sub>f</sub> = <code>tip_sensor_force[f]</code>, u<sub>f</sub> = \
@@ -177,7 +177,7 @@ impl Model for HandCcu {
         <code>enable</code>. Inputs are sampled at the start of each communication step and the \
         command is held over the step.</p>";
     // The page's example run: the middle finger's sensor force ramped past saturation (gain 3,
-    // force_max 250 N in handccu.toml) and released; then the index finger's, cut by a joint
+    // force_max 250 N in hand_ccu.toml) and released; then the index finger's, cut by a joint
     // limit (PIP3) and restored by a rising edge of enable once the limit is clear. Each
     // discrete change in the middle of a 10 ms step, where fmpy's held inputs change too.
     const DOC_SIGNALS: &'static [(&'static str, &'static [(f64, f64)])] = &[

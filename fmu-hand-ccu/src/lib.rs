@@ -21,9 +21,9 @@
 //!
 //! ```
 //! use fmi_core::{CollectCtx, Meta, Model};
-//! use handccu::HandCcu;
+//! use hand_ccu::HandCcu;
 //!
-//! let meta = Meta::<HandCcu>::build().unwrap(); // declares once, parses handccu.toml once
+//! let meta = Meta::<HandCcu>::build().unwrap(); // declares once, parses hand_ccu.toml once
 //! let mut v = meta.defaults.clone();
 //! let mut ccu = meta.model(&v).unwrap();
 //! let mut ctx = CollectCtx::default();

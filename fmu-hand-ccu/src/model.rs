@@ -53,9 +53,9 @@ pub struct Ccu {
 /// the clamp at `force_max` was active.
 ///
 /// ```
-/// assert_eq!(handccu::feedforward(3.0, 250.0, 10.0), (30.0, false));
-/// assert_eq!(handccu::feedforward(3.0, 250.0, -5.0), (0.0, false));
-/// assert_eq!(handccu::feedforward(3.0, 250.0, 100.0), (250.0, true));
+/// assert_eq!(hand_ccu::feedforward(3.0, 250.0, 10.0), (30.0, false));
+/// assert_eq!(hand_ccu::feedforward(3.0, 250.0, -5.0), (0.0, false));
+/// assert_eq!(hand_ccu::feedforward(3.0, 250.0, 100.0), (250.0, true));
 /// ```
 pub fn feedforward(gain: f64, force_max: f64, sensor: f64) -> (f64, bool) {
     let raw = gain * sensor.max(0.0);

@@ -5,7 +5,7 @@
 //! limit is reached, the controller is disabled and enabled again.
 use fmi_core::golden::Recording;
 use fmi_core::{CollectCtx, Model};
-use handccu::HandCcu;
+use hand_ccu::HandCcu;
 use std::path::Path;
 
 #[test]

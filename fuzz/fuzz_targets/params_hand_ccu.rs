@@ -1,2 +1,2 @@
 #![no_main]
-stamas_fuzz::target!(params, handccu::HandCcu);
+stamas_fuzz::target!(params, hand_ccu::HandCcu);

@@ -1,2 +1,2 @@
 #![no_main]
-stamas_fuzz::target!(state, handccu::HandCcu);
+stamas_fuzz::target!(state, hand_ccu::HandCcu);
