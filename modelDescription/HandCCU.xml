@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{94f78502-3f6e-87c2-d099-b86d4a0f5aa7}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{381eaf98-8876-8f90-36e3-cf4c31c20181}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandCCU" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -56,7 +56,7 @@
       <Real unit="1" min="0.0" max="100.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="force_max" valueReference="1" description="Saturation of each tendon force command" causality="parameter" variability="tunable">
+    <ScalarVariable name="max_tendon_force" valueReference="1" description="Saturation of each tendon force command" causality="parameter" variability="tunable">
       <Real declaredType="Force" unit="N" min="0.0" max="1000.0" start="250.0"/>
     </ScalarVariable>
     <!-- index 3 -->
@@ -204,23 +204,23 @@
       <Enumeration declaredType="HandJoint" min="0" max="22"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="saturated[1]" valueReference="25" description="Command of the thumb tendon is clamped at force_max" causality="output" variability="discrete">
+    <ScalarVariable name="saturated[1]" valueReference="25" description="Command of the thumb tendon is clamped at max_tendon_force" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="saturated[2]" valueReference="26" description="Command of the index tendon is clamped at force_max" causality="output" variability="discrete">
+    <ScalarVariable name="saturated[2]" valueReference="26" description="Command of the index tendon is clamped at max_tendon_force" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="saturated[3]" valueReference="27" description="Command of the middle tendon is clamped at force_max" causality="output" variability="discrete">
+    <ScalarVariable name="saturated[3]" valueReference="27" description="Command of the middle tendon is clamped at max_tendon_force" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="saturated[4]" valueReference="28" description="Command of the ring tendon is clamped at force_max" causality="output" variability="discrete">
+    <ScalarVariable name="saturated[4]" valueReference="28" description="Command of the ring tendon is clamped at max_tendon_force" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="saturated[5]" valueReference="29" description="Command of the little tendon is clamped at force_max" causality="output" variability="discrete">
+    <ScalarVariable name="saturated[5]" valueReference="29" description="Command of the little tendon is clamped at max_tendon_force" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -35,8 +35,8 @@ fmi_core::variables! {
             ),
         ),
         /// Saturation of each tendon force command.
-        force_max: Real = t.real(
-            "force_max",
+        max_tendon_force: Real = t.real(
+            "max_tendon_force",
             Decl::tunable()
                 .typ("Force")
                 .range(0.0, 1000.0)
@@ -87,10 +87,10 @@ fmi_core::variables! {
             Decl::discrete_output()
                 .desc("Joint (Table IV order) whose limit latched the safety stop (none: no stop)"),
         ),
-        /// Command clamped at `force_max`, per finger.
+        /// Command clamped at `max_tendon_force`, per finger.
         saturated: BooleanArray<FINGERS> = t.boolean_array("saturated", |f| {
             Decl::discrete_output().desc(format!(
-                "Command of the {} tendon is clamped at force_max",
+                "Command of the {} tendon is clamped at max_tendon_force",
                 FINGER_NAMES[f - 1]
             ))
         }),
@@ -112,7 +112,7 @@ impl HandCcu {
         let vr = &self.vr;
         CcuParams {
             gain: vr.gain.get(v),
-            force_max: vr.force_max.get(v),
+            max_tendon_force: vr.max_tendon_force.get(v),
             stop_on_limit: vr.stop_on_limit.get(v),
         }
     }
@@ -170,14 +170,14 @@ impl Model for HandCcu {
     };
     const PARAMETERS: &'static str = include_str!("../resources/hand_ccu.toml");
     const EQUATIONS_HTML: &'static str = "<p>Per finger f: u<sub>f</sub> = clamp(gain &middot; \
-        max(s<sub>f</sub>, 0), 0, force_max) while running, u<sub>f</sub> = 0 while stopped or \
+        max(s<sub>f</sub>, 0), 0, max_tendon_force) while running, u<sub>f</sub> = 0 while stopped or \
         not enabled; s<sub>f</sub> = <code>tip_sensor_force[f]</code>, u<sub>f</sub> = \
         <code>tendon_force_command[f]</code>. With <code>stop_on_limit</code>, any \
         <code>limit_active[j]</code> latches <code>safety_stop</code> until a rising edge of \
         <code>enable</code>. Inputs are sampled at the start of each communication step and the \
         command is held over the step.</p>";
     // The page's example run: the middle finger's sensor force ramped past saturation (gain 3,
-    // force_max 250 N in hand_ccu.toml) and released; then the index finger's, cut by a joint
+    // max_tendon_force 250 N in hand_ccu.toml) and released; then the index finger's, cut by a joint
     // limit (PIP3) and restored by a rising edge of enable once the limit is clear. Each
     // discrete change in the middle of a 10 ms step, where fmpy's held inputs change too.
     const DOC_SIGNALS: &'static [(&'static str, &'static [(f64, f64)])] = &[
@@ -204,7 +204,7 @@ impl Model for HandCcu {
             "tendon_force_command[2]",
         ],
         caption: "The middle finger's tip sensor force ramps to 100 N and back: its tendon force \
-            command is three times it (gain 3) up to force_max, 250 N, from 4.3 s. From 6.5 s the \
+            command is three times it (gain 3) up to max_tendon_force, 250 N, from 4.3 s. From 6.5 s the \
             index finger's sensor force ramps up; at 8 s PIP3 reports its limit and the safety \
             stop latches: every command is 0, also once the limit clears (9 s), until enable \
             falls and rises again (9.5 s): then the index command is three times its sensor \

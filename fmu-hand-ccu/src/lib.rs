@@ -3,13 +3,13 @@
 //! Force feedforward (the paper's section IV-B, refs. [15], [16]): per finger `f`
 //!
 //! ```text
-//! u_f = clamp(gain * max(s_f, 0), 0, force_max)      while running
+//! u_f = clamp(gain * max(s_f, 0), 0, max_tendon_force)      while running
 //! u_f = 0                                             while stopped
 //! ```
 //!
 //! where `s_f` is the fingertip sensor reading (`tip_sensor_force[f]`, N) and `u_f` the tendon
 //! force command (`tendon_force_command[f]`, N). A tendon can only pull, so a negative reading
-//! commands nothing. `saturated[f]` is true while the unclamped command exceeds `force_max`.
+//! commands nothing. `saturated[f]` is true while the unclamped command exceeds `max_tendon_force`.
 //!
 //! **Safety stop.** With `stop_on_limit` true, the first step that sees any
 //! `limit_active[j]` (j = 1..22, Table IV order, from `Hand.fmu`) latches `safety_stop`: all

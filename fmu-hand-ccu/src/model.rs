@@ -3,13 +3,13 @@
 
 use crate::{FINGERS, JOINTS};
 
-/// The controller's parameters (`gain` and `force_max` tunable).
+/// The controller's parameters (`gain` and `max_tendon_force` tunable).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CcuParams {
     /// Feedforward gain: tendon force command per newton of fingertip sensor force (1).
     pub gain: f64,
     /// Saturation of each tendon force command (N).
-    pub force_max: f64,
+    pub max_tendon_force: f64,
     /// Latch a safety stop when any joint reaches its limit.
     pub stop_on_limit: bool,
 }
@@ -49,18 +49,18 @@ pub struct Ccu {
     pub saturated: [bool; FINGERS],
 }
 
-/// The feedforward law for one finger: `clamp(gain * max(s, 0), 0, force_max)` and whether
-/// the clamp at `force_max` was active.
+/// The feedforward law for one finger: `clamp(gain * max(s, 0), 0, max_tendon_force)` and whether
+/// the clamp at `max_tendon_force` was active.
 ///
 /// ```
 /// assert_eq!(hand_ccu::feedforward(3.0, 250.0, 10.0), (30.0, false));
 /// assert_eq!(hand_ccu::feedforward(3.0, 250.0, -5.0), (0.0, false));
 /// assert_eq!(hand_ccu::feedforward(3.0, 250.0, 100.0), (250.0, true));
 /// ```
-pub fn feedforward(gain: f64, force_max: f64, sensor: f64) -> (f64, bool) {
+pub fn feedforward(gain: f64, max_tendon_force: f64, sensor: f64) -> (f64, bool) {
     let raw = gain * sensor.max(0.0);
-    if raw > force_max {
-        (force_max, true)
+    if raw > max_tendon_force {
+        (max_tendon_force, true)
     } else {
         (raw.max(0.0), false)
     }
@@ -96,7 +96,7 @@ impl Ccu {
             let (c, sat) = if self.stopped || !u.enable {
                 (0.0, false)
             } else {
-                feedforward(p.gain, p.force_max, u.tip_sensor_force[f])
+                feedforward(p.gain, p.max_tendon_force, u.tip_sensor_force[f])
             };
             self.command[f] = c;
             self.saturated[f] = sat;
@@ -112,7 +112,7 @@ mod tests {
     fn params() -> CcuParams {
         CcuParams {
             gain: 3.0,
-            force_max: 250.0,
+            max_tendon_force: 250.0,
             stop_on_limit: true,
         }
     }

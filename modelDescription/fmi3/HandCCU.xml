@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandCCU" instantiationToken="{db980613-c417-1c10-d3d5-e948fdf224fc}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandCCU" instantiationToken="{33649484-445f-adbb-3c02-141fc00c7041}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi3 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandCCU" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -49,7 +49,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="gain" valueReference="1" description="Feedforward gain: tendon force command per newton of fingertip sensor force" causality="parameter" variability="tunable" unit="1" min="0.0" max="100.0" start="3.0"/>
-    <Float64 name="force_max" valueReference="2" description="Saturation of each tendon force command" causality="parameter" variability="tunable" declaredType="Force" unit="N" min="0.0" max="1000.0" start="250.0"/>
+    <Float64 name="max_tendon_force" valueReference="2" description="Saturation of each tendon force command" causality="parameter" variability="tunable" declaredType="Force" unit="N" min="0.0" max="1000.0" start="250.0"/>
     <Float64 name="tip_sensor_force" valueReference="3" description="tip_sensor_force[1]: Fingertip force sensor reading, thumb (from Hand.fmu tip_sensor_force[1]); tip_sensor_force[2]: Fingertip force sensor reading, index (from Hand.fmu tip_sensor_force[2]); tip_sensor_force[3]: Fingertip force sensor reading, middle (from Hand.fmu tip_sensor_force[3]); tip_sensor_force[4]: Fingertip force sensor reading, ring (from Hand.fmu tip_sensor_force[4]); tip_sensor_force[5]: Fingertip force sensor reading, little (from Hand.fmu tip_sensor_force[5])" causality="input" variability="continuous" declaredType="Force" unit="N" min="-10000.0" max="10000.0" start="0.0 0.0 0.0 0.0 0.0">
       <Dimension start="5"/>
     </Float64>
@@ -63,7 +63,7 @@
     </Boolean>
     <Boolean name="safety_stop" valueReference="8" description="Safety stop latched: all tendon force commands are zero" causality="output" variability="discrete"/>
     <Enumeration name="stop_joint" valueReference="9" description="Joint (Table IV order) whose limit latched the safety stop (none: no stop)" causality="output" variability="discrete" declaredType="HandJoint" min="0" max="22"/>
-    <Boolean name="saturated" valueReference="10" description="saturated[1]: Command of the thumb tendon is clamped at force_max; saturated[2]: Command of the index tendon is clamped at force_max; saturated[3]: Command of the middle tendon is clamped at force_max; saturated[4]: Command of the ring tendon is clamped at force_max; saturated[5]: Command of the little tendon is clamped at force_max" causality="output" variability="discrete">
+    <Boolean name="saturated" valueReference="10" description="saturated[1]: Command of the thumb tendon is clamped at max_tendon_force; saturated[2]: Command of the index tendon is clamped at max_tendon_force; saturated[3]: Command of the middle tendon is clamped at max_tendon_force; saturated[4]: Command of the ring tendon is clamped at max_tendon_force; saturated[5]: Command of the little tendon is clamped at max_tendon_force" causality="output" variability="discrete">
       <Dimension start="5"/>
     </Boolean>
   </ModelVariables>
