@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{381eaf98-8876-8f90-36e3-cf4c31c20181}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandCCU" guid="{58b3b060-553f-1dd7-f794-da17ef173d77}" description="Central control unit of the HEMS hand exoskeleton: force feedforward from the fingertip sensors to the tendon force commands, with saturation and a latched safety stop on a joint limit" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandCCU" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -100,7 +100,7 @@
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="stop_on_limit" valueReference="0" description="Latch a safety stop when any joint reaches its limit" causality="parameter" variability="fixed">
+    <ScalarVariable name="stop_on_limit" valueReference="0" description="Latch a safety stop when any joint reaches its limit" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 14 -->

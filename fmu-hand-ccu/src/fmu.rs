@@ -59,7 +59,7 @@ fmi_core::variables! {
         /// Latch a safety stop on a joint limit.
         stop_on_limit: Boolean = t.boolean(
             "stop_on_limit",
-            Decl::parameter().desc("Latch a safety stop when any joint reaches its limit"),
+            Decl::tunable().desc("Latch a safety stop when any joint reaches its limit"),
         ),
         /// Controller enabled.
         enable: Boolean = t.boolean(
@@ -405,6 +405,16 @@ mod tests {
         r.step();
         assert!(!r.h().safety_stop.get(&r.v));
         assert_eq!(r.h().tendon_force_command.at(0).get(&r.v), 3.0);
+        // Tunable: set between steps, it takes effect at the next one.
+        r.h().stop_on_limit.set(&mut r.v, true);
+        r.step();
+        assert!(r.h().safety_stop.get(&r.v));
+        assert_eq!(r.h().tendon_force_command.at(0).get(&r.v), 0.0);
+        let stop_on_limit = r.t.by_name("stop_on_limit").unwrap();
+        assert_eq!(
+            stop_on_limit.decl.variability,
+            fmi_core::Variability::Tunable
+        );
     }
 
     #[test]
