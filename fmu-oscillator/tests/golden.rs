@@ -12,8 +12,8 @@ fn golden_run_forced_then_braked() {
     let meta = fmi_core::Meta::<Oscillator>::build().unwrap();
     let t = &meta.table;
     let mut v = meta.defaults.clone();
-    let vr = |n: &str| t.by_name(n).unwrap().vr as usize;
-    v.real[vr("force")] = 0.7;
+    let h = meta.vars;
+    h.force.set(&mut v, 0.7);
     let mut m = meta.model(&v).unwrap();
     let mut ctx = CollectCtx::default();
     m.initialize(&mut v, &mut ctx).unwrap();
@@ -21,7 +21,7 @@ fn golden_run_forced_then_braked() {
     rec.sample(0.0, &v);
     for k in 0..400 {
         if k == 200 {
-            v.boolean[vr("brake")] = true;
+            h.brake.set(&mut v, true);
         }
         let time = k as f64 * 0.01;
         m.do_step(&mut v, time, 0.01, &mut ctx).unwrap();
