@@ -43,7 +43,7 @@ import tempfile
 import time
 import zipfile
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -391,75 +391,148 @@ def _read_booleans(path: str, members: list[Any], arr: np.ndarray, last: int, wh
         arr[: last + 1, col] = [float(r[k]) != 0 for r in rows]
 
 
-def _simulate_batch(
-    spec: dict[str, Any], items: list[tuple[int, dict[str, float]]], fmus: dict[str, FmuRef], options: Options
-):
-    lib = libcosimc()
-    c = worker_cache()
-    insts = spec["instances"]
-    md_vars = {i: Vars(unpacked(fmus[i])[1]) for i in insts}
+class _Grid(NamedTuple):
+    """The batch's communication points: ``n`` steps of ``h`` from ``t0`` to ``t1`` (s), the
+    same in libcosim's integer nanoseconds, and ``times``, the ``n`` points a step starts at."""
+
+    t0: float
+    t1: float
+    h: float
+    n: int
+    t0_ns: int
+    h_ns: int
+    times: np.ndarray
+
+
+def _grid(spec: dict[str, Any]) -> _Grid:
+    """The communication points of ``spec``'s ``[simulation]``; a step below libcosim's
+    resolution of 1 ns is refused."""
     t0, t1, h = spec["start_time"], spec["stop_time"], spec["step_size"]
     n = int(round((t1 - t0) / h))
     h_ns = int(round(h * 1e9))
     t0_ns = int(round(t0 * 1e9))
     if h_ns <= 0:
         raise BatchError(f"simulation.step_size: {h} s is below libcosim's 1 ns resolution")
-    times = t0 + h * np.arange(n)
-    plan = Recording(spec, md_vars)
-    inputs = {k: parsed(v, f"inputs.{k}") for k, v in spec["inputs"].items()}
+    return _Grid(t0, t1, h, n, t0_ns, h_ns, t0 + h * np.arange(n))
 
-    # Per case: initial values per instance, Enumerations per instance, input tables.
-    cases = []
-    for index, factors in items:
-        assigned: dict[str, dict[tuple[str, int], tuple[Any, Any]]] = {i: {} for i in insts}
-        for key, v in spec["set"].items():
-            inst, _, var = key.partition(".")
-            val = set_value(v, factors, f"set.{key}")
-            for m, x in _assignments(md_vars[inst], inst, var, val, f"set.{key}"):
-                assigned[inst][(m.type, m.valueReference)] = (m, x)
-        for key, v in spec.get("scale", {}).items():
-            inst, _, pat = key.partition(".")
-            f = float(parsed(v, f"scale.{key}").eval(factors))
-            vs = md_vars[inst]
-            if pat.endswith("*"):
-                members = [x for nm, x in vs.by_name.items() if nm.startswith(pat[:-1])]
-                if not members:
-                    raise KeyError(f"scale.{key}: no variable of {inst} starts with {pat[:-1]!r}")
+
+#: Initial values of one instance: (type, value reference) -> (variable, value).
+_Assigned = dict[tuple[str, int], tuple[Any, Any]]
+
+
+class _Case(NamedTuple):
+    """What one case gives libcosim: per instance its initial values (``assigned``, the inputs'
+    first values included) and its Enumerations (``enums``, written into a parameter file),
+    and the input tables of the ``[inputs]`` (``drives``: (instance, variables, ``(n, m)``
+    table))."""
+
+    index: int
+    factors: dict[str, float]
+    assigned: dict[str, _Assigned]
+    enums: dict[str, tuple[tuple[str, int], ...]]
+    drives: list[tuple[str, list[Any], np.ndarray]]
+
+
+def _set_values(spec: dict[str, Any], md_vars: dict[str, Vars], factors: dict[str, float]) -> dict[str, _Assigned]:
+    """The initial values the ``[set]`` keys give each instance in the case ``factors``."""
+    assigned: dict[str, _Assigned] = {i: {} for i in spec["instances"]}
+    for key, v in spec["set"].items():
+        inst, _, var = key.partition(".")
+        val = set_value(v, factors, f"set.{key}")
+        for m, x in _assignments(md_vars[inst], inst, var, val, f"set.{key}"):
+            assigned[inst][(m.type, m.valueReference)] = (m, x)
+    return assigned
+
+
+def _scale_values(
+    spec: dict[str, Any], md_vars: dict[str, Vars], factors: dict[str, float], assigned: dict[str, _Assigned]
+) -> None:
+    """Applies the ``[scale]`` keys to ``assigned``: each scaled Real becomes the value
+    ``[set]`` gave it, else its start value, times the key's factor in the case ``factors``
+    (a pattern ending in ``*`` scales every variable whose name starts with the rest)."""
+    for key, v in spec.get("scale", {}).items():
+        inst, _, pat = key.partition(".")
+        f = float(parsed(v, f"scale.{key}").eval(factors))
+        vs = md_vars[inst]
+        if pat.endswith("*"):
+            members = [x for nm, x in vs.by_name.items() if nm.startswith(pat[:-1])]
+            if not members:
+                raise KeyError(f"scale.{key}: no variable of {inst} starts with {pat[:-1]!r}")
+        else:
+            members, _ = vs.members(inst, pat)
+        for m in members:
+            if m.type != "Real":
+                raise ValueError(f"scale.{key}: only Real variables scale ({m.name} is not)")
+            if (m.type, m.valueReference) in assigned[inst]:
+                cur = float(assigned[inst][(m.type, m.valueReference)][1])
+            elif m.start is not None:
+                cur = float(m.start)
             else:
-                members, _ = vs.members(inst, pat)
-            for m in members:
-                if m.type != "Real":
-                    raise ValueError(f"scale.{key}: only Real variables scale ({m.name} is not)")
-                if (m.type, m.valueReference) in assigned[inst]:
-                    cur = float(assigned[inst][(m.type, m.valueReference)][1])
-                elif m.start is not None:
-                    cur = float(m.start)
-                else:
-                    raise ValueError(f"scale.{key}: {inst}.{m.name} has no start value to scale")
-                assigned[inst][(m.type, m.valueReference)] = (m, cur * f)
-        # libcosimc 0.11.2 aborts the process (an uncaught exception) when an FMU refuses a
-        # value during initialization: values outside their declared range never reach it
-        # (the batch fails here, and fmpy's rerun of the case reports the FMU's refusal).
-        for inst, a in assigned.items():
-            for m, x in a.values():
-                why = value_problem(m, x)
-                if why:
-                    raise BatchError(f"case {index}: {inst}.{m.name} = {why}")
-        enums = {
-            i: tuple(sorted((m.name, int(x)) for m, x in a.values() if m.type == "Enumeration"))
-            for i, a in assigned.items()
-        }
-        drives = []
-        for key, e in inputs.items():
-            inst, _, var = key.partition(".")
-            members, _ = md_vars[inst].members(inst, var)
-            table = input_table(e, factors, times, len(members), f"inputs.{key}")
-            drives.append((inst, members, table))
-            for j, m in enumerate(members):
-                assigned[inst][(m.type, m.valueReference)] = (m, table[0, j] if n else 0.0)
-        cases.append((index, factors, assigned, enums, drives))
+                raise ValueError(f"scale.{key}: {inst}.{m.name} has no start value to scale")
+            assigned[inst][(m.type, m.valueReference)] = (m, cur * f)
 
-    # Connections (target = source), element by element.
+
+def _check_ranges(index: int, assigned: dict[str, _Assigned]) -> None:
+    """Refuses a case with a value outside its variable's declared range.
+
+    libcosimc 0.11.2 aborts the process (an uncaught exception) when an FMU refuses a value
+    during initialization: such values never reach it (the batch fails here, and fmpy's rerun
+    of the case reports the FMU's refusal)."""
+    for inst, a in assigned.items():
+        for m, x in a.values():
+            why = value_problem(m, x)
+            if why:
+                raise BatchError(f"case {index}: {inst}.{m.name} = {why}")
+
+
+def _drives(
+    inputs: dict[str, Expr], md_vars: dict[str, Vars], factors: dict[str, float], grid: _Grid, assigned: dict[str, _Assigned]
+) -> list[tuple[str, list[Any], np.ndarray]]:
+    """The input tables of the case ``factors`` (one per ``[inputs]`` key: its instance, its
+    variables and their values at every communication point); each input's first value
+    becomes its initial value in ``assigned``."""
+    drives = []
+    for key, e in inputs.items():
+        inst, _, var = key.partition(".")
+        members, _ = md_vars[inst].members(inst, var)
+        table = input_table(e, factors, grid.times, len(members), f"inputs.{key}")
+        drives.append((inst, members, table))
+        for j, m in enumerate(members):
+            assigned[inst][(m.type, m.valueReference)] = (m, table[0, j] if grid.n else 0.0)
+    return drives
+
+
+def _case(
+    spec: dict[str, Any], md_vars: dict[str, Vars], inputs: dict[str, Expr], grid: _Grid, index: int, factors: dict[str, float]
+) -> _Case:
+    """Case ``index`` (its ``factors``) as libcosim is given it: ``[set]``, then ``[scale]``,
+    checked against the declared ranges, then the ``[inputs]`` tables."""
+    assigned = _set_values(spec, md_vars, factors)
+    _scale_values(spec, md_vars, factors, assigned)
+    _check_ranges(index, assigned)
+    enums = {
+        i: tuple(sorted((m.name, int(x)) for m, x in a.values() if m.type == "Enumeration"))
+        for i, a in assigned.items()
+    }
+    drives = _drives(inputs, md_vars, factors, grid, assigned)
+    return _Case(index, factors, assigned, enums, drives)
+
+
+class _Link(NamedTuple):
+    """One element of a ``[connections]`` key: target instance ``ti``'s variable ``a`` takes
+    source instance ``si``'s variable ``b`` through libcosim's function ``conn``."""
+
+    to: str
+    conn: Any
+    si: str
+    b: Any
+    ti: str
+    a: Any
+
+
+def _links(spec: dict[str, Any], md_vars: dict[str, Vars], lib: Any) -> list[_Link]:
+    """The study's connections (target = source), element by element, checked for equal
+    lengths and types and for a type libcosim connects."""
     links = []
     for to, frm in spec["connections"].items():
         ti, _, tv = to.partition(".")
@@ -474,218 +547,347 @@ def _simulate_batch(
             conn = {"Real": lib.conn_real, "Integer": lib.conn_int, "Boolean": lib.conn_bool}.get(a.type)
             if conn is None:
                 raise BatchError(f"connections.{to}: libcosim cannot connect {a.type} variables")
-            links.append((to, conn, si, b, ti, a))
+            links.append(_Link(to, conn, si, b, ti, a))
+    return links
 
-    # What libcosim sees of each FMU: the variables the study sets, drives, connects and
-    # records (study_view); Enumerations go through the parameter file.
+
+def _views(
+    insts: list[str], cases: list[_Case], links: list[_Link], plan: Recording, view: bool
+) -> dict[str, frozenset[str] | None]:
+    """What libcosim sees of each FMU (:func:`study_view`; None with ``view`` off): the
+    variables the study sets, drives, connects and records. Enumerations are left out: they
+    go through the parameter file."""
     keep: dict[str, set[str]] = {i: set() for i in insts}
-    for _, _, assigned, _, drives in cases:
-        for inst, a in assigned.items():
+    for case in cases:
+        for inst, a in case.assigned.items():
             keep[inst].update(m.name for m, _ in a.values() if m.type != "Enumeration")
-    for _, _, si, b, ti, a in links:
-        keep[si].add(b.name)
-        keep[ti].add(a.name)
+    for link in links:
+        keep[link.si].add(link.b.name)
+        keep[link.ti].add(link.a.name)
     for (inst, _), members in plan.members.items():
         keep[inst].update(m.name for m in members)
-    views = {i: frozenset(k) if options.view else None for i, k in keep.items()}
+    return {i: frozenset(k) if view else None for i, k in keep.items()}
 
-    tmp = tempfile.mkdtemp(prefix="batch-", dir=c.dir)
-    ex = lv = ts = fo = man = None
-    bool_cfg: list[str] = []
-    logdir = ""
-    try:
-        sources: dict[str, str] = {}
-        comps = []
-        for j, (_, _, _, enums, _) in enumerate(cases):
-            for inst in insts:
-                slim = _slim(fmus[inst], enums[inst], views[inst])
-                if slim not in sources:
-                    sources[slim] = f"m{len(sources)}.fmu"
-                    os.symlink(slim, os.path.join(tmp, sources[slim]))
-                comps.append(
-                    f'<ssd:Component name="c{j}_{inst}" type="application/x-fmu-sharedlibrary" '
-                    f'source="{sources[slim]}"/>'
-                )
-        ssd = os.path.join(tmp, "SystemStructure.ssd")
-        with open(ssd, "w") as fh:
-            fh.write(
-                '<?xml version="1.0" encoding="UTF-8"?>\n<ssd:SystemStructureDescription '
-                'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
-                'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="batch">'
-                '<ssd:System name="batch"><ssd:Elements>' + "".join(comps) + "</ssd:Elements></ssd:System>"
-                "</ssd:SystemStructureDescription>\n"
+
+def _write_ssd(
+    tmp: str, insts: list[str], cases: list[_Case], fmus: dict[str, FmuRef], views: dict[str, frozenset[str] | None]
+) -> str:
+    """Writes the batch as an SSP system structure into ``tmp`` and returns its path: one
+    component ``c<j>_<instance>`` per case ``j`` and instance, no connection, each a link to
+    its slim copy of the FMU (:func:`_slim`; one file per distinct copy)."""
+    sources: dict[str, str] = {}
+    comps = []
+    for j, case in enumerate(cases):
+        for inst in insts:
+            slim = _slim(fmus[inst], case.enums[inst], views[inst])
+            if slim not in sources:
+                sources[slim] = f"m{len(sources)}.fmu"
+                os.symlink(slim, os.path.join(tmp, sources[slim]))
+            comps.append(
+                f'<ssd:Component name="c{j}_{inst}" type="application/x-fmu-sharedlibrary" '
+                f'source="{sources[slim]}"/>'
             )
-        ex = lib.ssp(ssd.encode(), True, t0_ns, h_ns)
-        if not ex:
+    ssd = os.path.join(tmp, "SystemStructure.ssd")
+    with open(ssd, "w") as fh:
+        fh.write(
+            '<?xml version="1.0" encoding="UTF-8"?>\n<ssd:SystemStructureDescription '
+            'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
+            'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="batch">'
+            '<ssd:System name="batch"><ssd:Elements>' + "".join(comps) + "</ssd:Elements></ssd:System>"
+            "</ssd:SystemStructureDescription>\n"
+        )
+    return ssd
+
+
+class _Execution:
+    """One libcosim execution and what is attached to it (its observers: last value ``lv``,
+    time series ``ts``, file ``fo``; its override manipulator ``man``); :meth:`close` frees
+    them all. ``idx`` maps a component's name to its slave index."""
+
+    def __init__(self, lib: Any):
+        self.lib = lib
+        self.ex = self.lv = self.ts = self.fo = self.man = None
+        self.idx: dict[str, int] = {}
+
+    def load(self, ssd: str, grid: _Grid) -> None:
+        """Creates the fixed-step execution of the system structure ``ssd`` on ``grid``."""
+        lib = self.lib
+        self.ex = lib.ssp(ssd.encode(), True, grid.t0_ns, grid.h_ns)
+        if not self.ex:
             raise batch_error(lib, "cannot load the batch")
-        ns = lib.num_slaves(ex)
+        ns = lib.num_slaves(self.ex)
         infos = (lib.SlaveInfo * ns)()
-        lib.infos(ex, infos, ns)
-        idx = {s.name.decode(): s.index for s in infos}
+        lib.infos(self.ex, infos, ns)
+        self.idx = {s.name.decode(): s.index for s in infos}
 
-        for j, (_, _, assigned, _, _) in enumerate(cases):
-            for inst in insts:
-                s = idx[f"c{j}_{inst}"]
-                for (_, vr), (m, x) in assigned[inst].items():
-                    if m.type == "Real":
-                        rc = lib.init_real(ex, s, vr, float(x))
-                    elif m.type == "Integer":
-                        fx = float(x)
-                        if fx != round(fx):
-                            raise BatchError(f"{inst}.{m.name} is an Integer, got {x!r}")
-                        rc = lib.init_int(ex, s, vr, int(round(fx)))
-                    elif m.type == "Boolean":
-                        rc = lib.init_bool(ex, s, vr, bool(x))
-                    elif m.type == "String":
-                        rc = lib.init_str(ex, s, vr, str(x).encode())
-                    else:
-                        continue  # Enumeration: in the parameter file of the slim copy
-                    if rc != 0:
-                        raise batch_error(lib, f"initial value {inst}.{m.name} = {x!r}")
+    def slave(self, j: int, inst: str) -> int:
+        """The slave index of instance ``inst`` of case ``j``."""
+        return self.idx[f"c{j}_{inst}"]
 
-        for to, conn, si, b, ti, a in links:
-            for j in range(len(cases)):
-                if conn(ex, idx[f"c{j}_{si}"], b.valueReference, idx[f"c{j}_{ti}"], a.valueReference) != 0:
-                    raise batch_error(lib, f"connections.{to}")
-
-        # Recording. Bulk (a batch without inputs, see Options.bulk): all n steps in one libcosim
-        # call; Reals and Integers in a time-series observer that holds all n + 1 samples,
-        # Booleans (which it does not record) in the file observer's CSV, one row per step;
-        # both read back after the run. Per step (a batch with inputs, set before every
-        # step): libcosim's last-value observer, read straight into the row of the case's
-        # arrays after every step; the initial state (sample 0), which no call can read
-        # between libcosim's initialization and its first step, from a time-series observer
-        # (read after the first step, then stopped) and, for Booleans, from a file observer
-        # that logs only the initial state.
-        bulk = options.bulk and n > 0 and not any(drives for *_, drives in cases)
-        stepping = "bulk" if bulk else "per step"
-        if not bulk:
-            lv = lib.last_value()
-        ts = lib.series(n + 1 if bulk else 2)
-        for o in (ts,) if bulk else (lv, ts):
-            if not o or lib.add_observer(ex, o) != 0:
-                raise batch_error(lib, "observer")
-        recs = [plan.arrays(n) for _ in cases]
-        ints = [{key: np.empty(a.shape, dtype=np.int32) for key, a in r.items() if key[1] == "Integer"} for r in recs]
-        reads, first, bool_cfg = [], [], []
-        for j in range(len(cases)):
-            for (inst, kind), members in plan.members.items():
-                s = idx[f"c{j}_{inst}"]
-                vrs = np.array([m.valueReference for m in members], dtype=np.uint32)
-                arr = ints[j][(inst, kind)] if kind == "Integer" else recs[j][(inst, kind)]
-                get = {"Real": lib.get_real, "Integer": lib.get_int, "Boolean": lib.get_bool}[kind]
-                reads.append((get, s, vrs, len(members), arr))
-                if kind == "Boolean":
-                    vs = "".join(f'<variable name="{m.name}"/>' for m in members)
-                    every = 1 if bulk else n + 1
-                    bool_cfg.append(f'<simulator name="c{j}_{inst}" decimationFactor="{every}">{vs}</simulator>')
-                else:
-                    typ = _REAL if kind == "Real" else _INTEGER
-                    for col, m in enumerate(members):
-                        if lib.observe(ts, s, typ, m.valueReference) != 0:
-                            raise batch_error(lib, f"recording {inst}.{m.name}")
-                        first.append((kind, s, typ, m, arr, col))
-        logdir = os.path.join(tmp, "log")
-        if bool_cfg:
-            os.mkdir(logdir)
-            cfg = os.path.join(tmp, "LogConfig.xml")
-            with open(cfg, "w") as fh:
-                fh.write("<simulators>" + "".join(bool_cfg) + "</simulators>\n")
-            fo = lib.files(logdir.encode(), cfg.encode())
-            if not fo or lib.add_observer(ex, fo) != 0:
-                raise batch_error(lib, "file observer")
-
-        if bulk:
-            if lib.step(ex, n) != 0:
-                raise batch_error(lib, f"stepping from t = {t0:.6g} s to t = {t1:.6g} s")
-            buf = {"Real": np.empty(n + 1), "Integer": np.empty(n + 1, dtype=np.int32)}
-            steps, tpts = np.empty(n + 1, dtype=np.int64), np.empty(n + 1, dtype=np.int64)
-            want = np.arange(n + 1)
-            for kind, s, _typ, m, arr, col in first:
-                b = buf[kind]
-                get = lib.real_samples if kind == "Real" else lib.int_samples
-                got = get(ts, s, m.valueReference, 0, n + 1, b.ctypes.data, steps.ctypes.data, tpts.ctypes.data)
-                if got != n + 1 or not np.array_equal(steps, want):
-                    raise BatchError(
-                        f"libcosim's time-series observer returned {got} samples of {m.name} "
-                        f"(steps {steps[0] if got > 0 else '-'} to {steps[got - 1] if got > 0 else '-'}), "
-                        f"not the {n + 1} of steps 0 to {n}"
-                    )
-                arr[:, col] = b
-        else:
-            # Inputs: one override call per (case, instance, kind) and step.
-            pokes = []
-            keep = []
-            for j, (_, _, _, _, drives) in enumerate(cases):
-                for inst, members, table in drives:
-                    s = idx[f"c{j}_{inst}"]
-                    for kind, setter, dtype in (
-                        ("Real", lib.set_real, np.float64),
-                        ("Integer", lib.set_int, np.int32),
-                        ("Boolean", lib.set_bool, np.bool_),
-                    ):
-                        cols = [k for k, m in enumerate(members) if {"Enumeration": "Integer"}.get(m.type, m.type) == kind]
-                        if not cols:
-                            continue
-                        vrs = np.array([members[k].valueReference for k in cols], dtype=np.uint32)
-                        vals = np.ascontiguousarray(table[:, cols].astype(dtype))
-                        keep.append((vrs, vals))
-                        pokes.append((setter, s, vrs.ctypes.data, len(cols), vals.ctypes.data, vals.strides[0]))
-            if pokes:
-                man = lib.override()
-                if not man or lib.add_manipulator(ex, man) != 0:
-                    raise batch_error(lib, "override manipulator")
-            calls = [(get, s, vrs.ctypes.data, m, arr.ctypes.data, arr.strides[0]) for get, s, vrs, m, arr in reads]
-            step = lib.step
-            one = C.c_double()
-            sbuf, tbuf = C.c_int64(), C.c_int64()
-            ione = C.c_int()
-            for k in range(n):
-                for setter, s, pv, m, base, stride in pokes:
-                    if setter(man, s, pv, m, base + k * stride) != 0:
-                        raise batch_error(lib, f"input at t = {times[k]:.6g} s")
-                if step(ex, 1) != 0:
-                    raise batch_error(lib, f"step at t = {times[k]:.6g} s")
-                if k == 0:
-                    for kind, s, typ, m, arr, col in first:
-                        if kind == "Real":
-                            got = lib.real_samples(ts, s, m.valueReference, 0, 1, C.byref(one), C.byref(sbuf), C.byref(tbuf))
-                            arr[0, col] = one.value
-                        else:
-                            got = lib.int_samples(ts, s, m.valueReference, 0, 1, C.byref(ione), C.byref(sbuf), C.byref(tbuf))
-                            arr[0, col] = ione.value
-                        if got != 1 or sbuf.value != 0:
-                            raise BatchError(f"libcosim has no initial sample of {m.name}")
-                        lib.unobserve(ts, s, typ, m.valueReference)
-                for get, s, pv, m, base, stride in calls:
-                    if get(lv, s, pv, m, base + (k + 1) * stride) != 0:
-                        raise batch_error(lib, f"reading {m} variables after the step at t = {times[k]:.6g} s")
-            del keep
-        for j, r in enumerate(recs):
-            for key, a in ints[j].items():
-                r[key][:] = a
-    finally:
-        if ex:
-            lib.destroy(ex)
-        for o in (lv, ts, fo):
+    def close(self) -> None:
+        """Destroys the execution, then its observers and manipulator."""
+        lib = self.lib
+        if self.ex:
+            lib.destroy(self.ex)
+        for o in (self.lv, self.ts, self.fo):
             if o:
                 lib.observer_destroy(o)
-        if man:
-            lib.manipulator_destroy(man)
+        if self.man:
+            lib.manipulator_destroy(self.man)
+
+
+def _set_initial_values(run: _Execution, insts: list[str], cases: list[_Case]) -> None:
+    """Gives every slave its case's initial values (an Integer must be a whole number;
+    Enumerations are in the slim copy's parameter file)."""
+    lib, ex = run.lib, run.ex
+    for j, case in enumerate(cases):
+        for inst in insts:
+            s = run.slave(j, inst)
+            for (_, vr), (m, x) in case.assigned[inst].items():
+                if m.type == "Real":
+                    rc = lib.init_real(ex, s, vr, float(x))
+                elif m.type == "Integer":
+                    fx = float(x)
+                    if fx != round(fx):
+                        raise BatchError(f"{inst}.{m.name} is an Integer, got {x!r}")
+                    rc = lib.init_int(ex, s, vr, int(round(fx)))
+                elif m.type == "Boolean":
+                    rc = lib.init_bool(ex, s, vr, bool(x))
+                elif m.type == "String":
+                    rc = lib.init_str(ex, s, vr, str(x).encode())
+                else:
+                    continue  # Enumeration: in the parameter file of the slim copy
+                if rc != 0:
+                    raise batch_error(lib, f"initial value {inst}.{m.name} = {x!r}")
+
+
+def _connect(run: _Execution, links: list[_Link], cases: int) -> None:
+    """Makes every connection within each of the ``cases`` co-simulations."""
+    for link in links:
+        for j in range(cases):
+            src, dst = run.slave(j, link.si), run.slave(j, link.ti)
+            if link.conn(run.ex, src, link.b.valueReference, dst, link.a.valueReference) != 0:
+                raise batch_error(run.lib, f"connections.{link.to}")
+
+
+class _Record(NamedTuple):
+    """Where a batch's samples go and how they are read.
+
+    ``recs``: per case, :meth:`Recording.arrays` (rows 0 to n), filled in place; ``ints``: per
+    case, int32 arrays for the Integers (libcosim's type), copied into ``recs`` at the end;
+    ``reads``: per (case, instance, kind), a last-value read (function, slave, value
+    references, count, target array); ``first``: per recorded Real or Integer, its time-series
+    read (kind, slave, libcosim type, variable, target array, column); ``bool_cfg``: the file
+    observer's ``<simulator>`` entries (Booleans); ``logdir``: where it writes."""
+
+    recs: list[dict[tuple[str, str], np.ndarray]]
+    ints: list[dict[tuple[str, str], np.ndarray]]
+    reads: list[tuple[Any, int, np.ndarray, int, np.ndarray]]
+    first: list[tuple[str, int, int, Any, np.ndarray, int]]
+    bool_cfg: list[str]
+    logdir: str
+
+
+def _record(run: _Execution, plan: Recording, cases: int, n: int, bulk: bool, tmp: str) -> _Record:
+    """Attaches the observers that record ``plan`` for each of the ``cases``.
+
+    Bulk (a batch without inputs, see :attr:`Options.bulk`): all ``n`` steps in one libcosim
+    call; Reals and Integers in a time-series observer that holds all n + 1 samples, Booleans
+    (which it does not record) in the file observer's CSV, one row per step; both read back
+    after the run. Per step (a batch with inputs, set before every step): libcosim's
+    last-value observer, read straight into the row of the case's arrays after every step;
+    the initial state (sample 0), which no call can read between libcosim's initialization
+    and its first step, from a time-series observer (read after the first step, then
+    stopped) and, for Booleans, from a file observer that logs only the initial state."""
+    lib, ex = run.lib, run.ex
+    if not bulk:
+        run.lv = lib.last_value()
+    run.ts = lib.series(n + 1 if bulk else 2)
+    for o in (run.ts,) if bulk else (run.lv, run.ts):
+        if not o or lib.add_observer(ex, o) != 0:
+            raise batch_error(lib, "observer")
+    recs = [plan.arrays(n) for _ in range(cases)]
+    ints = [{key: np.empty(a.shape, dtype=np.int32) for key, a in r.items() if key[1] == "Integer"} for r in recs]
+    reads, first, bool_cfg = [], [], []
+    for j in range(cases):
+        for (inst, kind), members in plan.members.items():
+            s = run.slave(j, inst)
+            vrs = np.array([m.valueReference for m in members], dtype=np.uint32)
+            arr = ints[j][(inst, kind)] if kind == "Integer" else recs[j][(inst, kind)]
+            get = {"Real": lib.get_real, "Integer": lib.get_int, "Boolean": lib.get_bool}[kind]
+            reads.append((get, s, vrs, len(members), arr))
+            if kind == "Boolean":
+                vs = "".join(f'<variable name="{m.name}"/>' for m in members)
+                every = 1 if bulk else n + 1
+                bool_cfg.append(f'<simulator name="c{j}_{inst}" decimationFactor="{every}">{vs}</simulator>')
+            else:
+                typ = _REAL if kind == "Real" else _INTEGER
+                for col, m in enumerate(members):
+                    if lib.observe(run.ts, s, typ, m.valueReference) != 0:
+                        raise batch_error(lib, f"recording {inst}.{m.name}")
+                    first.append((kind, s, typ, m, arr, col))
+    logdir = os.path.join(tmp, "log")
+    if bool_cfg:
+        os.mkdir(logdir)
+        cfg = os.path.join(tmp, "LogConfig.xml")
+        with open(cfg, "w") as fh:
+            fh.write("<simulators>" + "".join(bool_cfg) + "</simulators>\n")
+        run.fo = lib.files(logdir.encode(), cfg.encode())
+        if not run.fo or lib.add_observer(ex, run.fo) != 0:
+            raise batch_error(lib, "file observer")
+    return _Record(recs, ints, reads, first, bool_cfg, logdir)
+
+
+def _step_bulk(run: _Execution, rec: _Record, grid: _Grid) -> None:
+    """All ``n`` steps in one libcosim call, then every Real and Integer sample read back from
+    the time-series observer (all n + 1 of them, or the batch fails)."""
+    lib, n = run.lib, grid.n
+    if lib.step(run.ex, n) != 0:
+        raise batch_error(lib, f"stepping from t = {grid.t0:.6g} s to t = {grid.t1:.6g} s")
+    buf = {"Real": np.empty(n + 1), "Integer": np.empty(n + 1, dtype=np.int32)}
+    steps, tpts = np.empty(n + 1, dtype=np.int64), np.empty(n + 1, dtype=np.int64)
+    want = np.arange(n + 1)
+    for kind, s, _typ, m, arr, col in rec.first:
+        b = buf[kind]
+        get = lib.real_samples if kind == "Real" else lib.int_samples
+        got = get(run.ts, s, m.valueReference, 0, n + 1, b.ctypes.data, steps.ctypes.data, tpts.ctypes.data)
+        if got != n + 1 or not np.array_equal(steps, want):
+            raise BatchError(
+                f"libcosim's time-series observer returned {got} samples of {m.name} "
+                f"(steps {steps[0] if got > 0 else '-'} to {steps[got - 1] if got > 0 else '-'}), "
+                f"not the {n + 1} of steps 0 to {n}"
+            )
+        arr[:, col] = b
+
+
+def _input_pokes(run: _Execution, cases: list[_Case]) -> tuple[list[tuple], list[tuple[np.ndarray, np.ndarray]]]:
+    """The override calls that set the inputs: one per (case, instance, kind) and step, as
+    (setter, slave, value references' address, count, first row's address, row stride);
+    with the arrays those addresses point into, which the caller keeps alive while stepping.
+    Enumerations are set as Integers."""
+    lib = run.lib
+    pokes = []
+    keep = []
+    for j, case in enumerate(cases):
+        for inst, members, table in case.drives:
+            s = run.slave(j, inst)
+            for kind, setter, dtype in (
+                ("Real", lib.set_real, np.float64),
+                ("Integer", lib.set_int, np.int32),
+                ("Boolean", lib.set_bool, np.bool_),
+            ):
+                cols = [k for k, m in enumerate(members) if {"Enumeration": "Integer"}.get(m.type, m.type) == kind]
+                if not cols:
+                    continue
+                vrs = np.array([members[k].valueReference for k in cols], dtype=np.uint32)
+                vals = np.ascontiguousarray(table[:, cols].astype(dtype))
+                keep.append((vrs, vals))
+                pokes.append((setter, s, vrs.ctypes.data, len(cols), vals.ctypes.data, vals.strides[0]))
+    return pokes, keep
+
+
+def _read_initial_samples(run: _Execution, rec: _Record) -> None:
+    """Row 0 (the initial state) of every recorded Real and Integer, from the time-series
+    observer after the first step; then stops it observing them."""
+    lib = run.lib
+    one = C.c_double()
+    sbuf, tbuf = C.c_int64(), C.c_int64()
+    ione = C.c_int()
+    for kind, s, typ, m, arr, col in rec.first:
+        if kind == "Real":
+            got = lib.real_samples(run.ts, s, m.valueReference, 0, 1, C.byref(one), C.byref(sbuf), C.byref(tbuf))
+            arr[0, col] = one.value
+        else:
+            got = lib.int_samples(run.ts, s, m.valueReference, 0, 1, C.byref(ione), C.byref(sbuf), C.byref(tbuf))
+            arr[0, col] = ione.value
+        if got != 1 or sbuf.value != 0:
+            raise BatchError(f"libcosim has no initial sample of {m.name}")
+        lib.unobserve(run.ts, s, typ, m.valueReference)
+
+
+def _step_per_step(run: _Execution, rec: _Record, cases: list[_Case], grid: _Grid) -> None:
+    """The ``n`` steps one at a time: before each, the inputs through the override
+    manipulator; after each, every recorded variable from the last-value observer into row
+    k + 1 (row 0 after the first step, :func:`_read_initial_samples`)."""
+    lib, ex, times = run.lib, run.ex, grid.times
+    pokes, keep = _input_pokes(run, cases)
+    if pokes:
+        run.man = lib.override()
+        if not run.man or lib.add_manipulator(ex, run.man) != 0:
+            raise batch_error(lib, "override manipulator")
+    man, lv = run.man, run.lv
+    calls = [(get, s, vrs.ctypes.data, m, arr.ctypes.data, arr.strides[0]) for get, s, vrs, m, arr in rec.reads]
+    step = lib.step
+    for k in range(grid.n):
+        for setter, s, pv, m, base, stride in pokes:
+            if setter(man, s, pv, m, base + k * stride) != 0:
+                raise batch_error(lib, f"input at t = {times[k]:.6g} s")
+        if step(ex, 1) != 0:
+            raise batch_error(lib, f"step at t = {times[k]:.6g} s")
+        if k == 0:
+            _read_initial_samples(run, rec)
+        for get, s, pv, m, base, stride in calls:
+            if get(lv, s, pv, m, base + (k + 1) * stride) != 0:
+                raise batch_error(lib, f"reading {m} variables after the step at t = {times[k]:.6g} s")
+    del keep
+
+
+def _read_boolean_logs(rec: _Record, plan: Recording, cases: int, last: int) -> None:
+    """Rows 0 to ``last`` of every case's Booleans from the file observer's CSV files (one per
+    component; read once the execution is destroyed, which closes them)."""
+    for j in range(cases):
+        for (inst, kind), members in plan.members.items():
+            if kind != "Boolean":
+                continue
+            files = glob.glob(os.path.join(rec.logdir, f"c{j}_{inst}_*.csv"))
+            if len(files) != 1:
+                raise BatchError(f"libcosim's file observer wrote {len(files)} files for c{j}_{inst}")
+            arr = rec.recs[j][(inst, kind)]
+            _read_booleans(files[0], members, arr, last, f"c{j}_{inst}")
+
+
+def _simulate_batch(
+    spec: dict[str, Any], items: list[tuple[int, dict[str, float]]], fmus: dict[str, FmuRef], options: Options
+):
+    """The cases ``items`` in one libcosim execution: returns how it was stepped ("bulk" or
+    "per step") and per case (index, factors, plan, recording, n), as
+    :func:`sweeplib.cosim.extract` takes them. Raises on anything libcosim or the study
+    refuses (:func:`run_batch` then reruns the cases one by one)."""
+    lib = libcosimc()
+    c = worker_cache()
+    insts = spec["instances"]
+    md_vars = {i: Vars(unpacked(fmus[i])[1]) for i in insts}
+    grid = _grid(spec)
+    plan = Recording(spec, md_vars)
+    inputs = {k: parsed(v, f"inputs.{k}") for k, v in spec["inputs"].items()}
+    cases = [_case(spec, md_vars, inputs, grid, index, factors) for index, factors in items]
+    links = _links(spec, md_vars, lib)
+    views = _views(insts, cases, links, plan, options.view)
+    bulk = options.bulk and grid.n > 0 and not any(case.drives for case in cases)
+
+    tmp = tempfile.mkdtemp(prefix="batch-", dir=c.dir)
     try:
-        if bool_cfg:
-            for j in range(len(cases)):
-                for (inst, kind), members in plan.members.items():
-                    if kind != "Boolean":
-                        continue
-                    files = glob.glob(os.path.join(logdir, f"c{j}_{inst}_*.csv"))
-                    if len(files) != 1:
-                        raise BatchError(f"libcosim's file observer wrote {len(files)} files for c{j}_{inst}")
-                    arr = recs[j][(inst, kind)]
-                    _read_booleans(files[0], members, arr, n if bulk else 0, f"c{j}_{inst}")
+        run = _Execution(lib)
+        try:
+            run.load(_write_ssd(tmp, insts, cases, fmus, views), grid)
+            _set_initial_values(run, insts, cases)
+            _connect(run, links, len(cases))
+            rec = _record(run, plan, len(cases), grid.n, bulk, tmp)
+            if bulk:
+                _step_bulk(run, rec, grid)
+            else:
+                _step_per_step(run, rec, cases, grid)
+            for j, r in enumerate(rec.recs):
+                for key, a in rec.ints[j].items():
+                    r[key][:] = a
+        finally:
+            run.close()
+        if rec.bool_cfg:
+            _read_boolean_logs(rec, plan, len(cases), grid.n if bulk else 0)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    return stepping, [(index, factors, plan, rec, n) for (index, factors, *_), rec in zip(cases, recs, strict=True)]
+    stepping = "bulk" if bulk else "per step"
+    return stepping, [(case.index, case.factors, plan, r, grid.n) for case, r in zip(cases, rec.recs, strict=True)]
 
 
 def run_batch(
