@@ -307,7 +307,7 @@ def test_leg_study_reports_the_peak_forces_of_the_device_on_the_leg(tmp_path):
     df = pd.DataFrame({"case": range(6), "band_force": [0.0, 40, 80, 0, 40, 80], "period": 1.0, "body_height": 1.755})
     for place in LEG_DEVICE_PLACES:
         df[f"peak_{place}_force"] = rng.uniform(0, 100, 6)
-    lines = reports._device_forces(s, df)
+    lines = reports.device_forces(s, df)
     table = [line for line in lines if line.startswith("| ") and not line.startswith("| place")]
     assert len(table) == len(LEG_DEVICE_PLACES)
     for place, line in zip(LEG_DEVICE_PLACES, table):

@@ -324,7 +324,7 @@ def test_a_broken_joint_is_reported_as_broken_not_as_keeping_a_margin(tmp_path, 
     row["broken[4]"] = False
     row["break_margin[4]"] = 100.0
     row["min_margin_ratio"] = 100.0 / 134.0
-    assert reports._joint_verdict(row, 4, reports.LEG_JOINT_LABELS).startswith("joint 4 (knee) keeps a margin of 100.0 N.m")
+    assert reports.joint_verdict(row, 4, reports.LEG_JOINT_LABELS).startswith("joint 4 (knee) keeps a margin of 100.0 N.m")
 
 
 def test_benchmark_times_the_same_steps_through_the_c_abi(dist_dir):
@@ -352,7 +352,11 @@ def test_benchmark_times_the_same_steps_through_the_c_abi(dist_dir):
     row_f, _ = cosim.run_case(spec, 0, f, refs)
     [(row_l, _)] = native.run_batch(spec, [(0, f)], refs)
     row_c = {"case": 0, **f, **c["row"], "status": "ok", "error": ""}
-    assert bench._close(row_f, row_c) == [] and bench._close(row_f, row_l) == []
+    assert row_f.keys() == row_c.keys() == row_l.keys()
+    rows = runner.table(s, [row_f, row_c, row_l])
+    for k in (1, 2):
+        assert_tables_close(rows.iloc[[0]].reset_index(drop=True), rows.iloc[[k]].reset_index(drop=True))
+    assert rows["error"].tolist() == ["", "", ""]
     assert not math.isnan(row_c["min_margin_ratio"])
 
 
@@ -501,7 +505,7 @@ def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch, tmp
 
     def claim():
         with lock:  # one after the other, all three alive until each has claimed
-            got.append((native.pin_cpu({0, 1}), native.pin_cpu({0, 1}), native._claimed_cpu({0, 1})))
+            got.append((native.pin_cpu({0, 1}), native.pin_cpu({0, 1}), threading.get_ident()))
         done.wait()
 
     threads = [threading.Thread(target=claim) for _ in range(3)]
@@ -509,24 +513,37 @@ def test_the_view_and_the_pinned_cpu_change_no_number(dist_dir, monkeypatch, tmp
         t.start()
     for t in threads:
         t.join()
-    assert [g[0] for g in got[:2]] == [g[1] for g in got[:2]] == [g[2] for g in got[:2]]
+    assert [g[0] for g in got[:2]] == [g[1] for g in got[:2]]
     assert {got[0][0], got[1][0]} == {0, 1}
-    assert got[2][2] is None and got[2][0] in {0, 1}  # every CPU claimed: the current one
+    assert got[2][0] in {0, 1}  # every CPU claimed: the current one
+    # the first two threads hold their CPU's claim, the third holds none
+    claims = native.worker_cache().cpu_claims
+    assert {me: cpu for me, (cpu, _) in claims.items()} == {got[0][2]: got[0][0], got[1][2]: got[1][0]}
+    # a claim is an exclusive lock on the CPU's file, which another worker process cannot take
+    import fcntl
+
+    for cpu in (0, 1):
+        with open(tmp_path / f"stamas-sweep-cpu{cpu}.lock", "a") as fh:
+            with pytest.raises(BlockingIOError):
+                fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
     for cpu, fh in native.worker_cache().cpu_claims.values():
         fh.close()
     native.worker_cache().cpu_claims.clear()
     monkeypatch.undo()
     if len(allowed) > 1:  # the execution runs on one CPU (its pool thread inherits the mask)
         seen = []
-        real = native._simulate_batch
+        lib = native.libcosimc()
+        real = lib.step
 
-        def spy(*a, **k):
+        def spy(*a):
             seen.append(os.sched_getaffinity(0))
-            return real(*a, **k)
+            return real(*a)
 
-        monkeypatch.setattr(native, "_simulate_batch", spy)
-        native.run_batch(spec, items[:1], refs)
-        assert len(seen) == 1 and len(seen[0]) == 1 and seen[0] <= allowed
+        monkeypatch.setattr(lib, "step", spy)
+        [(row, _)] = native.run_batch(spec, items[:1], refs)
+        assert row["status"] == "ok", row["error"]
+        n = round((spec["stop_time"] - spec["start_time"]) / spec["step_size"])
+        assert len(seen) == n and len(seen[0]) == 1 and seen[0] <= allowed and all(x == seen[0] for x in seen)
         assert os.sched_getaffinity(0) == allowed
 
 
@@ -553,7 +570,7 @@ def test_the_benchmark_reports_batches_and_what_each_measure_saves(dist_dir, tmp
     [b] = info["batches"]
     assert b["cases"] == [0, 1] and b["ratio_c"] > 0 and b["ratio_ctypes"] > 0
     [m] = info["measures"]
-    assert sorted(k for k in m if k.startswith("view")) == sorted(f"view={v},pin={p}" for v, p in bench._MEASURES)
+    assert sorted(k for k in m if k.startswith("view")) == sorted(f"view={v},pin={p}" for v in (False, True) for p in (False, True))
     [b1] = info["bare"]
     assert b1["as is"] > 0 and b1["pinned"] > 0
     md = (out / "bench.md").read_text()
@@ -580,7 +597,7 @@ def test_cache_folders_of_ended_processes_are_removed(tmp_path, monkeypatch):
     lock.write_text("")
     other = tmp_path / "stamas-sweep-notapid-x"
     other.mkdir()
-    assert cosim._remove_orphans() == [str(orphan)]
+    assert cosim.remove_orphans() == [str(orphan)]
     assert not orphan.exists() and mine.is_dir() and lock.is_file() and other.is_dir()
 
 

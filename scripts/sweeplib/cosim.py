@@ -76,10 +76,11 @@ def _cleanup(d: str) -> None:
     shutil.rmtree(d, ignore_errors=True)
 
 
-def _remove_orphans() -> list[str]:
+def remove_orphans() -> list[str]:
     """Removes the cache folders (``stamas-sweep-<pid>-*`` in the temporary folder) of
-    processes that no longer run, and returns them. A Dask worker that its nanny terminates
-    does not run ``atexit``, so its folder (the unpacked FMUs, some 9 MB) would stay."""
+    processes that no longer run, and returns them; :func:`unpacked` calls it when a process
+    makes its own. A Dask worker that its nanny terminates does not run ``atexit``, so its
+    folder (the unpacked FMUs, some 9 MB) would stay."""
     gone = []
     for d in glob.glob(os.path.join(tempfile.gettempdir(), "stamas-sweep-*-*")):
         m = re.fullmatch(r"stamas-sweep-(\d+)-[^/]+", os.path.basename(d))
@@ -105,7 +106,7 @@ def unpacked(ref: FmuRef) -> tuple[str, Any]:
     if hit is not None:
         return hit
     if c.dir is None:
-        _remove_orphans()
+        remove_orphans()
         c.dir = tempfile.mkdtemp(prefix=f"stamas-sweep-{os.getpid()}-")
         atexit.register(_cleanup, c.dir)
     if ref.get("data") is not None:

@@ -242,7 +242,7 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
         f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors
     )
     lines += [
-        f"Worst case: case {int(worst['case'])} ({fac}): " + _joint_verdict(worst, wj, names),
+        f"Worst case: case {int(worst['case'])} ({fac}): " + joint_verdict(worst, wj, names),
         "",
         f"- cases with a range-of-motion limit reached: {int(ok['any_limit'].astype(bool).sum())} of {len(ok)}",
         f"- cases with a broken joint: {int(ok['any_broken'].astype(bool).sum())} of {len(ok)}",
@@ -258,7 +258,7 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
         "",
         *_md_table(env, max_rows=40),
         "",
-        *_device_forces(study, ok),
+        *device_forces(study, ok),
     ]
     return lines, files
 
@@ -267,9 +267,11 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
 _DEVICE_FORCE = re.compile(r"^peak_((?:sebs|eapb|alas)_\w+)_force$")
 
 
-def _device_forces(study: Study, ok: pd.DataFrame) -> list[str]:
-    """The largest force of the device on the leg at each place it acts, over all cases, and
-    the case it came from (outputs ``peak_<place>_force``; none: nothing)."""
+def device_forces(study: Study, ok: pd.DataFrame) -> list[str]:
+    """The leg reports' section on the device's forces on the leg (Markdown lines): per place
+    the device acts on, the largest of the outputs ``peak_<place>_force`` over the cases of
+    ``ok``, the case it came from and that case's factors; no lines when the study has no
+    such output."""
     rows = []
     for c in ok.columns:
         m = _DEVICE_FORCE.match(c)
@@ -295,9 +297,10 @@ def _device_forces(study: Study, ok: pd.DataFrame) -> list[str]:
     ]
 
 
-def _joint_verdict(row: pd.Series, j: int, names) -> str:
-    """What happened to joint ``j`` in one case: where it broke (a broken joint has no margin),
-    or the margin it kept."""
+def joint_verdict(row: pd.Series, j: int, names) -> str:
+    """The leg reports' sentence on joint ``j`` (1-based; ``names`` its labels, e.g.
+    :data:`LEG_JOINT_LABELS`) in the case ``row``: when it broke and the other broken joints
+    (a broken joint has no margin), or the margin it kept to its break torque."""
     label = f"joint {j} ({names[j - 1]})"
     brk = float(row[f"break_torque[{j}]"])
     elastic = row.get(f"peak_tau_wall_elastic[{j}]")
@@ -607,7 +610,7 @@ def leg_population(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str]
         f"Smallest margin ratio: 1st percentile {np.percentile(r, 1):.3f}, 5th {np.percentile(r, 5):.3f}, "
         f"median {np.median(r):.3f}.",
         "",
-        f"Worst case: case {int(worst['case'])} ({fac}): " + _joint_verdict(worst, wj, names),
+        f"Worst case: case {int(worst['case'])} ({fac}): " + joint_verdict(worst, wj, names),
         "",
         "Linear sensitivity of the smallest margin ratio (change per standard deviation of the factor in the "
         "sample): " + ", ".join(f"{f} {c:+.4f}" for f, c in zip(fnames, coef[1:], strict=True)) + ".",
