@@ -75,7 +75,22 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
     cases = study.generate() if cases is None else cases
     spec = study.spec(root)
 
-    # [set]: existence, causality, variability, then every case's values.
+    targets = _set_targets(study, vs, master, problems)
+    _check_set_values(study, targets, cases, problems)
+    _check_scale(study, vs, targets, cases, problems)
+    _check_inputs(study, vs, cases, master, problems)
+    _check_connections(study, vs, master, problems)
+    _check_recorded(study, spec, vs, master, problems)
+    # libcosim: Enumeration start values go into the FMU's parameter file; its keys must exist.
+    if master == "libcosim" and not problems:
+        _check_enumeration_keys(study, root, targets, problems)
+    _refuse(study, problems)
+
+
+def _set_targets(study: Study, vs: dict[str, Vars], master: str, problems: _Problems) -> dict[str, list]:
+    """The variables of every ``[set]`` key that exists (key -> its variables), with a problem
+    for each that cannot be set: not a parameter or an input, a constant, or (libcosim) an
+    Enumeration input."""
     targets: dict[str, list] = {}
     for key, raw in study.set.items():
         where = f"set.{key}"
@@ -93,6 +108,12 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
                 problems.add(f"{where}: {inst}.{m.name} is a constant: it cannot be set")
             if master == "libcosim" and m.type == "Enumeration" and m.causality == "input":
                 problems.add(f"{where}: {inst}.{m.name} is an Enumeration input, which libcosim cannot set (--master fmpy)")
+    return targets
+
+
+def _check_set_values(study: Study, targets: dict[str, list], cases: list[dict[str, float]], problems: _Problems) -> None:
+    """Every ``[set]`` value in its variables' ranges: a constant once, an expression of the
+    factors in every case (the first failing case of a key is reported)."""
     for key, members in targets.items():
         raw = study.set[key]
         depends = not isinstance(raw, (int, float, bool)) and _mentions_factors(raw)
@@ -120,7 +141,12 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
             if bad:
                 break
 
-    # [scale]: Real parameters; the scaled values in range for every case.
+
+def _check_scale(
+    study: Study, vs: dict[str, Vars], targets: dict[str, list], cases: list[dict[str, float]], problems: _Problems
+) -> None:
+    """``[scale]`` keys on Real parameters or inputs only, and the scaled values (the value
+    ``[set]`` gave, else the start value, times the factor) in range in every case."""
     for key, expr in study.scale.items():
         where = f"scale.{key}"
         inst, _, pat = key.partition(".")
@@ -166,7 +192,12 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
             if bad:
                 break
 
-    # [inputs]: inputs (or tunable parameters), values in range at every communication point.
+
+def _check_inputs(study: Study, vs: dict[str, Vars], cases: list[dict[str, float]], master: str, problems: _Problems) -> None:
+    """``[inputs]`` on inputs or tunable parameters (no Enumeration on libcosim), their values
+    in range at every communication point of every case."""
+    from .native import input_table
+
     n = int(round((study.stop_time - study.start_time) / study.step_size))
     times = study.start_time + study.step_size * np.arange(max(n, 1))
     for key, expr in study.inputs.items():
@@ -180,8 +211,6 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
                 problems.add(f"{where}: {inst}.{m.name} is {article(m.causality)} ({m.variability}), not an input or a tunable parameter")
             if master == "libcosim" and m.type == "Enumeration":
                 problems.add(f"{where}: {inst}.{m.name} is an Enumeration, which libcosim cannot see (--master fmpy)")
-        from .native import input_table
-
         e = Expr(expr, where=where)
         for ci, factors in enumerate(cases):
             table = input_table(e, factors, times, len(members), where)
@@ -200,7 +229,10 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
             if bad:
                 break
 
-    # [connections]: target input, source not an input; same types and counts.
+
+def _check_connections(study: Study, vs: dict[str, Vars], master: str, problems: _Problems) -> None:
+    """Each ``[connections]`` target an input and its source not one; the same types and
+    counts on both sides (no Enumeration on libcosim)."""
     for to, frm in study.connections.items():
         where = f"connections.{to}"
         ti, _, tv = to.partition(".")
@@ -222,7 +254,10 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
             if master == "libcosim" and "Enumeration" in (a.type, b.type):
                 problems.add(f"{where}: {ti}.{a.name} / {si}.{b.name}: libcosim cannot connect Enumerations (--master fmpy)")
 
-    # Recorded variables (signals, outputs).
+
+def _check_recorded(study: Study, spec: dict[str, Any], vs: dict[str, Vars], master: str, problems: _Problems) -> None:
+    """Every variable the signals and outputs read exists and can be recorded (no String; no
+    Enumeration on libcosim); with no problem so far, the record plan builds."""
     ok_refs = True
     for inst, var in recorded_refs(spec):
         where = _where_of(study, inst, var)
@@ -238,24 +273,29 @@ def check(study: Study, root: Path, master: str = "libcosim", cases: list[dict[s
     if ok_refs and not problems:
         Recording(spec, vs)  # the record plan builds
 
-    # libcosim: Enumeration start values go into the FMU's parameter file; its keys must exist.
-    if master == "libcosim" and not problems:
-        from ..parameter_file import enumeration_files
 
-        for inst, path in study.fmu_paths(root).items():
-            enums = {}
-            for key, members in targets.items():
-                if key.partition(".")[0] != inst:
-                    continue
-                for m in members:
-                    if m.type == "Enumeration":
-                        enums[m.name] = int(m.start or 0)
-            if enums:
-                try:
-                    enumeration_files(str(path), enums)
-                except KeyError as e:
-                    problems.add(f"set: {inst}: {e.args[0]}; libcosim sees no Enumerations (--master fmpy)")
+def _check_enumeration_keys(study: Study, root: Path, targets: dict[str, list], problems: _Problems) -> None:
+    """libcosim: every Enumeration ``[set]`` sets has its key in the FMU's parameter file,
+    where its value goes (libcosim sees no Enumerations)."""
+    from ..parameter_file import enumeration_files
 
+    for inst, path in study.fmu_paths(root).items():
+        enums = {}
+        for key, members in targets.items():
+            if key.partition(".")[0] != inst:
+                continue
+            for m in members:
+                if m.type == "Enumeration":
+                    enums[m.name] = int(m.start or 0)
+        if enums:
+            try:
+                enumeration_files(str(path), enums)
+            except KeyError as e:
+                problems.add(f"set: {inst}: {e.args[0]}; libcosim sees no Enumerations (--master fmpy)")
+
+
+def _refuse(study: Study, problems: _Problems) -> None:
+    """Raises StudyError listing the first :data:`MAX_PROBLEMS` problems, if there are any."""
     if problems:
         more = f"\n  ... and {len(problems) - MAX_PROBLEMS} more" if len(problems) > MAX_PROBLEMS else ""
         raise StudyError(
