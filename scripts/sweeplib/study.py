@@ -313,9 +313,54 @@ def _split_ref(key: str, instances: dict[str, str], where: str) -> str:
 
 
 def parse(data: dict[str, Any], source: Path | None = None) -> Study:
-    """Checks a parsed study file and returns the :class:`Study`."""
+    """Checks a parsed study file and returns the :class:`Study`; the first key that does not
+    fit raises :class:`StudyError` naming it (the tables are checked in this order: study, fmus,
+    simulation, factors, population, set, scale, inputs, connections, signals, outputs,
+    worst, sensitivity)."""
     _unknown(data, _TOP_KEYS, "study file")
     st = _table(data, "study", "study")
+    name, design, cases, seed, report = _parse_study_table(st)
+    fmus = _parse_fmus(data)
+    inst_set = set(fmus)
+    start, stop, h = _parse_simulation(data)
+    factors = _parse_factors(data, design, inst_set)
+    plot = _parse_plot(st, factors)
+    _check_design(design, factors)
+    fnames = {f.name for f in factors}
+    people, fnames = _parse_population(data, design, fnames)
+    sets, scale, inputs, conns = _parse_couplings(data, fmus, fnames)
+    signals, outputs = _parse_signals_outputs(data, inst_set, fnames)
+    worst = _parse_worst(data, outputs)
+    sens = _parse_sensitivity(data, design, outputs)
+    return Study(
+        name=name,
+        description=str(st.get("description", "")),
+        design=design,
+        cases=cases,
+        seed=seed,
+        report=report,
+        plot=list(plot),
+        fmus=dict(fmus),
+        start_time=start,
+        stop_time=stop,
+        step_size=h,
+        factors=factors,
+        set=dict(sets),
+        scale=dict(scale),
+        inputs=dict(inputs),
+        connections=dict(conns),
+        signals=dict(signals),
+        outputs=dict(outputs),
+        worst=dict(worst),
+        sensitivity=dict(sens),
+        source=source,
+        raw=data,
+        population=people,
+    )
+
+
+def _parse_study_table(st: dict[str, Any]) -> tuple[str, str, int | None, int | None, str | None]:
+    """``[study]``'s name, design, cases, seed and report, checked."""
     _unknown(st, _STUDY_KEYS, "study")
     name = st.get("name")
     if not isinstance(name, str) or not name.strip():
@@ -332,7 +377,11 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
     report = st.get("report")
     if report is not None and not isinstance(report, str):
         raise StudyError("study.report: must be a string (a report of sweeplib.reports)")
+    return name, design, cases, seed, report
 
+
+def _parse_fmus(data: dict[str, Any]) -> dict[str, str]:
+    """``[fmus]``: at least one instance, each an identifier naming a ``.fmu`` path."""
     fmus = _table(data, "fmus", "fmus")
     if not fmus:
         raise StudyError('fmus: at least one INSTANCE = "path/to/Model.fmu" is required')
@@ -341,8 +390,12 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
             raise StudyError(f"fmus.{inst}: an instance name must be an identifier not starting with _")
         if not isinstance(p, str) or not p.endswith(".fmu"):
             raise StudyError(f"fmus.{inst}: must be the path of a .fmu file (got {p!r})")
-    inst_set = set(fmus)
+    return fmus
 
+
+def _parse_simulation(data: dict[str, Any]) -> tuple[float, float, float]:
+    """``[simulation]``'s start time, stop time and step size (s): a positive step, stop after
+    start, at most 1e7 steps."""
     sim = _table(data, "simulation", "simulation")
     _unknown(sim, _SIM_KEYS, "simulation")
     for k in ("stop_time", "step_size"):
@@ -357,7 +410,11 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         raise StudyError(f"simulation.stop_time: must be > start_time ({start}) (got {stop})")
     if (stop - start) / h > 1e7:
         raise StudyError("simulation.step_size: more than 1e7 steps per case")
+    return start, stop, h
 
+
+def _parse_factors(data: dict[str, Any], design: str, inst_set: set[str]) -> list[Factor]:
+    """``[factors]`` (:func:`_factor` each), named by identifiers that are no instance and not t."""
     ftab = _table(data, "factors", "factors")
     factors = [_factor(n, d) for n, d in ftab.items()]
     for f in factors:
@@ -365,11 +422,22 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
             raise StudyError(f"factors.{f.name}: a factor name must be an identifier not starting with _")
         if f.name in inst_set or f.name == "t":
             raise StudyError(f"factors.{f.name}: clashes with an instance name or the time t")
+    return factors
+
+
+def _parse_plot(st: dict[str, Any], factors: list[Factor]) -> list[str]:
+    """``study.plot``: none, or one or two different factors."""
     plot = st.get("plot", [])
     names = [f.name for f in factors]
     if (not isinstance(plot, list) or not 1 <= len(plot) <= 2 or len(set(plot)) != len(plot)
             or any(p not in names for p in plot)) and plot != []:
         raise StudyError(f"study.plot: one or two different factors to plot, of {', '.join(names)} (got {plot!r})")
+    return plot
+
+
+def _check_design(design: str, factors: list[Factor]) -> None:
+    """The factors the design takes: a sensitivity design two or more uniform factors with
+    low < high; a grid values or levels, and no normal factor."""
     if design in SENSITIVITY_DESIGNS:
         if len(factors) < 2:
             raise StudyError(f"study.design: a {design} design needs at least two factors")
@@ -385,7 +453,12 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
                 raise StudyError(f"factors.{f.name}: a grid design needs values or levels")
             if f.distribution == "normal":
                 raise StudyError(f"factors.{f.name}: a grid design takes no normal factor")
-    fnames = {f.name for f in factors}
+
+
+def _parse_population(data: dict[str, Any], design: str, fnames: set[str]) -> tuple[Any, set[str]]:
+    """``[population]`` (None if absent) and the names the expressions may use: the factors,
+    plus the population's columns when people are drawn (not on a grid, no factor named as a
+    column)."""
     people = None
     if "population" in data:
         try:
@@ -400,7 +473,15 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         if taken:
             raise StudyError(f"factors.{taken[0]}: is a column of the [population] (choose another name)")
         fnames = fnames | set(pop.COLUMNS)
+    return people, fnames
 
+
+def _parse_couplings(
+    data: dict[str, Any], fmus: dict[str, str], fnames: set[str]
+) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any], dict[str, Any]]:
+    """``[set]``, ``[scale]``, ``[inputs]`` and ``[connections]``: keys ``INSTANCE.VARIABLE``
+    of a known instance, values of the right form naming only known names (a number in
+    ``[scale]`` becomes its expression)."""
     sets = _table(data, "set", "set")
     for k, v in sets.items():
         where = f"set.{k}"
@@ -433,6 +514,12 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         _split_ref(v, fmus, where)
         if k in inputs:
             raise StudyError(f"{where}: {k} is also driven by inputs.{k}")
+    return sets, scale, inputs, conns
+
+
+def _parse_signals_outputs(data: dict[str, Any], inst_set: set[str], fnames: set[str]) -> tuple[dict[str, str], dict[str, str]]:
+    """``[signals]`` (each a new name, reading the factors, t and the signals before it) and
+    ``[outputs]`` (at least one, reading those and every signal)."""
     signals = _table(data, "signals", "signals")
     known = fnames | {"t"}
     for k, v in signals.items():
@@ -453,6 +540,12 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         if not isinstance(v, str):
             raise StudyError(f"{where}: must be an expression string")
         _check_names(Expr(v, where=where, instances=inst_set), known, where)
+    return signals, outputs
+
+
+def _parse_worst(data: dict[str, Any], outputs: dict[str, str]) -> dict[str, Any]:
+    """``[worst]``: the output it ranks by, the order (default smallest) and how many cases it
+    keeps (default 3); the defaults are written into the table."""
     worst = _table(data, "worst", "worst")
     _unknown(worst, _WORST_KEYS, "worst")
     if worst:
@@ -467,6 +560,11 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
         keep = worst.setdefault("keep", 3)
         if isinstance(keep, bool) or not isinstance(keep, int) or keep < 0:
             raise StudyError(f"worst.keep: must be an integer >= 0 (got {keep!r})")
+    return worst
+
+
+def _parse_sensitivity(data: dict[str, Any], design: str, outputs: dict[str, str]) -> dict[str, Any]:
+    """``[sensitivity]``: the outputs to analyse, with a sensitivity design (which needs it)."""
     sens = _table(data, "sensitivity", "sensitivity")
     _unknown(sens, _SENSITIVITY_KEYS, "sensitivity")
     if sens:
@@ -480,31 +578,7 @@ def parse(data: dict[str, Any], source: Path | None = None) -> Study:
             raise StudyError(f"sensitivity: needs a design of {', '.join(SENSITIVITY_DESIGNS)} (got {design!r})")
     elif design in SENSITIVITY_DESIGNS:
         raise StudyError(f"sensitivity.outcomes: a {design} design names the outcomes to analyse")
-    return Study(
-        name=name,
-        description=str(st.get("description", "")),
-        design=design,
-        cases=cases,
-        seed=seed,
-        report=report,
-        plot=list(plot),
-        fmus=dict(fmus),
-        start_time=start,
-        stop_time=stop,
-        step_size=h,
-        factors=factors,
-        set=dict(sets),
-        scale=dict(scale),
-        inputs=dict(inputs),
-        connections=dict(conns),
-        signals=dict(signals),
-        outputs=dict(outputs),
-        worst=dict(worst),
-        sensitivity=dict(sens),
-        source=source,
-        raw=data,
-        population=people,
-    )
+    return sens
 
 
 def _check_set_value(v: Any, fnames: set[str], where: str, depth: int) -> None:
