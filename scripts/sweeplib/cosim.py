@@ -31,7 +31,7 @@ import tempfile
 import time
 import types
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -590,113 +590,151 @@ def simulate(
     try:
         for name in spec["instances"]:
             insts[name] = _Instance(name, fmus[name], log, trace)
-        for it in insts.values():
-            it.fmu.setupExperiment(startTime=t0, stopTime=t1)
-        for key, v in spec["set"].items():
-            set_key(insts, key, set_value(v, factors, f"set.{key}"), f"set.{key}")
-        for it in insts.values():
-            it.fmu.enterInitializationMode()
-        # Scaling reads the current values: allowed from initialization mode on.
-        for key, v in spec.get("scale", {}).items():
-            _scale_key(insts, key, parsed(v, f"scale.{key}").eval(factors), f"scale.{key}")
-
-        # Connections: (target instance, target var, source instance, source var), grouped.
-        conns = []
-        for to, frm in spec["connections"].items():
-            ti, _, tv = to.partition(".")
-            si, _, sv = frm.partition(".")
-            tm, _ = insts[ti].vars.members(ti, tv)
-            sm, _ = insts[si].vars.members(si, sv)
-            if len(tm) != len(sm):
-                raise ValueError(f"connections.{to}: {len(sm)} source variables for {len(tm)} targets")
-            for a, b in zip(tm, sm, strict=True):
-                if a.type != b.type:
-                    raise ValueError(
-                        f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}"
-                    )
-                conns.append((insts[ti], a, insts[si], b))
-
-        # One get and one set call per (source, target, type) group.
-        groups: dict[tuple[str, str, str], tuple[Any, Any, list[int], list[int]]] = {}
-        for ti_, a, si_, b in conns:
-            kind = "Real" if a.type == "Real" else ("Boolean" if a.type == "Boolean" else "Integer")
-            g = groups.setdefault((si_.name, ti_.name, kind), (si_, ti_, [], []))
-            g[2].append(b.valueReference)
-            g[3].append(a.valueReference)
-        links = []
-        for (_, _, kind), (si_, ti_, src, dst) in groups.items():
-            f, g = si_.fmu, ti_.fmu
-            get = {"Real": f.getReal, "Boolean": f.getBoolean, "Integer": f.getInteger}[kind]
-            put = {"Real": g.setReal, "Boolean": g.setBoolean, "Integer": g.setInteger}[kind]
-            links.append((get, put, src, dst))
-
-        def propagate():
-            for get, put, src, dst in links:
-                put(dst, get(src))
-
-        drives = []
-        for key, e in inputs.items():
-            ii, _, iv = key.partition(".")
-            members, _ = insts[ii].vars.members(ii, iv)
-            if any(m.causality not in ("input", "parameter") for m in members):
-                raise ValueError(f"inputs.{key}: {ii}.{iv} is not an input or tunable parameter")
-            drives.append((key, e, insts[ii], members))
-
-        def drive(t: float):
-            names = dict(factors, t=t)
-            for key, e, it, members in drives:
-                where = f"inputs.{key}"
-                for m, v in zip(members, as_values(e.eval(names), len(members), where), strict=True):
-                    try:
-                        it.set(m, v, where)
-                    except Exception as ex:  # noqa: BLE001 (names the input and the time)
-                        raise ValueError(
-                            f"{where} = {_plain(v)!r} at t = {t:.6g} s refused by {it.name}: {ex}"
-                        ) from None
-
-        # Connected inputs get the sources' initial values, and inputs their t0 values,
-        # before initialization ends.
-        # One pass per instance (plus one): an output that depends on a connected input
-        # (recomputed when read back in initialization mode) reaches its targets along any
-        # chain of the coupling, so every instance starts from consistent inputs.
-        drive(t0)
-        for _ in range(len(insts) + 1):
-            propagate()
-        for it in insts.values():
-            it.fmu.exitInitializationMode()
-
+        _set_up(spec, factors, insts, t0, t1)
+        propagate = _propagator(spec, insts)
+        drive = _driver(inputs, insts, factors)
+        _initialize(insts, propagate, drive, t0)
         plan = Recording(spec, {k: it.vars for k, it in insts.items()}, extra_record)
         rec = plan.arrays(n)
-        getters = []
-        for (inst, kind), members in plan.members.items():
-            f = insts[inst].fmu
-            get = f.getReal if kind == "Real" else (f.getBoolean if kind == "Boolean" else f.getInteger)
-            getters.append((rec[(inst, kind)], get, [m.valueReference for m in members]))
-
-        def sample(k: int):
-            for arr, get, vrs in getters:
-                arr[k, :] = get(vrs)
-
+        sample = _sampler(plan, insts, rec)
         sample(0)
-        t = t0
         if timing is not None:
             return _timed_loop(insts, propagate, drive, sample, t0, h, n, timing, spec, factors, plan, rec, series, trace)
-        for k in range(n):
-            propagate()
-            drive(t)
-            for it in insts.values():
-                try:
-                    it.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-                except Exception as e:  # noqa: BLE001 (re-raised with the time and instance)
-                    raise RuntimeError(f"{it.name}: doStep at t = {t:.6g} s failed: {e}") from None
-            t = t0 + (k + 1) * h
-            sample(k + 1)
+        _loop(insts, propagate, drive, sample, t0, h, n)
         return extract(spec, factors, plan, rec, n, series=series)
     finally:
         # What the FMUs log while being terminated after an error is not the error.
         log.append(CLOSING)
         for it in insts.values():
             it.close()
+
+
+def _set_up(spec: dict[str, Any], factors: dict[str, float], insts: dict[str, _Instance], t0: float, t1: float) -> None:
+    """Sets every instance up for the run from ``t0`` to ``t1`` (s), gives it the ``[set]``
+    values of the case ``factors``, enters initialization mode and applies ``[scale]``."""
+    for it in insts.values():
+        it.fmu.setupExperiment(startTime=t0, stopTime=t1)
+    for key, v in spec["set"].items():
+        set_key(insts, key, set_value(v, factors, f"set.{key}"), f"set.{key}")
+    for it in insts.values():
+        it.fmu.enterInitializationMode()
+    # Scaling reads the current values: allowed from initialization mode on.
+    for key, v in spec.get("scale", {}).items():
+        _scale_key(insts, key, parsed(v, f"scale.{key}").eval(factors), f"scale.{key}")
+
+
+def _propagator(spec: dict[str, Any], insts: dict[str, _Instance]) -> Callable[[], None]:
+    """The function that copies every ``[connections]`` source's value to its target: one get
+    and one set call per (source, target, type) group; connections of different counts or
+    types are refused."""
+    # Connections: (target instance, target var, source instance, source var), grouped.
+    conns = []
+    for to, frm in spec["connections"].items():
+        ti, _, tv = to.partition(".")
+        si, _, sv = frm.partition(".")
+        tm, _ = insts[ti].vars.members(ti, tv)
+        sm, _ = insts[si].vars.members(si, sv)
+        if len(tm) != len(sm):
+            raise ValueError(f"connections.{to}: {len(sm)} source variables for {len(tm)} targets")
+        for a, b in zip(tm, sm, strict=True):
+            if a.type != b.type:
+                raise ValueError(
+                    f"connections.{to}: {ti}.{a.name} is {a.type}, {si}.{b.name} is {b.type}"
+                )
+            conns.append((insts[ti], a, insts[si], b))
+
+    groups: dict[tuple[str, str, str], tuple[Any, Any, list[int], list[int]]] = {}
+    for ti_, a, si_, b in conns:
+        kind = "Real" if a.type == "Real" else ("Boolean" if a.type == "Boolean" else "Integer")
+        g = groups.setdefault((si_.name, ti_.name, kind), (si_, ti_, [], []))
+        g[2].append(b.valueReference)
+        g[3].append(a.valueReference)
+    links = []
+    for (_, _, kind), (si_, ti_, src, dst) in groups.items():
+        f, g = si_.fmu, ti_.fmu
+        get = {"Real": f.getReal, "Boolean": f.getBoolean, "Integer": f.getInteger}[kind]
+        put = {"Real": g.setReal, "Boolean": g.setBoolean, "Integer": g.setInteger}[kind]
+        links.append((get, put, src, dst))
+
+    def propagate():
+        for get, put, src, dst in links:
+            put(dst, get(src))
+
+    return propagate
+
+
+def _driver(inputs: dict[str, Expr], insts: dict[str, _Instance], factors: dict[str, float]) -> Callable[[float], None]:
+    """The function that sets every ``[inputs]`` expression's value at time ``t`` in the case
+    ``factors`` (a value an FMU refuses raises, naming the input and the time); an input on a
+    variable that is no input or parameter is refused."""
+    drives = []
+    for key, e in inputs.items():
+        ii, _, iv = key.partition(".")
+        members, _ = insts[ii].vars.members(ii, iv)
+        if any(m.causality not in ("input", "parameter") for m in members):
+            raise ValueError(f"inputs.{key}: {ii}.{iv} is not an input or tunable parameter")
+        drives.append((key, e, insts[ii], members))
+
+    def drive(t: float):
+        names = dict(factors, t=t)
+        for key, e, it, members in drives:
+            where = f"inputs.{key}"
+            for m, v in zip(members, as_values(e.eval(names), len(members), where), strict=True):
+                try:
+                    it.set(m, v, where)
+                except Exception as ex:  # noqa: BLE001 (names the input and the time)
+                    raise ValueError(
+                        f"{where} = {_plain(v)!r} at t = {t:.6g} s refused by {it.name}: {ex}"
+                    ) from None
+
+    return drive
+
+
+def _initialize(insts: dict[str, _Instance], propagate: Callable[[], None], drive: Callable[[float], None], t0: float) -> None:
+    """Ends initialization: connected inputs get the sources' initial values, and inputs
+    their values at ``t0``, first.
+
+    One pass per instance (plus one): an output that depends on a connected input
+    (recomputed when read back in initialization mode) reaches its targets along any chain
+    of the coupling, so every instance starts from consistent inputs."""
+    drive(t0)
+    for _ in range(len(insts) + 1):
+        propagate()
+    for it in insts.values():
+        it.fmu.exitInitializationMode()
+
+
+def _sampler(plan: Recording, insts: dict[str, _Instance], rec: dict[tuple[str, str], np.ndarray]) -> Callable[[int], None]:
+    """The function that reads every variable of ``plan`` into row ``k`` of ``rec``: one get
+    call per (instance, kind)."""
+    getters = []
+    for (inst, kind), members in plan.members.items():
+        f = insts[inst].fmu
+        get = f.getReal if kind == "Real" else (f.getBoolean if kind == "Boolean" else f.getInteger)
+        getters.append((rec[(inst, kind)], get, [m.valueReference for m in members]))
+
+    def sample(k: int):
+        for arr, get, vrs in getters:
+            arr[k, :] = get(vrs)
+
+    return sample
+
+
+def _loop(insts, propagate, drive, sample, t0: float, h: float, n: int) -> None:
+    """:func:`simulate`'s loop: ``n`` steps of ``h`` from ``t0``, each the connections, then
+    the inputs, then every instance's ``doStep`` (a failure names the instance and the time),
+    then the sample after it."""
+    t = t0
+    for k in range(n):
+        propagate()
+        drive(t)
+        for it in insts.values():
+            try:
+                it.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            except Exception as e:  # noqa: BLE001 (re-raised with the time and instance)
+                raise RuntimeError(f"{it.name}: doStep at t = {t:.6g} s failed: {e}") from None
+        t = t0 + (k + 1) * h
+        sample(k + 1)
 
 
 def warm_up(fmus: dict[str, FmuRef]) -> str:
