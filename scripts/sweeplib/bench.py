@@ -476,7 +476,8 @@ def scaling(study, root: Path, cases: int, repeat: int) -> list[dict]:
     return results
 
 
-def main(argv: list[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m stamas.sweeplib.bench``."""
     p = argparse.ArgumentParser(prog="python -m stamas.sweeplib.bench", description=__doc__.split("\n\n")[0])
     p.add_argument("study", nargs="?", type=Path, default=REPO_ROOT / "scripts" / "studies" / "leg_safety.toml")
     p.add_argument("--cases", type=int, default=8, help="cases of the overhead measurement (serial)")
@@ -494,6 +495,13 @@ def main(argv: list[str] | None = None) -> int:
                    help="runs of libcosim alone stepping scripts/ssp/leg_coupling.ssd 4,000 steps (no observer), as is and pinned")
     p.add_argument("--c-runs", type=int, default=C_RUNS,
                    help=f"replays of each case's calls from C for its FMUs' own doStep time (default {C_RUNS}; the first is not counted)")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Runs the measurements the command line asks for, writes ``bench.json`` and ``bench.md``
+    into ``--out`` and prints the latter."""
+    p = _parser()
     args = p.parse_args(argv)
     if args.c_runs < 1:
         p.error("--c-runs: at least 1")
@@ -523,10 +531,29 @@ def main(argv: list[str] | None = None) -> int:
         "scaling": scal,
         "libcosim_calls": timed,
     }
+    lines = [
+        *_overhead_lines(study, args, per_case, batches, masters, med, info),
+        *_scaling_lines(args, scal, info),
+        *_measures_lines(ablation),
+        *_bare_lines(alone),
+        *_calls_lines(args, timed),
+        f"Machine: {info['machine']}; 1-min load average {min(loads):.1f} to {max(loads):.1f} during the runs.",
+    ]
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "bench.json").write_text(json.dumps(info, indent=2) + "\n")
+    (args.out / "bench.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
 
-    def cells(xs: list[float]) -> str:
-        return f"{np.median(xs):.2f} ({min(xs):.2f} to {max(xs):.2f})"
 
+def _cells(xs: list[float]) -> str:
+    """A table cell: the median of ``xs`` and their range."""
+    return f"{np.median(xs):.2f} ({min(xs):.2f} to {max(xs):.2f})"
+
+
+def _overhead_lines(study, args, per_case: list[dict], batches: list[dict], masters: list[str], med: dict[str, float], info: dict) -> list[str]:
+    """bench.md's title and per-case overhead table (one row per master, one for the
+    batches), then the ctypes-over-C doStep ratio; their medians go into ``info``."""
     label = {"libcosim": "libcosim", "fmpy": "fmpy", "libcosim_bulk": "libcosim, bulk path"}
     lines = [
         f"# Sweep benchmark: `{study.name}`",
@@ -542,8 +569,8 @@ def main(argv: list[str] | None = None) -> int:
     for m in masters:
         lines.append(
             f"| {label[m]} | {med[f'{m}_seconds'] * 1e3:.1f} | {med['dostep_seconds_c'] * 1e3:.1f} | "
-            f"**{cells([r[f'ratio_{m}_c'] for r in per_case])}** | {med['dostep_seconds_ctypes'] * 1e3:.1f} | "
-            f"{cells([r[f'ratio_{m}_ctypes'] for r in per_case])} |"
+            f"**{_cells([r[f'ratio_{m}_c'] for r in per_case])}** | {med['dostep_seconds_ctypes'] * 1e3:.1f} | "
+            f"{_cells([r[f'ratio_{m}_ctypes'] for r in per_case])} |"
         )
     if batches:
         rb, rt = [b["ratio_c"] for b in batches], [b["ratio_ctypes"] for b in batches]
@@ -552,82 +579,97 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(
             f"| libcosim, {args.batch} cases an execution ({len(batches)} {'batch' if len(batches) == 1 else 'batches'}) | "
             f"{np.median([b['seconds_per_case'] for b in batches]) * 1e3:.1f} a case | "
-            f"{np.median([b['dostep_seconds_c'] for b in batches]) * 1e3:.1f} | **{cells(rb)}** | "
-            f"{np.median([b['dostep_seconds_ctypes'] for b in batches]) * 1e3:.1f} | {cells(rt)} |"
+            f"{np.median([b['dostep_seconds_c'] for b in batches]) * 1e3:.1f} | **{_cells(rb)}** | "
+            f"{np.median([b['dostep_seconds_ctypes'] for b in batches]) * 1e3:.1f} | {_cells(rt)} |"
         )
     ratio_dc = [r["dostep_seconds_ctypes"] / r["dostep_seconds_c"] for r in per_case]
     info["median_dostep_ctypes_over_c"] = float(np.median(ratio_dc))
     lines += [
         "",
-        f"The FMUs' doStep time through ctypes over their time from C: {cells(ratio_dc)} "
+        f"The FMUs' doStep time through ctypes over their time from C: {_cells(ratio_dc)} "
         f"(timing cost subtracted: {np.median([r['c_clock_ns_per_call'] for r in per_case]):.0f} ns a call from C, "
         f"{np.median([r['ctypes_timer_overhead_ns_per_call'] for r in per_case]):.0f} ns through ctypes).",
     ]
     lines.append("")
-    if scal:
-        by = {w: [r["cases_per_second"] for r in scal if r["workers"] == w] for w in (1, 2)}
-        best = {w: max(v) for w, v in by.items()}
-        medc = {w: float(np.median(v)) for w, v in by.items()}
-        info["scaling_2_over_1_best"] = best[2] / best[1]
-        info["scaling_2_over_1_median"] = medc[2] / medc[1]
-        lines += [
-            f"Scaling ({args.scaling_cases} cases, libcosim, batches of {DEFAULT_BATCH}, {args.repeat} interleaved repeats):",
-            "",
-            "| workers | best cases/s | median cases/s |",
-            "|---|---:|---:|",
-            *[f"| {w} | {best[w]:.2f} | {medc[w]:.2f} |" for w in (1, 2)],
-            "",
-            f"2 workers / 1 worker: {best[2] / best[1]:.2f} (best), {medc[2] / medc[1]:.2f} (median).",
-            "",
-        ]
-    if ablation:
-        lines += [
-            f"What each measure saves ({len(ablation)} {'case' if len(ablation) == 1 else 'cases'} on libcosim, one by one, the four runs of a case interleaved, each first in turn; median ms):",
-            "",
-            "| study view (VIEW) | one CPU (PIN) | median case ms | range ms | median of the case's time over its time with both off |",
-            "|---|---|---:|---:|---:|",
-        ]
-        for view, pin in _MEASURES:
-            k = f"view={view},pin={pin}"
-            xs = [r[k] for r in ablation]
-            rel = float(np.median([r[k] / r["view=False,pin=False"] for r in ablation]))
-            lines.append(
-                f"| {'yes' if view else 'no'} | {'yes' if pin else 'no'} | {np.median(xs) * 1e3:.1f} | "
-                f"{min(xs) * 1e3:.1f} to {max(xs) * 1e3:.1f} | {rel:.2f} |"
-            )
-        lines.append("")
-    if alone:
-        a, b = [r["as is"] for r in alone], [r["pinned"] for r in alone]
-        lines += [
-            f"libcosim alone ({len(alone)} {'run' if len(alone) == 1 else 'runs'}: scripts/ssp/leg_coupling.ssd, 4,000 steps in one call, no observer): "
-            f"{np.median(a) * 1e3:.1f} ms as is ({min(a) * 1e3:.1f} to {max(a) * 1e3:.1f}), "
-            f"{np.median(b) * 1e3:.1f} ms pinned to one CPU ({min(b) * 1e3:.1f} to {max(b) * 1e3:.1f}).",
-            "",
-        ]
-    if timed:
-        lines += [
-            f"Where a libcosim case's time goes ({args.calls} cases per path, libcosimc's calls timed; median ms):",
-            "",
-            "| path | case | " + " | ".join(_TIMED) + " | other (Python) |",
-            "|---|---:|" + "---:|" * (len(_TIMED) + 1),
-        ]
-        for path in ("per step", "bulk"):
-            rs = [r for r in timed if r["stepping"] == path]
-            cells = [float(np.median([r["calls"].get(k, {"seconds": 0.0})["seconds"] for r in rs])) * 1e3 for k in _TIMED]
-            lines.append(
-                f"| {path} | {np.median([r['seconds'] for r in rs]) * 1e3:.1f} | "
-                + " | ".join(f"{x:.1f}" for x in cells)
-                + f" | {np.median([r['other_seconds'] for r in rs]) * 1e3:.1f} |"
-            )
-        lines.append("")
-    lines.append(
-        f"Machine: {info['machine']}; 1-min load average {min(loads):.1f} to {max(loads):.1f} during the runs."
-    )
-    args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "bench.json").write_text(json.dumps(info, indent=2) + "\n")
-    (args.out / "bench.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
-    return 0
+    return lines
+
+
+def _scaling_lines(args, scal: list[dict], info: dict) -> list[str]:
+    """bench.md's scaling table (1 and 2 workers); the ratios go into ``info``."""
+    if not scal:
+        return []
+    by = {w: [r["cases_per_second"] for r in scal if r["workers"] == w] for w in (1, 2)}
+    best = {w: max(v) for w, v in by.items()}
+    medc = {w: float(np.median(v)) for w, v in by.items()}
+    info["scaling_2_over_1_best"] = best[2] / best[1]
+    info["scaling_2_over_1_median"] = medc[2] / medc[1]
+    return [
+        f"Scaling ({args.scaling_cases} cases, libcosim, batches of {DEFAULT_BATCH}, {args.repeat} interleaved repeats):",
+        "",
+        "| workers | best cases/s | median cases/s |",
+        "|---|---:|---:|",
+        *[f"| {w} | {best[w]:.2f} | {medc[w]:.2f} |" for w in (1, 2)],
+        "",
+        f"2 workers / 1 worker: {best[2] / best[1]:.2f} (best), {medc[2] / medc[1]:.2f} (median).",
+        "",
+    ]
+
+
+def _measures_lines(ablation: list[dict]) -> list[str]:
+    """bench.md's table of what the study view and the pinned CPU each save."""
+    if not ablation:
+        return []
+    lines = [
+        f"What each measure saves ({len(ablation)} {'case' if len(ablation) == 1 else 'cases'} on libcosim, one by one, the four runs of a case interleaved, each first in turn; median ms):",
+        "",
+        "| study view (VIEW) | one CPU (PIN) | median case ms | range ms | median of the case's time over its time with both off |",
+        "|---|---|---:|---:|---:|",
+    ]
+    for view, pin in _MEASURES:
+        k = f"view={view},pin={pin}"
+        xs = [r[k] for r in ablation]
+        rel = float(np.median([r[k] / r["view=False,pin=False"] for r in ablation]))
+        lines.append(
+            f"| {'yes' if view else 'no'} | {'yes' if pin else 'no'} | {np.median(xs) * 1e3:.1f} | "
+            f"{min(xs) * 1e3:.1f} to {max(xs) * 1e3:.1f} | {rel:.2f} |"
+        )
+    lines.append("")
+    return lines
+
+
+def _bare_lines(alone: list[dict]) -> list[str]:
+    """bench.md's line on libcosim alone, as is and pinned."""
+    if not alone:
+        return []
+    a, b = [r["as is"] for r in alone], [r["pinned"] for r in alone]
+    return [
+        f"libcosim alone ({len(alone)} {'run' if len(alone) == 1 else 'runs'}: scripts/ssp/leg_coupling.ssd, 4,000 steps in one call, no observer): "
+        f"{np.median(a) * 1e3:.1f} ms as is ({min(a) * 1e3:.1f} to {max(a) * 1e3:.1f}), "
+        f"{np.median(b) * 1e3:.1f} ms pinned to one CPU ({min(b) * 1e3:.1f} to {max(b) * 1e3:.1f}).",
+        "",
+    ]
+
+
+def _calls_lines(args, timed: list[dict]) -> list[str]:
+    """bench.md's table of where a libcosim case's time goes, per path and libcosimc call."""
+    if not timed:
+        return []
+    lines = [
+        f"Where a libcosim case's time goes ({args.calls} cases per path, libcosimc's calls timed; median ms):",
+        "",
+        "| path | case | " + " | ".join(_TIMED) + " | other (Python) |",
+        "|---|---:|" + "---:|" * (len(_TIMED) + 1),
+    ]
+    for path in ("per step", "bulk"):
+        rs = [r for r in timed if r["stepping"] == path]
+        ms = [float(np.median([r["calls"].get(k, {"seconds": 0.0})["seconds"] for r in rs])) * 1e3 for k in _TIMED]
+        lines.append(
+            f"| {path} | {np.median([r['seconds'] for r in rs]) * 1e3:.1f} | "
+            + " | ".join(f"{x:.1f}" for x in ms)
+            + f" | {np.median([r['other_seconds'] for r in rs]) * 1e3:.1f} |"
+        )
+    lines.append("")
+    return lines
 
 
 if __name__ == "__main__":
