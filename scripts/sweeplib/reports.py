@@ -141,17 +141,62 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
     joints = sorted(int(c.split("[")[1][:-1]) for c in ok.columns if c.startswith("break_margin["))
     names = LEG_JOINT_LABELS
 
-    # per joint, over all cases
+    pj = _peaks_by_joint(ok, joints, names)
+    pj.to_csv(out / "peaks_by_joint.csv", index=False, float_format="%.6g")
+    files.append(out / "peaks_by_joint.csv")
+
+    # envelope over the plotted factors (study.plot, else the first two), worst over the rest
+    ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / ok[f"break_torque[{j}]"] for j in joints})
+    ok["worst_joint"] = ratio.idxmin(axis=1).astype(int)
+    shown = study.plotted()
+    fx, fy = shown[0], (shown[1] if len(shown) > 1 else None)
+    x, y = fx.name, (fy.name if fy else None)
+    env = _envelope(ok, [x] + ([y] if y else []))
+    env.to_csv(out / "envelope.csv", index=False, float_format="%.6g")
+    files.append(out / "envelope.csv")
+
+    _plot_envelope(plt, study, ok, env, ratio, joints, names, fx, fy, out / "envelope.png")
+    files.append(out / "envelope.png")
+
+    worst = ok.loc[ok["min_margin_ratio"].idxmin()]
+    wj = int(worst["worst_joint"])
+    fac = ", ".join(
+        f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors
+    )
+    lines += [
+        f"Worst case: case {int(worst['case'])} ({fac}): " + joint_verdict(worst, wj, names),
+        "",
+        f"- cases with a range-of-motion limit reached: {int(ok['any_limit'].astype(bool).sum())} of {len(ok)}",
+        f"- cases with a broken joint: {int(ok['any_broken'].astype(bool).sum())} of {len(ok)}",
+        f"- cases where the CCU's safety stop would latch (torque threshold or limit): "
+        f"{int(ok['ccu_would_stop'].astype(bool).sum())} of {len(ok)}",
+        "",
+        "Per joint over all cases (`peaks_by_joint.csv`, N.m):",
+        "",
+        *_md_table(pj, max_rows=len(pj)),
+        "",
+        f"Envelope over {x}" + (f" and {y}" if y else "") + " (worst over the other factors; `envelope.csv`, "
+        "`envelope.png`):",
+        "",
+        *_md_table(env, max_rows=40),
+        "",
+        *device_forces(study, ok),
+    ]
+    return lines, files
+
+
+def _peaks_by_joint(ok: pd.DataFrame, joints: list[int], names) -> pd.DataFrame:
+    """Per joint over the cases ``ok``: its break torque, the largest peak torques (wall,
+    elastic wall, device, human, passive), the smallest break margin, how many cases reached
+    a limit or broke it, and the earliest break (N.m, s)."""
     per_joint = []
-    brk_of = {}
     for j in joints:
         m = ok[f"break_margin[{j}]"]
-        brk_of[j] = float(ok[f"break_torque[{j}]"].max())
         per_joint.append(
             {
                 "joint": j,
                 "name": names[j - 1] if j <= len(names) else "",
-                "break_torque": brk_of[j],
+                "break_torque": float(ok[f"break_torque[{j}]"].max()),
                 "max_peak_tau_wall": float(ok[f"peak_tau_wall[{j}]"].max()),
                 **(
                     {"max_peak_tau_wall_elastic": float(ok[f"peak_tau_wall_elastic[{j}]"].max())}
@@ -171,18 +216,13 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
                 ),
             }
         )
-    pj = pd.DataFrame(per_joint)
-    pj.to_csv(out / "peaks_by_joint.csv", index=False, float_format="%.6g")
-    files.append(out / "peaks_by_joint.csv")
+    return pd.DataFrame(per_joint)
 
-    # envelope over the plotted factors (study.plot, else the first two), worst over the rest
-    ratio = pd.DataFrame({j: ok[f"break_margin[{j}]"] / ok[f"break_torque[{j}]"] for j in joints})
-    ok["worst_joint"] = ratio.idxmin(axis=1).astype(int)
-    shown = study.plotted()
-    fx, fy = shown[0], (shown[1] if len(shown) > 1 else None)
-    x, y = fx.name, (fy.name if fy else None)
-    keys = [x] + ([y] if y else [])
-    env = (
+
+def _envelope(ok: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
+    """Per value (pair) of the factors ``keys``: the smallest margin ratio, whether any case
+    reached a limit, broke a joint or would latch the CCU's stop, and how many cases."""
+    return (
         ok.groupby(keys)
         .agg(
             min_margin_ratio=("min_margin_ratio", "min"),
@@ -193,8 +233,13 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
         )
         .reset_index()
     )
-    env.to_csv(out / "envelope.csv", index=False, float_format="%.6g")
-    files.append(out / "envelope.csv")
+
+
+def _plot_envelope(plt, study: Study, ok: pd.DataFrame, env: pd.DataFrame, ratio: pd.DataFrame, joints: list[int], names, fx, fy, path: Path) -> None:
+    """``envelope.png``: the smallest margin ratio over the plotted factors ``fx`` (and
+    ``fy``: a heat-map, else a curve), broken and limited cells marked; beside it, per joint
+    against ``fx``."""
+    x, y = fx.name, (fy.name if fy else None)
 
     def unit(f) -> str:
         return f" [{f.unit}]" if f.unit and f.unit != "1" else ""
@@ -232,35 +277,8 @@ def leg_safety(study: Study, df: pd.DataFrame, out: Path) -> tuple[list[str], li
     fig.colorbar(im2, ax=axes[1], label="margin ratio")
     fig.suptitle(f"{study.name}: {len(ok)} cases; 'limit' = a range-of-motion wall was reached", fontsize=10)
     fig.tight_layout()
-    fig.savefig(out / "envelope.png", dpi=120)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
-    files.append(out / "envelope.png")
-
-    worst = ok.loc[ok["min_margin_ratio"].idxmin()]
-    wj = int(worst["worst_joint"])
-    fac = ", ".join(
-        f"{f.name} = {worst[f.name]:g} {f.unit if f.unit != '1' else ''}".rstrip() for f in study.factors
-    )
-    lines += [
-        f"Worst case: case {int(worst['case'])} ({fac}): " + joint_verdict(worst, wj, names),
-        "",
-        f"- cases with a range-of-motion limit reached: {int(ok['any_limit'].astype(bool).sum())} of {len(ok)}",
-        f"- cases with a broken joint: {int(ok['any_broken'].astype(bool).sum())} of {len(ok)}",
-        f"- cases where the CCU's safety stop would latch (torque threshold or limit): "
-        f"{int(ok['ccu_would_stop'].astype(bool).sum())} of {len(ok)}",
-        "",
-        "Per joint over all cases (`peaks_by_joint.csv`, N.m):",
-        "",
-        *_md_table(pj, max_rows=len(pj)),
-        "",
-        f"Envelope over {x}" + (f" and {y}" if y else "") + " (worst over the other factors; `envelope.csv`, "
-        "`envelope.png`):",
-        "",
-        *_md_table(env, max_rows=40),
-        "",
-        *device_forces(study, ok),
-    ]
-    return lines, files
 
 
 #: Study outputs ``peak_<place>_force``: the largest force of the leg device on the leg at a place.
