@@ -36,7 +36,6 @@ from __future__ import annotations
 import ctypes as C
 import glob
 import os
-import re
 import shutil
 import socket
 import tempfile
