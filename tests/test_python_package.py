@@ -82,3 +82,41 @@ def test_no_test_file_imports_another():
     bad = [f"{p.name}: {module}" for p in (ROOT / "tests").glob("test_*.py")
            for module, _, level in _imports(p) if level == 0 and module.split(".")[0].startswith("test_")]
     assert not bad, bad
+
+
+def _module_aliases(tree: ast.AST) -> set[str]:
+    """The names a file binds to modules of the package (``from stamas.sweeplib import
+    native``, ``import stamas.masters.fmi2c as fmi2c``): a name imported from a package is a
+    module when the package has a file or folder of that name."""
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names |= {a.asname for a in node.names if a.name.startswith("stamas.") and a.asname}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and (node.module or "").split(".")[0] == "stamas":
+            folder = PACKAGE.joinpath(*node.module.split(".")[1:])
+            names |= {a.asname or a.name for a in node.names
+                      if (folder / f"{a.name}.py").is_file() or (folder / a.name).is_dir()}
+    return names
+
+
+def _private_uses(source: str) -> list[tuple[int, str]]:
+    """(line, ``module._name``) of every use of a package module's private name in ``source``."""
+    tree = ast.parse(source)
+    modules = _module_aliases(tree)
+    return sorted((n.lineno, f"{n.value.id}.{n.attr}") for n in ast.walk(tree)
+            if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name) and n.value.id in modules
+            and n.attr.startswith("_") and not n.attr.startswith("__"))
+
+
+def test_no_test_reaches_into_a_modules_private_names():
+    """A test checks a module through what the module offers (its public functions), not
+    ``native._claimed_cpu``: what a test needs is part of the module's contract and public."""
+    bad = [f"{p.relative_to(ROOT)}:{line}: {name}" for p in sorted((ROOT / "tests").rglob("*.py"))
+           for line, name in _private_uses(p.read_text())]
+    assert not bad, bad
+
+
+def test_the_private_names_check_sees_one():
+    source = "from stamas.sweeplib import native, population\nimport stamas.masters.fmi2c as c\n" \
+             "native._claimed_cpu({0})\nc._UNESCAPED_PERCENT\nnative.pin_cpu({0})\nnative.__name__\n"
+    assert _private_uses(source) == [(3, "native._claimed_cpu"), (4, "c._UNESCAPED_PERCENT")]

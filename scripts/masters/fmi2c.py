@@ -120,12 +120,15 @@ class Callbacks:
     def __init__(self, logger: bool = True, allocate: bool = True, free: bool = True):
         self.records: list[LogRecord] = []
         self.violations: list[str] = []
-        self._logger = LoggerT(self._log) if logger else LoggerT()
+        self._logger = LoggerT(self.record) if logger else LoggerT()
         self._alloc = AllocateT(lambda n, s: _libc.calloc(n, s)) if allocate else AllocateT()
         self._free = FreeT(lambda p: _libc.free(p)) if free else FreeT()
         self.struct = CallbackFunctions(self._logger, self._alloc, self._free, StepFinishedT(), None)
 
-    def _log(self, env, instance, status, category, message):  # noqa: ANN001 (C callback)
+    def record(self, env, instance, status, category, message):  # noqa: ANN001 (C callback)
+        """The recording logger: checks the message (a NULL message or category, an unescaped
+        '%' are violations) and appends it to ``records``. A logger of a test's own
+        (``set_logger``) calls it to keep the record."""
         raw = message if message is not None else b""
         if message is None:
             self.violations.append("logger called with a NULL message")
@@ -142,6 +145,12 @@ class Callbacks:
                 raw,
             )
         )
+
+    def set_logger(self, log) -> None:  # noqa: ANN001 (Python callable with the C signature)
+        """Installs ``log(env, instance, status, category, message)`` as the struct's logger
+        (kept alive here as long as this object)."""
+        self._logger = LoggerT(log)
+        self.struct.logger = self._logger
 
     def messages(self) -> list[str]:
         """All messages so far, as printed."""

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from stamas.masters import fmi2c
 from support.child import run_in_child
-from stamas.masters.fmi2c import LAST_SUCCESSFUL_TIME, OK, Callbacks, Instance, LoggerT
+from stamas.masters.fmi2c import LAST_SUCCESSFUL_TIME, OK, Callbacks, Instance
 from support.fmi2_scenarios import result_of
 
 
@@ -39,11 +39,10 @@ def sc_reentrant_logger(d: str, logging_on: bool) -> dict:
             t = c_double()
             s = holder["lib"].fmi2GetRealStatus(state["c"], LAST_SUCCESSFUL_TIME, byref(t))
             state["statuses"].append(int(s))
-        cb._log(env, instance, status, category, message)
+        cb.record(env, instance, status, category, message)
         state["depth"] -= 1
 
-    cb._logger = LoggerT(log)
-    cb.struct.logger = cb._logger
+    cb.set_logger(log)
     inst = Instance(d, callbacks=cb, logging_on=logging_on)
     holder["lib"] = inst.lib
     inst.initialize()
@@ -80,10 +79,9 @@ def sc_free_from_logger(d: str) -> dict:
         if holder.get("c"):
             holder["lib"].fmi2FreeInstance(holder["c"])
             holder["freed_in_logger"] = True
-        cb._log(env, instance, status, category, message)
+        cb.record(env, instance, status, category, message)
 
-    cb._logger = LoggerT(log)
-    cb.struct.logger = cb._logger
+    cb.set_logger(log)
     inst = Instance(d, callbacks=cb)
     holder["lib"] = inst.lib
     inst.initialize()
