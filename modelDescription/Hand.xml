@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{746b5534-482d-a710-6a8c-b76d8d84afec}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{d11fddb9-2185-bf95-aa7b-3a9f8ef95227}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -184,267 +184,267 @@
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-2.31E-1" max="1.376E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="q_rest[1]" valueReference="22" description="Relaxed angle of the glove at CMC1.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[1]" valueReference="22" description="Relaxed angle of the glove at CMC1.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="0.0" max="1.285E0" start="5.236E-1"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="q_rest[2]" valueReference="23" description="Relaxed angle of the glove at CMC1.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[2]" valueReference="23" description="Relaxed angle of the glove at CMC1.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.62E-1" max="3.63E-1" start="1.745E-1"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="q_rest[3]" valueReference="24" description="Relaxed angle of the glove at MCP1.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[3]" valueReference="24" description="Relaxed angle of the glove at MCP1.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-4.84E-1" max="3.36E-1" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="q_rest[4]" valueReference="25" description="Relaxed angle of the glove at MCP1.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[4]" valueReference="25" description="Relaxed angle of the glove at MCP1.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-8.05E-1" max="8.29E-1" start="1.745E-1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="q_rest[5]" valueReference="26" description="Relaxed angle of the glove at IP1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[5]" valueReference="26" description="Relaxed angle of the glove at IP1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-4.82E-1" max="1.317E0" start="1.745E-1"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="q_rest[6]" valueReference="27" description="Relaxed angle of the glove at MCP2.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[6]" valueReference="27" description="Relaxed angle of the glove at MCP2.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-8.09E-1" max="1.32E-1" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="q_rest[7]" valueReference="28" description="Relaxed angle of the glove at MCP2.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[7]" valueReference="28" description="Relaxed angle of the glove at MCP2.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-5.56E-1" max="1.152E0" start="2.443E-1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="q_rest[8]" valueReference="29" description="Relaxed angle of the glove at PIP2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[8]" valueReference="29" description="Relaxed angle of the glove at PIP2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.6E-2" max="2.048E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="q_rest[9]" valueReference="30" description="Relaxed angle of the glove at DIP2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[9]" valueReference="30" description="Relaxed angle of the glove at DIP2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.97E-1" max="1.366E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="q_rest[10]" valueReference="31" description="Relaxed angle of the glove at MCP3.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[10]" valueReference="31" description="Relaxed angle of the glove at MCP3.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.97E-1" max="1.52E-1" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="q_rest[11]" valueReference="32" description="Relaxed angle of the glove at MCP3.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[11]" valueReference="32" description="Relaxed angle of the glove at MCP3.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-5.99E-1" max="1.483E0" start="2.443E-1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="q_rest[12]" valueReference="33" description="Relaxed angle of the glove at PIP3, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[12]" valueReference="33" description="Relaxed angle of the glove at PIP3, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-1.26E-1" max="2.017E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="q_rest[13]" valueReference="34" description="Relaxed angle of the glove at DIP3, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[13]" valueReference="34" description="Relaxed angle of the glove at DIP3, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-4.12E-1" max="1.515E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="q_rest[14]" valueReference="35" description="Relaxed angle of the glove at MCP4.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[14]" valueReference="35" description="Relaxed angle of the glove at MCP4.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-4.07E-1" max="2.5E-1" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="q_rest[15]" valueReference="36" description="Relaxed angle of the glove at MCP4.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[15]" valueReference="36" description="Relaxed angle of the glove at MCP4.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-6.87E-1" max="1.536E0" start="2.443E-1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="q_rest[16]" valueReference="37" description="Relaxed angle of the glove at PIP4, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[16]" valueReference="37" description="Relaxed angle of the glove at PIP4, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-1.79E-1" max="1.98E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="q_rest[17]" valueReference="38" description="Relaxed angle of the glove at DIP4, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[17]" valueReference="38" description="Relaxed angle of the glove at DIP4, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.47E-1" max="1.281E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="q_rest[18]" valueReference="39" description="Relaxed angle of the glove at IMC45, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[18]" valueReference="39" description="Relaxed angle of the glove at IMC45, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="0.0" max="5.03E-1" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="q_rest[19]" valueReference="40" description="Relaxed angle of the glove at MCP5.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[19]" valueReference="40" description="Relaxed angle of the glove at MCP5.1, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-7.14E-1" max="1.06E-1" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="q_rest[20]" valueReference="41" description="Relaxed angle of the glove at MCP5.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[20]" valueReference="41" description="Relaxed angle of the glove at MCP5.2, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-9.08E-1" max="1.659E0" start="2.443E-1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="q_rest[21]" valueReference="42" description="Relaxed angle of the glove at PIP5, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[21]" valueReference="42" description="Relaxed angle of the glove at PIP5, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-2.79E-1" max="1.796E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="q_rest[22]" valueReference="43" description="Relaxed angle of the glove at DIP5, within its range of motion (Table IV)" causality="parameter" variability="tunable">
+    <ScalarVariable name="q_relaxed[22]" valueReference="43" description="Relaxed angle of the glove at DIP5, within its range of motion (Table IV)" causality="parameter" variability="tunable">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-2.31E-1" max="1.376E0" start="3.491E-1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="q_min[1]" valueReference="44" description="Lower limit of CMC1.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[1]" valueReference="44" description="Lower range-of-motion limit of CMC1.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="q_min[2]" valueReference="45" description="Lower limit of CMC1.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[2]" valueReference="45" description="Lower range-of-motion limit of CMC1.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-7.62E-1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="q_min[3]" valueReference="46" description="Lower limit of MCP1.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[3]" valueReference="46" description="Lower range-of-motion limit of MCP1.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-4.84E-1"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="q_min[4]" valueReference="47" description="Lower limit of MCP1.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[4]" valueReference="47" description="Lower range-of-motion limit of MCP1.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.05E-1"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="q_min[5]" valueReference="48" description="Lower limit of IP1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[5]" valueReference="48" description="Lower range-of-motion limit of IP1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-4.82E-1"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="q_min[6]" valueReference="49" description="Lower limit of MCP2.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[6]" valueReference="49" description="Lower range-of-motion limit of MCP2.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.09E-1"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="q_min[7]" valueReference="50" description="Lower limit of MCP2.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[7]" valueReference="50" description="Lower range-of-motion limit of MCP2.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-5.56E-1"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="q_min[8]" valueReference="51" description="Lower limit of PIP2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[8]" valueReference="51" description="Lower range-of-motion limit of PIP2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-6.6E-2"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="q_min[9]" valueReference="52" description="Lower limit of DIP2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[9]" valueReference="52" description="Lower range-of-motion limit of DIP2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-3.97E-1"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="q_min[10]" valueReference="53" description="Lower limit of MCP3.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[10]" valueReference="53" description="Lower range-of-motion limit of MCP3.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-3.97E-1"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="q_min[11]" valueReference="54" description="Lower limit of MCP3.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[11]" valueReference="54" description="Lower range-of-motion limit of MCP3.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-5.99E-1"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="q_min[12]" valueReference="55" description="Lower limit of PIP3 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[12]" valueReference="55" description="Lower range-of-motion limit of PIP3 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-1.26E-1"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="q_min[13]" valueReference="56" description="Lower limit of DIP3 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[13]" valueReference="56" description="Lower range-of-motion limit of DIP3 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-4.12E-1"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="q_min[14]" valueReference="57" description="Lower limit of MCP4.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[14]" valueReference="57" description="Lower range-of-motion limit of MCP4.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-4.07E-1"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="q_min[15]" valueReference="58" description="Lower limit of MCP4.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[15]" valueReference="58" description="Lower range-of-motion limit of MCP4.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-6.87E-1"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="q_min[16]" valueReference="59" description="Lower limit of PIP4 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[16]" valueReference="59" description="Lower range-of-motion limit of PIP4 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-1.79E-1"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="q_min[17]" valueReference="60" description="Lower limit of DIP4 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[17]" valueReference="60" description="Lower range-of-motion limit of DIP4 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-3.47E-1"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="q_min[18]" valueReference="61" description="Lower limit of IMC45 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[18]" valueReference="61" description="Lower range-of-motion limit of IMC45 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="q_min[19]" valueReference="62" description="Lower limit of MCP5.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[19]" valueReference="62" description="Lower range-of-motion limit of MCP5.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-7.14E-1"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="q_min[20]" valueReference="63" description="Lower limit of MCP5.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[20]" valueReference="63" description="Lower range-of-motion limit of MCP5.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-9.08E-1"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="q_min[21]" valueReference="64" description="Lower limit of PIP5 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[21]" valueReference="64" description="Lower range-of-motion limit of PIP5 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-2.79E-1"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="q_min[22]" valueReference="65" description="Lower limit of DIP5 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_lower[22]" valueReference="65" description="Lower range-of-motion limit of DIP5 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-2.31E-1"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="q_max[1]" valueReference="66" description="Upper limit of CMC1.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[1]" valueReference="66" description="Upper range-of-motion limit of CMC1.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.285E0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="q_max[2]" valueReference="67" description="Upper limit of CMC1.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[2]" valueReference="67" description="Upper range-of-motion limit of CMC1.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="3.63E-1"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="q_max[3]" valueReference="68" description="Upper limit of MCP1.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[3]" valueReference="68" description="Upper range-of-motion limit of MCP1.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="3.36E-1"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="q_max[4]" valueReference="69" description="Upper limit of MCP1.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[4]" valueReference="69" description="Upper range-of-motion limit of MCP1.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="8.29E-1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="q_max[5]" valueReference="70" description="Upper limit of IP1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[5]" valueReference="70" description="Upper range-of-motion limit of IP1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.317E0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="q_max[6]" valueReference="71" description="Upper limit of MCP2.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[6]" valueReference="71" description="Upper range-of-motion limit of MCP2.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.32E-1"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="q_max[7]" valueReference="72" description="Upper limit of MCP2.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[7]" valueReference="72" description="Upper range-of-motion limit of MCP2.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.152E0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="q_max[8]" valueReference="73" description="Upper limit of PIP2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[8]" valueReference="73" description="Upper range-of-motion limit of PIP2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="2.048E0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="q_max[9]" valueReference="74" description="Upper limit of DIP2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[9]" valueReference="74" description="Upper range-of-motion limit of DIP2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.366E0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="q_max[10]" valueReference="75" description="Upper limit of MCP3.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[10]" valueReference="75" description="Upper range-of-motion limit of MCP3.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.52E-1"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="q_max[11]" valueReference="76" description="Upper limit of MCP3.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[11]" valueReference="76" description="Upper range-of-motion limit of MCP3.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.483E0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="q_max[12]" valueReference="77" description="Upper limit of PIP3 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[12]" valueReference="77" description="Upper range-of-motion limit of PIP3 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="2.017E0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="q_max[13]" valueReference="78" description="Upper limit of DIP3 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[13]" valueReference="78" description="Upper range-of-motion limit of DIP3 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.515E0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="q_max[14]" valueReference="79" description="Upper limit of MCP4.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[14]" valueReference="79" description="Upper range-of-motion limit of MCP4.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="2.5E-1"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="q_max[15]" valueReference="80" description="Upper limit of MCP4.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[15]" valueReference="80" description="Upper range-of-motion limit of MCP4.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.536E0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="q_max[16]" valueReference="81" description="Upper limit of PIP4 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[16]" valueReference="81" description="Upper range-of-motion limit of PIP4 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.98E0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="q_max[17]" valueReference="82" description="Upper limit of DIP4 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[17]" valueReference="82" description="Upper range-of-motion limit of DIP4 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.281E0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="q_max[18]" valueReference="83" description="Upper limit of IMC45 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[18]" valueReference="83" description="Upper range-of-motion limit of IMC45 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="5.03E-1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="q_max[19]" valueReference="84" description="Upper limit of MCP5.1 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[19]" valueReference="84" description="Upper range-of-motion limit of MCP5.1 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.06E-1"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_max[20]" valueReference="85" description="Upper limit of MCP5.2 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[20]" valueReference="85" description="Upper range-of-motion limit of MCP5.2 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.659E0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_max[21]" valueReference="86" description="Upper limit of PIP5 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[21]" valueReference="86" description="Upper range-of-motion limit of PIP5 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.796E0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_max[22]" valueReference="87" description="Upper limit of DIP5 (Table IV)" causality="parameter" variability="fixed">
+    <ScalarVariable name="q_upper[22]" valueReference="87" description="Upper range-of-motion limit of DIP5 (wall; Table IV)" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.376E0"/>
     </ScalarVariable>
     <!-- index 89 -->
@@ -724,7 +724,7 @@
       <Real declaredType="RotationalStiffness" unit="N.m/rad" min="1.0" max="10000.0" start="200.0"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="max_substep" valueReference="156" description="Largest internal RK4 step" causality="parameter" variability="fixed">
+    <ScalarVariable name="max_step" valueReference="156" description="Largest internal step: a communication step is split into equal RK4 steps of at most this" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="1E-6" max="1E-2" start="1E-3"/>
     </ScalarVariable>
     <!-- index 159 -->
@@ -1008,7 +1008,7 @@
       <Real declaredType="Time" unit="s" min="1E-3" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="tendon.force_max" valueReference="227" description="Largest tendon force the actuator delivers" causality="parameter" variability="tunable">
+    <ScalarVariable name="tendon.max_force" valueReference="227" description="Largest tendon force the actuator delivers" causality="parameter" variability="tunable">
       <Real declaredType="Force" unit="N" min="0.0" max="2000.0" start="300.0"/>
     </ScalarVariable>
     <!-- index 230 -->
@@ -1120,23 +1120,23 @@
       <Real declaredType="Force" unit="N" min="0.0" max="500.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="tendon_force_command[1]" valueReference="255" description="Tendon force command of the thumb SMA actuator (clamped to tendon.force_max)" causality="input" variability="continuous">
+    <ScalarVariable name="tendon_force_command[1]" valueReference="255" description="Tendon force command of the thumb SMA actuator (clamped to tendon.max_force)" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="tendon_force_command[2]" valueReference="256" description="Tendon force command of the index SMA actuator (clamped to tendon.force_max)" causality="input" variability="continuous">
+    <ScalarVariable name="tendon_force_command[2]" valueReference="256" description="Tendon force command of the index SMA actuator (clamped to tendon.max_force)" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="tendon_force_command[3]" valueReference="257" description="Tendon force command of the middle SMA actuator (clamped to tendon.force_max)" causality="input" variability="continuous">
+    <ScalarVariable name="tendon_force_command[3]" valueReference="257" description="Tendon force command of the middle SMA actuator (clamped to tendon.max_force)" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="tendon_force_command[4]" valueReference="258" description="Tendon force command of the ring SMA actuator (clamped to tendon.force_max)" causality="input" variability="continuous">
+    <ScalarVariable name="tendon_force_command[4]" valueReference="258" description="Tendon force command of the ring SMA actuator (clamped to tendon.max_force)" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="tendon_force_command[5]" valueReference="259" description="Tendon force command of the little SMA actuator (clamped to tendon.force_max)" causality="input" variability="continuous">
+    <ScalarVariable name="tendon_force_command[5]" valueReference="259" description="Tendon force command of the little SMA actuator (clamped to tendon.max_force)" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 262 -->
@@ -1580,91 +1580,91 @@
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="tau_glove[1]" valueReference="370" description="EVA glove torque -K (q - q_rest) - D qd at CMC1.1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[1]" valueReference="370" description="EVA glove torque -K (q - q_relaxed) - D qd at CMC1.1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="tau_glove[2]" valueReference="371" description="EVA glove torque -K (q - q_rest) - D qd at CMC1.2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[2]" valueReference="371" description="EVA glove torque -K (q - q_relaxed) - D qd at CMC1.2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="tau_glove[3]" valueReference="372" description="EVA glove torque -K (q - q_rest) - D qd at MCP1.1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[3]" valueReference="372" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP1.1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="tau_glove[4]" valueReference="373" description="EVA glove torque -K (q - q_rest) - D qd at MCP1.2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[4]" valueReference="373" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP1.2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="tau_glove[5]" valueReference="374" description="EVA glove torque -K (q - q_rest) - D qd at IP1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[5]" valueReference="374" description="EVA glove torque -K (q - q_relaxed) - D qd at IP1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="tau_glove[6]" valueReference="375" description="EVA glove torque -K (q - q_rest) - D qd at MCP2.1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[6]" valueReference="375" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP2.1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="tau_glove[7]" valueReference="376" description="EVA glove torque -K (q - q_rest) - D qd at MCP2.2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[7]" valueReference="376" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP2.2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="tau_glove[8]" valueReference="377" description="EVA glove torque -K (q - q_rest) - D qd at PIP2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[8]" valueReference="377" description="EVA glove torque -K (q - q_relaxed) - D qd at PIP2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="tau_glove[9]" valueReference="378" description="EVA glove torque -K (q - q_rest) - D qd at DIP2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[9]" valueReference="378" description="EVA glove torque -K (q - q_relaxed) - D qd at DIP2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="tau_glove[10]" valueReference="379" description="EVA glove torque -K (q - q_rest) - D qd at MCP3.1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[10]" valueReference="379" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP3.1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="tau_glove[11]" valueReference="380" description="EVA glove torque -K (q - q_rest) - D qd at MCP3.2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[11]" valueReference="380" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP3.2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="tau_glove[12]" valueReference="381" description="EVA glove torque -K (q - q_rest) - D qd at PIP3" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[12]" valueReference="381" description="EVA glove torque -K (q - q_relaxed) - D qd at PIP3" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="tau_glove[13]" valueReference="382" description="EVA glove torque -K (q - q_rest) - D qd at DIP3" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[13]" valueReference="382" description="EVA glove torque -K (q - q_relaxed) - D qd at DIP3" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="tau_glove[14]" valueReference="383" description="EVA glove torque -K (q - q_rest) - D qd at MCP4.1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[14]" valueReference="383" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP4.1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="tau_glove[15]" valueReference="384" description="EVA glove torque -K (q - q_rest) - D qd at MCP4.2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[15]" valueReference="384" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP4.2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="tau_glove[16]" valueReference="385" description="EVA glove torque -K (q - q_rest) - D qd at PIP4" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[16]" valueReference="385" description="EVA glove torque -K (q - q_relaxed) - D qd at PIP4" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="tau_glove[17]" valueReference="386" description="EVA glove torque -K (q - q_rest) - D qd at DIP4" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[17]" valueReference="386" description="EVA glove torque -K (q - q_relaxed) - D qd at DIP4" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="tau_glove[18]" valueReference="387" description="EVA glove torque -K (q - q_rest) - D qd at IMC45" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[18]" valueReference="387" description="EVA glove torque -K (q - q_relaxed) - D qd at IMC45" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="tau_glove[19]" valueReference="388" description="EVA glove torque -K (q - q_rest) - D qd at MCP5.1" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[19]" valueReference="388" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP5.1" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="tau_glove[20]" valueReference="389" description="EVA glove torque -K (q - q_rest) - D qd at MCP5.2" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[20]" valueReference="389" description="EVA glove torque -K (q - q_relaxed) - D qd at MCP5.2" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="tau_glove[21]" valueReference="390" description="EVA glove torque -K (q - q_rest) - D qd at PIP5" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[21]" valueReference="390" description="EVA glove torque -K (q - q_relaxed) - D qd at PIP5" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="tau_glove[22]" valueReference="391" description="EVA glove torque -K (q - q_rest) - D qd at DIP5" causality="output" variability="continuous">
+    <ScalarVariable name="tau_glove[22]" valueReference="391" description="EVA glove torque -K (q - q_relaxed) - D qd at DIP5" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- index 394 -->

@@ -340,16 +340,16 @@ def hand_outcomes(dist: Path, extra: dict[str, float | int]) -> list[dict]:
     start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.causality == "parameter"
              and v.type == "Real"}
     flex = hc.FLEX["middle"]
-    rest = {f"q_rest[{j}]": start[f"q_rest[{j}]"] for j in flex}
-    qmax = {f"q_max[{j}]": start[f"q_max[{j}]"] for j in flex}
-    span_deg = math.degrees(sum(qmax[f"q_max[{j}]"] - rest[f"q_rest[{j}]"] for j in flex))
+    rest = {f"q_relaxed[{j}]": start[f"q_relaxed[{j}]"] for j in flex}
+    qmax = {f"q_upper[{j}]": start[f"q_upper[{j}]"] for j in flex}
+    span_deg = math.degrees(sum(qmax[f"q_upper[{j}]"] - rest[f"q_relaxed[{j}]"] for j in flex))
     f = r["tendon_force[3]"]
     i180 = int(np.argmax(f >= 180.0))
     c180 = float(hc.closure(r, rest, qmax, flex)[i180])
     moves = {n: math.degrees(r[f"q[{j}]"][-1] - r[f"q[{j}]"][i180]) for j, n in zip(flex, ("MCP3.2", "PIP3", "DIP3"))}
     move = max(abs(x) for x in moves.values())
     at_limit = [n for j, n in zip(flex, ("MCP3.2", "PIP3", "DIP3")) if r[f"limit_active[{j}]"][-1]]
-    fall = hc.pip_lock(f, r["q[12]"], qmax["q_max[12]"])["fall_deg"]
+    fall = hc.pip_lock(f, r["q[12]"], qmax["q_upper[12]"])["fall_deg"]
     return [
         {"id": "nearly-closed-180N", "paper": f"closure >= {CLOSURE_TARGET}", "unit": "deg", "value": c180,
          "value_unit": "closure", "residual": max(0.0, CLOSURE_TARGET - c180) * span_deg},

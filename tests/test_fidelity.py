@@ -259,8 +259,8 @@ def test_hand_closing_verdicts_follow_its_numbers():
     from stamas.experiments import hand_closing as hc
 
     par = {f"glove_stiffness[{j}]": k for j, k in zip(hc.MIDDLE, [6.4, 5.2, 3.2, 2.8])}
-    par |= {f"q_rest[{j}]": x for j, x in zip(hc.MIDDLE, [0.0, 0.2443, 0.3491, 0.3491])}
-    par |= {"q_max[11]": 1.483, "q_max[12]": 2.017, "tendon.bearing_height": 0.012}
+    par |= {f"q_relaxed[{j}]": x for j, x in zip(hc.MIDDLE, [0.0, 0.2443, 0.3491, 0.3491])}
+    par |= {"q_upper[11]": 1.483, "q_upper[12]": 2.017, "tendon.bearing_height": 0.012}
     lock = {"lock_force": 185.0, "pip_max_deg": 116.3, "before_limit": False, "fall_deg": 0.0}
     bearings = [{"bearing_height_mm": 12.0, "pip3_max_deg": 116.3, "pip3_lock_force_N": 185.0,
                  "pip3_locks_before_limit": False}]

@@ -69,8 +69,8 @@ def test_closing_plot_shows_the_paper_and_the_ledgers_verdicts(experiments, repo
     bearings = [{"bearing_height_mm": 12.0, "pip3_max_deg": 116.3, "pip3_lock_force_N": 185.0,
                  "pip3_locks_before_limit": False, "_force": r["tendon_force[3]"], "_pip": r["q[12]"]}]
     par = {f"glove_stiffness[{j}]": k for j, k in zip(hc.MIDDLE, [6.4, 5.2, 3.2, 2.8])}
-    par |= {f"q_rest[{j}]": x for j, x in zip(hc.MIDDLE, [0.0, 0.2443, 0.3491, 0.3491])}
-    par |= {"q_max[11]": 1.483, "q_max[12]": 2.017, "tendon.bearing_height": 0.012}
+    par |= {f"q_relaxed[{j}]": x for j, x in zip(hc.MIDDLE, [0.0, 0.2443, 0.3491, 0.3491])}
+    par |= {"q_upper[11]": 1.483, "q_upper[12]": 2.017, "tendon.bearing_height": 0.012}
     rows = hc.fidelity_rows(0.80, 0.95, 288.0, {"MCP3.2": 0.67, "PIP3": 0.98, "DIP3": 0.80},
                             {"MCP3.2": 14.9, "PIP3": 2.9, "DIP3": 8.3}, lock, bearings,
                             {"thumb": 175.0, "middle": 392.0}, par, {"PIP3": 189.0})

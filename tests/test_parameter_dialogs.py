@@ -54,7 +54,7 @@ def test_leg_start_angles_are_bounded_by_table_ii(fmu_path, name):
         assert math.isclose(float(r.get("min")), math.radians(lo)) and math.isclose(float(r.get("max")), math.radians(hi))
 
 
-@pytest.mark.parametrize("name", ["q_start", "q_rest"])
+@pytest.mark.parametrize("name", ["q_start", "q_relaxed"])
 def test_hand_start_angles_are_bounded_by_table_iv(fmu_path, name):
     root = xml(fmu_path("Hand"))
     for j, (lo, hi) in HAND_ROM.items():

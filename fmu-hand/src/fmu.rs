@@ -2,7 +2,7 @@
 
 use crate::geometry::{
     HandGeometry, ATTACK_POINTS, BEARING_SEGMENTS, FINGERS, FINGER_NAMES, HAND_LENGTH_RANGE,
-    JOINTS, JOINT_NAMES, SEGMENT_NAMES, TABLE_IV_Q_MAX, TABLE_IV_Q_MIN,
+    JOINTS, JOINT_NAMES, SEGMENT_NAMES, TABLE_IV_Q_LOWER, TABLE_IV_Q_UPPER,
 };
 use crate::model::{Hand, HandParams, HandState, Inputs, JointVector, Torques};
 use fmi_core::handle::{Boolean, BooleanArray, Enumeration, Integer, Real, RealArray, RealMatrix};
@@ -125,7 +125,7 @@ fmi_core::variables! {
         let pi = std::f64::consts::PI;
         // A start or relaxed pose lies within the joint's range of motion (Table IV); the
         // limits themselves may be moved anywhere on the circle.
-        let rom = |j: usize| (TABLE_IV_Q_MIN[j - 1], TABLE_IV_Q_MAX[j - 1]);
+        let rom = |j: usize| (TABLE_IV_Q_LOWER[j - 1], TABLE_IV_Q_UPPER[j - 1]);
         let torque = |what: &'static str| {
             move |j: usize| {
                 Decl::output()
@@ -146,7 +146,7 @@ fmi_core::variables! {
                 ))
         }),
         /// Relaxed angles of the glove.
-        q_rest: RealArray<JOINTS> = t.real_array("q_rest", |j| {
+        q_relaxed: RealArray<JOINTS> = t.real_array("q_relaxed", |j| {
             Decl::tunable()
                 .typ("Angle")
                 .range(rom(j).0, rom(j).1)
@@ -156,18 +156,18 @@ fmi_core::variables! {
                 ))
         }),
         /// Lower joint limits.
-        q_min: RealArray<JOINTS> = t.real_array("q_min", |j| {
+        q_lower: RealArray<JOINTS> = t.real_array("q_lower", |j| {
             Decl::parameter()
                 .typ("Angle")
                 .range(-pi, pi)
-                .desc(format!("Lower limit of {} (Table IV)", joint(j)))
+                .desc(format!("Lower range-of-motion limit of {} (wall; Table IV)", joint(j)))
         }),
         /// Upper joint limits.
-        q_max: RealArray<JOINTS> = t.real_array("q_max", |j| {
+        q_upper: RealArray<JOINTS> = t.real_array("q_upper", |j| {
             Decl::parameter()
                 .typ("Angle")
                 .range(-pi, pi)
-                .desc(format!("Upper limit of {} (Table IV)", joint(j)))
+                .desc(format!("Upper range-of-motion limit of {} (wall; Table IV)", joint(j)))
         }),
         /// Glove stiffness K per joint.
         glove_stiffness: RealArray<JOINTS> = t.real_array("glove_stiffness", |j| {
@@ -214,13 +214,16 @@ fmi_core::variables! {
                 .range(1.0, 1e4)
                 .desc("Stiffness of the one-sided joint-limit walls (placeholder)"),
         ),
-        /// Largest internal RK4 step.
-        max_substep: Real = t.real(
-            "max_substep",
+        /// Largest internal step: the equal RK4 steps a communication step is split into.
+        max_step: Real = t.real(
+            "max_step",
             Decl::parameter()
                 .typ("Time")
                 .range(1e-6, 0.01)
-                .desc("Largest internal RK4 step"),
+                .desc(
+                    "Largest internal step: a communication step is split into equal RK4 steps \
+                     of at most this",
+                ),
         ),
         // ---- geometry
         /// Hand length, the scale of every length.
@@ -338,8 +341,8 @@ fmi_core::variables! {
                 .desc("SMA actuator time constant while the force falls (cooling)"),
         ),
         /// Largest tendon force.
-        force_max: Real = t.real(
-            "tendon.force_max",
+        max_force: Real = t.real(
+            "tendon.max_force",
             Decl::tunable()
                 .typ("Force")
                 .range(0.0, 2000.0)
@@ -366,7 +369,7 @@ fmi_core::variables! {
         /// Tendon force command per finger.
         tendon_force_command: RealArray<FINGERS> = t.real_array("tendon_force_command", |f| {
             Decl::input(0.0).typ("Force").range(0.0, 1e4).desc(format!(
-                "Tendon force command of the {} SMA actuator (clamped to tendon.force_max)",
+                "Tendon force command of the {} SMA actuator (clamped to tendon.max_force)",
                 finger(f)
             ))
         }),
@@ -398,7 +401,7 @@ fmi_core::variables! {
         /// EVA glove torque.
         tau_glove: RealArray<JOINTS> = t.real_array(
             "tau_glove",
-            torque("EVA glove torque -K (q - q_rest) - D qd"),
+            torque("EVA glove torque -K (q - q_relaxed) - D qd"),
         ),
         /// Suit pressure torque.
         tau_pressure: RealArray<JOINTS> =
@@ -566,8 +569,8 @@ impl HandFmu {
             length: vars.length.map(|h| h.get(v)),
             metacarpal_base: vars.metacarpal_base.get(v),
             metacarpal_angle: vars.metacarpal_angle.get(v),
-            q_min: vars.q_min.get(v),
-            q_max: vars.q_max.get(v),
+            q_lower: vars.q_lower.get(v),
+            q_upper: vars.q_upper.get(v),
             bearing_height: vars.bearing_height.get(v),
             bearing_distance: vars.bearing_distance.map(|h| h.get(v)),
             metacarpal_fraction: vars.metacarpal_fraction.get(v),
@@ -576,7 +579,7 @@ impl HandFmu {
         };
         HandParams {
             geometry,
-            q_rest: vars.q_rest.get(v),
+            q_relaxed: vars.q_relaxed.get(v),
             glove_stiffness: vars.glove_stiffness.get(v),
             glove_damping: vars.glove_damping.get(v),
             pressure_coefficient: vars.pressure_coefficient.get(v),
@@ -585,8 +588,8 @@ impl HandFmu {
             wall_stiffness: vars.wall_stiffness.get(v),
             heating_time: vars.heating_time.get(v),
             cooling_time: vars.cooling_time.get(v),
-            force_max: vars.force_max.get(v),
-            max_substep: vars.max_substep.get(v),
+            max_force: vars.max_force.get(v),
+            max_step: vars.max_step.get(v),
         }
     }
 

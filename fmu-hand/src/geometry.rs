@@ -87,12 +87,12 @@ pub const SEGMENT_NAMES: [&str; 19] = [
 ];
 
 /// Lower ends of the joints' ranges of motion, Table IV of the paper (rad), Table IV order.
-pub const TABLE_IV_Q_MIN: [f64; JOINTS] = [
+pub const TABLE_IV_Q_LOWER: [f64; JOINTS] = [
     0.000, -0.762, -0.484, -0.805, -0.482, -0.809, -0.556, -0.066, -0.397, -0.397, -0.599, -0.126,
     -0.412, -0.407, -0.687, -0.179, -0.347, 0.000, -0.714, -0.908, -0.279, -0.231,
 ];
 /// Upper ends of the joints' ranges of motion, Table IV of the paper (rad), Table IV order.
-pub const TABLE_IV_Q_MAX: [f64; JOINTS] = [
+pub const TABLE_IV_Q_UPPER: [f64; JOINTS] = [
     1.285, 0.363, 0.336, 0.829, 1.317, 0.132, 1.152, 2.048, 1.366, 0.152, 1.483, 2.017, 1.515,
     0.250, 1.536, 1.980, 1.281, 0.503, 0.106, 1.659, 1.796, 1.376,
 ];
@@ -158,9 +158,9 @@ pub struct HandGeometry {
     /// Metacarpal direction per finger in the palm plane (rad from `+x` toward `+y`).
     pub metacarpal_angle: [f64; FINGERS],
     /// Lower joint limits (rad), Table IV.
-    pub q_min: [f64; JOINTS],
+    pub q_lower: [f64; JOINTS],
     /// Upper joint limits (rad), Table IV.
-    pub q_max: [f64; JOINTS],
+    pub q_upper: [f64; JOINTS],
     /// Distance of the bearings from the bone axis, on the flexion side (m).
     pub bearing_height: f64,
     /// Distance of each bearing from the proximal joint of its segment, along the bone,
@@ -240,8 +240,8 @@ impl HandGeometry {
                 [0.0300, -0.0180, 0.0],
             ],
             metacarpal_angle: [0.80, 0.10, 0.0, -0.10, -0.20],
-            q_min: TABLE_IV_Q_MIN,
-            q_max: TABLE_IV_Q_MAX,
+            q_lower: TABLE_IV_Q_LOWER,
+            q_upper: TABLE_IV_Q_UPPER,
             bearing_height: 0.012,
             bearing_distance: [
                 0.0280, 0.0230, 0.0265, 0.0237, 0.0280, 0.0278, 0.0276, 0.0256, 0.0251, 0.0192,
@@ -379,7 +379,7 @@ impl HandGeometry {
             ));
         }
         for (j, spec) in s.iter_mut().enumerate() {
-            spec.limits = JointLimits::new(self.q_min[j], self.q_max[j]);
+            spec.limits = JointLimits::new(self.q_lower[j], self.q_upper[j]);
         }
         s
     }
@@ -411,13 +411,13 @@ impl HandGeometry {
             }
         }
         for j in 0..JOINTS {
-            if self.q_min[j] > self.q_max[j] {
+            if self.q_lower[j] > self.q_upper[j] {
                 return Err(format!(
-                    "q_min[{0}] = {1} > q_max[{0}] = {2} ({3}): the lower limit must not exceed \
+                    "q_lower[{0}] = {1} > q_upper[{0}] = {2} ({3}): the lower limit must not exceed \
                      the upper one",
                     j + 1,
-                    self.q_min[j],
-                    self.q_max[j],
+                    self.q_lower[j],
+                    self.q_upper[j],
                     JOINT_NAMES[j]
                 ));
             }
@@ -492,8 +492,8 @@ mod tests {
         let c = g.chain().unwrap();
         for (j, n) in JOINT_NAMES.iter().enumerate() {
             assert_eq!(c.name(j), Some(*n));
-            assert_eq!(c.limits(j).unwrap().lower, g.q_min[j]);
-            assert_eq!(c.limits(j).unwrap().upper, g.q_max[j]);
+            assert_eq!(c.limits(j).unwrap().lower, g.q_lower[j]);
+            assert_eq!(c.limits(j).unwrap().upper, g.q_upper[j]);
         }
         for j in 0..JOINTS {
             let f = finger_of(j);
@@ -517,10 +517,10 @@ mod tests {
             "{e}"
         );
         let mut g = HandGeometry::default_right_hand();
-        g.q_min[11] = 3.0;
+        g.q_lower[11] = 3.0;
         let e = g.chain().unwrap_err();
         assert!(
-            e.starts_with("q_min[12] = 3 > q_max[12]") && e.contains("PIP3"),
+            e.starts_with("q_lower[12] = 3 > q_upper[12]") && e.contains("PIP3"),
             "{e}"
         );
     }

@@ -8,9 +8,10 @@
 //!
 //! ```text
 //! tau_human + tau_device + tau_glove + tau_pressure + tau_wall = 0,
-//! tau_glove    = -K_j (q_j - q_rest,j) - D_j qd_j                  (Table V)
+//! tau_glove    = -K_j (q_j - q_relaxed,j) - D_j qd_j               (Table V)
 //! tau_pressure = -p c_j                                            (opening; c_j = dV/dq)
-//! tau_wall     = -K_w (q_j - q_max,j) for q_j > q_max,j, -K_w (q_j - q_min,j) for q_j < q_min,j
+//! tau_wall     = -K_w (q_j - q_upper,j) for q_j > q_upper,j,
+//!                -K_w (q_j - q_lower,j) for q_j < q_lower,j
 //! tau_human    = tau_human,j (input) + [J_tip^T (F_tip n_pad)]_j   (astronaut's push on the tip sensor)
 //! tau_device   = sum over the tendon's attack points b of [J_b^T F_b]_j
 //! ```
@@ -18,7 +19,7 @@
 //! which is solved for the joint velocity, a first-order system in `q`:
 //!
 //! ```text
-//! qd_j = (tau_human + tau_device + tau_pressure + tau_wall - K_j (q_j - q_rest,j)) / D_j
+//! qd_j = (tau_human + tau_device + tau_pressure + tau_wall - K_j (q_j - q_relaxed,j)) / D_j
 //! ```
 //!
 //! **Tendons (HEMS), section III-B.** One tendon per finger runs from a fixed anchor on the
@@ -31,11 +32,11 @@
 //! length (virtual work; tested).
 //!
 //! **SMA actuators.** The actual tendon force follows the command (clamped to
-//! `[0, tendon.force_max]`) through a first-order lag, time constant `tendon.heating_time`
+//! `[0, tendon.max_force]`) through a first-order lag, time constant `tendon.heating_time`
 //! while rising and `tendon.cooling_time` while falling: `dT/dt = (u - T)/tau`.
 //!
 //! **Integration.** State `x = (q, T)` (27 values). Each `doStep(t, h)` takes
-//! `n = ceil(h / max_substep)` equal classical Runge-Kutta steps ([`limb::rk4_grid`] on the
+//! `n = ceil(h / max_step)` equal classical Runge-Kutta steps ([`limb::rk4_grid`] on the
 //! grid of [`limb::grid_steps`]) with the inputs held; the result does not depend on the master's step beyond that (a 10 ms step
 //! gives the same state as ten 1 ms steps).
 //!

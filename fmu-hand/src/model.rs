@@ -20,7 +20,7 @@ pub struct HandParams {
     /// Geometry, ranges of motion and tendon routes.
     pub geometry: HandGeometry,
     /// Relaxed pose of the glove (rad).
-    pub q_rest: [f64; JOINTS],
+    pub q_relaxed: [f64; JOINTS],
     /// Glove stiffness per joint (N.m/rad), Table V.
     pub glove_stiffness: [f64; JOINTS],
     /// Glove damping per joint (N.m.s/rad, > 0), Table V.
@@ -38,9 +38,9 @@ pub struct HandParams {
     /// SMA cooling (force falling) time constant (s).
     pub cooling_time: f64,
     /// Largest tendon force (N).
-    pub force_max: f64,
+    pub max_force: f64,
     /// Largest internal integration step (s).
-    pub max_substep: f64,
+    pub max_step: f64,
 }
 
 impl HandParams {
@@ -48,17 +48,17 @@ impl HandParams {
     pub fn defaults() -> Self {
         let deg = |x: f64| x.to_radians();
         let finger = [0.0, deg(14.0), deg(20.0), deg(20.0)];
-        let mut q_rest = [0.0; JOINTS];
-        q_rest[..5].copy_from_slice(&[deg(30.0), deg(10.0), 0.0, deg(10.0), deg(10.0)]);
+        let mut q_relaxed = [0.0; JOINTS];
+        q_relaxed[..5].copy_from_slice(&[deg(30.0), deg(10.0), 0.0, deg(10.0), deg(10.0)]);
         for f in 1..4 {
             let j = FINGER_FIRST_JOINT[f];
-            q_rest[j..j + 4].copy_from_slice(&finger);
+            q_relaxed[j..j + 4].copy_from_slice(&finger);
         }
-        q_rest[18..22].copy_from_slice(&finger);
-        let q_rest = q_rest.map(|x| (x * 1e4_f64).round() / 1e4);
+        q_relaxed[18..22].copy_from_slice(&finger);
+        let q_relaxed = q_relaxed.map(|x| (x * 1e4_f64).round() / 1e4);
         HandParams {
             geometry: HandGeometry::default_right_hand(),
-            q_rest,
+            q_relaxed,
             glove_stiffness: [
                 6.4, 6.4, 6.4, 5.2, 3.2, 6.4, 5.2, 3.2, 2.8, 6.4, 5.2, 3.2, 2.8, 6.4, 5.2, 3.2,
                 2.8, 6.4, 6.4, 5.2, 3.2, 2.8,
@@ -73,8 +73,8 @@ impl HandParams {
             wall_stiffness: 200.0,
             heating_time: 0.3,
             cooling_time: 2.0,
-            force_max: 300.0,
-            max_substep: 0.001,
+            max_force: 300.0,
+            max_step: 0.001,
         }
     }
 
@@ -93,7 +93,7 @@ impl HandParams {
         for (name, x, lo) in [
             ("tendon.heating_time", self.heating_time, 0.0),
             ("tendon.cooling_time", self.cooling_time, 0.0),
-            ("max_substep", self.max_substep, 0.0),
+            ("max_step", self.max_step, 0.0),
         ] {
             if !(x.is_finite() && x > lo) {
                 return Err(format!("{name}: {x} s must be > 0"));
@@ -142,7 +142,7 @@ pub struct Torques {
     pub tip: JointVector,
     /// HEMS tendons (bearings and tips).
     pub device: JointVector,
-    /// Glove: spring and damper, `-K (q - q_rest) - D qd`.
+    /// Glove: spring and damper, `-K (q - q_relaxed) - D qd`.
     pub glove: JointVector,
     /// Suit pressure, opening.
     pub pressure: JointVector,
@@ -219,8 +219,8 @@ impl Hand {
         for (j, w) in walls.iter_mut().enumerate() {
             let g = &params.geometry;
             *w = JointWall::new(
-                g.q_min[j],
-                g.q_max[j],
+                g.q_lower[j],
+                g.q_upper[j],
                 params.wall_stiffness,
                 0.0,
                 f64::INFINITY,
@@ -245,7 +245,7 @@ impl Hand {
 
     /// The SMA lags from the actuator parameters.
     fn lags(p: &HandParams) -> Result<[FirstOrderLag; FINGERS], String> {
-        let lag = FirstOrderLag::new(p.heating_time, p.cooling_time, 0.0, p.force_max, 0.0)
+        let lag = FirstOrderLag::new(p.heating_time, p.cooling_time, 0.0, p.max_force, 0.0)
             .map_err(|e| format!("tendon actuator: {e}"))?;
         Ok([lag; FINGERS])
     }
@@ -254,14 +254,14 @@ impl Hand {
     /// nothing changes.
     pub fn retune(&mut self, p: &HandParams) -> Result<(), String> {
         let mut next = self.params.clone();
-        next.q_rest = p.q_rest;
+        next.q_relaxed = p.q_relaxed;
         next.glove_stiffness = p.glove_stiffness;
         next.glove_damping = p.glove_damping;
         next.pressure_coefficient = p.pressure_coefficient;
         next.suit_pressure = p.suit_pressure;
         next.heating_time = p.heating_time;
         next.cooling_time = p.cooling_time;
-        next.force_max = p.force_max;
+        next.max_force = p.max_force;
         next.check()?;
         if next != self.params {
             self.lags = Self::lags(&next)?;
@@ -415,7 +415,7 @@ impl Hand {
         let p = &self.params;
         for j in 0..JOINTS {
             let human = inp.tau_human[j] + out.tip[j];
-            let spring = -p.glove_stiffness[j] * (q[j] - p.q_rest[j]);
+            let spring = -p.glove_stiffness[j] * (q[j] - p.q_relaxed[j]);
             let pressure = -p.suit_pressure * p.pressure_coefficient[j];
             let (wall, _) = self.wall(j, q[j]);
             let qd = (human + out.device[j] + pressure + wall + spring) / p.glove_damping[j];
@@ -446,10 +446,10 @@ impl Hand {
     }
 
     /// Number of RK4 substeps a step of `h` seconds takes: [`limb::grid_steps`],
-    /// `ceil(h / max_substep)` up to a relative 1e-9, at least 1 (saturating at `usize::MAX`
+    /// `ceil(h / max_step)` up to a relative 1e-9, at least 1 (saturating at `usize::MAX`
     /// where the grid is refused).
     pub fn substeps(&self, h: f64) -> usize {
-        limb::grid_steps(h, self.params.max_substep).unwrap_or(usize::MAX)
+        limb::grid_steps(h, self.params.max_step).unwrap_or(usize::MAX)
     }
 
     /// Advances `state` by `h` seconds with the inputs held, in [`Hand::substeps`] equal RK4
@@ -462,10 +462,10 @@ impl Hand {
         if h == 0.0 {
             return Ok(());
         }
-        let n = limb::grid_steps(h, self.params.max_substep).map_err(|e| {
+        let n = limb::grid_steps(h, self.params.max_step).map_err(|e| {
             format!(
-                "step size {h} s with max_substep = {} s: {e}",
-                self.params.max_substep
+                "step size {h} s with max_step = {} s: {e}",
+                self.params.max_step
             )
         })?;
         let mut x = SVector::<f64, STATE>::zeros();

@@ -39,7 +39,7 @@ fn stepping_does_not_allocate() {
     let p = HandParams::defaults();
     let mut h = Hand::new(p.clone()).unwrap();
     let mut s = HandState {
-        q: JointVector::from_column_slice(&p.q_rest),
+        q: JointVector::from_column_slice(&p.q_relaxed),
         tendon_force: [0.0; 5],
     };
     let inp = Inputs {

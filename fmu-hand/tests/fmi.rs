@@ -87,7 +87,7 @@ fn every_interface_name_of_issue_5_is_declared() {
     // Start values from the parameter file.
     assert_eq!(r.get("suit_pressure"), 29600.0);
     assert_eq!(r.get("glove_stiffness[11]"), 5.2);
-    assert_eq!(r.get("q_max[13]"), 1.515);
+    assert_eq!(r.get("q_upper[13]"), 1.515);
 }
 
 #[test]
@@ -99,8 +99,8 @@ fn bad_parameter_values_are_refused_with_their_name() {
     );
     let e = Rig::new("[length]\nPM3 = 0.5").err().unwrap();
     assert!(e.contains("length.PM3"), "{e}");
-    let e = Rig::new("q_min = [0.0, -0.762, -0.484, -0.805, -0.482, -0.809, -0.556, -0.066, -0.397, -0.397, -0.599, 3.0, -0.412, -0.407, -0.687, -0.179, -0.347, 0.0, -0.714, -0.908, -0.279, -0.231]").err().unwrap();
-    assert!(e.contains("q_min[12]") && e.contains("PIP3"), "{e}");
+    let e = Rig::new("q_lower = [0.0, -0.762, -0.484, -0.805, -0.482, -0.809, -0.556, -0.066, -0.397, -0.397, -0.599, 3.0, -0.412, -0.407, -0.687, -0.179, -0.347, 0.0, -0.714, -0.908, -0.279, -0.231]").err().unwrap();
+    assert!(e.contains("q_lower[12]") && e.contains("PIP3"), "{e}");
 }
 
 #[test]
@@ -171,14 +171,14 @@ fn state_saved_and_loaded_continues_identically() {
 
 #[test]
 fn start_and_rest_angles_are_bounded_by_table_iv() {
-    use hand::geometry::{TABLE_IV_Q_MAX, TABLE_IV_Q_MIN};
+    use hand::geometry::{TABLE_IV_Q_LOWER, TABLE_IV_Q_UPPER};
     let r = Rig::new("").unwrap();
     for j in 1..=22 {
-        let (lo, hi) = (TABLE_IV_Q_MIN[j - 1], TABLE_IV_Q_MAX[j - 1]);
+        let (lo, hi) = (TABLE_IV_Q_LOWER[j - 1], TABLE_IV_Q_UPPER[j - 1]);
         // resources/hand.toml's limits are Table IV's, the same numbers.
-        assert_eq!(r.get(&format!("q_min[{j}]")), lo, "q_min[{j}]");
-        assert_eq!(r.get(&format!("q_max[{j}]")), hi, "q_max[{j}]");
-        for n in ["q_start", "q_rest"] {
+        assert_eq!(r.get(&format!("q_lower[{j}]")), lo, "q_lower[{j}]");
+        assert_eq!(r.get(&format!("q_upper[{j}]")), hi, "q_upper[{j}]");
+        for n in ["q_start", "q_relaxed"] {
             let d = &r.t.by_name(&format!("{n}[{j}]")).unwrap().decl;
             assert_eq!((d.min, d.max), (Some(lo), Some(hi)), "{n}[{j}]");
         }

@@ -36,7 +36,7 @@ fn run(rng: &mut Lcg, command: [f64; FINGERS]) -> (Table, Values) {
     let g = HandGeometry::default_right_hand();
     for j in 0..JOINTS {
         // Inside the walls, so that the start is a pose the hand can hold.
-        let (lo, hi) = (g.q_min[j], g.q_max[j]);
+        let (lo, hi) = (g.q_lower[j], g.q_upper[j]);
         v.real[vr(&t, &format!("q_start[{}]", j + 1))] = lo + (hi - lo) * rng.next();
         v.real[vr(&t, &format!("tau_human[{}]", j + 1))] = 0.2 * (rng.next() - 0.5);
     }

@@ -11,14 +11,14 @@ fn hand() -> Hand {
 
 /// A hand with a coarser internal step, for the long runs (debug builds are slow); the
 /// equilibrium and the rest pose are fixed points of RK4 whatever the step.
-fn coarse(max_substep: f64) -> HandParams {
+fn coarse(max_step: f64) -> HandParams {
     let mut p = HandParams::defaults();
-    p.max_substep = max_substep;
+    p.max_step = max_step;
     p
 }
 
 fn rest() -> JointVector {
-    JointVector::from_column_slice(&HandParams::defaults().q_rest)
+    JointVector::from_column_slice(&HandParams::defaults().q_relaxed)
 }
 
 /// Flexion joints (MCP flexion, PIP, DIP; thumb CMC1.2, MCP1.2, IP1).
@@ -38,7 +38,7 @@ impl Lcg {
 
 fn random_pose(rng: &mut Lcg) -> JointVector {
     let g = HandGeometry::default_right_hand();
-    JointVector::from_fn(|j, _| g.q_min[j] + rng.next() * (g.q_max[j] - g.q_min[j]))
+    JointVector::from_fn(|j, _| g.q_lower[j] + rng.next() * (g.q_upper[j] - g.q_lower[j]))
 }
 
 #[test]
@@ -433,7 +433,7 @@ fn flexing_any_joint_moves_its_tip_toward_the_palm() {
         h.set_pose(&q);
         let d0 = (h.tip_position(f) - palm).norm();
         for j in Hand::finger_joints(f).filter(|j| FLEXION.contains(j)) {
-            q[j] = 0.9 * HandGeometry::default_right_hand().q_max[j];
+            q[j] = 0.9 * HandGeometry::default_right_hand().q_upper[j];
         }
         h.set_pose(&q);
         assert!(
@@ -563,7 +563,7 @@ fn at_equilibrium_the_torques_by_source_sum_to_zero() {
         + tq.device
         + tq.pressure
         + tq.wall
-        + JointVector::from_fn(|j, _| -p.glove_stiffness[j] * (s.q[j] - p.q_rest[j]));
+        + JointVector::from_fn(|j, _| -p.glove_stiffness[j] * (s.q[j] - p.q_relaxed[j]));
     assert!(
         static_sum.amax() < 1e-9,
         "static residual {}",
@@ -580,7 +580,7 @@ fn zero_tendon_force_and_the_glove_alone_return_the_hand_to_rest() {
     p.suit_pressure = 0.0;
     let mut h = Hand::new(p.clone()).unwrap();
     let g = &p.geometry;
-    let q0 = JointVector::from_fn(|j, _| g.q_min[j] + 0.7 * (g.q_max[j] - g.q_min[j]));
+    let q0 = JointVector::from_fn(|j, _| g.q_lower[j] + 0.7 * (g.q_upper[j] - g.q_lower[j]));
     let mut s = HandState {
         q: q0,
         tendon_force: [0.0; FINGERS],
@@ -589,7 +589,7 @@ fn zero_tendon_force_and_the_glove_alone_return_the_hand_to_rest() {
     let r = rest();
     assert!((s.q - r).amax() < 1e-6, "{}", (s.q - r).amax());
     // With the suit pressurised the glove settles where the pressure's opening torque
-    // balances the spring: q_rest - p c / K.
+    // balances the spring: q_relaxed - p c / K.
     let p = coarse(0.005);
     let mut h = Hand::new(p.clone()).unwrap();
     let mut s = HandState {
@@ -599,8 +599,8 @@ fn zero_tendon_force_and_the_glove_alone_return_the_hand_to_rest() {
     h.step(&mut s, &Inputs::default(), 8.0).unwrap();
     for j in 0..JOINTS {
         let expect =
-            p.q_rest[j] - p.suit_pressure * p.pressure_coefficient[j] / p.glove_stiffness[j];
-        let expect = expect.clamp(p.geometry.q_min[j] - 0.1, p.geometry.q_max[j] + 0.1);
+            p.q_relaxed[j] - p.suit_pressure * p.pressure_coefficient[j] / p.glove_stiffness[j];
+        let expect = expect.clamp(p.geometry.q_lower[j] - 0.1, p.geometry.q_upper[j] + 0.1);
         assert!(
             (s.q[j] - expect).abs() < 1e-6,
             "{}: {} vs {expect}",
@@ -629,7 +629,7 @@ fn the_result_does_not_depend_on_the_masters_step() {
     assert!((sa.q - sb.q).amax() < 1e-9, "{}", (sa.q - sb.q).amax());
     // And halving the internal step changes the result by less than 1e-6 rad.
     let mut p = HandParams::defaults();
-    p.max_substep /= 2.0;
+    p.max_step /= 2.0;
     let mut c = Hand::new(p).unwrap();
     let mut sc = HandState {
         q: rest(),
@@ -662,9 +662,9 @@ fn sma_actuator_heats_fast_and_cools_slowly() {
     let top = s.tendon_force[2];
     h.step(&mut s, &middle_inputs(0.0), p.cooling_time).unwrap();
     assert!((s.tendon_force[2] - top * (-1.0f64).exp()).abs() < 1e-6);
-    // Commands are clamped to [0, force_max].
+    // Commands are clamped to [0, max_force].
     h.step(&mut s, &middle_inputs(1e4), 5.0).unwrap();
-    assert!((s.tendon_force[2] - p.force_max).abs() < 1e-3);
+    assert!((s.tendon_force[2] - p.max_force).abs() < 1e-3);
 }
 
 #[test]
@@ -684,7 +684,7 @@ fn a_strong_tendon_pushes_joints_into_their_walls_which_hold() {
     let (w, active) = h.wall(pip, s.q[pip]);
     assert!(active && w < 0.0);
     // Penetration = the wall torque / wall stiffness, and it is small.
-    let pen = s.q[pip] - p.geometry.q_max[pip];
+    let pen = s.q[pip] - p.geometry.q_upper[pip];
     assert!((pen * p.wall_stiffness + w).abs() < 1e-12);
     assert!(pen > 0.0 && pen < 0.05, "{pen}");
     // Without walls the same tendon force goes past the limit.

@@ -715,7 +715,7 @@ mod grid_tests {
     use super::*;
 
     /// The rule agrees with the two it replaced (Leg.fmu's `ceil(h / max_step - 1e-9)` and
-    /// Hand.fmu's `ceil(h / max_substep (1 - 1e-12))`, both at least 1) on every pair of
+    /// Hand.fmu's `ceil(h / max_step (1 - 1e-12))`, both at least 1) on every pair of
     /// communication step and internal step the tests, scripts and defaults use, and on
     /// masters' steps computed as `t_(k+1) - t_k`.
     #[test]

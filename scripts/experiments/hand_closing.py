@@ -138,9 +138,9 @@ PASSIVE_STOP = 66.0
 
 
 def closure(q: dict[str, np.ndarray], rest: dict[str, float], qmax: dict[str, float], joints: list[int]):
-    """closure = sum_j (q_j - q_rest_j) / sum_j (q_max_j - q_rest_j) over the flexion joints."""
-    num = sum(q[f"q[{j}]"] - rest[f"q_rest[{j}]"] for j in joints)
-    den = sum(qmax[f"q_max[{j}]"] - rest[f"q_rest[{j}]"] for j in joints)
+    """closure = sum_j (q_j - q_relaxed_j) / sum_j (q_upper_j - q_relaxed_j) over the flexion joints."""
+    num = sum(q[f"q[{j}]"] - rest[f"q_relaxed[{j}]"] for j in joints)
+    den = sum(qmax[f"q_upper[{j}]"] - rest[f"q_relaxed[{j}]"] for j in joints)
     return num / den
 
 
@@ -199,9 +199,9 @@ def run_passive() -> dict[str, float]:
     from fmpy import read_model_description
 
     md = read_model_description(str(FMU))
-    rest = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("q_rest[")}
-    qmax = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("q_max[")}
-    hand = Slave(FMU, "passive").start({"tendon.force_max": 2000.0, "max_substep": 0.0005,
+    rest = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("q_relaxed[")}
+    qmax = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("q_upper[")}
+    hand = Slave(FMU, "passive").start({"tendon.max_force": 2000.0, "max_step": 0.0005,
                                         **{f"glove_damping[{j}]": 0.1 for j in range(1, 23)}})
     names = [f"q[{j}]" for j in range(1, 23)] + [f"tendon_force[{f}]" for f in range(1, 6)]
     n = int(round(PASSIVE_STOP / H))
@@ -383,12 +383,12 @@ def main() -> int:
     iend = len(f) - 1
     i0 = int(np.argmax(r["time"] >= SETTLE))
     par = start_of(
-        [f"q_rest[{j}]" for j in MIDDLE] + [f"q_max[{j}]" for j in MIDDLE] + [f"glove_stiffness[{j}]" for j in MIDDLE]
+        [f"q_relaxed[{j}]" for j in MIDDLE] + [f"q_upper[{j}]" for j in MIDDLE] + [f"glove_stiffness[{j}]" for j in MIDDLE]
         + ["hand_length", "length.PP3", "length.PM3", "length.PD3", "tendon.bearing_height"]
     )
-    hi = {n: par[f"q_max[{j}]"] for j, n in zip(MIDDLE, NAMES, strict=True)}
-    rest = {k: v for k, v in par.items() if k.startswith("q_rest")}
-    qmax = {k: v for k, v in par.items() if k.startswith("q_max")}
+    hi = {n: par[f"q_upper[{j}]"] for j, n in zip(MIDDLE, NAMES, strict=True)}
+    rest = {k: v for k, v in par.items() if k.startswith("q_relaxed")}
+    qmax = {k: v for k, v in par.items() if k.startswith("q_upper")}
     c_mid = closure(r, rest, qmax, FLEX["middle"])
     closure_180, closure_end = float(c_mid[i180]), float(c_mid[iend])
     i90 = int(np.argmax(c_mid >= 0.9)) if (c_mid >= 0.9).any() else None
@@ -541,10 +541,10 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
     V = fidelity.value
     table_v = [6.4, 5.2, 3.2, 2.8]
     ours_k = [par[f"glove_stiffness[{j}]"] for j in MIDDLE]
-    ours_rest = [par[f"q_rest[{j}]"] for j in MIDDLE]
+    ours_rest = [par[f"q_relaxed[{j}]"] for j in MIDDLE]
     moves = {n: v for n, v in change.items() if abs(v) >= 3.0}
     b_lock = [b for b in bearings if b["pip3_locks_before_limit"]]
-    pip_limit = float(np.degrees(par["q_max[12]"]))
+    pip_limit = float(np.degrees(par["q_upper[12]"]))
     bh = par["tendon.bearing_height"] * 1e3
     rows = []
 
@@ -561,7 +561,7 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         f"{100 * frac['PIP3']:.0f} %, DIP3 {100 * frac['DIP3']:.0f} % of the Table IV range); 90 % at "
         + (f"{force_90:.0f} N" if force_90 == force_90 else "more than 300 N"),
         (f"PIP3 is at its limit from {first_limit['PIP3']:.0f} N; " if "PIP3" in first_limit else "")
-        + f"the MCP still has {np.degrees(par['q_max[11]']) * (1 - frac['MCP3.2']):.0f} deg to go: the tendon's "
+        + f"the MCP still has {np.degrees(par['q_upper[11]']) * (1 - frac['MCP3.2']):.0f} deg to go: the tendon's "
         "moment arm about the MCP (bearing height on the placeholder palm bearing) and Table V's MCP stiffness "
         "5.2 N.m/rad decide how far it gets; the paper gives neither its bearing positions nor its palm.",
         "The middle finger under the paper's conditions (the astronaut's [0, 1.5, 1, 0.8] N.m held, Table V's "
@@ -657,7 +657,7 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         "joint angles correspond to the relaxed hand position [0, 14, 20, 20] deg.",
         "[0, 1.5, 1, 0.8] N.m; [0, 14, 20, 20] deg",
         "tau_human on MCP3.1, MCP3.2, PIP3, DIP3: [" + ", ".join(f"{x:g}" for x in HUMAN)
-        + "] N.m; q_rest (the start pose): [" + ", ".join(f"{np.degrees(rest_q):.0f}" for rest_q in ours_rest)
+        + "] N.m; q_relaxed (the start pose): [" + ", ".join(f"{np.degrees(rest_q):.0f}" for rest_q in ours_rest)
         + "] deg",
         bool(np.allclose(HUMAN, [0.0, 1.5, 1.0, 0.8])
              and np.allclose(np.degrees(ours_rest), [0.0, 14.0, 20.0, 20.0], atol=0.01)),

@@ -4,7 +4,7 @@ The astronaut holds small flexion torques on every finger (the closing experimen
 [0, 1.5, 1.0, 0.8] N.m on MCP.1, MCP.2, PIP, DIP, and 1.5, 1.0, 0.8 N.m on CMC1.2, MCP1.2, IP1
 for the thumb); the glove (Table V, suit pressure 29.6 kPa) is active. After 1 s at rest every
 finger's tendon force command (HEMS, one SMA actuator per finger) ramps at 40 N/s to the
-actuator's largest force (tendon.force_max, 300 N) and is held to the end.
+actuator's largest force (tendon.max_force, 300 N) and is held to the end.
 
 Records every Real and Boolean output of Hand.fmu after each 10 ms step (origins, link
 orientations, fingertips, tendon attack points and forces, angles, torques by source, limit
@@ -58,17 +58,17 @@ def command(t: float, top: float) -> float:
 
 
 def run(fmu: Path = FMU, stop: float = STOP, h: float = H) -> tuple[list[str], list[list[float]], dict[str, float]]:
-    """The grasp: (column names, rows, parameter starts q_rest/q_max/tendon.force_max)."""
+    """The grasp: (column names, rows, parameter starts q_relaxed/q_upper/tendon.max_force)."""
     from fmpy import read_model_description
 
     md = read_model_description(str(fmu))
-    starts = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith(("q_rest[", "q_max[", "tendon.force_max"))}
+    starts = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith(("q_relaxed[", "q_upper[", "tendon.max_force"))}
     outs = [v for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Boolean")]
     reals = [v.name for v in outs if v.type == "Real"]
     bools = [v.name for v in outs if v.type == "Boolean"]
     human = {f"tau_human[{j}]": tau for f in HUMAN.values() for j, tau in f.items()}
     hand = Slave(fmu, "grasp").start(human)
-    top = starts["tendon.force_max"]
+    top = starts["tendon.max_force"]
     cmds = [f"tendon_force_command[{f}]" for f in range(1, 6)]
     names = ["time", *cmds, *reals, *bools]
     rows = []
@@ -88,13 +88,13 @@ def run(fmu: Path = FMU, stop: float = STOP, h: float = H) -> tuple[list[str], l
 
 
 def closures(names: list[str], row: list[float], starts: dict[str, float]) -> dict[str, float]:
-    """Closure of each finger in a row: sum_j (q_j - q_rest_j) / sum_j (q_max_j - q_rest_j)
+    """Closure of each finger in a row: sum_j (q_j - q_relaxed_j) / sum_j (q_upper_j - q_relaxed_j)
     over the finger's flexion joints (hand_closing.FLEX, as in the hand sizing study)."""
     k = {n: i for i, n in enumerate(names)}
     out = {}
     for finger, joints in FLEX.items():
-        num = sum(row[k[f"q[{j}]"]] - starts[f"q_rest[{j}]"] for j in joints)
-        den = sum(starts[f"q_max[{j}]"] - starts[f"q_rest[{j}]"] for j in joints)
+        num = sum(row[k[f"q[{j}]"]] - starts[f"q_relaxed[{j}]"] for j in joints)
+        den = sum(starts[f"q_upper[{j}]"] - starts[f"q_relaxed[{j}]"] for j in joints)
         out[finger] = num / den
     return out
 
@@ -111,10 +111,10 @@ def write(out: Path, names: list[str], rows: list[list[float]], starts: dict[str
     lines = [
         "# Hand grasp: the five fingers closing together",
         "",
-        f"Hand.fmu, every tendon command ramped at {RATE:g} N/s from t = {START:g} s to {starts['tendon.force_max']:g} N "
-        f"(tendon.force_max), held to t = {rows[-1][0]:g} s; astronaut torques {HUMAN['middle'][11]:g} / "
+        f"Hand.fmu, every tendon command ramped at {RATE:g} N/s from t = {START:g} s to {starts['tendon.max_force']:g} N "
+        f"(tendon.max_force), held to t = {rows[-1][0]:g} s; astronaut torques {HUMAN['middle'][11]:g} / "
         f"{HUMAN['middle'][12]:g} / {HUMAN['middle'][13]:g} N.m on each finger's MCP.2 / PIP / DIP (thumb: CMC1.2 / "
-        "MCP1.2 / IP1); glove on. Closure = sum over the finger's flexion joints of (q - q_rest) / (q_max - q_rest).",
+        "MCP1.2 / IP1); glove on. Closure = sum over the finger's flexion joints of (q - q_relaxed) / (q_upper - q_relaxed).",
         "",
         "| finger | closure at t = 0 | closure at the end |",
         "| --- | --- | --- |",
