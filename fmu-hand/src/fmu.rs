@@ -495,8 +495,8 @@ fmi_core::variables! {
         limit_active: BooleanArray<JOINTS> = t.boolean_array("limit_active", |j| {
             Decl::discrete_output().desc(format!("{} is beyond a limit (the wall acts)", joint(j)))
         }),
-        /// The parameter set, declared last of the original variables so that every value
-        /// reference before it stays as it was.
+        /// The parameter set (after every variable above, so that their value references
+        /// stay as they were).
         parameter_set: Enumeration = fmi_core::parameter_set::declare(
             t,
             "The tendon geometry fitted to the paper's outcomes (section IV-B and Fig. 12: the \
