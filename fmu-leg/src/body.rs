@@ -18,243 +18,285 @@
 //! ankle, scales with the segment the ALAS joint moves (the foot's factor, which is
 //! `body_height / TABLE_STATURE`: every length scales with stature).
 
-use crate::fmu::{joint_specs, Vrs};
+use crate::fmu::{joint_specs, Vars};
 use crate::model::N;
-use fmi_core::{Decl, Table, Values};
+use fmi_core::handle::{Enumeration, Real, RealArray, RealMatrix};
+use fmi_core::{Decl, Values};
 use limb::anthropometry::{Body, Scaling, BODY_HEIGHT_RANGE, BODY_MASS_RANGE};
 use limb::leg::{self, TABLE_MASS, TABLE_STATURE};
 use limb::{forward_kinematics, Chain, Workspace};
 use nalgebra::{SVector, Vector3};
 use std::borrow::Cow;
 
-/// Number of `derived.*` values.
-const DERIVED: usize = 8 * N + 6 * 3 + 4;
-
-/// Declares `body_height`, `body_mass`, `scaling` and the `derived.*` calculated parameters
-/// (after `parameter_set`, so that every value reference before them stays as it was).
-pub(crate) fn layout(t: &mut Table, r: &mut Vrs) {
-    t.enumeration_type_values(
-        "Scaling",
-        &[
-            (
-                "explicit",
-                Scaling::Explicit as i32,
-                "The segments as their parameters give them (the Leg: dh_a, mass, com, inertia, \
-                 Tables I and II)",
-            ),
-            (
-                "from_body",
-                Scaling::FromBody as i32,
-                "The segments from body_height and body_mass (de Leva 1996, Table 4, men), the \
-                 devices' attachment points with them",
-            ),
-        ],
-    );
-    r.body_height = t.real_vr(
-        "body_height",
-        Decl::parameter()
-            .typ("Length")
-            .range(BODY_HEIGHT_RANGE.0, BODY_HEIGHT_RANGE.1)
-            .desc(format!(
-                "Body height (stature), used with scaling = from_body; default {TABLE_STATURE} m, \
-                 the paper's subject as de Leva's regression reads Table I (least squares); \
-                 allowed: every stature of ANSUR II (1.409-1.993 m) with a margin"
-            )),
-    ) as usize;
-    r.body_mass = t.real_vr(
-        "body_mass",
-        Decl::parameter()
-            .typ("Mass")
-            .range(BODY_MASS_RANGE.0, BODY_MASS_RANGE.1)
-            .desc(format!(
-                "Body mass, used with scaling = from_body; default {TABLE_MASS} kg, the paper's \
-                 subject as de Leva's regression reads Table II (least squares); allowed: every \
-                 body mass of ANSUR II (35.8-144.2 kg) with a margin"
-            )),
-    ) as usize;
-    r.scaling = t.enumeration_vr(
-        "scaling",
-        "Scaling",
-        Decl::parameter().desc(
-            "Where the segments come from: explicit (1), their parameters dh_a, mass, com, \
-             inertia (Tables I and II); from_body (2), body_height and body_mass by de Leva \
-             (1996, J. Biomech. 29:1223, Table 4, men): thigh, shank, foot and toes, with the \
-             band's and the EAP band's attachment points and path lengths and the ALAS cuffs' \
-             lever arm scaled with their segments. derived.* shows the values used",
+fmi_core::variables! {
+    /// `body_height`, `body_mass`, `scaling` and the `derived.*` calculated parameters
+    /// (declared after `parameter_set`, so that every value reference before them stays as
+    /// it was); `derived_x` is `derived.x`, the value of the parameter `x` the model uses.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct BodyVars;
+    /// Declares them, with the Enumeration type `Scaling`.
+    pub fn declare(t) {
+        t.enumeration_type_values(
+            "Scaling",
+            &[
+                (
+                    "explicit",
+                    Scaling::Explicit as i32,
+                    "The segments as their parameters give them (the Leg: dh_a, mass, com, inertia, \
+                     Tables I and II)",
+                ),
+                (
+                    "from_body",
+                    Scaling::FromBody as i32,
+                    "The segments from body_height and body_mass (de Leva 1996, Table 4, men), the \
+                     devices' attachment points with them",
+                ),
+            ],
+        );
+        let used = |what: &str| {
+            Decl::calculated_parameter().desc(format!(
+                "{what} as the model uses it: the parameter with scaling = explicit, from \
+                 body_height and body_mass with from_body"
+            ))
+        };
+        const XYZ: [&str; 3] = ["x", "y", "z"];
+        let point = |what: &'static str| {
+            move |k: usize| used(&format!("{what}, {}", XYZ[k - 1])).typ("Position")
+        };
+    } {
+        /// Body height (stature, m).
+        body_height: Real = t.real(
+            "body_height",
+            Decl::parameter()
+                .typ("Length")
+                .range(BODY_HEIGHT_RANGE.0, BODY_HEIGHT_RANGE.1)
+                .desc(format!(
+                    "Body height (stature), used with scaling = from_body; default {TABLE_STATURE} m, \
+                     the paper's subject as de Leva's regression reads Table I (least squares); \
+                     allowed: every stature of ANSUR II (1.409-1.993 m) with a margin"
+                )),
         ),
-    ) as usize;
-    let used = |what: &str| {
-        Decl::calculated_parameter().desc(format!(
-            "{what} as the model uses it: the parameter with scaling = explicit, from \
-             body_height and body_mass with from_body"
-        ))
-    };
-    const XYZ: [&str; 3] = ["x", "y", "z"];
-    r.derived_dh_a = t.real_array_vr("derived.dh_a", N, |i| {
-        used(&format!("Modified-DH length a_(i-1) before joint {i}")).typ("Length")
-    }) as usize;
-    r.derived_mass = t.real_array_vr("derived.mass", N, |i| {
-        used(&format!("Mass of link {i}")).typ("Mass")
-    }) as usize;
-    r.derived_com = t.real_matrix_vr("derived.com", N, 3, |i, k| {
-        used(&format!(
-            "Centre of gravity of link {i}, {} in the link frame",
-            XYZ[k - 1]
-        ))
-        .typ("Length")
-    }) as usize;
-    r.derived_inertia = t.real_matrix_vr("derived.inertia", N, 3, |i, k| {
-        used(&format!(
-            "Principal moment of inertia of link {i} about its centre of gravity, link-frame {} axis",
-            XYZ[k - 1]
-        ))
-        .typ("Inertia")
-    }) as usize;
-    let point = |t: &mut Table, name: &str, what: &str| {
-        t.real_array_vr(name, 3, |k| {
-            used(&format!("{what}, {}", XYZ[k - 1])).typ("Position")
-        }) as usize
-    };
-    r.derived_sebs_waist_anchor = point(
-        t,
-        "derived.sebs.waist_anchor",
-        "Elastic band's waist anchor in the hip base frame",
-    );
-    r.derived_sebs_thigh_guide = point(
-        t,
-        "derived.sebs.thigh_guide",
-        "Elastic band's thigh guide in the frame of link 3",
-    );
-    r.derived_sebs_shank_guide = point(
-        t,
-        "derived.sebs.shank_guide",
-        "Elastic band's shank guide in the frame of link 4",
-    );
-    r.derived_sebs_foot_anchor = point(
-        t,
-        "derived.sebs.foot_anchor",
-        "Elastic band's foot anchor in the frame of link sebs.foot_link",
-    );
-    r.derived_sebs_rest_length = t.real_vr(
-        "derived.sebs.rest_length",
-        used("Elastic band's rest length").typ("Length"),
-    ) as usize;
-    r.derived_sebs_full_length = t.real_vr(
-        "derived.sebs.full_length",
-        used("Elastic band's path length at full extension").typ("Length"),
-    ) as usize;
-    r.derived_eapb_thigh_anchor = point(
-        t,
-        "derived.eapb.thigh_anchor",
-        "EAP band's proximal anchor in the frame of link eapb.thigh_link",
-    );
-    r.derived_eapb_shank_anchor = point(
-        t,
-        "derived.eapb.shank_anchor",
-        "EAP band's distal anchor in the frame of link eapb.shank_link",
-    );
-    r.derived_eapb_rest_length = t.real_vr(
-        "derived.eapb.rest_length",
-        used("EAP band's rest length").typ("Length"),
-    ) as usize;
-    r.derived_alas_lever_arm = t.real_vr(
-        "derived.alas.lever_arm",
-        used("ALAS cuffs' lever arm").typ("Length"),
-    ) as usize;
+        /// Body mass (kg).
+        body_mass: Real = t.real(
+            "body_mass",
+            Decl::parameter()
+                .typ("Mass")
+                .range(BODY_MASS_RANGE.0, BODY_MASS_RANGE.1)
+                .desc(format!(
+                    "Body mass, used with scaling = from_body; default {TABLE_MASS} kg, the paper's \
+                     subject as de Leva's regression reads Table II (least squares); allowed: every \
+                     body mass of ANSUR II (35.8-144.2 kg) with a margin"
+                )),
+        ),
+        /// Where the segments come from (Enumeration `Scaling`).
+        scaling: Enumeration = t.enumeration(
+            "scaling",
+            "Scaling",
+            Decl::parameter().desc(
+                "Where the segments come from: explicit (1), their parameters dh_a, mass, com, \
+                 inertia (Tables I and II); from_body (2), body_height and body_mass by de Leva \
+                 (1996, J. Biomech. 29:1223, Table 4, men): thigh, shank, foot and toes, with the \
+                 band's and the EAP band's attachment points and path lengths and the ALAS cuffs' \
+                 lever arm scaled with their segments. derived.* shows the values used",
+            ),
+        ),
+        /// `derived.dh_a[i]` (m).
+        derived_dh_a: RealArray<N> = t.real_array("derived.dh_a", |i| {
+            used(&format!("Modified-DH length a_(i-1) before joint {i}")).typ("Length")
+        }),
+        /// `derived.mass[i]` (kg).
+        derived_mass: RealArray<N> = t.real_array("derived.mass", |i| {
+            used(&format!("Mass of link {i}")).typ("Mass")
+        }),
+        /// `derived.com[i,k]` (m).
+        derived_com: RealMatrix<N, 3> = t.real_matrix("derived.com", |i, k| {
+            used(&format!(
+                "Centre of gravity of link {i}, {} in the link frame",
+                XYZ[k - 1]
+            ))
+            .typ("Length")
+        }),
+        /// `derived.inertia[i,k]` (kg.m2).
+        derived_inertia: RealMatrix<N, 3> = t.real_matrix("derived.inertia", |i, k| {
+            used(&format!(
+                "Principal moment of inertia of link {i} about its centre of gravity, link-frame {} axis",
+                XYZ[k - 1]
+            ))
+            .typ("Inertia")
+        }),
+        /// `derived.sebs.waist_anchor[k]` (m).
+        derived_sebs_waist_anchor: RealArray<3> = t.real_array(
+            "derived.sebs.waist_anchor",
+            point("Elastic band's waist anchor in the hip base frame"),
+        ),
+        /// `derived.sebs.thigh_guide[k]` (m).
+        derived_sebs_thigh_guide: RealArray<3> = t.real_array(
+            "derived.sebs.thigh_guide",
+            point("Elastic band's thigh guide in the frame of link 3"),
+        ),
+        /// `derived.sebs.shank_guide[k]` (m).
+        derived_sebs_shank_guide: RealArray<3> = t.real_array(
+            "derived.sebs.shank_guide",
+            point("Elastic band's shank guide in the frame of link 4"),
+        ),
+        /// `derived.sebs.foot_anchor[k]` (m).
+        derived_sebs_foot_anchor: RealArray<3> = t.real_array(
+            "derived.sebs.foot_anchor",
+            point("Elastic band's foot anchor in the frame of link sebs.foot_link"),
+        ),
+        /// `derived.sebs.rest_length` (m).
+        derived_sebs_rest_length: Real = t.real(
+            "derived.sebs.rest_length",
+            used("Elastic band's rest length").typ("Length"),
+        ),
+        /// `derived.sebs.full_length` (m).
+        derived_sebs_full_length: Real = t.real(
+            "derived.sebs.full_length",
+            used("Elastic band's path length at full extension").typ("Length"),
+        ),
+        /// `derived.eapb.thigh_anchor[k]` (m).
+        derived_eapb_thigh_anchor: RealArray<3> = t.real_array(
+            "derived.eapb.thigh_anchor",
+            point("EAP band's proximal anchor in the frame of link eapb.thigh_link"),
+        ),
+        /// `derived.eapb.shank_anchor[k]` (m).
+        derived_eapb_shank_anchor: RealArray<3> = t.real_array(
+            "derived.eapb.shank_anchor",
+            point("EAP band's distal anchor in the frame of link eapb.shank_link"),
+        ),
+        /// `derived.eapb.rest_length` (m).
+        derived_eapb_rest_length: Real = t.real(
+            "derived.eapb.rest_length",
+            used("EAP band's rest length").typ("Length"),
+        ),
+        /// `derived.alas.lever_arm` (m).
+        derived_alas_lever_arm: Real = t.real(
+            "derived.alas.lever_arm",
+            used("ALAS cuffs' lever arm").typ("Length"),
+        ),
+    }
 }
 
-/// `(parameter, derived.* variable, count)` of every derived value.
-fn pairs(r: &Vrs) -> [(usize, usize, usize); 14] {
-    [
-        (r.dh_a, r.derived_dh_a, N),
-        (r.mass, r.derived_mass, N),
-        (r.com, r.derived_com, 3 * N),
-        (r.inertia, r.derived_inertia, 3 * N),
-        (r.sebs_waist_anchor, r.derived_sebs_waist_anchor, 3),
-        (r.sebs_thigh_guide, r.derived_sebs_thigh_guide, 3),
-        (r.sebs_shank_guide, r.derived_sebs_shank_guide, 3),
-        (r.sebs_foot_anchor, r.derived_sebs_foot_anchor, 3),
-        (r.sebs_rest_length, r.derived_sebs_rest_length, 1),
-        (r.sebs_full_length, r.derived_sebs_full_length, 1),
-        (r.eapb_thigh_anchor, r.derived_eapb_thigh_anchor, 3),
-        (r.eapb_shank_anchor, r.derived_eapb_shank_anchor, 3),
-        (r.eapb_rest_length, r.derived_eapb_rest_length, 1),
-        (r.alas_lever_arm, r.derived_alas_lever_arm, 1),
-    ]
-}
-
-/// The values of the `derived.*` calculated parameters, kept from the build of the physics
-/// and written at initialization.
+/// The values of the `derived.*` calculated parameters (the parameters of the same names as
+/// the model uses them), kept from the build of the physics and written at initialization.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Derived([f64; DERIVED]);
+pub(crate) struct Derived {
+    dh_a: [f64; N],
+    mass: [f64; N],
+    com: [[f64; 3]; N],
+    inertia: [[f64; 3]; N],
+    sebs_waist_anchor: [f64; 3],
+    sebs_thigh_guide: [f64; 3],
+    sebs_shank_guide: [f64; 3],
+    sebs_foot_anchor: [f64; 3],
+    sebs_rest_length: f64,
+    sebs_full_length: f64,
+    eapb_thigh_anchor: [f64; 3],
+    eapb_shank_anchor: [f64; 3],
+    eapb_rest_length: f64,
+    alas_lever_arm: f64,
+}
 
 impl Derived {
     /// Reads the used values out of `used` (the parameters after [`apply`]).
-    pub(crate) fn read(used: &Values, r: &Vrs) -> Self {
-        let mut d = [0.0; DERIVED];
-        let mut k = 0;
-        for (src, _, n) in pairs(r) {
-            d[k..k + n].copy_from_slice(&used.real[src..src + n]);
-            k += n;
+    pub(crate) fn read(used: &Values, r: &Vars) -> Self {
+        Derived {
+            dh_a: r.dh_a.get(used),
+            mass: r.mass.get(used),
+            com: r.com.get(used),
+            inertia: r.inertia.get(used),
+            sebs_waist_anchor: r.sebs_waist_anchor.get(used),
+            sebs_thigh_guide: r.sebs_thigh_guide.get(used),
+            sebs_shank_guide: r.sebs_shank_guide.get(used),
+            sebs_foot_anchor: r.sebs_foot_anchor.get(used),
+            sebs_rest_length: r.sebs_rest_length.get(used),
+            sebs_full_length: r.sebs_full_length.get(used),
+            eapb_thigh_anchor: r.eapb_thigh_anchor.get(used),
+            eapb_shank_anchor: r.eapb_shank_anchor.get(used),
+            eapb_rest_length: r.eapb_rest_length.get(used),
+            alas_lever_arm: r.alas_lever_arm.get(used),
         }
-        Derived(d)
     }
 
     /// Writes them into their `derived.*` variables.
-    pub(crate) fn write(&self, v: &mut Values, r: &Vrs) {
-        let mut k = 0;
-        for (_, dst, n) in pairs(r) {
-            v.real[dst..dst + n].copy_from_slice(&self.0[k..k + n]);
-            k += n;
-        }
+    pub(crate) fn write(&self, v: &mut Values, r: &Vars) {
+        let b = &r.body;
+        b.derived_dh_a.set(v, self.dh_a);
+        b.derived_mass.set(v, self.mass);
+        b.derived_com.set(v, self.com);
+        b.derived_inertia.set(v, self.inertia);
+        b.derived_sebs_waist_anchor.set(v, self.sebs_waist_anchor);
+        b.derived_sebs_thigh_guide.set(v, self.sebs_thigh_guide);
+        b.derived_sebs_shank_guide.set(v, self.sebs_shank_guide);
+        b.derived_sebs_foot_anchor.set(v, self.sebs_foot_anchor);
+        b.derived_sebs_rest_length.set(v, self.sebs_rest_length);
+        b.derived_sebs_full_length.set(v, self.sebs_full_length);
+        b.derived_eapb_thigh_anchor.set(v, self.eapb_thigh_anchor);
+        b.derived_eapb_shank_anchor.set(v, self.eapb_shank_anchor);
+        b.derived_eapb_rest_length.set(v, self.eapb_rest_length);
+        b.derived_alas_lever_arm.set(v, self.alas_lever_arm);
     }
 }
 
 /// The parameters the physics is built from: `v` itself with `scaling = explicit`; with
 /// `from_body`, `v` with the segments and the devices' geometry of the module docs. Errors
 /// name the parameter and its range.
-pub(crate) fn apply<'a>(v: &'a Values, r: &Vrs) -> Result<Cow<'a, Values>, String> {
-    match v.integer[r.scaling] {
+pub(crate) fn apply<'a>(v: &'a Values, r: &Vars) -> Result<Cow<'a, Values>, String> {
+    let b = &r.body;
+    match b.scaling.get(v) {
         s if s == Scaling::Explicit as i32 => Ok(Cow::Borrowed(v)),
         s if s == Scaling::FromBody as i32 => {
-            let body = Body::new(v.real[r.body_height], v.real[r.body_mass])?;
+            let body = Body::new(b.body_height.get(v), b.body_mass.get(v))?;
             Ok(Cow::Owned(from_body(v, r, &body)))
         }
         s => Err(format!("scaling: {s} is outside the allowed range [1, 2]")),
     }
 }
 
+/// The link (index 0..N) an Enumeration `LegLink` or `LegJoint` parameter names in `v`;
+/// `None` out of range.
+fn link_of(v: &Values, h: Enumeration) -> Option<usize> {
+    let l = h.get(v);
+    (1..=N as i32).contains(&l).then(|| l as usize - 1)
+}
+
+/// Multiplies the point `h` in `w` by `s`.
+fn scale(w: &mut Values, h: RealArray<3>, s: f64) {
+    for x in h.slice_mut(w) {
+        *x *= s;
+    }
+}
+
+/// Multiplies the length `h` in `w` by `s`.
+fn scale_length(w: &mut Values, h: Real, s: f64) {
+    let x = h.get(w);
+    h.set(w, x * s);
+}
+
 /// `v` with the segments of `body` and the devices scaled with them (module docs).
-fn from_body(v: &Values, r: &Vrs, body: &Body) -> Values {
+fn from_body(v: &Values, r: &Vars, body: &Body) -> Values {
     let mut w = v.clone();
     let before = path_lengths(&w, r);
     let a = leg::body_dh_a(body);
     for i in [3, 4, 7] {
-        w.real[r.dh_a + i] = a[i];
+        r.dh_a.at(i).set(&mut w, a[i]);
     }
     for link in [2, 3, 6, 7] {
         let li = leg::body_inertia(link, body);
-        w.real[r.mass + link] = li.mass;
+        r.mass.at(link).set(&mut w, li.mass);
         for k in 0..3 {
-            w.real[r.com + 3 * link + k] = li.com[k];
-            w.real[r.inertia + 3 * link + k] = li.inertia[(k, k)];
+            r.com.at(link, k).set(&mut w, li.com[k]);
+            r.inertia.at(link, k).set(&mut w, li.inertia[(k, k)]);
         }
     }
-    let link_of = |vr: usize| {
-        let l = v.integer[vr];
-        (1..=N as i32).contains(&l).then(|| l as usize - 1)
-    };
-    let mut scale = |base: usize, s: f64| {
-        for k in 0..3 {
-            w.real[base + k] *= s;
-        }
-    };
-    scale(r.sebs_waist_anchor, leg::stature_scale(body));
+    scale(&mut w, r.sebs_waist_anchor, leg::stature_scale(body));
     scale(
+        &mut w,
         r.sebs_thigh_guide,
         leg::segment_scale(crate::devices::THIGH, body),
     );
     scale(
+        &mut w,
         r.sebs_shank_guide,
         leg::segment_scale(crate::devices::SHANK, body),
     );
@@ -264,12 +306,12 @@ fn from_body(v: &Values, r: &Vrs, body: &Body) -> Values {
         (r.eapb_thigh_link, r.eapb_thigh_anchor),
         (r.eapb_shank_link, r.eapb_shank_anchor),
     ] {
-        if let Some(l) = link_of(link) {
-            scale(point, leg::segment_scale(l, body));
+        if let Some(l) = link_of(v, link) {
+            scale(&mut w, point, leg::segment_scale(l, body));
         }
     }
-    if let Some(l) = link_of(r.alas_joint) {
-        w.real[r.alas_lever_arm] *= leg::segment_scale(l, body);
+    if let Some(l) = link_of(v, r.alas_joint) {
+        scale_length(&mut w, r.alas_lever_arm, leg::segment_scale(l, body));
     }
     if let (Some(b), Some(a)) = (before, path_lengths(&w, r)) {
         for (len, ratio) in [
@@ -278,7 +320,7 @@ fn from_body(v: &Values, r: &Vrs, body: &Body) -> Values {
             (r.eapb_rest_length, a.1 / b.1),
         ] {
             if ratio.is_finite() {
-                w.real[len] *= ratio;
+                scale_length(&mut w, len, ratio);
             }
         }
     }
@@ -288,7 +330,7 @@ fn from_body(v: &Values, r: &Vrs, body: &Body) -> Values {
 /// The SEBS band's path length and the EAP band's length at the straight leg (`q = 0`) with
 /// the kinematics and attachment points of `v`; `None` if they do not describe a chain or a
 /// link (then the build of the physics reports the parameter).
-fn path_lengths(v: &Values, r: &Vrs) -> Option<(f64, f64)> {
+fn path_lengths(v: &Values, r: &Vars) -> Option<(f64, f64)> {
     let mut specs = joint_specs(v, r);
     for s in &mut specs {
         s.inertia = leg::massless_frame();
@@ -296,15 +338,8 @@ fn path_lengths(v: &Values, r: &Vrs) -> Option<(f64, f64)> {
     let chain = Chain::<N>::new(&specs).ok()?;
     let mut ws = Workspace::<N>::new();
     forward_kinematics(&chain, &mut ws, &SVector::zeros());
-    let p = |base: usize| Vector3::new(v.real[base], v.real[base + 1], v.real[base + 2]);
-    let at = |link: usize, base: usize| {
-        let l = v.integer[link];
-        if (1..=N as i32).contains(&l) {
-            ws.point_position(l as usize - 1, &p(base))
-        } else {
-            None
-        }
-    };
+    let p = |h: RealArray<3>| Vector3::from(h.get(v));
+    let at = |link: Enumeration, h: RealArray<3>| ws.point_position(link_of(v, link)?, &p(h));
     let waist = p(r.sebs_waist_anchor);
     let thigh = ws.point_position(crate::devices::THIGH, &p(r.sebs_thigh_guide))?;
     let shank = ws.point_position(crate::devices::SHANK, &p(r.sebs_shank_guide))?;

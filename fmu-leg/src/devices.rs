@@ -119,22 +119,49 @@ pub struct Eapb {
     pub eap: Eap,
 }
 
+/// What [`Sebs::new`] builds the band from: the parameters `sebs.*` of the same names.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SebsSpec {
+    /// Waist anchor in the hip base frame (m).
+    pub waist_anchor: Vector3<f64>,
+    /// Guide on the thigh, behind the knee, in the frame of link 3 (m).
+    pub thigh_guide: Vector3<f64>,
+    /// Guide on the shank, behind the knee, in the frame of link 4 (m).
+    pub shank_guide: Vector3<f64>,
+    /// Link (index 0..N) carrying the foot anchor: distal of the shank.
+    pub foot_link: usize,
+    /// Foot anchor in the frame of `foot_link` (m).
+    pub foot_anchor: Vector3<f64>,
+    /// Path length below which the band is slack (m).
+    pub rest_length: f64,
+    /// Path length at full extension, where the band pulls the whole SMA force (m); greater
+    /// than `rest_length`.
+    pub full_length: f64,
+    /// SMA lag time constant while the force rises (heating, s).
+    pub heating_time: f64,
+    /// SMA lag time constant while the force falls (cooling, s).
+    pub cooling_time: f64,
+    /// Largest force of the SMA actuators (N).
+    pub max_force: f64,
+}
+
 impl Sebs {
-    /// The band with SMA time constants `heating_time`, `cooling_time` (s) and largest force
-    /// `max_force` (N); `full_length` must exceed `rest_length`.
-    #[allow(clippy::too_many_arguments)] // one argument per parameter of the band
-    pub fn new(
-        waist: Vector3<f64>,
-        thigh_guide: Vector3<f64>,
-        shank_guide: Vector3<f64>,
-        foot_link: usize,
-        foot_anchor: Vector3<f64>,
-        rest_length: f64,
-        full_length: f64,
-        heating_time: f64,
-        cooling_time: f64,
-        max_force: f64,
-    ) -> Result<Self, String> {
+    /// The band of `spec`, driven by the SMA lag ([`SmaModel::Lag`]; [`Sebs::with_wire`]
+    /// for the wire model). Errors name the parameter: `full_length` must exceed
+    /// `rest_length`, the foot link be distal of the shank, the lag's constants valid.
+    pub fn new(spec: &SebsSpec) -> Result<Self, String> {
+        let SebsSpec {
+            waist_anchor,
+            thigh_guide,
+            shank_guide,
+            foot_link,
+            foot_anchor,
+            rest_length,
+            full_length,
+            heating_time,
+            cooling_time,
+            max_force,
+        } = *spec;
         if full_length <= rest_length {
             return Err(format!(
                 "sebs.full_length: {full_length} must be greater than sebs.rest_length {rest_length}"
@@ -150,7 +177,7 @@ impl Sebs {
         let sma = FirstOrderLag::new(heating_time, cooling_time, 0.0, max_force, 0.0)
             .map_err(|e| format!("sebs: {e}"))?;
         Ok(Sebs {
-            waist,
+            waist: waist_anchor,
             thigh_guide,
             shank_guide,
             foot_link,
@@ -312,22 +339,43 @@ impl Alas {
     }
 }
 
+/// What [`Eapb::new`] builds the band from: the parameters `eapb.*` of the same names.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EapbSpec {
+    /// Link (index 0..N) carrying the proximal anchor.
+    pub thigh_link: usize,
+    /// Proximal anchor in the frame of `thigh_link` (m).
+    pub thigh_anchor: Vector3<f64>,
+    /// Link (index 0..N) carrying the distal anchor.
+    pub shank_link: usize,
+    /// Distal anchor in the frame of `shank_link` (m).
+    pub shank_anchor: Vector3<f64>,
+    /// Band stiffness `k` (N/m), >= 0.
+    pub stiffness: f64,
+    /// Band rest length `L_0` (m), >= 0: slack below it at 0 V.
+    pub rest_length: f64,
+    /// Electrostatic (Maxwell) force per squared voltage, `F_M = gain V^2` (N/V^2).
+    pub gain: f64,
+    /// Time constant of the electrostatic force's first-order lag (s).
+    pub time_constant: f64,
+    /// Voltage saturation (V).
+    pub max_voltage: f64,
+}
+
 impl Eapb {
-    /// The DE band between its anchors: stiffness (N/m), rest length (m), electrostatic force
-    /// `gain V^2` (N/V^2) with a first-order lag of `time_constant` (s), voltage saturating at
-    /// `max_voltage` (V).
-    #[allow(clippy::too_many_arguments)] // one argument per parameter of the band
-    pub fn new(
-        thigh_link: usize,
-        thigh_anchor: Vector3<f64>,
-        shank_link: usize,
-        shank_anchor: Vector3<f64>,
-        stiffness: f64,
-        rest_length: f64,
-        gain: f64,
-        time_constant: f64,
-        max_voltage: f64,
-    ) -> Result<Self, String> {
+    /// The DE band of `spec`. Errors name the parameter (`eapb.stiffness`, ...).
+    pub fn new(spec: &EapbSpec) -> Result<Self, String> {
+        let EapbSpec {
+            thigh_link,
+            thigh_anchor,
+            shank_link,
+            shank_anchor,
+            stiffness,
+            rest_length,
+            gain,
+            time_constant,
+            max_voltage,
+        } = *spec;
         let eap = Eap::new(gain, time_constant, max_voltage).map_err(|e| format!("eapb: {e}"))?;
         if !(stiffness >= 0.0 && stiffness.is_finite()) {
             return Err(format!(

@@ -1,12 +1,14 @@
-//! The FMI face of the leg: the variable table ([`layout`], [`Vrs`]), reading the parameters
-//! and inputs out of [`Values`] into the physics of [`crate::model`], writing the outputs
-//! back, and the [`fmi_core::Model`] impl.
+//! The FMI face of the leg: the variable table ([`Vars`]), reading the parameters and inputs
+//! out of [`Values`] into the physics of [`crate::model`], writing the outputs back, and the
+//! [`fmi_core::Model`] impl.
 
-use crate::devices::{Alas, Contact, Eapb, Interface, Sebs, SmaModel};
+use crate::body::BodyVars;
+use crate::devices::{Alas, Contact, Eapb, EapbSpec, Interface, Sebs, SebsSpec, SmaModel};
 use crate::model::{
     Inputs, JointVector, LegModel, LegParams, Solver, State, StepStop, I_ALAS, I_EAP, I_SEBS,
     JOINT_NAMES, N, NU, NY, S,
 };
+use fmi_core::handle::{Boolean, BooleanArray, Enumeration, Handles, Real, RealArray, RealMatrix};
 use fmi_core::{
     Ctx, Decl, DocRun, Model, ModelInfo, StateReader, StateWriter, StepEnd, StepError, Table,
     Values,
@@ -16,174 +18,917 @@ use limb::{
 };
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
-/// Value references of the variables (bases of arrays; matrices are row-major).
-///
-/// Each field is the value reference of the variable of the same name (of element 1 for an
-/// array, of element `[1,1]` for a matrix; `sebs_*`, `alas_*` and `eapb_*` parameter fields
-/// name the `sebs.*`, `alas.*`, `eapb.*` parameters, `e_kin` and `e_pot` the outputs `E_kin`
-/// and `E_pot`); the Integer and Boolean fields index those stores. See [`layout`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[allow(missing_docs)] // one field per variable, documented in the variable table
-pub struct Vrs {
-    // Real parameters.
-    pub dh_alpha: usize,
-    pub dh_a: usize,
-    pub dh_theta: usize,
-    pub dh_d: usize,
-    pub mass: usize,
-    pub com: usize,
-    pub inertia: usize,
-    pub gravity: usize,
-    pub stiffness: usize,
-    pub damping_ratio: usize,
-    pub q_relaxed: usize,
-    pub q_start: usize,
-    pub qd_start: usize,
-    pub q_lower: usize,
-    pub q_upper: usize,
-    pub wall_stiffness: usize,
-    pub break_torque: usize,
-    pub max_step: usize,
-    pub solver: usize,
-    pub solver_tolerance: usize,
-    pub sebs_waist_anchor: usize,
-    pub sebs_foot_anchor: usize,
-    pub sebs_thigh_guide: usize,
-    pub sebs_shank_guide: usize,
-    pub sebs_rest_length: usize,
-    pub sebs_full_length: usize,
-    pub sebs_heating_time: usize,
-    pub sebs_cooling_time: usize,
-    pub sebs_max_force: usize,
-    pub alas_heating_time: usize,
-    pub alas_cooling_time: usize,
-    pub alas_max_torque: usize,
-    pub eapb_thigh_anchor: usize,
-    pub eapb_shank_anchor: usize,
-    pub eapb_stiffness: usize,
-    pub eapb_rest_length: usize,
-    pub eapb_gain: usize,
-    pub eapb_time_constant: usize,
-    pub eapb_max_voltage: usize,
-    // Real inputs.
-    pub tau_human: usize,
-    pub band_force_command: usize,
-    pub alas_command: usize,
-    pub eapb_voltage: usize,
-    pub f_ext: usize,
-    pub f_ext_point: usize,
-    // Real outputs.
-    pub q: usize,
-    pub qd: usize,
-    pub tau_device: usize,
-    pub tau_passive: usize,
-    pub tau_wall: usize,
-    pub tau_wall_elastic: usize,
-    pub tau_ext: usize,
-    pub damping: usize,
-    pub band_length: usize,
-    pub band_extension: usize,
-    pub band_force: usize,
-    pub sma_force: usize,
-    pub alas_torque: usize,
-    pub eapb_force: usize,
-    pub eapb_electrostatic_force: usize,
-    pub origin: usize,
-    pub orientation: usize,
-    pub sebs_waist: usize,
-    pub sebs_foot: usize,
-    pub sebs_thigh: usize,
-    pub sebs_shank: usize,
-    pub sebs_force_vector: usize,
-    pub eapb_thigh: usize,
-    pub eapb_shank: usize,
-    pub eapb_force_vector: usize,
-    pub f_ext_position: usize,
-    pub e_kin: usize,
-    pub e_pot: usize,
-    // Integer.
-    pub sebs_foot_link: usize,
-    pub alas_joint: usize,
-    pub eapb_thigh_link: usize,
-    pub eapb_shank_link: usize,
-    pub f_ext_link: usize,
-    // Boolean.
-    pub limits_enabled: usize,
-    pub limit_active: usize,
-    pub broken: usize,
-    // SEBS SMA wire model (Real parameters and outputs, then the Integer `sebs.model`).
-    pub sebs_wire_diameter: usize,
-    pub sebs_density: usize,
-    pub sebs_specific_heat: usize,
-    pub sebs_latent_heat: usize,
-    pub sebs_resistivity: usize,
-    pub sebs_heat_transfer: usize,
-    pub sebs_ambient_temperature: usize,
-    pub sebs_martensite_finish: usize,
-    pub sebs_martensite_start: usize,
-    pub sebs_austenite_start: usize,
-    pub sebs_austenite_finish: usize,
-    pub sebs_max_current: usize,
-    pub sebs_force_band: usize,
-    pub sma_temperature: usize,
-    pub sma_martensite_fraction: usize,
-    pub sma_heating_power: usize,
-    pub sebs_model: usize,
-    // Model Exchange (Real locals): the state derivatives not already variables, and the SEBS
-    // actuator state.
-    pub der_qd: usize,
-    pub sebs_actuator_state: usize,
-    pub der_sebs_actuator_state: usize,
-    pub der_alas_torque: usize,
-    pub der_eapb_electrostatic_force: usize,
-    // Joint armatures and the broken joints (declared after everything above).
-    pub armature: usize,
-    pub end_stop_lower: usize,
-    pub end_stop_upper: usize,
-    pub broken_damping: usize,
-    pub break_time: usize,
-    pub terminate_on_break: usize,
-    // The forces between device and limb (declared after the joints' block).
-    pub alas_lever_arm: usize,
-    pub sebs_waist_anchor_force: usize,
-    pub sebs_waist_anchor_force_magnitude: usize,
-    pub sebs_thigh_guide_force: usize,
-    pub sebs_thigh_guide_force_magnitude: usize,
-    pub sebs_shank_guide_force: usize,
-    pub sebs_shank_guide_force_magnitude: usize,
-    pub sebs_foot_anchor_force: usize,
-    pub sebs_foot_anchor_force_magnitude: usize,
-    pub eapb_thigh_anchor_force: usize,
-    pub eapb_thigh_anchor_force_magnitude: usize,
-    pub eapb_shank_anchor_force: usize,
-    pub eapb_shank_anchor_force_magnitude: usize,
-    pub alas_shank_cuff: usize,
-    pub alas_shank_cuff_force: usize,
-    pub alas_shank_cuff_force_magnitude: usize,
-    pub alas_foot_cuff: usize,
-    pub alas_foot_cuff_force: usize,
-    pub alas_foot_cuff_force_magnitude: usize,
-    // The parameter set (Integer store, declared last).
-    pub parameter_set: usize,
-    // The body and what scaling = from_body derives from it (declared after parameter_set:
-    // crate::body::layout).
-    pub body_height: usize,
-    pub body_mass: usize,
-    pub scaling: usize,
-    pub derived_dh_a: usize,
-    pub derived_mass: usize,
-    pub derived_com: usize,
-    pub derived_inertia: usize,
-    pub derived_sebs_waist_anchor: usize,
-    pub derived_sebs_thigh_guide: usize,
-    pub derived_sebs_shank_guide: usize,
-    pub derived_sebs_foot_anchor: usize,
-    pub derived_sebs_rest_length: usize,
-    pub derived_sebs_full_length: usize,
-    pub derived_eapb_thigh_anchor: usize,
-    pub derived_eapb_shank_anchor: usize,
-    pub derived_eapb_rest_length: usize,
-    pub derived_alas_lever_arm: usize,
+fmi_core::variables! {
+    /// The Leg's variables, each declared once here (value references in this order): each
+    /// field holds the variable of the same name (`sebs_*`, `alas_*` and `eapb_*` parameter
+    /// fields the `sebs.*`, `alas.*`, `eapb.*` parameters, `e_kin` and `e_pot` the outputs
+    /// `E_kin` and `E_pot`, `der_*` the derivatives `der(*)`); its declaration describes it.
+    /// The blocks after `e_pot` came later, each declared after everything before it, so
+    /// that no value reference before it moved.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    #[allow(missing_docs)] // one field per variable, described in its declaration
+    pub struct Vars;
+    /// Declares every variable and returns the handles (what [`Model::declare`] does).
+    pub fn declare(t) {
+        enumeration_types(t);
+        let jn = |i: usize| JOINT_NAMES[i - 1];
+        let par = || Decl::parameter();
+        // A start or relaxed angle lies within the joint's range of motion (Table II); the
+        // walls and DH angles anywhere on the circle; lengths within 1 m (a leg link: Table
+        // I's longest is 0.393 m).
+        let rom = |i: usize| (RANGE_OF_MOTION_LOWER[i - 1], RANGE_OF_MOTION_UPPER[i - 1]);
+        const LINK: f64 = 1.0;
+        use std::f64::consts::PI;
+        // The SEBS SMA wire model's parameters (used by sebs.model 2 only).
+        let wire = |d: Decl, what: &str| d.desc(format!("{what} (sebs.model 2)"));
+        let temp = || par().typ("Temperature").range(1.0, 2000.0);
+        // The Model Exchange derivatives: computing them costs a right-hand side per step,
+        // outside the 1 kHz budget.
+        const ME_ONLY: &str = " (computed in Model Exchange; 0 in Co-Simulation)";
+    } {
+        dh_alpha: RealArray<N> = t.real_array("dh_alpha", |i| {
+            par().typ("Angle").range(-PI, PI).desc(format!(
+                "Table I modified-DH twist alpha_(i-1) before joint {i} ({})",
+                jn(i)
+            ))
+        }),
+        dh_a: RealArray<N> = t.real_array("dh_a", |i| {
+            par().typ("Length").range(-LINK, LINK).desc(format!(
+                "Table I modified-DH length a_(i-1) before joint {i} ({}); at most 1 m (Table I's longest is 0.393 m)",
+                jn(i)
+            ))
+        }),
+        dh_theta: RealArray<N> = t.real_array("dh_theta", |i| {
+            par().typ("Angle").range(-PI, PI).desc(format!(
+                "Table I modified-DH angle offset theta of joint {i} ({})",
+                jn(i)
+            ))
+        }),
+        dh_d: RealArray<N> = t.real_array("dh_d", |i| {
+            par().typ("Length").range(-LINK, LINK).desc(format!(
+                "Table I modified-DH offset d of joint {i} ({}); at most 1 m",
+                jn(i)
+            ))
+        }),
+        mass: RealArray<N> = t.real_array("mass", |i| {
+            par()
+                .typ("Mass")
+                .range(0.0, 50.0)
+                .desc(format!(
+                    "Mass of link {i} (moved by joint {i}, {}); 0 for a massless frame (its inertia 0 too); at most 50 kg (Table II's thigh: 10.34 kg)",
+                    jn(i)
+                ))
+        }),
+        com: RealMatrix<N, 3> = t.real_matrix("com", |i, k| {
+            par().typ("Length").range(-LINK, LINK).desc(format!(
+                "Centre of gravity of link {i}, {} in the link frame; at most 1 m (Table II's farthest: 0.1815 m)",
+                XYZ[k - 1]
+            ))
+        }),
+        inertia: RealMatrix<N, 3> = t.real_matrix("inertia", |i, k| {
+            par().typ("Inertia").range(0.0, 5.0).desc(format!(
+                "Principal moment of inertia of link {i} about its centre of gravity, link-frame {} axis; at most 5 kg.m2 (Table II's largest: 0.178 kg.m2)",
+                XYZ[k - 1]
+            ))
+        }),
+        gravity: RealArray<3> = t.real_array("gravity", |k| {
+            par()
+                .typ("Acceleration")
+                .range(-100.0, 100.0)
+                .desc(format!("Gravity, {} in the hip base frame", XYZ[k - 1]))
+        }),
+        stiffness: RealArray<N> = t.real_array("stiffness", |i| {
+            par()
+                .typ("RotationalStiffness")
+                .range(0.0, 1e5)
+                .desc(format!("Passive stiffness of joint {i} ({})", jn(i)))
+        }),
+        damping_ratio: RealArray<N> = t.real_array("damping_ratio", |i| {
+            par().unit("1").range(0.0, 10.0).desc(format!(
+                "Passive damping of joint {i} as a fraction of critical, 2 sqrt(k M_ii)"
+            ))
+        }),
+        q_relaxed: RealArray<N> = t.real_array("q_relaxed", |i| {
+            par()
+                .typ("Angle")
+                .range(rom(i).0, rom(i).1)
+                .desc(format!("Relaxed pose: rest angle of joint {i}'s passive spring, within its range of motion (Table II)"))
+        }),
+        q_start: RealArray<N> = t.real_array("q_start", |i| {
+            par()
+                .typ("Angle")
+                .range(rom(i).0, rom(i).1)
+                .desc(format!("Initial angle of joint {i} ({}), within its range of motion (Table II)", jn(i)))
+        }),
+        qd_start: RealArray<N> = t.real_array("qd_start", |i| {
+            par()
+                .typ("AngularVelocity")
+                .range(-1000.0, 1000.0)
+                .desc(format!("Initial velocity of joint {i} ({})", jn(i)))
+        }),
+        q_lower: RealArray<N> = t.real_array("q_lower", |i| {
+            par()
+                .typ("Angle")
+                .range(-PI, PI)
+                .desc(format!("Lower range-of-motion limit of joint {i} (wall)"))
+        }),
+        q_upper: RealArray<N> = t.real_array("q_upper", |i| {
+            par()
+                .typ("Angle")
+                .range(-PI, PI)
+                .desc(format!("Upper range-of-motion limit of joint {i} (wall)"))
+        }),
+        wall_stiffness: RealArray<N> = t.real_array("wall_stiffness", |i| {
+            par()
+                .typ("RotationalStiffness")
+                .range(1e-6, 1e7)
+                .desc(format!("Stiffness of joint {i}'s limit walls"))
+        }),
+        break_torque: RealArray<N> = t.real_array("break_torque", |i| {
+            par().typ("Torque").range(1e-6, 1e6).desc(format!(
+                "Maximum torque of joint {i}: its wall breaks above it"
+            ))
+        }),
+        max_step: Real = t.real(
+            "max_step",
+            par()
+                .typ("Time")
+                .range(1e-6, 0.1)
+                .desc("Largest internal step: solver 1 splits a communication step into equal RK4 steps of at most this; solver 2 never steps further"),
+        ),
+        solver: Enumeration = t.enumeration(
+            "solver",
+            "Solver",
+            par().desc(
+                "Integrator inside doStep: rk4 (1), classical RK4 on a fixed grid of max_step (constant cost, for real time); \
+                 dormand_prince (2), adaptive Dormand-Prince 5(4) with error control to solver_tolerance and located wall contacts and breaks \
+                 (robust when broken joints let the leg reach stiff poses)",
+            ),
+        ),
+        solver_tolerance: Real = t.real(
+            "solver_tolerance",
+            par().range(1e-12, 1e-3).desc(
+                "Relative error tolerance of solver 2 per step; the absolute tolerance is 1 % of it (in rad, rad/s, N, N.m)",
+            ),
+        ),
+        sebs_waist_anchor: RealArray<3> = t.real_array("sebs.waist_anchor", |k| {
+            par().typ("Position").range(-2.0, 2.0).desc(format!(
+                "Elastic band's waist anchor, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_foot_anchor: RealArray<3> = t.real_array("sebs.foot_anchor", |k| {
+            par().typ("Position").range(-2.0, 2.0).desc(format!(
+                "Elastic band's foot anchor, {} in the frame of link sebs.foot_link",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_thigh_guide: RealArray<3> = t.real_array("sebs.thigh_guide", |k| {
+            par().typ("Position").range(-2.0, 2.0).desc(format!(
+                "Elastic band's guide behind the knee on the thigh, {} in the frame of link 3",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_shank_guide: RealArray<3> = t.real_array("sebs.shank_guide", |k| {
+            par().typ("Position").range(-2.0, 2.0).desc(format!(
+                "Elastic band's guide behind the knee on the shank, {} in the frame of link 4",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_rest_length: Real = t.real(
+            "sebs.rest_length",
+            par()
+                .typ("Length")
+                .range(0.0, 5.0)
+                .desc("Elastic band path length waist - guides - foot below which the band is slack"),
+        ),
+        sebs_full_length: Real = t.real(
+            "sebs.full_length",
+            par()
+                .typ("Length")
+                .range(1e-3, 5.0)
+                .desc("Elastic band path length at full leg extension (commanded force reached)"),
+        ),
+        sebs_heating_time: Real = t.real(
+            "sebs.heating_time",
+            par()
+                .typ("Time")
+                .range(1e-4, 1000.0)
+                .desc("SMA lag time constant while the band force rises (heating; sebs.model 1)"),
+        ),
+        sebs_cooling_time: Real = t.real(
+            "sebs.cooling_time",
+            par()
+                .typ("Time")
+                .range(1e-4, 1000.0)
+                .desc("SMA lag time constant while the band force falls (cooling; sebs.model 1)"),
+        ),
+        sebs_max_force: Real = t.real(
+            "sebs.max_force",
+            par()
+                .typ("Force")
+                .range(0.0, 1e4)
+                .desc("Largest band force the SMA actuators produce (sebs.model 2: the force of fully austenitic wires)"),
+        ),
+        alas_heating_time: Real = t.real(
+            "alas.heating_time",
+            par()
+                .typ("Time")
+                .range(1e-4, 1000.0)
+                .desc("ALAS SMA time constant while its torque magnitude rises (heating)"),
+        ),
+        alas_cooling_time: Real = t.real(
+            "alas.cooling_time",
+            par()
+                .typ("Time")
+                .range(1e-4, 1000.0)
+                .desc("ALAS SMA time constant while its torque falls (cooling)"),
+        ),
+        alas_max_torque: Real = t.real(
+            "alas.max_torque",
+            par()
+                .typ("Torque")
+                .range(0.0, 1e4)
+                .desc("Largest ALAS torque magnitude"),
+        ),
+        eapb_thigh_anchor: RealArray<3> = t.real_array("eapb.thigh_anchor", |k| {
+            par().typ("Position").range(-2.0, 2.0).desc(format!(
+                "EAP band's proximal anchor, {} in the frame of link eapb.thigh_link",
+                XYZ[k - 1]
+            ))
+        }),
+        eapb_shank_anchor: RealArray<3> = t.real_array("eapb.shank_anchor", |k| {
+            par().typ("Position").range(-2.0, 2.0).desc(format!(
+                "EAP band's distal anchor, {} in the frame of link eapb.shank_link",
+                XYZ[k - 1]
+            ))
+        }),
+        eapb_stiffness: Real = t.real(
+            "eapb.stiffness",
+            par()
+                .unit("N/m")
+                .range(0.0, 1e6)
+                .desc("Stiffness of the dielectric-elastomer band: tension k (L - rest_length) at 0 V"),
+        ),
+        eapb_rest_length: Real = t.real(
+            "eapb.rest_length",
+            par()
+                .typ("Length")
+                .range(0.0, 5.0)
+                .desc("Rest length of the dielectric-elastomer band (slack below it at 0 V)"),
+        ),
+        eapb_gain: Real = t.real(
+            "eapb.gain",
+            par().unit("N/V2").range(1e-15, 1.0).desc(
+                "Electrostatic (Maxwell) force per squared voltage, F_M = gain V^2 = n eps0 eps_r w V^2 / z; \
+                 it lowers the band's tension",
+            ),
+        ),
+        eapb_time_constant: Real = t.real(
+            "eapb.time_constant",
+            par()
+                .typ("Time")
+                .range(1e-5, 100.0)
+                .desc("Time constant of the electrostatic force's first-order lag"),
+        ),
+        eapb_max_voltage: Real = t.real(
+            "eapb.max_voltage",
+            par()
+                .typ("Voltage")
+                .range(1e-3, 1e6)
+                .desc("EAP voltage saturation"),
+        ),
+        tau_human: RealArray<N> = t.real_array("tau_human", |i| {
+            Decl::input(0.0)
+                .typ("Torque")
+                .range(-1e4, 1e4)
+                .desc(format!("Human torque at joint {i} ({})", jn(i)))
+        }),
+        band_force_command: Real = t.real(
+            "band_force_command",
+            Decl::input(0.0)
+                .typ("Force")
+                .range(0.0, 1e4)
+                .desc("Commanded elastic-band force (from the CCU)"),
+        ),
+        alas_command: Real = t.real(
+            "alas_command",
+            Decl::input(0.0)
+                .typ("Torque")
+                .range(-1e4, 1e4)
+                .desc("Commanded ALAS torque on the ankle ab/adduction"),
+        ),
+        eapb_voltage: Real = t.real(
+            "eapb_voltage",
+            Decl::input(0.0)
+                .typ("Voltage")
+                .range(-1e6, 1e6)
+                .desc("EAP band voltage"),
+        ),
+        f_ext: RealArray<3> = t.real_array("f_ext", |k| {
+            Decl::input(0.0).typ("Force").range(-1e5, 1e5).desc(format!(
+                "External force on link f_ext_link, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        f_ext_point: RealArray<3> = t.real_array("f_ext_point", |k| {
+            Decl::input(0.0).typ("Position").range(-2.0, 2.0).desc(format!(
+                "Attack point of the external force, {} in the frame of link f_ext_link",
+                XYZ[k - 1]
+            ))
+        }),
+        q: RealArray<N> = t.real_array("q", |i| {
+            Decl::output()
+                .typ("Angle")
+                .desc(format!("Angle of joint {i} ({})", jn(i)))
+        }),
+        qd: RealArray<N> = t.real_array("qd", |i| {
+            Decl::output()
+                .typ("AngularVelocity")
+                .desc(format!("Velocity of joint {i} ({})", jn(i)))
+                .derivative_of(q.at(i - 1).vr())
+        }),
+        tau_device: RealArray<N> = t.real_array("tau_device", |i| {
+            Decl::output()
+                .typ("Torque")
+                .desc(format!("Device torque (SEBS + ALAS + EAPB) at joint {i}"))
+        }),
+        tau_passive: RealArray<N> = t.real_array("tau_passive", |i| {
+            Decl::output()
+                .typ("Torque")
+                .desc(format!("Passive spring-damper torque at joint {i}"))
+        }),
+        tau_wall: RealArray<N> = t.real_array("tau_wall", |i| {
+            Decl::output()
+                .typ("Torque")
+                .desc(format!("Limit-wall torque at joint {i}"))
+        }),
+        tau_wall_elastic: RealArray<N> = t.real_array("tau_wall_elastic", |i| {
+            Decl::output().typ("Torque").desc(format!(
+                "Elastic part -K x of the limit-wall torque at joint {i}: the wall breaks when its magnitude exceeds break_torque[{i}]"
+            ))
+        }),
+        tau_ext: RealArray<N> = t.real_array("tau_ext", |i| {
+            Decl::output()
+                .typ("Torque")
+                .desc(format!("Torque of the external force at joint {i}"))
+        }),
+        damping: RealArray<N> = t.real_array("damping", |i| {
+            Decl::calculated_parameter().typ("RotationalDamping").desc(format!(
+                "Passive damping of joint {i}, damping_ratio[{i}] 2 sqrt(k M_ii(q_start)): computed from the parameters at initialization"
+            ))
+        }),
+        band_length: Real = t.real(
+            "band_length",
+            Decl::output()
+                .typ("Length")
+                .desc("Elastic band length, waist anchor to foot anchor"),
+        ),
+        band_extension: Real = t.real(
+            "band_extension",
+            Decl::output().unit("1").desc(
+                "Band extension (L - rest_length) / (full_length - rest_length), in [0, 1]",
+            ),
+        ),
+        band_force: Real = t.real(
+            "band_force",
+            Decl::output()
+                .typ("Force")
+                .desc("Elastic band tension force"),
+        ),
+        sma_force: Real = t.real(
+            "sma_force",
+            Decl::output()
+                .typ("Force")
+                .desc("SMA actuator force of the band: the band force at full extension"),
+        ),
+        alas_torque: Real = t.real(
+            "alas_torque",
+            Decl::output()
+                .typ("Torque")
+                .desc("ALAS SMA actuator state: torque on the ankle ab/adduction"),
+        ),
+        eapb_force: Real = t.real(
+            "eapb_force",
+            Decl::output().typ("Force").desc(
+                "Tension of the EAP band, max(0, stiffness (L - rest_length) - eapb_electrostatic_force)",
+            ),
+        ),
+        eapb_electrostatic_force: Real = t.real(
+            "eapb_electrostatic_force",
+            Decl::output().typ("Force").desc(
+                "EAP actuator state: electrostatic (Maxwell) force by which the voltage lowers the band's tension",
+            ),
+        ),
+        origin: RealMatrix<N, 3> = t.real_matrix("origin", |i, k| {
+            Decl::output().typ("Position").desc(format!(
+                "Origin of joint frame {i}, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        orientation: RealMatrix<N, 4> = t.real_matrix("orientation", |i, k| {
+            Decl::output().unit("1").desc(format!(
+                "Orientation of link frame {i} in the hip base frame, unit quaternion {}",
+                ["w", "x", "y", "z"][k - 1]
+            ))
+        }),
+        sebs_waist: RealArray<3> = t.real_array("sebs_waist", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "Elastic band waist attachment point, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_foot: RealArray<3> = t.real_array("sebs_foot", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "Elastic band foot attachment point, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_thigh: RealArray<3> = t.real_array("sebs_thigh", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "Elastic band's thigh guide, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_shank: RealArray<3> = t.real_array("sebs_shank", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "Elastic band's shank guide, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        sebs_force_vector: RealArray<3> = t.real_array("sebs_force_vector", |k| {
+            Decl::output().typ("Force").desc(format!(
+                "Band force on the foot attachment point, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        eapb_thigh: RealArray<3> = t.real_array("eapb_thigh", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "EAP band proximal attachment point, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        eapb_shank: RealArray<3> = t.real_array("eapb_shank", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "EAP band distal attachment point, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        eapb_force_vector: RealArray<3> = t.real_array("eapb_force_vector", |k| {
+            Decl::output().typ("Force").desc(format!(
+                "EAP band force on the distal attachment point, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        f_ext_position: RealArray<3> = t.real_array("f_ext_position", |k| {
+            Decl::output().typ("Position").desc(format!(
+                "Attack point of the external force, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        e_kin: Real = t.real(
+            "E_kin",
+            Decl::output()
+                .typ("Energy")
+                .desc("Kinetic energy of the leg, 1/2 qd^T M(q) qd"),
+        ),
+        e_pot: Real = t.real(
+            "E_pot",
+            Decl::output().typ("Energy").desc(
+                "Potential energy: gravity (zero at the hip) + joint springs + wall springs + the EAP band's elastic energy",
+            ),
+        ),
+        sebs_foot_link: Enumeration = t.enumeration(
+            "sebs.foot_link",
+            "LegLink",
+            par().desc("Link carrying the band's foot anchor; distal of the shank (links 5 to 8)"),
+        ),
+        alas_joint: Enumeration = t.enumeration(
+            "alas.joint",
+            "LegJoint",
+            par().desc("Joint the ALAS torque acts on (ankle ab/adduction)"),
+        ),
+        eapb_thigh_link: Enumeration = t.enumeration(
+            "eapb.thigh_link",
+            "LegLink",
+            par().desc("Link carrying the EAP band's proximal anchor"),
+        ),
+        eapb_shank_link: Enumeration = t.enumeration(
+            "eapb.shank_link",
+            "LegLink",
+            par().desc("Link carrying the EAP band's distal anchor"),
+        ),
+        f_ext_link: Enumeration = t.enumeration(
+            "f_ext_link",
+            "ForceLink",
+            Decl::discrete_input()
+                .start(0)
+                .desc("Link the external force acts on; none (0): no external force"),
+        ),
+        limits_enabled: Boolean = t.boolean(
+            "limits_enabled",
+            par().desc("Range-of-motion walls active (false: no walls, nothing breaks)"),
+        ),
+        limit_active: BooleanArray<N> = t.boolean_array("limit_active", |i| {
+            Decl::discrete_output().desc(format!(
+                "Joint {i} ({}) is beyond a range-of-motion limit, against its wall",
+                jn(i)
+            ))
+        }),
+        broken: BooleanArray<N> = t.boolean_array("broken", |i| {
+            Decl::discrete_output().desc(format!(
+                "Joint {i} ({}) is broken (its wall gave way)",
+                jn(i)
+            ))
+        }),
+        // The SEBS SMA wire model: its parameters, its outputs, then `sebs.model`.
+        sebs_wire_diameter: Real = t.real(
+            "sebs.wire_diameter",
+            wire(par().typ("Length").range(1e-5, 1e-2), "SMA wire diameter d"),
+        ),
+        sebs_density: Real = t.real(
+            "sebs.density",
+            wire(par().unit("kg/m3").range(1.0, 1e5), "SMA wire density"),
+        ),
+        sebs_specific_heat: Real = t.real(
+            "sebs.specific_heat",
+            wire(par().unit("J/(kg.K)").range(1.0, 1e5), "SMA wire specific heat"),
+        ),
+        sebs_latent_heat: Real = t.real(
+            "sebs.latent_heat",
+            wire(
+                par().unit("J/kg").range(0.0, 1e7),
+                "Latent heat of the SMA transformation (0: none)",
+            ),
+        ),
+        sebs_resistivity: Real = t.real(
+            "sebs.resistivity",
+            wire(
+                par().unit("Ohm.m").range(1e-9, 1e-3),
+                "SMA wire electrical resistivity",
+            ),
+        ),
+        sebs_heat_transfer: Real = t.real(
+            "sebs.heat_transfer",
+            wire(
+                par().unit("W/(m2.K)").range(1e-3, 1e6),
+                "Convective heat transfer coefficient at the SMA wire's surface",
+            ),
+        ),
+        sebs_ambient_temperature: Real = t.real(
+            "sebs.ambient_temperature",
+            wire(
+                par().typ("Temperature").range(1.0, 1000.0),
+                "Ambient temperature of the SMA wires (also their start temperature)",
+            ),
+        ),
+        sebs_martensite_finish: Real = t.real(
+            "sebs.martensite_finish",
+            wire(
+                temp(),
+                "SMA martensite finish temperature Mf (at the rated stress)",
+            ),
+        ),
+        sebs_martensite_start: Real = t.real(
+            "sebs.martensite_start",
+            wire(
+                temp(),
+                "SMA martensite start temperature Ms (at the rated stress; Mf < Ms < As)",
+            ),
+        ),
+        sebs_austenite_start: Real = t.real(
+            "sebs.austenite_start",
+            wire(
+                temp(),
+                "SMA austenite start temperature As (at the rated stress; Ms < As < Af)",
+            ),
+        ),
+        sebs_austenite_finish: Real = t.real(
+            "sebs.austenite_finish",
+            wire(
+                temp(),
+                "SMA austenite finish temperature Af (at the rated stress)",
+            ),
+        ),
+        sebs_max_current: Real = t.real(
+            "sebs.max_current",
+            wire(
+                par().unit("A").range(1e-6, 1e3),
+                "SMA driver current limit per wire",
+            ),
+        ),
+        sebs_force_band: Real = t.real(
+            "sebs.force_band",
+            wire(
+                par().typ("Force").range(1e-6, 1e4),
+                "SMA driver: force error below the command at which it heats with its full current",
+            ),
+        ),
+        sma_temperature: Real = t.real(
+            "sma_temperature",
+            Decl::output()
+                .typ("Temperature")
+                .desc("SEBS SMA wire temperature (sebs.model 1: sebs.ambient_temperature)"),
+        ),
+        sma_martensite_fraction: Real = t.real(
+            "sma_martensite_fraction",
+            Decl::output().unit("1").desc(
+                "SEBS SMA wire martensite fraction xi, austenite 1 - xi; sma_force = sebs.max_force (1 - xi) \
+                 (sebs.model 1: the fraction that force implies)",
+            ),
+        ),
+        sma_heating_power: Real = t.real(
+            "sma_heating_power",
+            Decl::output()
+                .unit("W/m")
+                .desc("SEBS SMA driver's heating power per metre of wire (sebs.model 1: 0)"),
+        ),
+        sebs_model: Enumeration = {
+            t.enumeration_type(
+                "SebsModel",
+                &[
+                    ("lag", "first-order lag of the SMA force"),
+                    (
+                        "phase_fraction",
+                        "SMA wire with hysteresis (thermal model, Liang-Rogers phase fraction)",
+                    ),
+                ],
+            );
+            t.enumeration(
+                "sebs.model",
+                "SebsModel",
+                par().range(1.0, 2.0).desc(
+                    "SEBS actuator model: lag (1), first-order lag of the force (sebs.heating_time, sebs.cooling_time); \
+                     phase_fraction (2), SMA wire with hysteresis: lumped thermal model, Liang-Rogers phase fraction, \
+                     force = sebs.max_force times the austenite fraction, current-limited force-loop driver",
+                ),
+            )
+        },
+        // The Model Exchange state derivatives not already variables (`der(q[i])` is
+        // `qd[i]`), and the SEBS actuator state: the states in the order of
+        // crate::model::State.
+        der_qd: [Real; N] = core::array::from_fn(|i| {
+            t.real(
+                format!("der(qd[{}])", i + 1),
+                Decl::local()
+                    .unit("rad/s2")
+                    .desc(format!(
+                        "Acceleration of joint {} ({}){ME_ONLY}",
+                        i + 1,
+                        JOINT_NAMES[i]
+                    ))
+                    .derivative_of(qd.at(i).vr()),
+            )
+        }),
+        sebs_actuator_state: Real = t.real(
+            "sebs_actuator_state",
+            Decl::local().desc(
+                "SEBS actuator state: the band's SMA force F_sma in N (sebs.model 1, lag) or the SMA \
+                 wire temperature in K (sebs.model 2, phase fraction)",
+            ),
+        ),
+        der_sebs_actuator_state: Real = t.real(
+            "der(sebs_actuator_state)",
+            Decl::local()
+                .desc(format!(
+                    "Rate of the SEBS actuator state (N/s for sebs.model 1, K/s for sebs.model 2){ME_ONLY}"
+                ))
+                .derivative_of(sebs_actuator_state.vr()),
+        ),
+        der_alas_torque: Real = t.real(
+            "der(alas_torque)",
+            Decl::local()
+                .unit("N.m/s")
+                .desc(format!("Rate of the ALAS torque (its SMA lag){ME_ONLY}"))
+                .derivative_of(alas_torque.vr()),
+        ),
+        der_eapb_electrostatic_force: Real = t.real(
+            "der(eapb_electrostatic_force)",
+            Decl::local()
+                .unit("N/s")
+                .desc(format!(
+                    "Rate of the EAP band's electrostatic force (its charging lag){ME_ONLY}"
+                ))
+                .derivative_of(eapb_electrostatic_force.vr()),
+        ),
+        // The joints' armatures and what holds a broken joint.
+        armature: RealArray<N> = t.real_array("armature", |i| {
+            Decl::parameter().typ("Inertia").range(0.0, 1.0).desc(format!(
+                "Armature of joint {i} ({}): inertia added to its own diagonal entry M_ii of the mass matrix \
+                 (as MuJoCo's joint armature); it keeps M positive-definite where the hip's or the ankle's axes \
+                 line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on \
+                 knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2",
+                jn(i)
+            ))
+        }),
+        end_stop_lower: RealArray<N> = t.real_array("end_stop_lower", |i| {
+            Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+                "Lower end stop of joint {i} ({}) once its wall has broken (bone on bone beyond the torn \
+                 structures; the wall's stiffness and damping, unbreakable); <= q_lower[{i}]. A placeholder: \
+                 the range of motion widened by 20 deg",
+                jn(i)
+            ))
+        }),
+        end_stop_upper: RealArray<N> = t.real_array("end_stop_upper", |i| {
+            Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
+                "Upper end stop of joint {i} ({}) once its wall has broken; >= q_upper[{i}]. A placeholder: \
+                 the range of motion widened by 20 deg",
+                jn(i)
+            ))
+        }),
+        broken_damping: RealArray<N> = t.real_array("broken_damping", |i| {
+            Decl::parameter()
+                .typ("RotationalDamping")
+                .range(0.0, 1e4)
+                .desc(format!(
+                    "Residual damping of joint {i} ({}) once its wall has broken (the torn structures), \
+                     tau = -broken_damping qd; a placeholder",
+                    jn(i)
+                ))
+        }),
+        break_time: RealArray<N> = t.real_array("break_time", |i| {
+            Decl::output().typ("Time").desc(format!(
+                "When joint {i} ({}) broke; 0 while broken[{i}] is false",
+                jn(i)
+            ))
+        }),
+        terminate_on_break: Boolean = t.boolean(
+            "terminate_on_break",
+            Decl::parameter().desc(
+                "End the simulation at the first break: the step ends there with the outputs at the \
+                 break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with \
+                 fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update's \
+                 terminateSimulation). false: a broken joint goes on, held by its end stops",
+            ),
+        ),
+        // The forces between device and limb.
+        alas_lever_arm: Real = t.real(
+            "alas.lever_arm",
+            Decl::parameter().typ("Length").range(0.01, 0.5).desc(
+                "Lever arm of each of the two ALAS cuffs: the distance between the two pads by \
+                 which a cuff carries the ALAS torque onto its segment as a couple (pad force \
+                 |alas_torque| / alas.lever_arm). A placeholder: 0.1 m, plausible 0.05..0.15 m",
+            ),
+        ),
+        interface: InterfaceVars = InterfaceVars::declare(t),
+        /// The parameter set (Integer store).
+        parameter_set: Enumeration = fmi_core::parameter_set::declare(
+            t,
+            "The band routing and the toe's stiffness fitted to the paper's outcomes (Fig. 8's \
+             steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N)",
+            "fmu-leg/README.md",
+            PAPER_FIT,
+            "paper_fit.toml",
+        ),
+        /// The body and what `scaling = from_body` derives from it.
+        body: BodyVars = BodyVars::declare(t),
+    }
+}
+
+fmi_core::variables! {
+    /// The force of the leg device on the leg at one place where it acts, and its magnitude.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct PlaceVars;
+    /// Declares `{name}_force[k]` and `{name}_force_magnitude`; `what` names the place.
+    pub fn declare(t, name: &str, what: &str) {} {
+        /// `{name}_force[k]`: the force on the limb, hip base frame (N).
+        force: RealArray<3> = t.real_array(&format!("{name}_force"), |k| {
+            Decl::output().typ("Force").desc(format!(
+                "Force of the leg device on the leg at {what}, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        /// `{name}_force_magnitude`: its magnitude (N).
+        magnitude: Real = t.real(
+            format!("{name}_force_magnitude"),
+            Decl::output().typ("Force").desc(format!(
+                "Magnitude of the leg device's force on the leg at {what}"
+            )),
+        ),
+    }
+}
+
+fmi_core::variables! {
+    /// One ALAS cuff: its two pads, the force on the limb at each, and their magnitude.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct CuffVars;
+    /// Declares `{name}[p,k]`, `{name}_force[p,k]` and `{name}_force_magnitude`; `what`
+    /// names the cuff.
+    pub fn declare(t, name: &str, what: &str) {} {
+        /// `{name}[p,k]`: pad p in the hip base frame (m).
+        pads: RealMatrix<2, 3> = t.real_matrix(name, |p, k| {
+            Decl::output().typ("Position").desc(format!(
+                "Pad {p} of {what}, {} in the hip base frame",
+                XYZ[k - 1]
+            ))
+        }),
+        /// `{name}_force[p,k]`: the force on the limb at pad p, hip base frame (N).
+        force: RealMatrix<2, 3> = t.real_matrix(&format!("{name}_force"), |p, k| {
+            Decl::output().typ("Force").desc(format!(
+                "Force of the leg device on the leg at pad {p} of {what}, {} in the hip base \
+                 frame (the two pads' forces are opposite: a couple)",
+                XYZ[k - 1]
+            ))
+        }),
+        /// `{name}_force_magnitude`: the force at each pad (N).
+        magnitude: Real = t.real(
+            format!("{name}_force_magnitude"),
+            Decl::output().typ("Force").desc(format!(
+                "Magnitude of the leg device's force on the leg at each pad of {what}, \
+                 |alas_torque| / alas.lever_arm"
+            )),
+        ),
+    }
+}
+
+fmi_core::variables! {
+    /// The forces between the device and the leg ([`crate::devices::Interface`]): per place
+    /// where the device acts on the leg the force on the limb (hip base frame) and its
+    /// magnitude, with the ALAS cuffs' pads (the other places' points are the outputs
+    /// `sebs_waist`, `sebs_thigh`, `sebs_shank`, `sebs_foot`, `eapb_thigh`, `eapb_shank`).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct InterfaceVars;
+    /// Declares them.
+    pub fn declare(t) {} {
+        /// The SEBS waist anchor.
+        sebs_waist_anchor: PlaceVars = PlaceVars::declare(
+            t,
+            "sebs_waist_anchor",
+            "the elastic band's waist anchor (on the pelvis; point sebs_waist)",
+        ),
+        /// The SEBS thigh guide.
+        sebs_thigh_guide: PlaceVars = PlaceVars::declare(
+            t,
+            "sebs_thigh_guide",
+            "the elastic band's thigh guide (the band on either side; point sebs_thigh)",
+        ),
+        /// The SEBS shank guide.
+        sebs_shank_guide: PlaceVars = PlaceVars::declare(
+            t,
+            "sebs_shank_guide",
+            "the elastic band's shank guide (the band on either side; point sebs_shank)",
+        ),
+        /// The SEBS foot anchor.
+        sebs_foot_anchor: PlaceVars = PlaceVars::declare(
+            t,
+            "sebs_foot_anchor",
+            "the elastic band's foot anchor (point sebs_foot)",
+        ),
+        /// The EAPB proximal anchor.
+        eapb_thigh_anchor: PlaceVars = PlaceVars::declare(
+            t,
+            "eapb_thigh_anchor",
+            "the EAP band's proximal anchor (point eapb_thigh)",
+        ),
+        /// The EAPB distal anchor.
+        eapb_shank_anchor: PlaceVars = PlaceVars::declare(
+            t,
+            "eapb_shank_anchor",
+            "the EAP band's distal anchor (point eapb_shank)",
+        ),
+        /// The ALAS cuff on the shank.
+        alas_shank_cuff: CuffVars = CuffVars::declare(
+            t,
+            "alas_shank_cuff",
+            "the ALAS cuff proximal of alas.joint (on the shank)",
+        ),
+        /// The ALAS cuff on the foot side.
+        alas_foot_cuff: CuffVars = CuffVars::declare(
+            t,
+            "alas_foot_cuff",
+            "the ALAS cuff distal of alas.joint (on the foot side)",
+        ),
+    }
+}
+
+impl PlaceVars {
+    /// Writes the force of `c` and its magnitude.
+    fn write(&self, v: &mut Values, c: &Contact) {
+        self.force.set(v, c.force);
+        self.magnitude.set(v, c.force.norm());
+    }
+}
+
+impl InterfaceVars {
+    /// Writes the forces between device and leg of `iface`.
+    fn write(&self, v: &mut Values, iface: &Interface) {
+        self.sebs_waist_anchor.write(v, &iface.sebs_waist_anchor);
+        self.sebs_thigh_guide.write(v, &iface.sebs_thigh_guide);
+        self.sebs_shank_guide.write(v, &iface.sebs_shank_guide);
+        self.sebs_foot_anchor.write(v, &iface.sebs_foot_anchor);
+        self.eapb_thigh_anchor.write(v, &iface.eapb_thigh_anchor);
+        self.eapb_shank_anchor.write(v, &iface.eapb_shank_anchor);
+        for (cuff, pads) in [
+            (self.alas_shank_cuff, &iface.alas_shank_cuff),
+            (self.alas_foot_cuff, &iface.alas_foot_cuff),
+        ] {
+            for (p, c) in pads.iter().enumerate() {
+                cuff.pads.row(p).set(v, c.point);
+                cuff.force.row(p).set(v, c.force);
+            }
+            cuff.magnitude.set(v, pads[0].force.norm());
+        }
+    }
 }
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
@@ -260,827 +1005,87 @@ const fn deg(d: [f64; N]) -> [f64; N] {
     r
 }
 
-/// Declares every variable and returns their value references (what [`Model::declare`]
-/// does).
-pub fn layout(t: &mut Table) -> Vrs {
-    enumeration_types(t);
-    let jn = |i: usize| JOINT_NAMES[i - 1];
-    let par = || Decl::parameter();
-    // A start or relaxed angle lies within the joint's range of motion (Table II); the walls
-    // and DH angles anywhere on the circle; lengths within 1 m (a leg link: Table I's longest
-    // is 0.393 m).
-    let rom = |i: usize| (RANGE_OF_MOTION_LOWER[i - 1], RANGE_OF_MOTION_UPPER[i - 1]);
-    const LINK: f64 = 1.0;
-    use std::f64::consts::PI;
-    let mut r = Vrs {
-        dh_alpha: t.real_array_vr("dh_alpha", N, |i| {
-            par().typ("Angle").range(-PI, PI).desc(format!(
-                "Table I modified-DH twist alpha_(i-1) before joint {i} ({})",
-                jn(i)
-            ))
-        }) as usize,
-        dh_a: t.real_array_vr("dh_a", N, |i| {
-            par().typ("Length").range(-LINK, LINK).desc(format!(
-                "Table I modified-DH length a_(i-1) before joint {i} ({}); at most 1 m (Table I's longest is 0.393 m)",
-                jn(i)
-            ))
-        }) as usize,
-        dh_theta: t.real_array_vr("dh_theta", N, |i| {
-            par().typ("Angle").range(-PI, PI).desc(format!(
-                "Table I modified-DH angle offset theta of joint {i} ({})",
-                jn(i)
-            ))
-        }) as usize,
-        dh_d: t.real_array_vr("dh_d", N, |i| {
-            par().typ("Length").range(-LINK, LINK).desc(format!(
-                "Table I modified-DH offset d of joint {i} ({}); at most 1 m",
-                jn(i)
-            ))
-        }) as usize,
-        mass: t.real_array_vr("mass", N, |i| {
-            par()
-                .typ("Mass")
-                .range(0.0, 50.0)
-                .desc(format!(
-                    "Mass of link {i} (moved by joint {i}, {}); 0 for a massless frame (its inertia 0 too); at most 50 kg (Table II's thigh: 10.34 kg)",
-                    jn(i)
-                ))
-        }) as usize,
-        com: t.real_matrix_vr("com", N, 3, |i, k| {
-            par().typ("Length").range(-LINK, LINK).desc(format!(
-                "Centre of gravity of link {i}, {} in the link frame; at most 1 m (Table II's farthest: 0.1815 m)",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        inertia: t.real_matrix_vr("inertia", N, 3, |i, k| {
-            par().typ("Inertia").range(0.0, 5.0).desc(format!(
-                "Principal moment of inertia of link {i} about its centre of gravity, link-frame {} axis; at most 5 kg.m2 (Table II's largest: 0.178 kg.m2)",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        gravity: t.real_array_vr("gravity", 3, |k| {
-            par()
-                .typ("Acceleration")
-                .range(-100.0, 100.0)
-                .desc(format!("Gravity, {} in the hip base frame", XYZ[k - 1]))
-        }) as usize,
-        stiffness: t.real_array_vr("stiffness", N, |i| {
-            par()
-                .typ("RotationalStiffness")
-                .range(0.0, 1e5)
-                .desc(format!("Passive stiffness of joint {i} ({})", jn(i)))
-        }) as usize,
-        damping_ratio: t.real_array_vr("damping_ratio", N, |i| {
-            par().unit("1").range(0.0, 10.0).desc(format!(
-                "Passive damping of joint {i} as a fraction of critical, 2 sqrt(k M_ii)"
-            ))
-        }) as usize,
-        q_relaxed: t.real_array_vr("q_relaxed", N, |i| {
-            par()
-                .typ("Angle")
-                .range(rom(i).0, rom(i).1)
-                .desc(format!("Relaxed pose: rest angle of joint {i}'s passive spring, within its range of motion (Table II)"))
-        }) as usize,
-        q_start: t.real_array_vr("q_start", N, |i| {
-            par()
-                .typ("Angle")
-                .range(rom(i).0, rom(i).1)
-                .desc(format!("Initial angle of joint {i} ({}), within its range of motion (Table II)", jn(i)))
-        }) as usize,
-        qd_start: t.real_array_vr("qd_start", N, |i| {
-            par()
-                .typ("AngularVelocity")
-                .range(-1000.0, 1000.0)
-                .desc(format!("Initial velocity of joint {i} ({})", jn(i)))
-        }) as usize,
-        q_lower: t.real_array_vr("q_lower", N, |i| {
-            par()
-                .typ("Angle")
-                .range(-PI, PI)
-                .desc(format!("Lower range-of-motion limit of joint {i} (wall)"))
-        }) as usize,
-        q_upper: t.real_array_vr("q_upper", N, |i| {
-            par()
-                .typ("Angle")
-                .range(-PI, PI)
-                .desc(format!("Upper range-of-motion limit of joint {i} (wall)"))
-        }) as usize,
-        wall_stiffness: t.real_array_vr("wall_stiffness", N, |i| {
-            par()
-                .typ("RotationalStiffness")
-                .range(1e-6, 1e7)
-                .desc(format!("Stiffness of joint {i}'s limit walls"))
-        }) as usize,
-        break_torque: t.real_array_vr("break_torque", N, |i| {
-            par().typ("Torque").range(1e-6, 1e6).desc(format!(
-                "Maximum torque of joint {i}: its wall breaks above it"
-            ))
-        }) as usize,
-        max_step: t.real_vr(
-            "max_step",
-            par()
-                .typ("Time")
-                .range(1e-6, 0.1)
-                .desc("Largest internal step: solver 1 splits a communication step into equal RK4 steps of at most this; solver 2 never steps further"),
-        ) as usize,
-        solver: t.enumeration_vr(
-            "solver",
-            "Solver",
-            par().desc(
-                "Integrator inside doStep: rk4 (1), classical RK4 on a fixed grid of max_step (constant cost, for real time); \
-                 dormand_prince (2), adaptive Dormand-Prince 5(4) with error control to solver_tolerance and located wall contacts and breaks \
-                 (robust when broken joints let the leg reach stiff poses)",
-            ),
-        ) as usize,
-        solver_tolerance: t.real_vr(
-            "solver_tolerance",
-            par().range(1e-12, 1e-3).desc(
-                "Relative error tolerance of solver 2 per step; the absolute tolerance is 1 % of it (in rad, rad/s, N, N.m)",
-            ),
-        ) as usize,
-        sebs_waist_anchor: t.real_array_vr("sebs.waist_anchor", 3, |k| {
-            par().typ("Position").range(-2.0, 2.0).desc(format!(
-                "Elastic band's waist anchor, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_foot_anchor: t.real_array_vr("sebs.foot_anchor", 3, |k| {
-            par().typ("Position").range(-2.0, 2.0).desc(format!(
-                "Elastic band's foot anchor, {} in the frame of link sebs.foot_link",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_thigh_guide: t.real_array_vr("sebs.thigh_guide", 3, |k| {
-            par().typ("Position").range(-2.0, 2.0).desc(format!(
-                "Elastic band's guide behind the knee on the thigh, {} in the frame of link 3",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_shank_guide: t.real_array_vr("sebs.shank_guide", 3, |k| {
-            par().typ("Position").range(-2.0, 2.0).desc(format!(
-                "Elastic band's guide behind the knee on the shank, {} in the frame of link 4",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_rest_length: t.real_vr(
-            "sebs.rest_length",
-            par()
-                .typ("Length")
-                .range(0.0, 5.0)
-                .desc("Elastic band path length waist - guides - foot below which the band is slack"),
-        ) as usize,
-        sebs_full_length: t.real_vr(
-            "sebs.full_length",
-            par()
-                .typ("Length")
-                .range(1e-3, 5.0)
-                .desc("Elastic band path length at full leg extension (commanded force reached)"),
-        ) as usize,
-        sebs_heating_time: t.real_vr(
-            "sebs.heating_time",
-            par()
-                .typ("Time")
-                .range(1e-4, 1000.0)
-                .desc("SMA lag time constant while the band force rises (heating; sebs.model 1)"),
-        ) as usize,
-        sebs_cooling_time: t.real_vr(
-            "sebs.cooling_time",
-            par()
-                .typ("Time")
-                .range(1e-4, 1000.0)
-                .desc("SMA lag time constant while the band force falls (cooling; sebs.model 1)"),
-        ) as usize,
-        sebs_max_force: t.real_vr(
-            "sebs.max_force",
-            par()
-                .typ("Force")
-                .range(0.0, 1e4)
-                .desc("Largest band force the SMA actuators produce (sebs.model 2: the force of fully austenitic wires)"),
-        ) as usize,
-        alas_heating_time: t.real_vr(
-            "alas.heating_time",
-            par()
-                .typ("Time")
-                .range(1e-4, 1000.0)
-                .desc("ALAS SMA time constant while its torque magnitude rises (heating)"),
-        ) as usize,
-        alas_cooling_time: t.real_vr(
-            "alas.cooling_time",
-            par()
-                .typ("Time")
-                .range(1e-4, 1000.0)
-                .desc("ALAS SMA time constant while its torque falls (cooling)"),
-        ) as usize,
-        alas_max_torque: t.real_vr(
-            "alas.max_torque",
-            par()
-                .typ("Torque")
-                .range(0.0, 1e4)
-                .desc("Largest ALAS torque magnitude"),
-        ) as usize,
-        eapb_thigh_anchor: t.real_array_vr("eapb.thigh_anchor", 3, |k| {
-            par().typ("Position").range(-2.0, 2.0).desc(format!(
-                "EAP band's proximal anchor, {} in the frame of link eapb.thigh_link",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        eapb_shank_anchor: t.real_array_vr("eapb.shank_anchor", 3, |k| {
-            par().typ("Position").range(-2.0, 2.0).desc(format!(
-                "EAP band's distal anchor, {} in the frame of link eapb.shank_link",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        eapb_stiffness: t.real_vr(
-            "eapb.stiffness",
-            par()
-                .unit("N/m")
-                .range(0.0, 1e6)
-                .desc("Stiffness of the dielectric-elastomer band: tension k (L - rest_length) at 0 V"),
-        ) as usize,
-        eapb_rest_length: t.real_vr(
-            "eapb.rest_length",
-            par()
-                .typ("Length")
-                .range(0.0, 5.0)
-                .desc("Rest length of the dielectric-elastomer band (slack below it at 0 V)"),
-        ) as usize,
-        eapb_gain: t.real_vr(
-            "eapb.gain",
-            par().unit("N/V2").range(1e-15, 1.0).desc(
-                "Electrostatic (Maxwell) force per squared voltage, F_M = gain V^2 = n eps0 eps_r w V^2 / z; \
-                 it lowers the band's tension",
-            ),
-        ) as usize,
-        eapb_time_constant: t.real_vr(
-            "eapb.time_constant",
-            par()
-                .typ("Time")
-                .range(1e-5, 100.0)
-                .desc("Time constant of the electrostatic force's first-order lag"),
-        ) as usize,
-        eapb_max_voltage: t.real_vr(
-            "eapb.max_voltage",
-            par()
-                .typ("Voltage")
-                .range(1e-3, 1e6)
-                .desc("EAP voltage saturation"),
-        ) as usize,
-        tau_human: t.real_array_vr("tau_human", N, |i| {
-            Decl::input(0.0)
-                .typ("Torque")
-                .range(-1e4, 1e4)
-                .desc(format!("Human torque at joint {i} ({})", jn(i)))
-        }) as usize,
-        band_force_command: t.real_vr(
-            "band_force_command",
-            Decl::input(0.0)
-                .typ("Force")
-                .range(0.0, 1e4)
-                .desc("Commanded elastic-band force (from the CCU)"),
-        ) as usize,
-        alas_command: t.real_vr(
-            "alas_command",
-            Decl::input(0.0)
-                .typ("Torque")
-                .range(-1e4, 1e4)
-                .desc("Commanded ALAS torque on the ankle ab/adduction"),
-        ) as usize,
-        eapb_voltage: t.real_vr(
-            "eapb_voltage",
-            Decl::input(0.0)
-                .typ("Voltage")
-                .range(-1e6, 1e6)
-                .desc("EAP band voltage"),
-        ) as usize,
-        f_ext: t.real_array_vr("f_ext", 3, |k| {
-            Decl::input(0.0).typ("Force").range(-1e5, 1e5).desc(format!(
-                "External force on link f_ext_link, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        f_ext_point: t.real_array_vr("f_ext_point", 3, |k| {
-            Decl::input(0.0).typ("Position").range(-2.0, 2.0).desc(format!(
-                "Attack point of the external force, {} in the frame of link f_ext_link",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        q: t.real_array_vr("q", N, |i| {
-            Decl::output()
-                .typ("Angle")
-                .desc(format!("Angle of joint {i} ({})", jn(i)))
-        }) as usize,
-        qd: t.real_array_vr("qd", N, |i| {
-            Decl::output()
-                .typ("AngularVelocity")
-                .desc(format!("Velocity of joint {i} ({})", jn(i)))
-        }) as usize,
-        tau_device: t.real_array_vr("tau_device", N, |i| {
-            Decl::output()
-                .typ("Torque")
-                .desc(format!("Device torque (SEBS + ALAS + EAPB) at joint {i}"))
-        }) as usize,
-        tau_passive: t.real_array_vr("tau_passive", N, |i| {
-            Decl::output()
-                .typ("Torque")
-                .desc(format!("Passive spring-damper torque at joint {i}"))
-        }) as usize,
-        tau_wall: t.real_array_vr("tau_wall", N, |i| {
-            Decl::output()
-                .typ("Torque")
-                .desc(format!("Limit-wall torque at joint {i}"))
-        }) as usize,
-        tau_wall_elastic: t.real_array_vr("tau_wall_elastic", N, |i| {
-            Decl::output().typ("Torque").desc(format!(
-                "Elastic part -K x of the limit-wall torque at joint {i}: the wall breaks when its magnitude exceeds break_torque[{i}]"
-            ))
-        }) as usize,
-        tau_ext: t.real_array_vr("tau_ext", N, |i| {
-            Decl::output()
-                .typ("Torque")
-                .desc(format!("Torque of the external force at joint {i}"))
-        }) as usize,
-        damping: t.real_array_vr("damping", N, |i| {
-            Decl::calculated_parameter().typ("RotationalDamping").desc(format!(
-                "Passive damping of joint {i}, damping_ratio[{i}] 2 sqrt(k M_ii(q_start)): computed from the parameters at initialization"
-            ))
-        }) as usize,
-        band_length: t.real_vr(
-            "band_length",
-            Decl::output()
-                .typ("Length")
-                .desc("Elastic band length, waist anchor to foot anchor"),
-        ) as usize,
-        band_extension: t.real_vr(
-            "band_extension",
-            Decl::output().unit("1").desc(
-                "Band extension (L - rest_length) / (full_length - rest_length), in [0, 1]",
-            ),
-        ) as usize,
-        band_force: t.real_vr(
-            "band_force",
-            Decl::output()
-                .typ("Force")
-                .desc("Elastic band tension force"),
-        ) as usize,
-        sma_force: t.real_vr(
-            "sma_force",
-            Decl::output()
-                .typ("Force")
-                .desc("SMA actuator force of the band: the band force at full extension"),
-        ) as usize,
-        alas_torque: t.real_vr(
-            "alas_torque",
-            Decl::output()
-                .typ("Torque")
-                .desc("ALAS SMA actuator state: torque on the ankle ab/adduction"),
-        ) as usize,
-        eapb_force: t.real_vr(
-            "eapb_force",
-            Decl::output().typ("Force").desc(
-                "Tension of the EAP band, max(0, stiffness (L - rest_length) - eapb_electrostatic_force)",
-            ),
-        ) as usize,
-        eapb_electrostatic_force: t.real_vr(
-            "eapb_electrostatic_force",
-            Decl::output().typ("Force").desc(
-                "EAP actuator state: electrostatic (Maxwell) force by which the voltage lowers the band's tension",
-            ),
-        ) as usize,
-        origin: t.real_matrix_vr("origin", N, 3, |i, k| {
-            Decl::output().typ("Position").desc(format!(
-                "Origin of joint frame {i}, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        orientation: t.real_matrix_vr("orientation", N, 4, |i, k| {
-            Decl::output().unit("1").desc(format!(
-                "Orientation of link frame {i} in the hip base frame, unit quaternion {}",
-                ["w", "x", "y", "z"][k - 1]
-            ))
-        }) as usize,
-        sebs_waist: t.real_array_vr("sebs_waist", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "Elastic band waist attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_foot: t.real_array_vr("sebs_foot", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "Elastic band foot attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_thigh: t.real_array_vr("sebs_thigh", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "Elastic band's thigh guide, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_shank: t.real_array_vr("sebs_shank", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "Elastic band's shank guide, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        sebs_force_vector: t.real_array_vr("sebs_force_vector", 3, |k| {
-            Decl::output().typ("Force").desc(format!(
-                "Band force on the foot attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        eapb_thigh: t.real_array_vr("eapb_thigh", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "EAP band proximal attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        eapb_shank: t.real_array_vr("eapb_shank", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "EAP band distal attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        eapb_force_vector: t.real_array_vr("eapb_force_vector", 3, |k| {
-            Decl::output().typ("Force").desc(format!(
-                "EAP band force on the distal attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        f_ext_position: t.real_array_vr("f_ext_position", 3, |k| {
-            Decl::output().typ("Position").desc(format!(
-                "Attack point of the external force, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize,
-        e_kin: t.real_vr(
-            "E_kin",
-            Decl::output()
-                .typ("Energy")
-                .desc("Kinetic energy of the leg, 1/2 qd^T M(q) qd"),
-        ) as usize,
-        e_pot: t.real_vr(
-            "E_pot",
-            Decl::output().typ("Energy").desc(
-                "Potential energy: gravity (zero at the hip) + joint springs + wall springs + the EAP band's elastic energy",
-            ),
-        ) as usize,
-        ..Vrs::default()
-    };
-    r.sebs_foot_link = t.enumeration_vr(
-        "sebs.foot_link",
-        "LegLink",
-        par().desc("Link carrying the band's foot anchor; distal of the shank (links 5 to 8)"),
-    ) as usize;
-    r.alas_joint = t.enumeration_vr(
-        "alas.joint",
-        "LegJoint",
-        par().desc("Joint the ALAS torque acts on (ankle ab/adduction)"),
-    ) as usize;
-    r.eapb_thigh_link = t.enumeration_vr(
-        "eapb.thigh_link",
-        "LegLink",
-        par().desc("Link carrying the EAP band's proximal anchor"),
-    ) as usize;
-    r.eapb_shank_link = t.enumeration_vr(
-        "eapb.shank_link",
-        "LegLink",
-        par().desc("Link carrying the EAP band's distal anchor"),
-    ) as usize;
-    r.f_ext_link = t.enumeration_vr(
-        "f_ext_link",
-        "ForceLink",
-        Decl::discrete_input()
-            .start(0)
-            .desc("Link the external force acts on; none (0): no external force"),
-    ) as usize;
-    r.limits_enabled = t.boolean_vr(
-        "limits_enabled",
-        par().desc("Range-of-motion walls active (false: no walls, nothing breaks)"),
-    ) as usize;
-    r.limit_active = t.boolean_array_vr("limit_active", N, |i| {
-        Decl::discrete_output().desc(format!(
-            "Joint {i} ({}) is beyond a range-of-motion limit, against its wall",
-            jn(i)
-        ))
-    }) as usize;
-    r.broken = t.boolean_array_vr("broken", N, |i| {
-        Decl::discrete_output().desc(format!(
-            "Joint {i} ({}) is broken (its wall gave way)",
-            jn(i)
-        ))
-    }) as usize;
-    sma_layout(t, &mut r);
-    exchange_layout(t, &mut r);
-    joint_layout(t, &mut r);
-    interface_layout(t, &mut r);
-    r.parameter_set = parameter_set_layout(t);
-    crate::body::layout(t, &mut r);
-    r
-}
-
-/// The joints' armatures and what holds a broken joint (declared after the Model Exchange
-/// variables, so that every value reference before them stays what it was).
-fn joint_layout(t: &mut Table, r: &mut Vrs) {
-    use std::f64::consts::PI;
-    let jn = |i: usize| JOINT_NAMES[i - 1];
-    r.armature = t.real_array_vr("armature", N, |i| {
-        Decl::parameter().typ("Inertia").range(0.0, 1.0).desc(format!(
-            "Armature of joint {i} ({}): inertia added to its own diagonal entry M_ii of the mass matrix \
-             (as MuJoCo's joint armature); it keeps M positive-definite where the hip's or the ankle's axes \
-             line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on \
-             knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2",
-            JOINT_NAMES[i - 1]
-        ))
-    }) as usize;
-    r.end_stop_lower = t.real_array_vr("end_stop_lower", N, |i| {
-        Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
-            "Lower end stop of joint {i} ({}) once its wall has broken (bone on bone beyond the torn \
-             structures; the wall's stiffness and damping, unbreakable); <= q_lower[{i}]. A placeholder: \
-             the range of motion widened by 20 deg",
-            jn(i)
-        ))
-    }) as usize;
-    r.end_stop_upper = t.real_array_vr("end_stop_upper", N, |i| {
-        Decl::parameter().typ("Angle").range(-PI, PI).desc(format!(
-            "Upper end stop of joint {i} ({}) once its wall has broken; >= q_upper[{i}]. A placeholder: \
-             the range of motion widened by 20 deg",
-            jn(i)
-        ))
-    }) as usize;
-    r.broken_damping = t.real_array_vr("broken_damping", N, |i| {
-        Decl::parameter()
-            .typ("RotationalDamping")
-            .range(0.0, 1e4)
-            .desc(format!(
-            "Residual damping of joint {i} ({}) once its wall has broken (the torn structures), \
-             tau = -broken_damping qd; a placeholder",
-            jn(i)
-        ))
-    }) as usize;
-    r.break_time = t.real_array_vr("break_time", N, |i| {
-        Decl::output().typ("Time").desc(format!(
-            "When joint {i} ({}) broke; 0 while broken[{i}] is false",
-            jn(i)
-        ))
-    }) as usize;
-    r.terminate_on_break = t.boolean_vr(
-        "terminate_on_break",
-        Decl::parameter().desc(
-            "End the simulation at the first break: the step ends there with the outputs at the \
-             break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with \
-             fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update's \
-             terminateSimulation). false: a broken joint goes on, held by its end stops",
-        ),
-    ) as usize;
-}
-
-/// The forces between the device and the leg ([`crate::devices::Interface`]): the ALAS
-/// cuffs' lever arm, and per place where the device acts on the leg the force on the limb
-/// (hip base frame) and its magnitude, with the ALAS cuffs' pads (the other places' points are
-/// the outputs `sebs_waist`, `sebs_thigh`, `sebs_shank`, `sebs_foot`, `eapb_thigh`,
-/// `eapb_shank`). Declared after the joints' block (Real store), so that every value
-/// reference before them stays what it was.
-fn interface_layout(t: &mut Table, r: &mut Vrs) {
-    r.alas_lever_arm = t.real_vr(
-        "alas.lever_arm",
-        Decl::parameter().typ("Length").range(0.01, 0.5).desc(
-            "Lever arm of each of the two ALAS cuffs: the distance between the two pads by \
-             which a cuff carries the ALAS torque onto its segment as a couple (pad force \
-             |alas_torque| / alas.lever_arm). A placeholder: 0.1 m, plausible 0.05..0.15 m",
-        ),
-    ) as usize;
-    let mut place = |name: &str, what: &str| -> (usize, usize) {
-        let force = t.real_array_vr(&format!("{name}_force"), 3, |k| {
-            Decl::output().typ("Force").desc(format!(
-                "Force of the leg device on the leg at {what}, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize;
-        let magnitude = t.real_vr(
-            format!("{name}_force_magnitude"),
-            Decl::output().typ("Force").desc(format!(
-                "Magnitude of the leg device's force on the leg at {what}"
-            )),
-        ) as usize;
-        (force, magnitude)
-    };
-    (
-        r.sebs_waist_anchor_force,
-        r.sebs_waist_anchor_force_magnitude,
-    ) = place(
-        "sebs_waist_anchor",
-        "the elastic band's waist anchor (on the pelvis; point sebs_waist)",
-    );
-    (r.sebs_thigh_guide_force, r.sebs_thigh_guide_force_magnitude) = place(
-        "sebs_thigh_guide",
-        "the elastic band's thigh guide (the band on either side; point sebs_thigh)",
-    );
-    (r.sebs_shank_guide_force, r.sebs_shank_guide_force_magnitude) = place(
-        "sebs_shank_guide",
-        "the elastic band's shank guide (the band on either side; point sebs_shank)",
-    );
-    (r.sebs_foot_anchor_force, r.sebs_foot_anchor_force_magnitude) = place(
-        "sebs_foot_anchor",
-        "the elastic band's foot anchor (point sebs_foot)",
-    );
-    (
-        r.eapb_thigh_anchor_force,
-        r.eapb_thigh_anchor_force_magnitude,
-    ) = place(
-        "eapb_thigh_anchor",
-        "the EAP band's proximal anchor (point eapb_thigh)",
-    );
-    (
-        r.eapb_shank_anchor_force,
-        r.eapb_shank_anchor_force_magnitude,
-    ) = place(
-        "eapb_shank_anchor",
-        "the EAP band's distal anchor (point eapb_shank)",
-    );
-    for (name, what, shank) in [
-        (
-            "alas_shank_cuff",
-            "the ALAS cuff proximal of alas.joint (on the shank)",
-            true,
-        ),
-        (
-            "alas_foot_cuff",
-            "the ALAS cuff distal of alas.joint (on the foot side)",
-            false,
-        ),
-    ] {
-        let point = t.real_matrix_vr(name, 2, 3, |p, k| {
-            Decl::output().typ("Position").desc(format!(
-                "Pad {p} of {what}, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }) as usize;
-        let force = t.real_matrix_vr(&format!("{name}_force"), 2, 3, |p, k| {
-            Decl::output().typ("Force").desc(format!(
-                "Force of the leg device on the leg at pad {p} of {what}, {} in the hip base \
-                 frame (the two pads' forces are opposite: a couple)",
-                XYZ[k - 1]
-            ))
-        }) as usize;
-        let magnitude = t.real_vr(
-            format!("{name}_force_magnitude"),
-            Decl::output().typ("Force").desc(format!(
-                "Magnitude of the leg device's force on the leg at each pad of {what}, \
-                 |alas_torque| / alas.lever_arm"
-            )),
-        ) as usize;
-        if shank {
-            (r.alas_shank_cuff, r.alas_shank_cuff_force) = (point, force);
-            r.alas_shank_cuff_force_magnitude = magnitude;
-        } else {
-            (r.alas_foot_cuff, r.alas_foot_cuff_force) = (point, force);
-            r.alas_foot_cuff_force_magnitude = magnitude;
-        }
-    }
-}
-
-/// Writes the forces between device and leg of `iface` (see [`interface_layout`]).
-fn interface_outputs(re: &mut [f64], r: &Vrs, iface: &Interface) {
-    let mut put = |force: usize, magnitude: usize, c: &Contact| {
-        re[force..force + 3].copy_from_slice(c.force.as_slice());
-        re[magnitude] = c.force.norm();
-    };
-    put(
-        r.sebs_waist_anchor_force,
-        r.sebs_waist_anchor_force_magnitude,
-        &iface.sebs_waist_anchor,
-    );
-    put(
-        r.sebs_thigh_guide_force,
-        r.sebs_thigh_guide_force_magnitude,
-        &iface.sebs_thigh_guide,
-    );
-    put(
-        r.sebs_shank_guide_force,
-        r.sebs_shank_guide_force_magnitude,
-        &iface.sebs_shank_guide,
-    );
-    put(
-        r.sebs_foot_anchor_force,
-        r.sebs_foot_anchor_force_magnitude,
-        &iface.sebs_foot_anchor,
-    );
-    put(
-        r.eapb_thigh_anchor_force,
-        r.eapb_thigh_anchor_force_magnitude,
-        &iface.eapb_thigh_anchor,
-    );
-    put(
-        r.eapb_shank_anchor_force,
-        r.eapb_shank_anchor_force_magnitude,
-        &iface.eapb_shank_anchor,
-    );
-    for (point, force, magnitude, pads) in [
-        (
-            r.alas_shank_cuff,
-            r.alas_shank_cuff_force,
-            r.alas_shank_cuff_force_magnitude,
-            &iface.alas_shank_cuff,
-        ),
-        (
-            r.alas_foot_cuff,
-            r.alas_foot_cuff_force,
-            r.alas_foot_cuff_force_magnitude,
-            &iface.alas_foot_cuff,
-        ),
-    ] {
-        for (p, c) in pads.iter().enumerate() {
-            re[point + 3 * p..point + 3 * p + 3].copy_from_slice(c.point.as_slice());
-            re[force + 3 * p..force + 3 * p + 3].copy_from_slice(c.force.as_slice());
-        }
-        re[magnitude] = pads[0].force.norm();
-    }
+/// The value references `h` holds, in declaration order (the Jacobian names its rows and
+/// columns by reference).
+fn refs<H: Handles>(h: &H) -> Vec<u32> {
+    let mut spans = Vec::new();
+    h.spans("", &mut spans);
+    spans
+        .into_iter()
+        .flat_map(|(_, s)| s.vr..s.vr + s.len)
+        .collect()
 }
 
 /// The value references of the rows and columns of the Leg's Jacobian
 /// ([`Leg::jacobian`](fmi_core::Model::jacobian)): rows the state derivatives (`der(q[i])` is
 /// `qd[i]`), the `NY` differentiated outputs in [`crate::model::output_names`] order and the
 /// outputs with zero derivatives; columns the states and the Real inputs.
-fn jacobian_references(r: &Vrs) -> (Vec<u32>, Vec<u32>) {
-    let run = |base: usize, n: usize| (base..base + n).map(|i| i as u32);
-    let mut rows: Vec<u32> = Vec::with_capacity(S + NY + 11);
-    rows.extend(run(r.qd, N));
-    rows.extend(run(r.der_qd, N));
-    rows.extend([
-        r.der_sebs_actuator_state as u32,
-        r.der_alas_torque as u32,
-        r.der_eapb_electrostatic_force as u32,
-    ]);
-    for (base, n) in [
-        (r.q, N),
-        (r.qd, N),
-        (r.tau_device, N),
-        (r.tau_passive, N),
-        (r.tau_wall, N),
-        (r.tau_wall_elastic, N),
-        (r.tau_ext, N),
-        (r.origin, 3 * N),
-        (r.orientation, 4 * N),
-        (r.band_length, 1),
-        (r.band_extension, 1),
-        (r.band_force, 1),
-        (r.sma_force, 1),
-        (r.sma_temperature, 1),
-        (r.sma_martensite_fraction, 1),
-        (r.sma_heating_power, 1),
-        (r.sebs_actuator_state, 1),
-        (r.alas_torque, 1),
-        (r.eapb_force, 1),
-        (r.eapb_electrostatic_force, 1),
-        (r.sebs_foot, 3),
-        (r.sebs_thigh, 3),
-        (r.sebs_shank, 3),
-        (r.sebs_force_vector, 3),
-        (r.eapb_thigh, 3),
-        (r.eapb_shank, 3),
-        (r.eapb_force_vector, 3),
-        (r.f_ext_position, 3),
-        (r.e_kin, 1),
-        (r.e_pot, 1),
-        (r.sebs_waist_anchor_force, 3),
-        (r.sebs_waist_anchor_force_magnitude, 1),
-        (r.sebs_thigh_guide_force, 3),
-        (r.sebs_thigh_guide_force_magnitude, 1),
-        (r.sebs_shank_guide_force, 3),
-        (r.sebs_shank_guide_force_magnitude, 1),
-        (r.sebs_foot_anchor_force, 3),
-        (r.sebs_foot_anchor_force_magnitude, 1),
-        (r.eapb_thigh_anchor_force, 3),
-        (r.eapb_thigh_anchor_force_magnitude, 1),
-        (r.eapb_shank_anchor_force, 3),
-        (r.eapb_shank_anchor_force_magnitude, 1),
-        (r.alas_shank_cuff, 6),
-        (r.alas_shank_cuff_force, 6),
-        (r.alas_shank_cuff_force_magnitude, 1),
-        (r.alas_foot_cuff, 6),
-        (r.alas_foot_cuff_force, 6),
-        (r.alas_foot_cuff_force_magnitude, 1),
-        (r.sebs_waist, 3),
-        (r.break_time, N),
-    ] {
-        rows.extend(run(base, n));
-    }
-    let mut cols: Vec<u32> = Vec::with_capacity(S + NU);
-    cols.extend(run(r.q, N));
-    cols.extend(run(r.qd, N));
-    cols.extend([
-        r.sebs_actuator_state as u32,
-        r.alas_torque as u32,
-        r.eapb_electrostatic_force as u32,
-    ]);
-    cols.extend(run(r.tau_human, N));
-    cols.extend([
-        r.band_force_command as u32,
-        r.alas_command as u32,
-        r.eapb_voltage as u32,
-    ]);
-    cols.extend(run(r.f_ext, 3));
-    cols.extend(run(r.f_ext_point, 3));
+fn jacobian_references(r: &Vars) -> (Vec<u32>, Vec<u32>) {
+    let f = &r.interface;
+    let rows: Vec<u32> = [
+        refs(&r.qd),
+        refs(&r.der_qd),
+        refs(&r.der_sebs_actuator_state),
+        refs(&r.der_alas_torque),
+        refs(&r.der_eapb_electrostatic_force),
+        refs(&r.q),
+        refs(&r.qd),
+        refs(&r.tau_device),
+        refs(&r.tau_passive),
+        refs(&r.tau_wall),
+        refs(&r.tau_wall_elastic),
+        refs(&r.tau_ext),
+        refs(&r.origin),
+        refs(&r.orientation),
+        refs(&r.band_length),
+        refs(&r.band_extension),
+        refs(&r.band_force),
+        refs(&r.sma_force),
+        refs(&r.sma_temperature),
+        refs(&r.sma_martensite_fraction),
+        refs(&r.sma_heating_power),
+        refs(&r.sebs_actuator_state),
+        refs(&r.alas_torque),
+        refs(&r.eapb_force),
+        refs(&r.eapb_electrostatic_force),
+        refs(&r.sebs_foot),
+        refs(&r.sebs_thigh),
+        refs(&r.sebs_shank),
+        refs(&r.sebs_force_vector),
+        refs(&r.eapb_thigh),
+        refs(&r.eapb_shank),
+        refs(&r.eapb_force_vector),
+        refs(&r.f_ext_position),
+        refs(&r.e_kin),
+        refs(&r.e_pot),
+        // Each place's force, then its magnitude; each cuff's pads, forces, magnitude.
+        refs(&f.sebs_waist_anchor),
+        refs(&f.sebs_thigh_guide),
+        refs(&f.sebs_shank_guide),
+        refs(&f.sebs_foot_anchor),
+        refs(&f.eapb_thigh_anchor),
+        refs(&f.eapb_shank_anchor),
+        refs(&f.alas_shank_cuff),
+        refs(&f.alas_foot_cuff),
+        refs(&r.sebs_waist),
+        refs(&r.break_time),
+    ]
+    .concat();
+    let cols: Vec<u32> = [
+        refs(&r.q),
+        refs(&r.qd),
+        refs(&r.sebs_actuator_state),
+        refs(&r.alas_torque),
+        refs(&r.eapb_electrostatic_force),
+        refs(&r.tau_human),
+        refs(&r.band_force_command),
+        refs(&r.alas_command),
+        refs(&r.eapb_voltage),
+        refs(&r.f_ext),
+        refs(&r.f_ext_point),
+    ]
+    .concat();
+    debug_assert_eq!(cols.len(), S + NU);
     (rows, cols)
 }
 
@@ -1089,245 +1094,51 @@ fn jacobian_references(r: &Vrs) -> (Vec<u32>, Vec<u32>) {
 /// `scripts/paper_fit.py` (docs/paper_fit.md gives the fit, its command and its residuals).
 pub const PAPER_FIT: &str = include_str!("../paper_fit.toml");
 
-/// Declares `parameter_set` (last, so that every value reference before it stays as it was).
-fn parameter_set_layout(t: &mut Table) -> usize {
-    fmi_core::parameter_set::declare(
-        t,
-        "The band routing and the toe's stiffness fitted to the paper's outcomes (Fig. 8's \
-         steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N)",
-        "fmu-leg/README.md",
-        PAPER_FIT,
-        "paper_fit.toml",
-    )
-    .vr() as usize
-}
-
 /// The fitted set, parsed once against the Leg's table and shipped defaults.
 fn paper_fit() -> Result<&'static fmi_core::ParameterSet, String> {
     static SET: std::sync::OnceLock<Result<fmi_core::ParameterSet, String>> =
         std::sync::OnceLock::new();
     SET.get_or_init(|| {
         let mut t = Table::new();
-        layout(&mut t);
+        let _ = Vars::declare(&mut t);
         fmi_core::ParameterSet::parse(&t, Leg::PARAMETERS, "leg.toml", PAPER_FIT, "paper_fit.toml")
     })
     .as_ref()
     .map_err(Clone::clone)
 }
 
-/// The continuous states of Model Exchange and their derivatives, in the order of
-/// [`crate::model::State`]: `q` (derivative `qd`), `qd` (`der(qd[i])`), the SEBS actuator
-/// state (a new local, `sebs_actuator_state`), `alas_torque`, `eapb_electrostatic_force`;
-/// and the 3 N event indicators of the walls. Declared last, so that the value references
-/// before them are those of the Co-Simulation-only Leg.
-fn exchange_layout(t: &mut Table, r: &mut Vrs) {
-    // (Computing them costs a right-hand side per step, outside the 1 kHz budget.)
-    const ME_ONLY: &str = " (computed in Model Exchange; 0 in Co-Simulation)";
-    for i in 0..N {
-        t.set_derivative_of((r.qd + i) as u32, (r.q + i) as u32);
-    }
-    r.der_qd = t.real_vr(
-        "der(qd[1])",
-        Decl::local()
-            .unit("rad/s2")
-            .desc(format!(
-                "Acceleration of joint 1 ({}){ME_ONLY}",
-                JOINT_NAMES[0]
-            ))
-            .derivative_of(r.qd as u32),
-    ) as usize;
-    for (i, name) in JOINT_NAMES.iter().enumerate().skip(1) {
-        t.real_vr(
-            format!("der(qd[{}])", i + 1),
-            Decl::local()
-                .unit("rad/s2")
-                .desc(format!("Acceleration of joint {} ({name}){ME_ONLY}", i + 1))
-                .derivative_of((r.qd + i) as u32),
-        );
-    }
-    r.sebs_actuator_state = t.real_vr(
-        "sebs_actuator_state",
-        Decl::local().desc(
-            "SEBS actuator state: the band's SMA force F_sma in N (sebs.model 1, lag) or the SMA \
-             wire temperature in K (sebs.model 2, phase fraction)",
-        ),
-    ) as usize;
-    r.der_sebs_actuator_state = t.real_vr(
-        "der(sebs_actuator_state)",
-        Decl::local()
-            .desc(format!(
-                "Rate of the SEBS actuator state (N/s for sebs.model 1, K/s for sebs.model 2){ME_ONLY}"
-            ))
-            .derivative_of(r.sebs_actuator_state as u32),
-    ) as usize;
-    r.der_alas_torque = t.real_vr(
-        "der(alas_torque)",
-        Decl::local()
-            .unit("N.m/s")
-            .desc(format!("Rate of the ALAS torque (its SMA lag){ME_ONLY}"))
-            .derivative_of(r.alas_torque as u32),
-    ) as usize;
-    r.der_eapb_electrostatic_force = t.real_vr(
-        "der(eapb_electrostatic_force)",
-        Decl::local()
-            .unit("N/s")
-            .desc(format!(
-                "Rate of the EAP band's electrostatic force (its charging lag){ME_ONLY}"
-            ))
-            .derivative_of(r.eapb_electrostatic_force as u32),
-    ) as usize;
-    // Per joint: break_torque - K |x| (the wall breaks), q - q_lower and q_upper - q (contact
-    // begins or ends), the event functions of solver 2.
-    t.model_exchange(3 * N);
+fn v3(v: &Values, h: RealArray<3>) -> Vector3<f64> {
+    h.get(v).into()
 }
 
-/// The SEBS SMA wire model's variables (declared last, so that the value references of the
-/// variables before them are those of the Leg before the wire model).
-fn sma_layout(t: &mut Table, r: &mut Vrs) {
-    let par = || Decl::parameter();
-    let model2 = " (sebs.model 2)";
-    let mut real = |name: &str, d: Decl, what: &str| -> usize {
-        t.real_vr(name, d.desc(format!("{what}{model2}"))) as usize
-    };
-    r.sebs_wire_diameter = real(
-        "sebs.wire_diameter",
-        par().typ("Length").range(1e-5, 1e-2),
-        "SMA wire diameter d",
-    );
-    r.sebs_density = real(
-        "sebs.density",
-        par().unit("kg/m3").range(1.0, 1e5),
-        "SMA wire density",
-    );
-    r.sebs_specific_heat = real(
-        "sebs.specific_heat",
-        par().unit("J/(kg.K)").range(1.0, 1e5),
-        "SMA wire specific heat",
-    );
-    r.sebs_latent_heat = real(
-        "sebs.latent_heat",
-        par().unit("J/kg").range(0.0, 1e7),
-        "Latent heat of the SMA transformation (0: none)",
-    );
-    r.sebs_resistivity = real(
-        "sebs.resistivity",
-        par().unit("Ohm.m").range(1e-9, 1e-3),
-        "SMA wire electrical resistivity",
-    );
-    r.sebs_heat_transfer = real(
-        "sebs.heat_transfer",
-        par().unit("W/(m2.K)").range(1e-3, 1e6),
-        "Convective heat transfer coefficient at the SMA wire's surface",
-    );
-    r.sebs_ambient_temperature = real(
-        "sebs.ambient_temperature",
-        par().typ("Temperature").range(1.0, 1000.0),
-        "Ambient temperature of the SMA wires (also their start temperature)",
-    );
-    let temp = || par().typ("Temperature").range(1.0, 2000.0);
-    r.sebs_martensite_finish = real(
-        "sebs.martensite_finish",
-        temp(),
-        "SMA martensite finish temperature Mf (at the rated stress)",
-    );
-    r.sebs_martensite_start = real(
-        "sebs.martensite_start",
-        temp(),
-        "SMA martensite start temperature Ms (at the rated stress; Mf < Ms < As)",
-    );
-    r.sebs_austenite_start = real(
-        "sebs.austenite_start",
-        temp(),
-        "SMA austenite start temperature As (at the rated stress; Ms < As < Af)",
-    );
-    r.sebs_austenite_finish = real(
-        "sebs.austenite_finish",
-        temp(),
-        "SMA austenite finish temperature Af (at the rated stress)",
-    );
-    r.sebs_max_current = real(
-        "sebs.max_current",
-        par().unit("A").range(1e-6, 1e3),
-        "SMA driver current limit per wire",
-    );
-    r.sebs_force_band = real(
-        "sebs.force_band",
-        par().typ("Force").range(1e-6, 1e4),
-        "SMA driver: force error below the command at which it heats with its full current",
-    );
-    let mut out = |name: &str, d: Decl, what: &str| -> usize {
-        t.real_vr(name, d.desc(what.to_string())) as usize
-    };
-    r.sma_temperature = out(
-        "sma_temperature",
-        Decl::output().typ("Temperature"),
-        "SEBS SMA wire temperature (sebs.model 1: sebs.ambient_temperature)",
-    );
-    r.sma_martensite_fraction = out(
-        "sma_martensite_fraction",
-        Decl::output().unit("1"),
-        "SEBS SMA wire martensite fraction xi, austenite 1 - xi; sma_force = sebs.max_force (1 - xi) \
-         (sebs.model 1: the fraction that force implies)",
-    );
-    r.sma_heating_power = out(
-        "sma_heating_power",
-        Decl::output().unit("W/m"),
-        "SEBS SMA driver's heating power per metre of wire (sebs.model 1: 0)",
-    );
-    t.enumeration_type(
-        "SebsModel",
-        &[
-            ("lag", "first-order lag of the SMA force"),
-            (
-                "phase_fraction",
-                "SMA wire with hysteresis (thermal model, Liang-Rogers phase fraction)",
-            ),
-        ],
-    );
-    r.sebs_model = t.enumeration_vr(
-        "sebs.model",
-        "SebsModel",
-        par().range(1.0, 2.0).desc(
-            "SEBS actuator model: lag (1), first-order lag of the force (sebs.heating_time, sebs.cooling_time); \
-             phase_fraction (2), SMA wire with hysteresis: lumped thermal model, Liang-Rogers phase fraction, \
-             force = sebs.max_force times the austenite fraction, current-limited force-loop driver",
-        ),
-    ) as usize;
-}
-
-fn v3(v: &Values, base: usize) -> Vector3<f64> {
-    Vector3::new(v.real[base], v.real[base + 1], v.real[base + 2])
-}
-
-fn jv(v: &Values, base: usize) -> JointVector {
-    JointVector::from_column_slice(&v.real[base..base + N])
+fn jv(v: &Values, h: RealArray<N>) -> JointVector {
+    h.get(v).into()
 }
 
 /// The joint specs described by the parameters in `v` (no validation beyond limb's).
-pub fn joint_specs(v: &Values, r: &Vrs) -> [JointSpec; N] {
+pub fn joint_specs(v: &Values, r: &Vars) -> [JointSpec; N] {
     core::array::from_fn(|i| {
-        let re = &v.real;
         let inertia = LinkInertia::new(
-            re[r.mass + i],
-            v3(v, r.com + 3 * i),
-            Matrix3::from_diagonal(&v3(v, r.inertia + 3 * i)),
+            r.mass.at(i).get(v),
+            v3(v, r.com.row(i)),
+            Matrix3::from_diagonal(&v3(v, r.inertia.row(i))),
         );
         JointSpec::modified_dh(
             JOINT_NAMES[i],
             i.checked_sub(1),
             DhRow::new(
-                re[r.dh_alpha + i],
-                re[r.dh_a + i],
-                re[r.dh_theta + i],
-                re[r.dh_d + i],
+                r.dh_alpha.at(i).get(v),
+                r.dh_a.at(i).get(v),
+                r.dh_theta.at(i).get(v),
+                r.dh_d.at(i).get(v),
             ),
             inertia,
         )
         .with_limits(
-            JointLimits::new(re[r.q_lower + i], re[r.q_upper + i])
-                .with_max_torque(re[r.break_torque + i]),
+            JointLimits::new(r.q_lower.at(i).get(v), r.q_upper.at(i).get(v))
+                .with_max_torque(r.break_torque.at(i).get(v)),
         )
-        .with_armature(re[r.armature + i])
+        .with_armature(r.armature.at(i).get(v))
     })
 }
 
@@ -1353,15 +1164,15 @@ fn chain_error(e: &ChainError) -> String {
 /// `Leg.fmu`: the FMI model (parameters, inputs and outputs around [`LegModel`]).
 #[derive(Clone, Debug)]
 pub struct Leg {
-    vr: Vrs,
+    vr: Vars,
     pub(crate) model: LegModel,
     pub(crate) inputs: Inputs,
     derived: crate::body::Derived,
 }
 
 impl Leg {
-    /// The value references.
-    pub fn vrs(&self) -> &Vrs {
+    /// The handles of the variables.
+    pub fn vars(&self) -> &Vars {
         &self.vr
     }
 
@@ -1389,35 +1200,36 @@ impl Leg {
     /// The physics parameters described by the FMI parameters in `v` (the parameter set
     /// applied, then the scaling: [`crate::body::apply`]) and the values of `derived.*`;
     /// errors name the FMI parameter.
-    fn params(v: &Values, vr: &Vrs) -> Result<(LegParams, crate::body::Derived), String> {
-        let selected = fmi_core::parameter_set::select(v, vr.parameter_set, paper_fit)?;
+    fn params(v: &Values, vr: &Vars) -> Result<(LegParams, crate::body::Derived), String> {
+        // `select` reads the parameter by its reference as an index into the Integer store.
+        let set = vr.parameter_set.vr() as usize;
+        let selected = fmi_core::parameter_set::select(v, set, paper_fit)?;
         let scaled = crate::body::apply(&selected, vr)?;
         let v: &Values = &scaled;
         let derived = crate::body::Derived::read(v, vr);
-        let re = &v.real;
         let specs = joint_specs(v, vr);
         let chain = Chain::<N>::new(&specs).map_err(|e| chain_error(&e))?;
-        let link = |name: &str, vr: usize| -> Result<usize, String> {
-            let l = v.integer[vr];
+        let link = |name: &str, h: Enumeration| -> Result<usize, String> {
+            let l = h.get(v);
             if (1..=N as i32).contains(&l) {
                 Ok(l as usize - 1)
             } else {
                 Err(format!("{name}: {l} is outside the allowed range [1, {N}]"))
             }
         };
-        let sebs = Sebs::new(
-            v3(v, vr.sebs_waist_anchor),
-            v3(v, vr.sebs_thigh_guide),
-            v3(v, vr.sebs_shank_guide),
-            link("sebs.foot_link", vr.sebs_foot_link)?,
-            v3(v, vr.sebs_foot_anchor),
-            re[vr.sebs_rest_length],
-            re[vr.sebs_full_length],
-            re[vr.sebs_heating_time],
-            re[vr.sebs_cooling_time],
-            re[vr.sebs_max_force],
-        )?;
-        let sebs = match v.integer[vr.sebs_model] {
+        let sebs = Sebs::new(&SebsSpec {
+            waist_anchor: v3(v, vr.sebs_waist_anchor),
+            thigh_guide: v3(v, vr.sebs_thigh_guide),
+            shank_guide: v3(v, vr.sebs_shank_guide),
+            foot_link: link("sebs.foot_link", vr.sebs_foot_link)?,
+            foot_anchor: v3(v, vr.sebs_foot_anchor),
+            rest_length: vr.sebs_rest_length.get(v),
+            full_length: vr.sebs_full_length.get(v),
+            heating_time: vr.sebs_heating_time.get(v),
+            cooling_time: vr.sebs_cooling_time.get(v),
+            max_force: vr.sebs_max_force.get(v),
+        })?;
+        let sebs = match vr.sebs_model.get(v) {
             m if m == SmaModel::Lag as i32 => sebs,
             m if m == SmaModel::PhaseFraction as i32 => sebs.with_wire(Self::sma_wire(v, vr)?),
             m => {
@@ -1428,22 +1240,22 @@ impl Leg {
         };
         let alas = Alas::new(
             link("alas.joint", vr.alas_joint)?,
-            re[vr.alas_heating_time],
-            re[vr.alas_cooling_time],
-            re[vr.alas_max_torque],
+            vr.alas_heating_time.get(v),
+            vr.alas_cooling_time.get(v),
+            vr.alas_max_torque.get(v),
         )?
-        .with_lever_arm(re[vr.alas_lever_arm])?;
-        let eapb = Eapb::new(
-            link("eapb.thigh_link", vr.eapb_thigh_link)?,
-            v3(v, vr.eapb_thigh_anchor),
-            link("eapb.shank_link", vr.eapb_shank_link)?,
-            v3(v, vr.eapb_shank_anchor),
-            re[vr.eapb_stiffness],
-            re[vr.eapb_rest_length],
-            re[vr.eapb_gain],
-            re[vr.eapb_time_constant],
-            re[vr.eapb_max_voltage],
-        )?;
+        .with_lever_arm(vr.alas_lever_arm.get(v))?;
+        let eapb = Eapb::new(&EapbSpec {
+            thigh_link: link("eapb.thigh_link", vr.eapb_thigh_link)?,
+            thigh_anchor: v3(v, vr.eapb_thigh_anchor),
+            shank_link: link("eapb.shank_link", vr.eapb_shank_link)?,
+            shank_anchor: v3(v, vr.eapb_shank_anchor),
+            stiffness: vr.eapb_stiffness.get(v),
+            rest_length: vr.eapb_rest_length.get(v),
+            gain: vr.eapb_gain.get(v),
+            time_constant: vr.eapb_time_constant.get(v),
+            max_voltage: vr.eapb_max_voltage.get(v),
+        })?;
         Ok((
             LegParams {
                 chain,
@@ -1457,11 +1269,11 @@ impl Leg {
                 end_stop_lower: jv(v, vr.end_stop_lower),
                 end_stop_upper: jv(v, vr.end_stop_upper),
                 broken_damping: jv(v, vr.broken_damping),
-                terminate_on_break: v.boolean[vr.terminate_on_break],
-                limits_enabled: v.boolean[vr.limits_enabled],
-                max_step: re[vr.max_step],
-                solver: if v.integer[vr.solver] == SolverItem::DormandPrince as i32 {
-                    Solver::Dopri5(re[vr.solver_tolerance])
+                terminate_on_break: vr.terminate_on_break.get(v),
+                limits_enabled: vr.limits_enabled.get(v),
+                max_step: vr.max_step.get(v),
+                solver: if vr.solver.get(v) == SolverItem::DormandPrince as i32 {
+                    Solver::Dopri5(vr.solver_tolerance.get(v))
                 } else {
                     Solver::Rk4
                 },
@@ -1474,23 +1286,22 @@ impl Leg {
     }
 
     /// The SEBS SMA wire described by the `sebs.*` wire parameters; errors name the parameter.
-    fn sma_wire(v: &Values, vr: &Vrs) -> Result<SmaWire, String> {
-        let re = &v.real;
+    fn sma_wire(v: &Values, vr: &Vars) -> Result<SmaWire, String> {
         let spec = SmaWireSpec {
-            diameter: re[vr.sebs_wire_diameter],
-            density: re[vr.sebs_density],
-            specific_heat: re[vr.sebs_specific_heat],
-            latent_heat: re[vr.sebs_latent_heat],
-            resistivity: re[vr.sebs_resistivity],
-            heat_transfer: re[vr.sebs_heat_transfer],
-            ambient_temperature: re[vr.sebs_ambient_temperature],
-            martensite_finish: re[vr.sebs_martensite_finish],
-            martensite_start: re[vr.sebs_martensite_start],
-            austenite_start: re[vr.sebs_austenite_start],
-            austenite_finish: re[vr.sebs_austenite_finish],
-            max_current: re[vr.sebs_max_current],
-            max_force: re[vr.sebs_max_force],
-            force_band: re[vr.sebs_force_band],
+            diameter: vr.sebs_wire_diameter.get(v),
+            density: vr.sebs_density.get(v),
+            specific_heat: vr.sebs_specific_heat.get(v),
+            latent_heat: vr.sebs_latent_heat.get(v),
+            resistivity: vr.sebs_resistivity.get(v),
+            heat_transfer: vr.sebs_heat_transfer.get(v),
+            ambient_temperature: vr.sebs_ambient_temperature.get(v),
+            martensite_finish: vr.sebs_martensite_finish.get(v),
+            martensite_start: vr.sebs_martensite_start.get(v),
+            austenite_start: vr.sebs_austenite_start.get(v),
+            austenite_finish: vr.sebs_austenite_finish.get(v),
+            max_current: vr.sebs_max_current.get(v),
+            max_force: vr.sebs_max_force.get(v),
+            force_band: vr.sebs_force_band.get(v),
         };
         SmaWire::new(&spec).map_err(|e| {
             let name = match e.field {
@@ -1506,12 +1317,12 @@ impl Leg {
 
     pub(crate) fn read_inputs(&mut self, v: &Values) {
         let r = &self.vr;
-        let l = v.integer[r.f_ext_link];
+        let l = r.f_ext_link.get(v);
         self.inputs = Inputs {
             tau_human: jv(v, r.tau_human),
-            band_cmd: v.real[r.band_force_command],
-            alas_cmd: v.real[r.alas_command],
-            eapb_v: v.real[r.eapb_voltage],
+            band_cmd: r.band_force_command.get(v),
+            alas_cmd: r.alas_command.get(v),
+            eapb_v: r.eapb_voltage.get(v),
             f_ext_link: (1..=N as i32).contains(&l).then(|| l as usize - 1),
             f_ext: v3(v, r.f_ext),
             f_ext_point: v3(v, r.f_ext_point),
@@ -1524,13 +1335,13 @@ impl Leg {
     pub(crate) fn derivative_outputs(&mut self, v: &mut Values, t: f64) -> Result<(), String> {
         let mut dx = State::zeros();
         self.model.derivative(&self.inputs, t, &mut dx)?;
-        let r = *self.vrs();
-        for i in 0..N {
-            v.real[r.der_qd + i] = dx[N + i];
+        let r = *self.vars();
+        for (i, der) in r.der_qd.iter().enumerate() {
+            der.set(v, dx[N + i]);
         }
-        v.real[r.der_sebs_actuator_state] = dx[I_SEBS];
-        v.real[r.der_alas_torque] = dx[I_ALAS];
-        v.real[r.der_eapb_electrostatic_force] = dx[I_EAP];
+        r.der_sebs_actuator_state.set(v, dx[I_SEBS]);
+        r.der_alas_torque.set(v, dx[I_ALAS]);
+        r.der_eapb_electrostatic_force.set(v, dx[I_EAP]);
         Ok(())
     }
 
@@ -1542,85 +1353,80 @@ impl Leg {
         let qd: JointVector = x.fixed_rows::<N>(N).into_owned();
         let ws = self.model.workspace();
         let damping = self.model.damping();
-        let re = &mut v.real;
+        r.q.set(v, q);
+        r.qd.set(v, qd);
+        r.tau_device.set(v, parts.device);
+        r.tau_passive.set(v, parts.passive);
+        r.tau_wall.set(v, parts.wall);
+        r.tau_ext.set(v, parts.ext);
+        r.damping.set(v, *damping);
         for i in 0..N {
-            re[r.q + i] = q[i];
-            re[r.qd + i] = qd[i];
-            re[r.tau_device + i] = parts.device[i];
-            re[r.tau_passive + i] = parts.passive[i];
-            re[r.tau_wall + i] = parts.wall[i];
-            re[r.tau_wall_elastic + i] = if self.model.limits_enabled() {
-                self.model.walls()[i].elastic_torque(q[i])
-            } else {
-                0.0
-            };
-            re[r.tau_ext + i] = parts.ext[i];
-            re[r.damping + i] = damping[i];
+            r.tau_wall_elastic.at(i).set(
+                v,
+                if self.model.limits_enabled() {
+                    self.model.walls()[i].elastic_torque(q[i])
+                } else {
+                    0.0
+                },
+            );
             let jp = ws.joint_pose(i).unwrap_or(limb::Pose::identity());
             let lp = ws.link_pose(i).unwrap_or(limb::Pose::identity());
-            for k in 0..3 {
-                re[r.origin + 3 * i + k] = jp.translation[k];
-            }
+            r.origin.row(i).set(v, jp.translation);
             let quat = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
                 lp.rotation,
             ));
-            re[r.orientation + 4 * i] = quat.w;
-            re[r.orientation + 4 * i + 1] = quat.i;
-            re[r.orientation + 4 * i + 2] = quat.j;
-            re[r.orientation + 4 * i + 3] = quat.k;
+            r.orientation
+                .row(i)
+                .set(v, [quat.w, quat.i, quat.j, quat.k]);
         }
-        re[r.band_length] = parts.band.length;
-        re[r.band_extension] = parts.band.extension;
-        re[r.band_force] = parts.band.force;
-        re[r.sma_force] = self.model.sma_force();
+        r.band_length.set(v, parts.band.length);
+        r.band_extension.set(v, parts.band.extension);
+        r.band_force.set(v, parts.band.force);
+        r.sma_force.set(v, self.model.sma_force());
         let sebs = self.model.sebs();
         let h = self.model.sma_history();
-        (
-            re[r.sma_temperature],
-            re[r.sma_martensite_fraction],
-            re[r.sma_heating_power],
-        ) = match &sebs.wire {
+        let (temperature, martensite_fraction, heating_power) = match &sebs.wire {
             Some(w) => (
                 x[I_SEBS],
                 w.martensite_fraction(x[I_SEBS], h),
                 w.heating_power(x[I_SEBS], h, self.inputs.band_cmd),
             ),
             None => {
-                let max = re[r.sebs_max_force];
+                let max = r.sebs_max_force.get(v);
                 let xi = if max > 0.0 {
                     1.0 - x[I_SEBS] / max
                 } else {
                     1.0
                 };
-                (re[r.sebs_ambient_temperature], xi, 0.0)
+                (r.sebs_ambient_temperature.get(v), xi, 0.0)
             }
         };
-        re[r.alas_torque] = x[I_ALAS];
-        re[r.sebs_actuator_state] = x[I_SEBS];
-        re[r.eapb_force] = parts.eap.tension;
-        re[r.eapb_electrostatic_force] = x[I_EAP];
-        let waist = self.model.sebs().waist;
-        for k in 0..3 {
-            re[r.sebs_waist + k] = waist[k];
-            re[r.sebs_foot + k] = parts.band.foot[k];
-            re[r.sebs_thigh + k] = parts.band.thigh[k];
-            re[r.sebs_shank + k] = parts.band.shank[k];
-            re[r.sebs_force_vector + k] = parts.band.vector[k];
-            re[r.eapb_thigh + k] = parts.eap.thigh[k];
-            re[r.eapb_shank + k] = parts.eap.shank[k];
-            re[r.eapb_force_vector + k] = parts.eap.vector[k];
-            re[r.f_ext_position + k] = parts.ext_point[k];
-        }
+        r.sma_temperature.set(v, temperature);
+        r.sma_martensite_fraction.set(v, martensite_fraction);
+        r.sma_heating_power.set(v, heating_power);
+        r.alas_torque.set(v, x[I_ALAS]);
+        r.sebs_actuator_state.set(v, x[I_SEBS]);
+        r.eapb_force.set(v, parts.eap.tension);
+        r.eapb_electrostatic_force.set(v, x[I_EAP]);
+        r.sebs_waist.set(v, self.model.sebs().waist);
+        r.sebs_foot.set(v, parts.band.foot);
+        r.sebs_thigh.set(v, parts.band.thigh);
+        r.sebs_shank.set(v, parts.band.shank);
+        r.sebs_force_vector.set(v, parts.band.vector);
+        r.eapb_thigh.set(v, parts.eap.thigh);
+        r.eapb_shank.set(v, parts.eap.shank);
+        r.eapb_force_vector.set(v, parts.eap.vector);
+        r.f_ext_position.set(v, parts.ext_point);
 
-        interface_outputs(re, &r, &self.model.interface(&parts));
+        r.interface.write(v, &self.model.interface(&parts));
 
         let (e_kin, e_pot) = self.model.energies_at_poses();
-        v.real[r.e_kin] = e_kin;
-        v.real[r.e_pot] = e_pot;
+        r.e_kin.set(v, e_kin);
+        r.e_pot.set(v, e_pot);
         for i in 0..N {
-            v.boolean[r.limit_active + i] = self.model.contact()[i];
-            v.boolean[r.broken + i] = self.model.walls()[i].is_broken();
-            v.real[r.break_time + i] = self.model.break_time()[i];
+            r.limit_active.at(i).set(v, self.model.contact()[i]);
+            r.broken.at(i).set(v, self.model.walls()[i].is_broken());
+            r.break_time.at(i).set(v, self.model.break_time()[i]);
         }
     }
 
@@ -1675,13 +1481,17 @@ impl Model for Leg {
             where the band, gravity and the knee's passive spring balance. Nothing breaks.",
     };
 
-    type Vars = Vrs;
+    type Vars = Vars;
 
-    fn declare(t: &mut Table) -> Vrs {
-        layout(t)
+    fn declare(t: &mut Table) -> Vars {
+        let vars = Vars::declare(t);
+        // Per joint: break_torque - K |x| (the wall breaks), q - q_lower and q_upper - q
+        // (contact begins or ends), the event functions of solver 2.
+        t.model_exchange(3 * N);
+        vars
     }
 
-    fn new(vars: &Vrs, v: &Values) -> Result<Self, String> {
+    fn new(vars: &Vars, v: &Values) -> Result<Self, String> {
         let vr = *vars;
         let (params, derived) = Leg::params(v, &vr)?;
         let model = LegModel::new(params)?;
@@ -1754,10 +1564,10 @@ impl Model for Leg {
     fn state_outputs(&self, v: &mut Values) {
         let (x, r) = (self.model.state(), &self.vr);
         for i in 0..N {
-            v.real[r.q + i] = x[i];
-            v.real[r.qd + i] = x[N + i];
-            v.boolean[r.broken + i] = self.model.walls()[i].is_broken();
-            v.real[r.break_time + i] = self.model.break_time()[i];
+            r.q.at(i).set(v, x[i]);
+            r.qd.at(i).set(v, x[N + i]);
+            r.broken.at(i).set(v, self.model.walls()[i].is_broken());
+            r.break_time.at(i).set(v, self.model.break_time()[i]);
         }
     }
 
@@ -1795,12 +1605,11 @@ impl Model for Leg {
     /// `f_ext_link` chooses the link that `f_ext` acts on and that `f_ext_point` is fixed
     /// in: every unknown that depends on either depends on it, and nothing else does.
     fn discrete_dependencies(
-        vars: &Vrs,
+        vars: &Vars,
         real: &std::collections::BTreeMap<u32, Vec<u32>>,
     ) -> Vec<(&'static str, Vec<u32>)> {
         let f_ext: Vec<u32> = (0..3)
-            .flat_map(|k| [vars.f_ext + k, vars.f_ext_point + k])
-            .map(|vr| vr as u32)
+            .flat_map(|k| [vars.f_ext.at(k).vr(), vars.f_ext_point.at(k).vr()])
             .collect();
         let unknowns = real
             .iter()
@@ -1818,10 +1627,10 @@ impl Model for Leg {
     /// within the ranges of motion, or every joint beyond its upper or its lower wall, speeds,
     /// actuator states and inputs random and nonzero) with `f_ext_link` taking every value
     /// in turn.
-    fn dependencies(vars: &Vrs, v: &Values) -> Result<fmi_core::Jacobian, String> {
+    fn dependencies(vars: &Vars, v: &Values) -> Result<fmi_core::Jacobian, String> {
         let r = *vars;
         let mut configs = vec![v.clone()];
-        for (vr, values) in [
+        for (h, values) in [
             (r.sebs_model, 1..=2),
             (r.alas_joint, 1..=N as i32),
             (r.sebs_foot_link, 1..=N as i32),
@@ -1830,13 +1639,13 @@ impl Model for Leg {
         ] {
             for x in values {
                 let mut c = v.clone();
-                c.integer[vr] = x;
+                h.set(&mut c, x);
                 configs.push(c);
             }
         }
         for on in [false, true] {
             let mut c = v.clone();
-            c.boolean[r.limits_enabled] = on;
+            r.limits_enabled.set(&mut c, on);
             configs.push(c);
         }
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
@@ -1883,16 +1692,16 @@ impl Model for Leg {
                     continue;
                 }
                 for i in 0..N {
-                    c.real[r.tau_human + i] = uniform(-5.0, 5.0);
+                    r.tau_human.at(i).set(&mut c, uniform(-5.0, 5.0));
                 }
-                c.real[r.band_force_command] = uniform(10.0, 150.0);
-                c.real[r.alas_command] = uniform(-4.0, 4.0);
-                c.real[r.eapb_voltage] = uniform(100.0, 5000.0);
+                r.band_force_command.set(&mut c, uniform(10.0, 150.0));
+                r.alas_command.set(&mut c, uniform(-4.0, 4.0));
+                r.eapb_voltage.set(&mut c, uniform(100.0, 5000.0));
                 for i in 0..3 {
-                    c.real[r.f_ext + i] = uniform(-30.0, 30.0);
-                    c.real[r.f_ext_point + i] = uniform(-0.1, 0.1);
+                    r.f_ext.at(i).set(&mut c, uniform(-30.0, 30.0));
+                    r.f_ext_point.at(i).set(&mut c, uniform(-0.1, 0.1));
                 }
-                c.integer[r.f_ext_link] = (link % (N + 1)) as i32;
+                r.f_ext_link.set(&mut c, (link % (N + 1)) as i32);
                 link += 1 + k % 2;
                 let Ok(j) = leg.jacobian(&c, 0.0) else {
                     continue;

@@ -62,7 +62,7 @@
 //! * [`model`]: the physics ([`LegModel`]: parameters, right-hand side, walls, state and the
 //!   two integrators), free of FMI;
 //! * [`devices`]: SEBS, ALAS and EAPB, their parameters and lines of action;
-//! * [`fmu`]: the variable table ([`layout`], [`Vrs`]), reading [`fmi_core::Values`] into the
+//! * [`fmu`]: the variable table ([`Vars`]), reading [`fmi_core::Values`] into the
 //!   model's parameters and inputs, writing the outputs, and the [`fmi_core::Model`] impl
 //!   ([`Leg`]).
 #![deny(missing_docs)]
@@ -74,9 +74,7 @@ pub mod exchange;
 pub mod fmu;
 pub mod model;
 
-pub use fmu::{
-    joint_specs, layout, Leg, SolverItem, Vrs, RANGE_OF_MOTION_LOWER, RANGE_OF_MOTION_UPPER,
-};
+pub use fmu::{joint_specs, Leg, SolverItem, Vars, RANGE_OF_MOTION_LOWER, RANGE_OF_MOTION_UPPER};
 pub use model::{
     Inputs, JointVector, LegModel, LegParams, Parts, Solver, State, JOINT_NAMES, N, S,
 };

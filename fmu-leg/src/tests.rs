@@ -50,6 +50,13 @@ pub(crate) fn new_leg(v: &Values) -> Result<Leg, String> {
     meta().model(v)
 }
 
+/// Every variable of the table is held by exactly one handle of [`crate::Vars`].
+#[test]
+fn the_handles_cover_the_table_exactly() {
+    let m = meta();
+    fmi_core::handle::check(&m.table, &m.vars).unwrap();
+}
+
 pub(crate) fn vr(t: &Table, name: &str) -> usize {
     t.by_name(name).unwrap_or_else(|| panic!("{name}")).vr as usize
 }

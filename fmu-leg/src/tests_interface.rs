@@ -297,3 +297,42 @@ fn the_band_pulls_its_anchors_along_the_band() {
     let sum = w.force + th.force + sh.force + ft.force;
     assert!(sum.norm() < 1e-12 * ft.force.norm(), "{sum}");
 }
+
+/// `sebs_force_vector` is the force on the foot anchor and `eapb_force_vector` the one on the
+/// EAP band's distal anchor, by definition: the same bits as `sebs_foot_anchor_force` and
+/// `eapb_shank_anchor_force` at every step, with every device pulling, on both solvers.
+#[test]
+fn the_force_vectors_are_the_anchor_forces() {
+    for solver in [1, 2] {
+        let (t, mut v) = acting();
+        v.integer[vr(&t, "solver")] = solver;
+        v.real[vr(&t, "gravity[2]")] = -9.81;
+        v.real[vr(&t, "band_force_command")] = 60.0;
+        v.real[vr(&t, "eapb_voltage")] = 1000.0;
+        v.real[vr(&t, "q_start[4]")] = -1.0;
+        let (mut leg, mut ctx) = start(&mut v);
+        let r = *leg.vars();
+        let f = r.interface;
+        for k in 0..300 {
+            leg.do_step(&mut v, k as f64 * 0.001, 0.001, &mut ctx)
+                .unwrap();
+            let bits = |x: [f64; 3]| x.map(f64::to_bits);
+            let (band, foot) = (
+                r.sebs_force_vector.get(&v),
+                f.sebs_foot_anchor.force.get(&v),
+            );
+            let (eap, shank) = (
+                r.eapb_force_vector.get(&v),
+                f.eapb_shank_anchor.force.get(&v),
+            );
+            assert_eq!(bits(band), bits(foot), "solver {solver}, step {k}");
+            assert_eq!(bits(eap), bits(shank), "solver {solver}, step {k}");
+        }
+        let norm = |x: [f64; 3]| Vector3::from(x).norm();
+        assert!(norm(r.sebs_force_vector.get(&v)) > 1.0, "the band pulls");
+        assert!(
+            norm(r.eapb_force_vector.get(&v)) > 1.0,
+            "the EAP band pulls"
+        );
+    }
+}
