@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{5e9ade70-9b98-ab85-3ffe-de9453def740}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{0c080bd9-538f-e483-9d26-4fbb5a3d73ad}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1623,15 +1623,15 @@
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="sebs_force_vector[1]" valueReference="352" description="Band force on the foot attachment point, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_force_vector[1]" valueReference="352" description="Band force on the foot attachment point, x in the hip base frame (an alias of sebs_foot_anchor_force[1]: the same values)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="sebs_force_vector[2]" valueReference="353" description="Band force on the foot attachment point, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_force_vector[2]" valueReference="353" description="Band force on the foot attachment point, y in the hip base frame (an alias of sebs_foot_anchor_force[2]: the same values)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="sebs_force_vector[3]" valueReference="354" description="Band force on the foot attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_force_vector[3]" valueReference="354" description="Band force on the foot attachment point, z in the hip base frame (an alias of sebs_foot_anchor_force[3]: the same values)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 357 -->
@@ -1659,15 +1659,15 @@
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="eapb_force_vector[1]" valueReference="361" description="EAP band force on the distal attachment point, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_force_vector[1]" valueReference="361" description="EAP band force on the distal attachment point, x in the hip base frame (an alias of eapb_shank_anchor_force[1]: the same values)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="eapb_force_vector[2]" valueReference="362" description="EAP band force on the distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_force_vector[2]" valueReference="362" description="EAP band force on the distal attachment point, y in the hip base frame (an alias of eapb_shank_anchor_force[2]: the same values)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="eapb_force_vector[3]" valueReference="363" description="EAP band force on the distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_force_vector[3]" valueReference="363" description="EAP band force on the distal attachment point, z in the hip base frame (an alias of eapb_shank_anchor_force[3]: the same values)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 366 -->

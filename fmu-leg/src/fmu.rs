@@ -458,7 +458,8 @@ fmi_core::variables! {
         }),
         sebs_force_vector: RealArray<3> = t.real_array("sebs_force_vector", |k| {
             Decl::output().typ("Force").desc(format!(
-                "Band force on the foot attachment point, {} in the hip base frame",
+                "Band force on the foot attachment point, {} in the hip base frame (an alias of \
+                 sebs_foot_anchor_force[{k}]: the same values)",
                 XYZ[k - 1]
             ))
         }),
@@ -476,7 +477,8 @@ fmi_core::variables! {
         }),
         eapb_force_vector: RealArray<3> = t.real_array("eapb_force_vector", |k| {
             Decl::output().typ("Force").desc(format!(
-                "EAP band force on the distal attachment point, {} in the hip base frame",
+                "EAP band force on the distal attachment point, {} in the hip base frame (an alias \
+                 of eapb_shank_anchor_force[{k}]: the same values)",
                 XYZ[k - 1]
             ))
         }),
