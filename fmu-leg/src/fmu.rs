@@ -23,8 +23,7 @@ fmi_core::variables! {
     /// field holds the variable of the same name (`sebs_*`, `alas_*` and `eapb_*` parameter
     /// fields the `sebs.*`, `alas.*`, `eapb.*` parameters, `e_kin` and `e_pot` the outputs
     /// `E_kin` and `E_pot`, `der_*` the derivatives `der(*)`); its declaration describes it.
-    /// The blocks after `e_pot` came later, each declared after everything before it, so
-    /// that no value reference before it moved.
+    /// A new variable goes after all the others, so that no existing value reference moves.
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
     #[allow(missing_docs)] // one field per variable, described in its declaration
     pub struct Vars;

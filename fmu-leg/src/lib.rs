@@ -46,14 +46,14 @@
 //! use fmi_core::{CollectCtx, Meta, Model};
 //! use leg::Leg;
 //! let meta = Meta::<Leg>::build().unwrap(); // declares once, parses leg.toml once
-//! let t = &meta.table;
 //! let mut v = meta.defaults.clone();
 //! let mut leg = meta.model(&v).unwrap();
 //! let mut ctx = CollectCtx::default();
 //! leg.initialize(&mut v, &mut ctx).unwrap();
-//! // Straight leg: the ankle (joint 5 origin) is 0.393 + 0.363 m below the hip, along -y.
-//! let ankle_y = t.by_name("origin[5,2]").unwrap().vr as usize;
-//! assert!((v.real[ankle_y] + 0.756).abs() < 1e-12);
+//! // Straight leg: the ankle (joint 5 origin, `origin[5,2]`) is 0.393 + 0.363 m below the
+//! // hip, along -y.
+//! let ankle_y = meta.vars.origin.at(4, 1).get(&v);
+//! assert!((ankle_y + 0.756).abs() < 1e-12);
 //! leg.do_step(&mut v, 0.0, 0.01, &mut ctx).unwrap();
 //! ```
 //!
