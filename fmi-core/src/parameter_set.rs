@@ -58,15 +58,15 @@ pub fn declare(t: &mut Table, fitted: &str, readme: &str, text: &str, file: &str
     )
 }
 
-/// The values a model builds its physics from: `v` itself when `parameter_set` (value
-/// reference `vr`) is `anatomical`, `v` with the set `paper_fit()` applied when it is
+/// The values a model builds its physics from: `v` itself when `parameter_set` (the handle
+/// [`declare`] returned) is `anatomical`, `v` with the set `paper_fit()` applied when it is
 /// `paper_fit`; any other item is an error naming the parameter and its range.
 pub fn select<'a>(
     v: &'a Values,
-    vr: usize,
+    parameter_set: Enumeration,
     paper_fit: impl FnOnce() -> Result<&'static ParameterSet, String>,
 ) -> Result<Cow<'a, Values>, String> {
-    match v.integer[vr] {
+    match parameter_set.get(v) {
         s if s == SetItem::Anatomical as i32 => Ok(Cow::Borrowed(v)),
         s if s == SetItem::PaperFit as i32 => Ok(Cow::Owned(paper_fit()?.applied(v))),
         s => Err(format!(

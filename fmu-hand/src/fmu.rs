@@ -702,9 +702,7 @@ impl Model for HandFmu {
         let vars = *vars;
         // The set covers fixed parameters only (fmi_core::ParameterSet), so applying it here, where
         // the physics is built, is enough: the steps re-read tunable parameters alone.
-        // `select` takes the parameter's index in the Integer store, not its handle.
-        let set = vars.parameter_set.vr() as usize;
-        let selected = fmi_core::parameter_set::select(v, set, paper_fit)?;
+        let selected = fmi_core::parameter_set::select(v, vars.parameter_set, paper_fit)?;
         let v: &Values = &selected;
         check_body(&vars, v)?;
         let hand = Hand::new(Self::params(&vars, v))?;

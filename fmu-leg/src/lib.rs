@@ -46,14 +46,14 @@
 //! use fmi_core::{CollectCtx, Meta, Model};
 //! use leg::Leg;
 //! let meta = Meta::<Leg>::build().unwrap(); // declares once, parses leg.toml once
-//! let t = &meta.table;
 //! let mut v = meta.defaults.clone();
 //! let mut leg = meta.model(&v).unwrap();
 //! let mut ctx = CollectCtx::default();
 //! leg.initialize(&mut v, &mut ctx).unwrap();
-//! // Straight leg: the ankle (joint 5 origin) is 0.393 + 0.363 m below the hip, along -y.
-//! let ankle_y = t.by_name("origin[5,2]").unwrap().vr as usize;
-//! assert!((v.real[ankle_y] + 0.756).abs() < 1e-12);
+//! // Straight leg: the ankle (joint 5 origin, `origin[5,2]`) is 0.393 + 0.363 m below the
+//! // hip, along -y.
+//! let ankle_y = meta.vars.origin.at(4, 1).get(&v);
+//! assert!((ankle_y + 0.756).abs() < 1e-12);
 //! leg.do_step(&mut v, 0.0, 0.01, &mut ctx).unwrap();
 //! ```
 //!
@@ -62,7 +62,7 @@
 //! * [`model`]: the physics ([`LegModel`]: parameters, right-hand side, walls, state and the
 //!   two integrators), free of FMI;
 //! * [`devices`]: SEBS, ALAS and EAPB, their parameters and lines of action;
-//! * [`fmu`]: the variable table ([`layout`], [`Vrs`]), reading [`fmi_core::Values`] into the
+//! * [`fmu`]: the variable table ([`Vars`]), reading [`fmi_core::Values`] into the
 //!   model's parameters and inputs, writing the outputs, and the [`fmi_core::Model`] impl
 //!   ([`Leg`]).
 #![deny(missing_docs)]
@@ -74,9 +74,7 @@ pub mod exchange;
 pub mod fmu;
 pub mod model;
 
-pub use fmu::{
-    joint_specs, layout, Leg, SolverItem, Vrs, RANGE_OF_MOTION_LOWER, RANGE_OF_MOTION_UPPER,
-};
+pub use fmu::{joint_specs, Leg, SolverItem, Vars, RANGE_OF_MOTION_LOWER, RANGE_OF_MOTION_UPPER};
 pub use model::{
     Inputs, JointVector, LegModel, LegParams, Parts, Solver, State, JOINT_NAMES, N, S,
 };
