@@ -96,6 +96,14 @@ impl<A: Handles, B: Handles> Handles for (A, B) {
     }
 }
 
+impl<A: Handles, B: Handles, C: Handles> Handles for (A, B, C) {
+    fn spans(&self, path: &str, out: &mut Vec<(String, Span)>) {
+        self.0.spans(&format!("{path}.0"), out);
+        self.1.spans(&format!("{path}.1"), out);
+        self.2.spans(&format!("{path}.2"), out);
+    }
+}
+
 /// Checks that the handles `h` cover the table `t` exactly: each handle points at declared
 /// variables of its store, no value reference is held by two handles, and every declared
 /// variable is held by one. `Err` names the first handle or variable that breaks it.

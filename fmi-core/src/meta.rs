@@ -88,6 +88,7 @@ impl<M: Model> Meta<M> {
     ) -> Result<Self, String> {
         let mut table = Table::new();
         let vars = M::declare(&mut table);
+        crate::handle::check(&table, &vars)?;
         table.directional_derivatives = M::DIRECTIONAL_DERIVATIVES;
         let declared = Values::from_table(&table);
         let from_file: Vec<usize> = (0..table.vars.len())
@@ -521,12 +522,17 @@ mod tests {
         assert!(err.contains("no unknown"), "{err}");
     }
 
-    /// References of [`P`]'s variables, as its declaration returns them.
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    struct PVars {
-        k: Real,
-        pick: Enumeration,
-        y: Real,
+    crate::variables! {
+        /// [`P`]'s variables.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        struct PVars;
+        fn declare(t) {
+            t.enumeration_type("Pick", &[("a", "the first"), ("b", "the second")]);
+        } {
+            k: Real = t.real("k", Decl::parameter().range(0.0, 10.0).desc("k")),
+            pick: Enumeration = t.enumeration("pick", "Pick", Decl::parameter().desc("pick")),
+            y: Real = t.real("y", Decl::output().desc("y")),
+        }
     }
 
     #[derive(Clone, Debug)]
@@ -548,12 +554,7 @@ mod tests {
         const PARAMETERS: &'static str = "k = 2.5\npick = 2\n";
         type Vars = PVars;
         fn declare(t: &mut Table) -> PVars {
-            t.enumeration_type("Pick", &[("a", "the first"), ("b", "the second")]);
-            PVars {
-                k: t.real("k", Decl::parameter().range(0.0, 10.0).desc("k")),
-                pick: t.enumeration("pick", "Pick", Decl::parameter().desc("pick")),
-                y: t.real("y", Decl::output().desc("y")),
-            }
+            PVars::declare(t)
         }
         fn new(vars: &PVars, _: &Values) -> Result<Self, String> {
             Ok(P(*vars))
@@ -575,6 +576,57 @@ mod tests {
         fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
             Ok(())
         }
+    }
+
+    /// A model that declares `x` and `stray` and keeps a handle on `x` only.
+    #[derive(Clone, Debug)]
+    struct Stray;
+
+    impl Model for Stray {
+        const INFO: ModelInfo = ModelInfo {
+            parameter_file: None,
+            model_name: "Stray",
+            model_identifier: "Stray",
+            description: "a variable without a handle",
+            ..P::INFO
+        };
+        type Vars = Real;
+        fn declare(t: &mut Table) -> Real {
+            let x = t.real("x", Decl::output().desc("x"));
+            let _ = t.real(
+                "stray",
+                Decl::output().desc("declared, but no handle holds it"),
+            );
+            x
+        }
+        fn new(_: &Real, _: &Values) -> Result<Self, String> {
+            Ok(Stray)
+        }
+        fn initialize(&mut self, _: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
+            Ok(())
+        }
+        fn do_step(
+            &mut self,
+            _: &mut Values,
+            _: f64,
+            _: f64,
+            _: &mut dyn Ctx,
+        ) -> Result<(), StepError> {
+            Ok(())
+        }
+        fn save(&self, _: &mut StateWriter) {}
+        fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_variable_without_a_handle_stops_the_description() {
+        let e = Meta::<Stray>::build().map(|_| ()).unwrap_err();
+        assert!(
+            e.contains("stray is declared but no handle holds it"),
+            "{e}"
+        );
     }
 
     #[test]

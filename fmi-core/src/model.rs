@@ -257,11 +257,13 @@ impl Jacobian {
 /// file) is specific to one standard: each face builds its own description and C entry
 /// points from the same table.
 pub trait Model: Clone + Send + Sized + 'static {
-    /// The model's value references, as [`Model::declare`] returned them: typically a struct
-    /// of `usize` fields, one per variable or array base (`v.real[vars.q + i]`). The only way
-    /// a model learns its references: no fixed numbers, no second declaration, no lookup by
-    /// name.
-    type Vars: Clone + Send + Sync + std::fmt::Debug + 'static;
+    /// The model's handles, as [`Model::declare`] returned them: a struct declared with
+    /// [`crate::variables!`], one typed handle per variable or array ([`crate::handle`]:
+    /// `vars.q.at(i).get(v)`). The only way a model learns its references: no fixed numbers,
+    /// no second declaration, no lookup by name. The description is built only when the
+    /// handles cover the table exactly ([`crate::handle::check`]); `()` keeps none (test
+    /// models) and is not checked.
+    type Vars: crate::handle::Handles + Clone + Send + Sync + std::fmt::Debug + 'static;
     /// Static facts for the XML.
     const INFO: ModelInfo;
     /// The contents of the default parameter file (shipped as

@@ -965,7 +965,7 @@ fn store_index(s: fmi_core::Store) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_core::handle::RealArray;
+    use fmi_core::handle::{Real, RealArray};
     use fmi_core::{
         Ctx, Decl, ModelInfo, StateReader, StateWriter, StepError, Table, Values, VecSink,
     };
@@ -991,15 +991,15 @@ mod tests {
             step_size: 0.1,
             tolerance: 1e-6,
         };
-        type Vars = (RealArray<3>, RealArray<3>);
-        fn declare(t: &mut Table) -> (RealArray<3>, RealArray<3>) {
-            let _ = t.real("k", Decl::parameter().start(1.0).range(0.0, 2.0).desc("k"));
+        type Vars = (Real, RealArray<3>, RealArray<3>);
+        fn declare(t: &mut Table) -> (Real, RealArray<3>, RealArray<3>) {
+            let k = t.real("k", Decl::parameter().start(1.0).range(0.0, 2.0).desc("k"));
             let u = t.real_array("u", |i| Decl::input(0.0).range(-1.0, i as f64).desc("u"));
             let y = t.real_array("y", |_| Decl::output().desc("y"));
-            (u, y)
+            (k, u, y)
         }
-        fn new(v: &(RealArray<3>, RealArray<3>), _: &Values) -> Result<Self, String> {
-            Ok(Acc { u: v.0, y: v.1 })
+        fn new(v: &(Real, RealArray<3>, RealArray<3>), _: &Values) -> Result<Self, String> {
+            Ok(Acc { u: v.1, y: v.2 })
         }
         fn initialize(&mut self, v: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
             self.y.set(v, [0.0; 3]);
