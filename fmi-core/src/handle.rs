@@ -1,4 +1,4 @@
-//! Typed handles: what the [`Table`](crate::Table) hands back for each declared variable,
+//! Typed handles: what the [`Table`] hands back for each declared variable,
 //! and the only way a model reads and writes its values.
 //!
 //! A handle knows its value store and its extent from its type: [`Real`], [`Integer`],

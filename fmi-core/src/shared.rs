@@ -93,7 +93,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-/// As [`slice`], mutable.
+/// As [`slice()`], mutable.
 ///
 /// # Safety
 /// If `p` is non-NULL it must point to `n` writable elements.

@@ -527,22 +527,6 @@ impl Table {
             .map(|i| i + 1)
     }
 
-    /// Declares a Real variable.
-    pub fn real_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
-        self.add(name, VarType::Real, decl)
-    }
-    /// Declares an Integer variable.
-    pub fn integer_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
-        self.add(name, VarType::Integer, decl)
-    }
-    /// Declares a Boolean variable.
-    pub fn boolean_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
-        self.add(name, VarType::Boolean, decl)
-    }
-    /// Declares a String variable.
-    pub fn string_vr(&mut self, name: impl Into<String>, decl: Decl) -> u32 {
-        self.add(name, VarType::String, decl)
-    }
     /// Declares an Enumeration type with items named in order (values 1, 2, ...).
     pub fn enumeration_type(&mut self, name: &str, items: &[(&str, &str)]) {
         let items: Vec<(&str, i32, &str)> = items
@@ -605,15 +589,8 @@ impl Table {
         }
         Ok(())
     }
-    /// Declares an Enumeration variable of a declared enumeration type. Unless given, its
-    /// `[min, max]` is that of the type's item values (written to the XML, so a master that
-    /// treats the variable as an Integer sees its range too).
-    pub fn enumeration_vr(
-        &mut self,
-        name: impl Into<String>,
-        type_name: &str,
-        mut decl: Decl,
-    ) -> u32 {
+    /// [`Table::enumeration`], returning the value reference.
+    fn enumeration_vr(&mut self, name: impl Into<String>, type_name: &str, mut decl: Decl) -> u32 {
         if let Some(e) = self.enum_type(type_name) {
             let values = e.items.iter().map(|it| it.1 as f64);
             let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
@@ -627,20 +604,7 @@ impl Table {
         self.add(name, VarType::Enumeration(type_name.to_string()), decl)
     }
 
-    /// Declares `name[1]..name[n]` (Real); `f(i)` gives the declaration of element `i`
-    /// (1-based). Returns the value reference of element 1; element i is `base + i - 1`.
-    pub fn real_array_vr(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
-        self.array_vr(name, n, VarType::Real, f)
-    }
-    /// As [`Table::real_array`] for Booleans.
-    pub fn boolean_array_vr(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
-        self.array_vr(name, n, VarType::Boolean, f)
-    }
-    /// As [`Table::real_array`] for Integers.
-    pub fn integer_array_vr(&mut self, name: &str, n: usize, f: impl Fn(usize) -> Decl) -> u32 {
-        self.array_vr(name, n, VarType::Integer, f)
-    }
-
+    /// Declares `name[1]..name[n]` of type `t`, returning the value reference of element 1.
     fn array_vr(&mut self, name: &str, n: usize, t: VarType, f: impl Fn(usize) -> Decl) -> u32 {
         let base = self.counts[store_index(t.store())];
         for i in 1..=n {
@@ -649,9 +613,9 @@ impl Table {
         base
     }
 
-    /// Declares `name[i,k]` for i in 1..=n, k in 1..=m (Real), row-major: element (i, k)
-    /// has value reference `base + (i-1)*m + (k-1)`.
-    pub fn real_matrix_vr(
+    /// [`Table::real_matrix`] of `n` rows and `m` columns, returning the value reference of
+    /// element (1, 1); element (i, k) has `base + (i-1)*m + (k-1)`.
+    fn real_matrix_vr(
         &mut self,
         name: &str,
         n: usize,
