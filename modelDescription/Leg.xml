@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{0c080bd9-538f-e483-9d26-4fbb5a3d73ad}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
+<fmiModelDescription fmiVersion="2.0" modelName="Leg" guid="{56516778-c3a8-2a78-3361-d4fe86d31818}" description="STAMAS astronaut leg (8 joints, Table I/II of the paper) with passive joints, breakable range-of-motion walls and the leg exercise device: elastic bands with SMA actuators (SEBS), ankle lateral actuation (ALAS) and electroactive polymer bands (EAPB)" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="24">
   <ModelExchange modelIdentifier="Leg" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Leg" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1623,1003 +1623,979 @@
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="sebs_force_vector[1]" valueReference="352" description="Band force on the foot attachment point, x in the hip base frame (an alias of sebs_foot_anchor_force[1]: the same values)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="eapb_thigh[1]" valueReference="352" description="EAP band proximal attachment point, x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="sebs_force_vector[2]" valueReference="353" description="Band force on the foot attachment point, y in the hip base frame (an alias of sebs_foot_anchor_force[2]: the same values)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="eapb_thigh[2]" valueReference="353" description="EAP band proximal attachment point, y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="sebs_force_vector[3]" valueReference="354" description="Band force on the foot attachment point, z in the hip base frame (an alias of sebs_foot_anchor_force[3]: the same values)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="eapb_thigh[3]" valueReference="354" description="EAP band proximal attachment point, z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="eapb_thigh[1]" valueReference="355" description="EAP band proximal attachment point, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank[1]" valueReference="355" description="EAP band distal attachment point, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="eapb_thigh[2]" valueReference="356" description="EAP band proximal attachment point, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank[2]" valueReference="356" description="EAP band distal attachment point, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="eapb_thigh[3]" valueReference="357" description="EAP band proximal attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank[3]" valueReference="357" description="EAP band distal attachment point, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="eapb_shank[1]" valueReference="358" description="EAP band distal attachment point, x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="f_ext_position[1]" valueReference="358" description="Attack point of the external force, x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="eapb_shank[2]" valueReference="359" description="EAP band distal attachment point, y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="f_ext_position[2]" valueReference="359" description="Attack point of the external force, y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="eapb_shank[3]" valueReference="360" description="EAP band distal attachment point, z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="f_ext_position[3]" valueReference="360" description="Attack point of the external force, z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="eapb_force_vector[1]" valueReference="361" description="EAP band force on the distal attachment point, x in the hip base frame (an alias of eapb_shank_anchor_force[1]: the same values)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="E_kin" valueReference="361" description="Kinetic energy of the leg, 1/2 qd^T M(q) qd" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="eapb_force_vector[2]" valueReference="362" description="EAP band force on the distal attachment point, y in the hip base frame (an alias of eapb_shank_anchor_force[2]: the same values)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="E_pot" valueReference="362" description="Potential energy: gravity (zero at the hip) + joint springs + wall springs + the EAP band&apos;s elastic energy" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="eapb_force_vector[3]" valueReference="363" description="EAP band force on the distal attachment point, z in the hip base frame (an alias of eapb_shank_anchor_force[3]: the same values)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 366 -->
-    <ScalarVariable name="f_ext_position[1]" valueReference="364" description="Attack point of the external force, x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 367 -->
-    <ScalarVariable name="f_ext_position[2]" valueReference="365" description="Attack point of the external force, y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 368 -->
-    <ScalarVariable name="f_ext_position[3]" valueReference="366" description="Attack point of the external force, z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 369 -->
-    <ScalarVariable name="E_kin" valueReference="367" description="Kinetic energy of the leg, 1/2 qd^T M(q) qd" causality="output" variability="continuous">
-      <Real declaredType="Energy" unit="J"/>
-    </ScalarVariable>
-    <!-- index 370 -->
-    <ScalarVariable name="E_pot" valueReference="368" description="Potential energy: gravity (zero at the hip) + joint springs + wall springs + the EAP band&apos;s elastic energy" causality="output" variability="continuous">
-      <Real declaredType="Energy" unit="J"/>
-    </ScalarVariable>
-    <!-- index 371 -->
     <ScalarVariable name="sebs.foot_link" valueReference="1" description="Link carrying the band&apos;s foot anchor; distal of the shank (links 5 to 8)" causality="parameter" variability="fixed">
       <Enumeration declaredType="LegLink" min="1" max="8" start="7"/>
     </ScalarVariable>
-    <!-- index 372 -->
+    <!-- index 366 -->
     <ScalarVariable name="alas.joint" valueReference="2" description="Joint the ALAS torque acts on (ankle ab/adduction)" causality="parameter" variability="fixed">
       <Enumeration declaredType="LegJoint" min="1" max="8" start="5"/>
     </ScalarVariable>
-    <!-- index 373 -->
+    <!-- index 367 -->
     <ScalarVariable name="eapb.thigh_link" valueReference="3" description="Link carrying the EAP band&apos;s proximal anchor" causality="parameter" variability="fixed">
       <Enumeration declaredType="LegLink" min="1" max="8" start="3"/>
     </ScalarVariable>
-    <!-- index 374 -->
+    <!-- index 368 -->
     <ScalarVariable name="eapb.shank_link" valueReference="4" description="Link carrying the EAP band&apos;s distal anchor" causality="parameter" variability="fixed">
       <Enumeration declaredType="LegLink" min="1" max="8" start="4"/>
     </ScalarVariable>
-    <!-- index 375 -->
+    <!-- index 369 -->
     <ScalarVariable name="f_ext_link" valueReference="5" description="Link the external force acts on; none (0): no external force" causality="input" variability="discrete">
       <Enumeration declaredType="ForceLink" min="0" max="8" start="0"/>
     </ScalarVariable>
-    <!-- index 376 -->
+    <!-- index 370 -->
     <ScalarVariable name="limits_enabled" valueReference="0" description="Range-of-motion walls active (false: no walls, nothing breaks)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 377 -->
+    <!-- index 371 -->
     <ScalarVariable name="limit_active[1]" valueReference="1" description="Joint 1 (hip_adduction) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 378 -->
+    <!-- index 372 -->
     <ScalarVariable name="limit_active[2]" valueReference="2" description="Joint 2 (hip_rotation) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 379 -->
+    <!-- index 373 -->
     <ScalarVariable name="limit_active[3]" valueReference="3" description="Joint 3 (hip_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 380 -->
+    <!-- index 374 -->
     <ScalarVariable name="limit_active[4]" valueReference="4" description="Joint 4 (knee_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 381 -->
+    <!-- index 375 -->
     <ScalarVariable name="limit_active[5]" valueReference="5" description="Joint 5 (ankle_adduction) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 382 -->
+    <!-- index 376 -->
     <ScalarVariable name="limit_active[6]" valueReference="6" description="Joint 6 (ankle_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 383 -->
+    <!-- index 377 -->
     <ScalarVariable name="limit_active[7]" valueReference="7" description="Joint 7 (ankle_rotation) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 384 -->
+    <!-- index 378 -->
     <ScalarVariable name="limit_active[8]" valueReference="8" description="Joint 8 (toe_flexion) is beyond a range-of-motion limit, against its wall" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 385 -->
+    <!-- index 379 -->
     <ScalarVariable name="broken[1]" valueReference="9" description="Joint 1 (hip_adduction) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 386 -->
+    <!-- index 380 -->
     <ScalarVariable name="broken[2]" valueReference="10" description="Joint 2 (hip_rotation) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 387 -->
+    <!-- index 381 -->
     <ScalarVariable name="broken[3]" valueReference="11" description="Joint 3 (hip_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 388 -->
+    <!-- index 382 -->
     <ScalarVariable name="broken[4]" valueReference="12" description="Joint 4 (knee_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 389 -->
+    <!-- index 383 -->
     <ScalarVariable name="broken[5]" valueReference="13" description="Joint 5 (ankle_adduction) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 390 -->
+    <!-- index 384 -->
     <ScalarVariable name="broken[6]" valueReference="14" description="Joint 6 (ankle_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 391 -->
+    <!-- index 385 -->
     <ScalarVariable name="broken[7]" valueReference="15" description="Joint 7 (ankle_rotation) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 392 -->
+    <!-- index 386 -->
     <ScalarVariable name="broken[8]" valueReference="16" description="Joint 8 (toe_flexion) is broken (its wall gave way)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 393 -->
-    <ScalarVariable name="sebs.wire_diameter" valueReference="369" description="SMA wire diameter d (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 387 -->
+    <ScalarVariable name="sebs.wire_diameter" valueReference="363" description="SMA wire diameter d (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Length" unit="m" min="1E-5" max="1E-2" start="2.5E-4"/>
     </ScalarVariable>
-    <!-- index 394 -->
-    <ScalarVariable name="sebs.density" valueReference="370" description="SMA wire density (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 388 -->
+    <ScalarVariable name="sebs.density" valueReference="364" description="SMA wire density (sebs.model 2)" causality="parameter" variability="fixed">
       <Real unit="kg/m3" min="1.0" max="100000.0" start="6450.0"/>
     </ScalarVariable>
-    <!-- index 395 -->
-    <ScalarVariable name="sebs.specific_heat" valueReference="371" description="SMA wire specific heat (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 389 -->
+    <ScalarVariable name="sebs.specific_heat" valueReference="365" description="SMA wire specific heat (sebs.model 2)" causality="parameter" variability="fixed">
       <Real unit="J/(kg.K)" min="1.0" max="100000.0" start="837.0"/>
     </ScalarVariable>
-    <!-- index 396 -->
-    <ScalarVariable name="sebs.latent_heat" valueReference="372" description="Latent heat of the SMA transformation (0: none) (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 390 -->
+    <ScalarVariable name="sebs.latent_heat" valueReference="366" description="Latent heat of the SMA transformation (0: none) (sebs.model 2)" causality="parameter" variability="fixed">
       <Real unit="J/kg" min="0.0" max="10000000.0" start="24200.0"/>
     </ScalarVariable>
-    <!-- index 397 -->
-    <ScalarVariable name="sebs.resistivity" valueReference="373" description="SMA wire electrical resistivity (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 391 -->
+    <ScalarVariable name="sebs.resistivity" valueReference="367" description="SMA wire electrical resistivity (sebs.model 2)" causality="parameter" variability="fixed">
       <Real unit="Ohm.m" min="1E-9" max="1E-3" start="9E-7"/>
     </ScalarVariable>
-    <!-- index 398 -->
-    <ScalarVariable name="sebs.heat_transfer" valueReference="374" description="Convective heat transfer coefficient at the SMA wire&apos;s surface (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 392 -->
+    <ScalarVariable name="sebs.heat_transfer" valueReference="368" description="Convective heat transfer coefficient at the SMA wire&apos;s surface (sebs.model 2)" causality="parameter" variability="fixed">
       <Real unit="W/(m2.K)" min="1E-3" max="1000000.0" start="70.0"/>
     </ScalarVariable>
-    <!-- index 399 -->
-    <ScalarVariable name="sebs.ambient_temperature" valueReference="375" description="Ambient temperature of the SMA wires (also their start temperature) (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 393 -->
+    <ScalarVariable name="sebs.ambient_temperature" valueReference="369" description="Ambient temperature of the SMA wires (also their start temperature) (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Temperature" unit="K" displayUnit="degC" min="1.0" max="1000.0" start="2.9315E2"/>
     </ScalarVariable>
-    <!-- index 400 -->
-    <ScalarVariable name="sebs.martensite_finish" valueReference="376" description="SMA martensite finish temperature Mf (at the rated stress) (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 394 -->
+    <ScalarVariable name="sebs.martensite_finish" valueReference="370" description="SMA martensite finish temperature Mf (at the rated stress) (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Temperature" unit="K" displayUnit="degC" min="1.0" max="2000.0" start="3.1515E2"/>
     </ScalarVariable>
-    <!-- index 401 -->
-    <ScalarVariable name="sebs.martensite_start" valueReference="377" description="SMA martensite start temperature Ms (at the rated stress; Mf &lt; Ms &lt; As) (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 395 -->
+    <ScalarVariable name="sebs.martensite_start" valueReference="371" description="SMA martensite start temperature Ms (at the rated stress; Mf &lt; Ms &lt; As) (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Temperature" unit="K" displayUnit="degC" min="1.0" max="2000.0" start="3.2515E2"/>
     </ScalarVariable>
-    <!-- index 402 -->
-    <ScalarVariable name="sebs.austenite_start" valueReference="378" description="SMA austenite start temperature As (at the rated stress; Ms &lt; As &lt; Af) (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 396 -->
+    <ScalarVariable name="sebs.austenite_start" valueReference="372" description="SMA austenite start temperature As (at the rated stress; Ms &lt; As &lt; Af) (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Temperature" unit="K" displayUnit="degC" min="1.0" max="2000.0" start="3.4115E2"/>
     </ScalarVariable>
-    <!-- index 403 -->
-    <ScalarVariable name="sebs.austenite_finish" valueReference="379" description="SMA austenite finish temperature Af (at the rated stress) (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 397 -->
+    <ScalarVariable name="sebs.austenite_finish" valueReference="373" description="SMA austenite finish temperature Af (at the rated stress) (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Temperature" unit="K" displayUnit="degC" min="1.0" max="2000.0" start="3.5115E2"/>
     </ScalarVariable>
-    <!-- index 404 -->
-    <ScalarVariable name="sebs.max_current" valueReference="380" description="SMA driver current limit per wire (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 398 -->
+    <ScalarVariable name="sebs.max_current" valueReference="374" description="SMA driver current limit per wire (sebs.model 2)" causality="parameter" variability="fixed">
       <Real unit="A" min="1E-6" max="1000.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 405 -->
-    <ScalarVariable name="sebs.force_band" valueReference="381" description="SMA driver: force error below the command at which it heats with its full current (sebs.model 2)" causality="parameter" variability="fixed">
+    <!-- index 399 -->
+    <ScalarVariable name="sebs.force_band" valueReference="375" description="SMA driver: force error below the command at which it heats with its full current (sebs.model 2)" causality="parameter" variability="fixed">
       <Real declaredType="Force" unit="N" min="1E-6" max="10000.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 406 -->
-    <ScalarVariable name="sma_temperature" valueReference="382" description="SEBS SMA wire temperature (sebs.model 1: sebs.ambient_temperature)" causality="output" variability="continuous">
+    <!-- index 400 -->
+    <ScalarVariable name="sma_temperature" valueReference="376" description="SEBS SMA wire temperature (sebs.model 1: sebs.ambient_temperature)" causality="output" variability="continuous">
       <Real declaredType="Temperature" unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <!-- index 407 -->
-    <ScalarVariable name="sma_martensite_fraction" valueReference="383" description="SEBS SMA wire martensite fraction xi, austenite 1 - xi; sma_force = sebs.max_force (1 - xi) (sebs.model 1: the fraction that force implies)" causality="output" variability="continuous">
+    <!-- index 401 -->
+    <ScalarVariable name="sma_martensite_fraction" valueReference="377" description="SEBS SMA wire martensite fraction xi, austenite 1 - xi; sma_force = sebs.max_force (1 - xi) (sebs.model 1: the fraction that force implies)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 408 -->
-    <ScalarVariable name="sma_heating_power" valueReference="384" description="SEBS SMA driver&apos;s heating power per metre of wire (sebs.model 1: 0)" causality="output" variability="continuous">
+    <!-- index 402 -->
+    <ScalarVariable name="sma_heating_power" valueReference="378" description="SEBS SMA driver&apos;s heating power per metre of wire (sebs.model 1: 0)" causality="output" variability="continuous">
       <Real unit="W/m"/>
     </ScalarVariable>
-    <!-- index 409 -->
+    <!-- index 403 -->
     <ScalarVariable name="sebs.model" valueReference="6" description="SEBS actuator model: lag (1), first-order lag of the force (sebs.heating_time, sebs.cooling_time); phase_fraction (2), SMA wire with hysteresis: lumped thermal model, Liang-Rogers phase fraction, force = sebs.max_force times the austenite fraction, current-limited force-loop driver" causality="parameter" variability="fixed">
       <Enumeration declaredType="SebsModel" min="1" max="2" start="2"/>
     </ScalarVariable>
-    <!-- index 410 -->
-    <ScalarVariable name="der(qd[1])" valueReference="385" description="Acceleration of joint 1 (hip_adduction) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 404 -->
+    <ScalarVariable name="der(qd[1])" valueReference="379" description="Acceleration of joint 1 (hip_adduction) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="223"/>
     </ScalarVariable>
-    <!-- index 411 -->
-    <ScalarVariable name="der(qd[2])" valueReference="386" description="Acceleration of joint 2 (hip_rotation) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 405 -->
+    <ScalarVariable name="der(qd[2])" valueReference="380" description="Acceleration of joint 2 (hip_rotation) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="224"/>
     </ScalarVariable>
-    <!-- index 412 -->
-    <ScalarVariable name="der(qd[3])" valueReference="387" description="Acceleration of joint 3 (hip_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 406 -->
+    <ScalarVariable name="der(qd[3])" valueReference="381" description="Acceleration of joint 3 (hip_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="225"/>
     </ScalarVariable>
-    <!-- index 413 -->
-    <ScalarVariable name="der(qd[4])" valueReference="388" description="Acceleration of joint 4 (knee_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 407 -->
+    <ScalarVariable name="der(qd[4])" valueReference="382" description="Acceleration of joint 4 (knee_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="226"/>
     </ScalarVariable>
-    <!-- index 414 -->
-    <ScalarVariable name="der(qd[5])" valueReference="389" description="Acceleration of joint 5 (ankle_adduction) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 408 -->
+    <ScalarVariable name="der(qd[5])" valueReference="383" description="Acceleration of joint 5 (ankle_adduction) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="227"/>
     </ScalarVariable>
-    <!-- index 415 -->
-    <ScalarVariable name="der(qd[6])" valueReference="390" description="Acceleration of joint 6 (ankle_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 409 -->
+    <ScalarVariable name="der(qd[6])" valueReference="384" description="Acceleration of joint 6 (ankle_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="228"/>
     </ScalarVariable>
-    <!-- index 416 -->
-    <ScalarVariable name="der(qd[7])" valueReference="391" description="Acceleration of joint 7 (ankle_rotation) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 410 -->
+    <ScalarVariable name="der(qd[7])" valueReference="385" description="Acceleration of joint 7 (ankle_rotation) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="229"/>
     </ScalarVariable>
-    <!-- index 417 -->
-    <ScalarVariable name="der(qd[8])" valueReference="392" description="Acceleration of joint 8 (toe_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 411 -->
+    <ScalarVariable name="der(qd[8])" valueReference="386" description="Acceleration of joint 8 (toe_flexion) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="230"/>
     </ScalarVariable>
-    <!-- index 418 -->
-    <ScalarVariable name="sebs_actuator_state" valueReference="393" description="SEBS actuator state: the band&apos;s SMA force F_sma in N (sebs.model 1, lag) or the SMA wire temperature in K (sebs.model 2, phase fraction)" causality="local" variability="continuous">
+    <!-- index 412 -->
+    <ScalarVariable name="sebs_actuator_state" valueReference="387" description="SEBS actuator state: the band&apos;s SMA force F_sma in N (sebs.model 1, lag) or the SMA wire temperature in K (sebs.model 2, phase fraction)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 419 -->
-    <ScalarVariable name="der(sebs_actuator_state)" valueReference="394" description="Rate of the SEBS actuator state (N/s for sebs.model 1, K/s for sebs.model 2) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
-      <Real derivative="418"/>
+    <!-- index 413 -->
+    <ScalarVariable name="der(sebs_actuator_state)" valueReference="388" description="Rate of the SEBS actuator state (N/s for sebs.model 1, K/s for sebs.model 2) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+      <Real derivative="412"/>
     </ScalarVariable>
-    <!-- index 420 -->
-    <ScalarVariable name="der(alas_torque)" valueReference="395" description="Rate of the ALAS torque (its SMA lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 414 -->
+    <ScalarVariable name="der(alas_torque)" valueReference="389" description="Rate of the ALAS torque (its SMA lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="N.m/s" derivative="283"/>
     </ScalarVariable>
-    <!-- index 421 -->
-    <ScalarVariable name="der(eapb_electrostatic_force)" valueReference="396" description="Rate of the EAP band&apos;s electrostatic force (its charging lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
+    <!-- index 415 -->
+    <ScalarVariable name="der(eapb_electrostatic_force)" valueReference="390" description="Rate of the EAP band&apos;s electrostatic force (its charging lag) (computed in Model Exchange; 0 in Co-Simulation)" causality="local" variability="continuous">
       <Real unit="N/s" derivative="285"/>
     </ScalarVariable>
-    <!-- index 422 -->
-    <ScalarVariable name="armature[1]" valueReference="397" description="Armature of joint 1 (hip_adduction): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+    <!-- index 416 -->
+    <ScalarVariable name="armature[1]" valueReference="391" description="Armature of joint 1 (hip_adduction): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 417 -->
+    <ScalarVariable name="armature[2]" valueReference="392" description="Armature of joint 2 (hip_rotation): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 418 -->
+    <ScalarVariable name="armature[3]" valueReference="393" description="Armature of joint 3 (hip_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    </ScalarVariable>
+    <!-- index 419 -->
+    <ScalarVariable name="armature[4]" valueReference="394" description="Armature of joint 4 (knee_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 420 -->
+    <ScalarVariable name="armature[5]" valueReference="395" description="Armature of joint 5 (ankle_adduction): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
+    </ScalarVariable>
+    <!-- index 421 -->
+    <ScalarVariable name="armature[6]" valueReference="396" description="Armature of joint 6 (ankle_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
+    </ScalarVariable>
+    <!-- index 422 -->
+    <ScalarVariable name="armature[7]" valueReference="397" description="Armature of joint 7 (ankle_rotation): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
     </ScalarVariable>
     <!-- index 423 -->
-    <ScalarVariable name="armature[2]" valueReference="398" description="Armature of joint 2 (hip_rotation): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    <ScalarVariable name="armature[8]" valueReference="398" description="Armature of joint 8 (toe_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="armature[3]" valueReference="399" description="Armature of joint 3 (hip_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-3"/>
+    <ScalarVariable name="end_stop_lower[1]" valueReference="399" description="Lower end stop of joint 1 (hip_adduction) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[1]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.726646259971648E-1"/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="armature[4]" valueReference="400" description="Armature of joint 4 (knee_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 426 -->
-    <ScalarVariable name="armature[5]" valueReference="401" description="Armature of joint 5 (ankle_adduction): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
-    </ScalarVariable>
-    <!-- index 427 -->
-    <ScalarVariable name="armature[6]" valueReference="402" description="Armature of joint 6 (ankle_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
-    </ScalarVariable>
-    <!-- index 428 -->
-    <ScalarVariable name="armature[7]" valueReference="403" description="Armature of joint 7 (ankle_rotation): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="1E-4"/>
-    </ScalarVariable>
-    <!-- index 429 -->
-    <ScalarVariable name="armature[8]" valueReference="404" description="Armature of joint 8 (toe_flexion): inertia added to its own diagonal entry M_ii of the mass matrix (as MuJoCo&apos;s joint armature); it keeps M positive-definite where the hip&apos;s or the ankle&apos;s axes line up (massless links 1, 2, 5, 6). A placeholder: 1e-3 on the hip, 1e-4 on the ankle, 0 on knee and toes; plausible 3e-4..1e-2 (hip), 3e-5..1e-2 (ankle); at most 1 kg.m2" causality="parameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 430 -->
-    <ScalarVariable name="end_stop_lower[1]" valueReference="405" description="Lower end stop of joint 1 (hip_adduction) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[1]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
-      <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.726646259971648E-1"/>
-    </ScalarVariable>
-    <!-- index 431 -->
-    <ScalarVariable name="end_stop_lower[2]" valueReference="406" description="Lower end stop of joint 2 (hip_rotation) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[2]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <ScalarVariable name="end_stop_lower[2]" valueReference="400" description="Lower end stop of joint 2 (hip_rotation) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[2]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-1.1344640137963142E0"/>
     </ScalarVariable>
-    <!-- index 432 -->
-    <ScalarVariable name="end_stop_lower[3]" valueReference="407" description="Lower end stop of joint 3 (hip_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[3]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 426 -->
+    <ScalarVariable name="end_stop_lower[3]" valueReference="401" description="Lower end stop of joint 3 (hip_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[3]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-6.981317007977318E-1"/>
     </ScalarVariable>
-    <!-- index 433 -->
-    <ScalarVariable name="end_stop_lower[4]" valueReference="408" description="Lower end stop of joint 4 (knee_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[4]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 427 -->
+    <ScalarVariable name="end_stop_lower[4]" valueReference="402" description="Lower end stop of joint 4 (knee_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[4]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-2.792526803190927E0"/>
     </ScalarVariable>
-    <!-- index 434 -->
-    <ScalarVariable name="end_stop_lower[5]" valueReference="409" description="Lower end stop of joint 5 (ankle_adduction) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[5]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 428 -->
+    <ScalarVariable name="end_stop_lower[5]" valueReference="403" description="Lower end stop of joint 5 (ankle_adduction) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[5]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-5.235987755982988E-1"/>
     </ScalarVariable>
-    <!-- index 435 -->
-    <ScalarVariable name="end_stop_lower[6]" valueReference="410" description="Lower end stop of joint 6 (ankle_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[6]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 429 -->
+    <ScalarVariable name="end_stop_lower[6]" valueReference="404" description="Lower end stop of joint 6 (ankle_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[6]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-9.599310885968813E-1"/>
     </ScalarVariable>
-    <!-- index 436 -->
-    <ScalarVariable name="end_stop_lower[7]" valueReference="411" description="Lower end stop of joint 7 (ankle_rotation) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[7]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 430 -->
+    <ScalarVariable name="end_stop_lower[7]" valueReference="405" description="Lower end stop of joint 7 (ankle_rotation) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[7]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-6.981317007977318E-1"/>
     </ScalarVariable>
-    <!-- index 437 -->
-    <ScalarVariable name="end_stop_lower[8]" valueReference="412" description="Lower end stop of joint 8 (toe_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[8]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 431 -->
+    <ScalarVariable name="end_stop_lower[8]" valueReference="406" description="Lower end stop of joint 8 (toe_flexion) once its wall has broken (bone on bone beyond the torn structures; the wall&apos;s stiffness and damping, unbreakable); &lt;= q_lower[8]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="-8.726646259971648E-1"/>
     </ScalarVariable>
-    <!-- index 438 -->
-    <ScalarVariable name="end_stop_upper[1]" valueReference="413" description="Upper end stop of joint 1 (hip_adduction) once its wall has broken; &gt;= q_upper[1]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 432 -->
+    <ScalarVariable name="end_stop_upper[1]" valueReference="407" description="Upper end stop of joint 1 (hip_adduction) once its wall has broken; &gt;= q_upper[1]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="1.1344640137963142E0"/>
     </ScalarVariable>
-    <!-- index 439 -->
-    <ScalarVariable name="end_stop_upper[2]" valueReference="414" description="Upper end stop of joint 2 (hip_rotation) once its wall has broken; &gt;= q_upper[2]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 433 -->
+    <ScalarVariable name="end_stop_upper[2]" valueReference="408" description="Upper end stop of joint 2 (hip_rotation) once its wall has broken; &gt;= q_upper[2]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="9.599310885968813E-1"/>
     </ScalarVariable>
-    <!-- index 440 -->
-    <ScalarVariable name="end_stop_upper[3]" valueReference="415" description="Upper end stop of joint 3 (hip_flexion) once its wall has broken; &gt;= q_upper[3]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 434 -->
+    <ScalarVariable name="end_stop_upper[3]" valueReference="409" description="Upper end stop of joint 3 (hip_flexion) once its wall has broken; &gt;= q_upper[3]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="2.443460952792061E0"/>
     </ScalarVariable>
-    <!-- index 441 -->
-    <ScalarVariable name="end_stop_upper[4]" valueReference="416" description="Upper end stop of joint 4 (knee_flexion) once its wall has broken; &gt;= q_upper[4]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 435 -->
+    <ScalarVariable name="end_stop_upper[4]" valueReference="410" description="Upper end stop of joint 4 (knee_flexion) once its wall has broken; &gt;= q_upper[4]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="3.839724354387525E-1"/>
     </ScalarVariable>
-    <!-- index 442 -->
-    <ScalarVariable name="end_stop_upper[5]" valueReference="417" description="Upper end stop of joint 5 (ankle_adduction) once its wall has broken; &gt;= q_upper[5]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 436 -->
+    <ScalarVariable name="end_stop_upper[5]" valueReference="411" description="Upper end stop of joint 5 (ankle_adduction) once its wall has broken; &gt;= q_upper[5]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="6.108652381980153E-1"/>
     </ScalarVariable>
-    <!-- index 443 -->
-    <ScalarVariable name="end_stop_upper[6]" valueReference="418" description="Upper end stop of joint 6 (ankle_flexion) once its wall has broken; &gt;= q_upper[6]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 437 -->
+    <ScalarVariable name="end_stop_upper[6]" valueReference="412" description="Upper end stop of joint 6 (ankle_flexion) once its wall has broken; &gt;= q_upper[6]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="6.981317007977318E-1"/>
     </ScalarVariable>
-    <!-- index 444 -->
-    <ScalarVariable name="end_stop_upper[7]" valueReference="419" description="Upper end stop of joint 7 (ankle_rotation) once its wall has broken; &gt;= q_upper[7]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 438 -->
+    <ScalarVariable name="end_stop_upper[7]" valueReference="413" description="Upper end stop of joint 7 (ankle_rotation) once its wall has broken; &gt;= q_upper[7]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="5.235987755982988E-1"/>
     </ScalarVariable>
-    <!-- index 445 -->
-    <ScalarVariable name="end_stop_upper[8]" valueReference="420" description="Upper end stop of joint 8 (toe_flexion) once its wall has broken; &gt;= q_upper[8]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
+    <!-- index 439 -->
+    <ScalarVariable name="end_stop_upper[8]" valueReference="414" description="Upper end stop of joint 8 (toe_flexion) once its wall has broken; &gt;= q_upper[8]. A placeholder: the range of motion widened by 20 deg" causality="parameter" variability="fixed">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-3.141592653589793E0" max="3.141592653589793E0" start="8.726646259971648E-1"/>
     </ScalarVariable>
+    <!-- index 440 -->
+    <ScalarVariable name="broken_damping[1]" valueReference="415" description="Residual damping of joint 1 (hip_adduction) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 441 -->
+    <ScalarVariable name="broken_damping[2]" valueReference="416" description="Residual damping of joint 2 (hip_rotation) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 442 -->
+    <ScalarVariable name="broken_damping[3]" valueReference="417" description="Residual damping of joint 3 (hip_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 443 -->
+    <ScalarVariable name="broken_damping[4]" valueReference="418" description="Residual damping of joint 4 (knee_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 444 -->
+    <ScalarVariable name="broken_damping[5]" valueReference="419" description="Residual damping of joint 5 (ankle_adduction) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
+    <!-- index 445 -->
+    <ScalarVariable name="broken_damping[6]" valueReference="420" description="Residual damping of joint 6 (ankle_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="broken_damping[1]" valueReference="421" description="Residual damping of joint 1 (hip_adduction) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+    <ScalarVariable name="broken_damping[7]" valueReference="421" description="Residual damping of joint 7 (ankle_rotation) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
     </ScalarVariable>
     <!-- index 447 -->
-    <ScalarVariable name="broken_damping[2]" valueReference="422" description="Residual damping of joint 2 (hip_rotation) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
+    <ScalarVariable name="broken_damping[8]" valueReference="422" description="Residual damping of joint 8 (toe_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
     </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="broken_damping[3]" valueReference="423" description="Residual damping of joint 3 (hip_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    <ScalarVariable name="break_time[1]" valueReference="423" description="When joint 1 (hip_adduction) broke; 0 while broken[1] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="broken_damping[4]" valueReference="424" description="Residual damping of joint 4 (knee_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    <ScalarVariable name="break_time[2]" valueReference="424" description="When joint 2 (hip_rotation) broke; 0 while broken[2] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 450 -->
-    <ScalarVariable name="broken_damping[5]" valueReference="425" description="Residual damping of joint 5 (ankle_adduction) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    <ScalarVariable name="break_time[3]" valueReference="425" description="When joint 3 (hip_flexion) broke; 0 while broken[3] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="broken_damping[6]" valueReference="426" description="Residual damping of joint 6 (ankle_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    <ScalarVariable name="break_time[4]" valueReference="426" description="When joint 4 (knee_flexion) broke; 0 while broken[4] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="broken_damping[7]" valueReference="427" description="Residual damping of joint 7 (ankle_rotation) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    <ScalarVariable name="break_time[5]" valueReference="427" description="When joint 5 (ankle_adduction) broke; 0 while broken[5] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 453 -->
-    <ScalarVariable name="broken_damping[8]" valueReference="428" description="Residual damping of joint 8 (toe_flexion) once its wall has broken (the torn structures), tau = -broken_damping qd; a placeholder" causality="parameter" variability="fixed">
-      <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0.0" max="10000.0" start="1E-1"/>
+    <ScalarVariable name="break_time[6]" valueReference="428" description="When joint 6 (ankle_flexion) broke; 0 while broken[6] is false" causality="output" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="break_time[1]" valueReference="429" description="When joint 1 (hip_adduction) broke; 0 while broken[1] is false" causality="output" variability="continuous">
+    <ScalarVariable name="break_time[7]" valueReference="429" description="When joint 7 (ankle_rotation) broke; 0 while broken[7] is false" causality="output" variability="continuous">
       <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="break_time[2]" valueReference="430" description="When joint 2 (hip_rotation) broke; 0 while broken[2] is false" causality="output" variability="continuous">
+    <ScalarVariable name="break_time[8]" valueReference="430" description="When joint 8 (toe_flexion) broke; 0 while broken[8] is false" causality="output" variability="continuous">
       <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 456 -->
-    <ScalarVariable name="break_time[3]" valueReference="431" description="When joint 3 (hip_flexion) broke; 0 while broken[3] is false" causality="output" variability="continuous">
-      <Real declaredType="Time" unit="s"/>
-    </ScalarVariable>
-    <!-- index 457 -->
-    <ScalarVariable name="break_time[4]" valueReference="432" description="When joint 4 (knee_flexion) broke; 0 while broken[4] is false" causality="output" variability="continuous">
-      <Real declaredType="Time" unit="s"/>
-    </ScalarVariable>
-    <!-- index 458 -->
-    <ScalarVariable name="break_time[5]" valueReference="433" description="When joint 5 (ankle_adduction) broke; 0 while broken[5] is false" causality="output" variability="continuous">
-      <Real declaredType="Time" unit="s"/>
-    </ScalarVariable>
-    <!-- index 459 -->
-    <ScalarVariable name="break_time[6]" valueReference="434" description="When joint 6 (ankle_flexion) broke; 0 while broken[6] is false" causality="output" variability="continuous">
-      <Real declaredType="Time" unit="s"/>
-    </ScalarVariable>
-    <!-- index 460 -->
-    <ScalarVariable name="break_time[7]" valueReference="435" description="When joint 7 (ankle_rotation) broke; 0 while broken[7] is false" causality="output" variability="continuous">
-      <Real declaredType="Time" unit="s"/>
-    </ScalarVariable>
-    <!-- index 461 -->
-    <ScalarVariable name="break_time[8]" valueReference="436" description="When joint 8 (toe_flexion) broke; 0 while broken[8] is false" causality="output" variability="continuous">
-      <Real declaredType="Time" unit="s"/>
-    </ScalarVariable>
-    <!-- index 462 -->
     <ScalarVariable name="terminate_on_break" valueReference="17" description="End the simulation at the first break: the step ends there with the outputs at the break and asks the master to stop (FMI 2.0 Co-Simulation: fmi2Discard with fmi2Terminated = true; FMI 3.0: terminateSimulation; Model Exchange: the event update&apos;s terminateSimulation). false: a broken joint goes on, held by its end stops" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 463 -->
-    <ScalarVariable name="alas.lever_arm" valueReference="437" description="Lever arm of each of the two ALAS cuffs: the distance between the two pads by which a cuff carries the ALAS torque onto its segment as a couple (pad force |alas_torque| / alas.lever_arm). A placeholder: 0.1 m, plausible 0.05..0.15 m" causality="parameter" variability="fixed">
+    <!-- index 457 -->
+    <ScalarVariable name="alas.lever_arm" valueReference="431" description="Lever arm of each of the two ALAS cuffs: the distance between the two pads by which a cuff carries the ALAS torque onto its segment as a couple (pad force |alas_torque| / alas.lever_arm). A placeholder: 0.1 m, plausible 0.05..0.15 m" causality="parameter" variability="fixed">
       <Real declaredType="Length" unit="m" min="1E-2" max="5E-1" start="1E-1"/>
     </ScalarVariable>
+    <!-- index 458 -->
+    <ScalarVariable name="sebs_waist_anchor_force[1]" valueReference="432" description="Force of the leg device on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist), x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 459 -->
+    <ScalarVariable name="sebs_waist_anchor_force[2]" valueReference="433" description="Force of the leg device on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist), y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 460 -->
+    <ScalarVariable name="sebs_waist_anchor_force[3]" valueReference="434" description="Force of the leg device on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist), z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 461 -->
+    <ScalarVariable name="sebs_waist_anchor_force_magnitude" valueReference="435" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 462 -->
+    <ScalarVariable name="sebs_thigh_guide_force[1]" valueReference="436" description="Force of the leg device on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh), x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <!-- index 463 -->
+    <ScalarVariable name="sebs_thigh_guide_force[2]" valueReference="437" description="Force of the leg device on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh), y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="sebs_waist_anchor_force[1]" valueReference="438" description="Force of the leg device on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist), x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_thigh_guide_force[3]" valueReference="438" description="Force of the leg device on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh), z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 465 -->
-    <ScalarVariable name="sebs_waist_anchor_force[2]" valueReference="439" description="Force of the leg device on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist), y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_thigh_guide_force_magnitude" valueReference="439" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="sebs_waist_anchor_force[3]" valueReference="440" description="Force of the leg device on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist), z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_shank_guide_force[1]" valueReference="440" description="Force of the leg device on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank), x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="sebs_waist_anchor_force_magnitude" valueReference="441" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s waist anchor (on the pelvis; point sebs_waist)" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_shank_guide_force[2]" valueReference="441" description="Force of the leg device on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank), y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 468 -->
-    <ScalarVariable name="sebs_thigh_guide_force[1]" valueReference="442" description="Force of the leg device on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh), x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_shank_guide_force[3]" valueReference="442" description="Force of the leg device on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank), z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="sebs_thigh_guide_force[2]" valueReference="443" description="Force of the leg device on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh), y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_shank_guide_force_magnitude" valueReference="443" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="sebs_thigh_guide_force[3]" valueReference="444" description="Force of the leg device on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh), z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_foot_anchor_force[1]" valueReference="444" description="Force of the leg device on the leg at the elastic band&apos;s foot anchor (point sebs_foot), x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 471 -->
-    <ScalarVariable name="sebs_thigh_guide_force_magnitude" valueReference="445" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s thigh guide (the band on either side; point sebs_thigh)" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_foot_anchor_force[2]" valueReference="445" description="Force of the leg device on the leg at the elastic band&apos;s foot anchor (point sebs_foot), y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="sebs_shank_guide_force[1]" valueReference="446" description="Force of the leg device on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank), x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_foot_anchor_force[3]" valueReference="446" description="Force of the leg device on the leg at the elastic band&apos;s foot anchor (point sebs_foot), z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="sebs_shank_guide_force[2]" valueReference="447" description="Force of the leg device on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank), y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="sebs_foot_anchor_force_magnitude" valueReference="447" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s foot anchor (point sebs_foot)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 474 -->
-    <ScalarVariable name="sebs_shank_guide_force[3]" valueReference="448" description="Force of the leg device on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank), z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh_anchor_force[1]" valueReference="448" description="Force of the leg device on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh), x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="sebs_shank_guide_force_magnitude" valueReference="449" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s shank guide (the band on either side; point sebs_shank)" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh_anchor_force[2]" valueReference="449" description="Force of the leg device on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh), y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="sebs_foot_anchor_force[1]" valueReference="450" description="Force of the leg device on the leg at the elastic band&apos;s foot anchor (point sebs_foot), x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh_anchor_force[3]" valueReference="450" description="Force of the leg device on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh), z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="sebs_foot_anchor_force[2]" valueReference="451" description="Force of the leg device on the leg at the elastic band&apos;s foot anchor (point sebs_foot), y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_thigh_anchor_force_magnitude" valueReference="451" description="Magnitude of the leg device&apos;s force on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="sebs_foot_anchor_force[3]" valueReference="452" description="Force of the leg device on the leg at the elastic band&apos;s foot anchor (point sebs_foot), z in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank_anchor_force[1]" valueReference="452" description="Force of the leg device on the leg at the EAP band&apos;s distal anchor (point eapb_shank), x in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="sebs_foot_anchor_force_magnitude" valueReference="453" description="Magnitude of the leg device&apos;s force on the leg at the elastic band&apos;s foot anchor (point sebs_foot)" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank_anchor_force[2]" valueReference="453" description="Force of the leg device on the leg at the EAP band&apos;s distal anchor (point eapb_shank), y in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 480 -->
-    <ScalarVariable name="eapb_thigh_anchor_force[1]" valueReference="454" description="Force of the leg device on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh), x in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank_anchor_force[3]" valueReference="454" description="Force of the leg device on the leg at the EAP band&apos;s distal anchor (point eapb_shank), z in the hip base frame" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="eapb_thigh_anchor_force[2]" valueReference="455" description="Force of the leg device on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh), y in the hip base frame" causality="output" variability="continuous">
+    <ScalarVariable name="eapb_shank_anchor_force_magnitude" valueReference="455" description="Magnitude of the leg device&apos;s force on the leg at the EAP band&apos;s distal anchor (point eapb_shank)" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="eapb_thigh_anchor_force[3]" valueReference="456" description="Force of the leg device on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh), z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_shank_cuff[1,1]" valueReference="456" description="Pad 1 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 483 -->
-    <ScalarVariable name="eapb_thigh_anchor_force_magnitude" valueReference="457" description="Magnitude of the leg device&apos;s force on the leg at the EAP band&apos;s proximal anchor (point eapb_thigh)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_shank_cuff[1,2]" valueReference="457" description="Pad 1 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="eapb_shank_anchor_force[1]" valueReference="458" description="Force of the leg device on the leg at the EAP band&apos;s distal anchor (point eapb_shank), x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_shank_cuff[1,3]" valueReference="458" description="Pad 1 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="eapb_shank_anchor_force[2]" valueReference="459" description="Force of the leg device on the leg at the EAP band&apos;s distal anchor (point eapb_shank), y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_shank_cuff[2,1]" valueReference="459" description="Pad 2 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 486 -->
-    <ScalarVariable name="eapb_shank_anchor_force[3]" valueReference="460" description="Force of the leg device on the leg at the EAP band&apos;s distal anchor (point eapb_shank), z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_shank_cuff[2,2]" valueReference="460" description="Pad 2 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="eapb_shank_anchor_force_magnitude" valueReference="461" description="Magnitude of the leg device&apos;s force on the leg at the EAP band&apos;s distal anchor (point eapb_shank)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_shank_cuff[2,3]" valueReference="461" description="Pad 2 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="alas_shank_cuff[1,1]" valueReference="462" description="Pad 1 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_shank_cuff_force[1,1]" valueReference="462" description="Force of the leg device on the leg at pad 1 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 489 -->
-    <ScalarVariable name="alas_shank_cuff[1,2]" valueReference="463" description="Pad 1 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_shank_cuff_force[1,2]" valueReference="463" description="Force of the leg device on the leg at pad 1 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="alas_shank_cuff[1,3]" valueReference="464" description="Pad 1 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_shank_cuff_force[1,3]" valueReference="464" description="Force of the leg device on the leg at pad 1 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="alas_shank_cuff[2,1]" valueReference="465" description="Pad 2 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_shank_cuff_force[2,1]" valueReference="465" description="Force of the leg device on the leg at pad 2 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 492 -->
-    <ScalarVariable name="alas_shank_cuff[2,2]" valueReference="466" description="Pad 2 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_shank_cuff_force[2,2]" valueReference="466" description="Force of the leg device on the leg at pad 2 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="alas_shank_cuff[2,3]" valueReference="467" description="Pad 2 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_shank_cuff_force[2,3]" valueReference="467" description="Force of the leg device on the leg at pad 2 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="alas_shank_cuff_force[1,1]" valueReference="468" description="Force of the leg device on the leg at pad 1 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+    <ScalarVariable name="alas_shank_cuff_force_magnitude" valueReference="468" description="Magnitude of the leg device&apos;s force on the leg at each pad of the ALAS cuff proximal of alas.joint (on the shank), |alas_torque| / alas.lever_arm" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 495 -->
-    <ScalarVariable name="alas_shank_cuff_force[1,2]" valueReference="469" description="Force of the leg device on the leg at pad 1 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_foot_cuff[1,1]" valueReference="469" description="Pad 1 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="alas_shank_cuff_force[1,3]" valueReference="470" description="Force of the leg device on the leg at pad 1 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_foot_cuff[1,2]" valueReference="470" description="Pad 1 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="alas_shank_cuff_force[2,1]" valueReference="471" description="Force of the leg device on the leg at pad 2 of the ALAS cuff proximal of alas.joint (on the shank), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_foot_cuff[1,3]" valueReference="471" description="Pad 1 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 498 -->
-    <ScalarVariable name="alas_shank_cuff_force[2,2]" valueReference="472" description="Force of the leg device on the leg at pad 2 of the ALAS cuff proximal of alas.joint (on the shank), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_foot_cuff[2,1]" valueReference="472" description="Pad 2 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="alas_shank_cuff_force[2,3]" valueReference="473" description="Force of the leg device on the leg at pad 2 of the ALAS cuff proximal of alas.joint (on the shank), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_foot_cuff[2,2]" valueReference="473" description="Pad 2 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="alas_shank_cuff_force_magnitude" valueReference="474" description="Magnitude of the leg device&apos;s force on the leg at each pad of the ALAS cuff proximal of alas.joint (on the shank), |alas_torque| / alas.lever_arm" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
+    <ScalarVariable name="alas_foot_cuff[2,3]" valueReference="474" description="Pad 2 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame" causality="output" variability="continuous">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 501 -->
-    <ScalarVariable name="alas_foot_cuff[1,1]" valueReference="475" description="Pad 1 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_foot_cuff_force[1,1]" valueReference="475" description="Force of the leg device on the leg at pad 1 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="alas_foot_cuff[1,2]" valueReference="476" description="Pad 1 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_foot_cuff_force[1,2]" valueReference="476" description="Force of the leg device on the leg at pad 1 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="alas_foot_cuff[1,3]" valueReference="477" description="Pad 1 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_foot_cuff_force[1,3]" valueReference="477" description="Force of the leg device on the leg at pad 1 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 504 -->
-    <ScalarVariable name="alas_foot_cuff[2,1]" valueReference="478" description="Pad 2 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_foot_cuff_force[2,1]" valueReference="478" description="Force of the leg device on the leg at pad 2 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="alas_foot_cuff[2,2]" valueReference="479" description="Pad 2 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_foot_cuff_force[2,2]" valueReference="479" description="Force of the leg device on the leg at pad 2 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="alas_foot_cuff[2,3]" valueReference="480" description="Pad 2 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame" causality="output" variability="continuous">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="alas_foot_cuff_force[2,3]" valueReference="480" description="Force of the leg device on the leg at pad 2 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 507 -->
-    <ScalarVariable name="alas_foot_cuff_force[1,1]" valueReference="481" description="Force of the leg device on the leg at pad 1 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
+    <ScalarVariable name="alas_foot_cuff_force_magnitude" valueReference="481" description="Magnitude of the leg device&apos;s force on the leg at each pad of the ALAS cuff distal of alas.joint (on the foot side), |alas_torque| / alas.lever_arm" causality="output" variability="continuous">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="alas_foot_cuff_force[1,2]" valueReference="482" description="Force of the leg device on the leg at pad 1 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 509 -->
-    <ScalarVariable name="alas_foot_cuff_force[1,3]" valueReference="483" description="Force of the leg device on the leg at pad 1 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 510 -->
-    <ScalarVariable name="alas_foot_cuff_force[2,1]" valueReference="484" description="Force of the leg device on the leg at pad 2 of the ALAS cuff distal of alas.joint (on the foot side), x in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 511 -->
-    <ScalarVariable name="alas_foot_cuff_force[2,2]" valueReference="485" description="Force of the leg device on the leg at pad 2 of the ALAS cuff distal of alas.joint (on the foot side), y in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 512 -->
-    <ScalarVariable name="alas_foot_cuff_force[2,3]" valueReference="486" description="Force of the leg device on the leg at pad 2 of the ALAS cuff distal of alas.joint (on the foot side), z in the hip base frame (the two pads&apos; forces are opposite: a couple)" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 513 -->
-    <ScalarVariable name="alas_foot_cuff_force_magnitude" valueReference="487" description="Magnitude of the leg device&apos;s force on the leg at each pad of the ALAS cuff distal of alas.joint (on the foot side), |alas_torque| / alas.lever_arm" causality="output" variability="continuous">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <!-- index 514 -->
     <ScalarVariable name="parameter_set" valueReference="7" description="Parameter set: anatomical (1), the shipped defaults; paper_fit (2): The band routing and the toe&apos;s stiffness fitted to the paper&apos;s outcomes (Fig. 8&apos;s steady state, the walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N) within the placeholders&apos; plausible ranges (scripts/studies/placeholders.toml) by scripts/paper_fit.py (docs/paper_fit.md, with the residual of each outcome); source of every value: that fit. Values: sebs.foot_anchor[3] = 0.09, sebs.full_length = 1.074496, sebs.shank_guide[1] = 0.25, sebs.shank_guide[2] = -0.08, sebs.thigh_guide[1] = 0.1, sebs.thigh_guide[2] = -0.09, sebs.waist_anchor[2] = 0.2, stiffness[8] = 15. With paper_fit, a covered parameter still at its anatomical start value takes the fitted value; one set to any other value keeps it" causality="parameter" variability="fixed">
       <Enumeration declaredType="ParameterSet" min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 515 -->
-    <ScalarVariable name="body_height" valueReference="488" description="Body height (stature), used with scaling = from_body; default 1.524 m, the paper&apos;s subject as de Leva&apos;s regression reads Table I (least squares); allowed: every stature of ANSUR II (1.409-1.993 m) with a margin" causality="parameter" variability="fixed">
+    <!-- index 509 -->
+    <ScalarVariable name="body_height" valueReference="482" description="Body height (stature), used with scaling = from_body; default 1.524 m, the paper&apos;s subject as de Leva&apos;s regression reads Table I (least squares); allowed: every stature of ANSUR II (1.409-1.993 m) with a margin" causality="parameter" variability="fixed">
       <Real declaredType="Length" unit="m" min="1.4E0" max="2.1E0" start="1.524E0"/>
     </ScalarVariable>
-    <!-- index 516 -->
-    <ScalarVariable name="body_mass" valueReference="489" description="Body mass, used with scaling = from_body; default 74.7 kg, the paper&apos;s subject as de Leva&apos;s regression reads Table II (least squares); allowed: every body mass of ANSUR II (35.8-144.2 kg) with a margin" causality="parameter" variability="fixed">
+    <!-- index 510 -->
+    <ScalarVariable name="body_mass" valueReference="483" description="Body mass, used with scaling = from_body; default 74.7 kg, the paper&apos;s subject as de Leva&apos;s regression reads Table II (least squares); allowed: every body mass of ANSUR II (35.8-144.2 kg) with a margin" causality="parameter" variability="fixed">
       <Real declaredType="Mass" unit="kg" min="35.0" max="150.0" start="7.47E1"/>
     </ScalarVariable>
-    <!-- index 517 -->
+    <!-- index 511 -->
     <ScalarVariable name="scaling" valueReference="8" description="Where the segments come from: explicit (1), their parameters dh_a, mass, com, inertia (Tables I and II); from_body (2), body_height and body_mass by de Leva (1996, J. Biomech. 29:1223, Table 4, men): thigh, shank, foot and toes, with the band&apos;s and the EAP band&apos;s attachment points and path lengths and the ALAS cuffs&apos; lever arm scaled with their segments. derived.* shows the values used" causality="parameter" variability="fixed">
       <Enumeration declaredType="Scaling" min="1" max="2" start="1"/>
     </ScalarVariable>
+    <!-- index 512 -->
+    <ScalarVariable name="derived.dh_a[1]" valueReference="484" description="Modified-DH length a_(i-1) before joint 1 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 513 -->
+    <ScalarVariable name="derived.dh_a[2]" valueReference="485" description="Modified-DH length a_(i-1) before joint 2 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 514 -->
+    <ScalarVariable name="derived.dh_a[3]" valueReference="486" description="Modified-DH length a_(i-1) before joint 3 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 515 -->
+    <ScalarVariable name="derived.dh_a[4]" valueReference="487" description="Modified-DH length a_(i-1) before joint 4 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 516 -->
+    <ScalarVariable name="derived.dh_a[5]" valueReference="488" description="Modified-DH length a_(i-1) before joint 5 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 517 -->
+    <ScalarVariable name="derived.dh_a[6]" valueReference="489" description="Modified-DH length a_(i-1) before joint 6 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="derived.dh_a[1]" valueReference="490" description="Modified-DH length a_(i-1) before joint 1 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.dh_a[7]" valueReference="490" description="Modified-DH length a_(i-1) before joint 7 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 519 -->
-    <ScalarVariable name="derived.dh_a[2]" valueReference="491" description="Modified-DH length a_(i-1) before joint 2 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.dh_a[8]" valueReference="491" description="Modified-DH length a_(i-1) before joint 8 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="derived.dh_a[3]" valueReference="492" description="Modified-DH length a_(i-1) before joint 3 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.mass[1]" valueReference="492" description="Mass of link 1 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="derived.dh_a[4]" valueReference="493" description="Modified-DH length a_(i-1) before joint 4 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.mass[2]" valueReference="493" description="Mass of link 2 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 522 -->
-    <ScalarVariable name="derived.dh_a[5]" valueReference="494" description="Modified-DH length a_(i-1) before joint 5 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.mass[3]" valueReference="494" description="Mass of link 3 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="derived.dh_a[6]" valueReference="495" description="Modified-DH length a_(i-1) before joint 6 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.mass[4]" valueReference="495" description="Mass of link 4 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="derived.dh_a[7]" valueReference="496" description="Modified-DH length a_(i-1) before joint 7 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.mass[5]" valueReference="496" description="Mass of link 5 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 525 -->
-    <ScalarVariable name="derived.dh_a[8]" valueReference="497" description="Modified-DH length a_(i-1) before joint 8 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.mass[6]" valueReference="497" description="Mass of link 6 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="derived.mass[1]" valueReference="498" description="Mass of link 1 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.mass[7]" valueReference="498" description="Mass of link 7 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="derived.mass[2]" valueReference="499" description="Mass of link 2 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.mass[8]" valueReference="499" description="Mass of link 8 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 528 -->
-    <ScalarVariable name="derived.mass[3]" valueReference="500" description="Mass of link 3 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="derived.com[1,1]" valueReference="500" description="Centre of gravity of link 1, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="derived.mass[4]" valueReference="501" description="Mass of link 4 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="derived.com[1,2]" valueReference="501" description="Centre of gravity of link 1, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="derived.mass[5]" valueReference="502" description="Mass of link 5 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="derived.com[1,3]" valueReference="502" description="Centre of gravity of link 1, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 531 -->
-    <ScalarVariable name="derived.mass[6]" valueReference="503" description="Mass of link 6 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="derived.com[2,1]" valueReference="503" description="Centre of gravity of link 2, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="derived.mass[7]" valueReference="504" description="Mass of link 7 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="derived.com[2,2]" valueReference="504" description="Centre of gravity of link 2, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="derived.mass[8]" valueReference="505" description="Mass of link 8 as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="derived.com[2,3]" valueReference="505" description="Centre of gravity of link 2, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 534 -->
-    <ScalarVariable name="derived.com[1,1]" valueReference="506" description="Centre of gravity of link 1, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[3,1]" valueReference="506" description="Centre of gravity of link 3, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="derived.com[1,2]" valueReference="507" description="Centre of gravity of link 1, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[3,2]" valueReference="507" description="Centre of gravity of link 3, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="derived.com[1,3]" valueReference="508" description="Centre of gravity of link 1, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[3,3]" valueReference="508" description="Centre of gravity of link 3, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 537 -->
-    <ScalarVariable name="derived.com[2,1]" valueReference="509" description="Centre of gravity of link 2, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[4,1]" valueReference="509" description="Centre of gravity of link 4, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="derived.com[2,2]" valueReference="510" description="Centre of gravity of link 2, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[4,2]" valueReference="510" description="Centre of gravity of link 4, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="derived.com[2,3]" valueReference="511" description="Centre of gravity of link 2, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[4,3]" valueReference="511" description="Centre of gravity of link 4, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 540 -->
-    <ScalarVariable name="derived.com[3,1]" valueReference="512" description="Centre of gravity of link 3, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[5,1]" valueReference="512" description="Centre of gravity of link 5, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="derived.com[3,2]" valueReference="513" description="Centre of gravity of link 3, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[5,2]" valueReference="513" description="Centre of gravity of link 5, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="derived.com[3,3]" valueReference="514" description="Centre of gravity of link 3, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[5,3]" valueReference="514" description="Centre of gravity of link 5, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="derived.com[4,1]" valueReference="515" description="Centre of gravity of link 4, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[6,1]" valueReference="515" description="Centre of gravity of link 6, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="derived.com[4,2]" valueReference="516" description="Centre of gravity of link 4, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[6,2]" valueReference="516" description="Centre of gravity of link 6, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="derived.com[4,3]" valueReference="517" description="Centre of gravity of link 4, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[6,3]" valueReference="517" description="Centre of gravity of link 6, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="derived.com[5,1]" valueReference="518" description="Centre of gravity of link 5, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[7,1]" valueReference="518" description="Centre of gravity of link 7, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="derived.com[5,2]" valueReference="519" description="Centre of gravity of link 5, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[7,2]" valueReference="519" description="Centre of gravity of link 7, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="derived.com[5,3]" valueReference="520" description="Centre of gravity of link 5, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[7,3]" valueReference="520" description="Centre of gravity of link 7, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="derived.com[6,1]" valueReference="521" description="Centre of gravity of link 6, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[8,1]" valueReference="521" description="Centre of gravity of link 8, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="derived.com[6,2]" valueReference="522" description="Centre of gravity of link 6, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[8,2]" valueReference="522" description="Centre of gravity of link 8, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="derived.com[6,3]" valueReference="523" description="Centre of gravity of link 6, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.com[8,3]" valueReference="523" description="Centre of gravity of link 8, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="derived.com[7,1]" valueReference="524" description="Centre of gravity of link 7, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.inertia[1,1]" valueReference="524" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="derived.com[7,2]" valueReference="525" description="Centre of gravity of link 7, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.inertia[1,2]" valueReference="525" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="derived.com[7,3]" valueReference="526" description="Centre of gravity of link 7, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.inertia[1,3]" valueReference="526" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 555 -->
-    <ScalarVariable name="derived.com[8,1]" valueReference="527" description="Centre of gravity of link 8, x in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.inertia[2,1]" valueReference="527" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 556 -->
-    <ScalarVariable name="derived.com[8,2]" valueReference="528" description="Centre of gravity of link 8, y in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.inertia[2,2]" valueReference="528" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 557 -->
-    <ScalarVariable name="derived.com[8,3]" valueReference="529" description="Centre of gravity of link 8, z in the link frame as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.inertia[2,3]" valueReference="529" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 558 -->
-    <ScalarVariable name="derived.inertia[1,1]" valueReference="530" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[3,1]" valueReference="530" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="derived.inertia[1,2]" valueReference="531" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[3,2]" valueReference="531" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 560 -->
-    <ScalarVariable name="derived.inertia[1,3]" valueReference="532" description="Principal moment of inertia of link 1 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[3,3]" valueReference="532" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 561 -->
-    <ScalarVariable name="derived.inertia[2,1]" valueReference="533" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[4,1]" valueReference="533" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 562 -->
-    <ScalarVariable name="derived.inertia[2,2]" valueReference="534" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[4,2]" valueReference="534" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 563 -->
-    <ScalarVariable name="derived.inertia[2,3]" valueReference="535" description="Principal moment of inertia of link 2 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[4,3]" valueReference="535" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="derived.inertia[3,1]" valueReference="536" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[5,1]" valueReference="536" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 565 -->
-    <ScalarVariable name="derived.inertia[3,2]" valueReference="537" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[5,2]" valueReference="537" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 566 -->
-    <ScalarVariable name="derived.inertia[3,3]" valueReference="538" description="Principal moment of inertia of link 3 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[5,3]" valueReference="538" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 567 -->
-    <ScalarVariable name="derived.inertia[4,1]" valueReference="539" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[6,1]" valueReference="539" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 568 -->
-    <ScalarVariable name="derived.inertia[4,2]" valueReference="540" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[6,2]" valueReference="540" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="derived.inertia[4,3]" valueReference="541" description="Principal moment of inertia of link 4 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[6,3]" valueReference="541" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 570 -->
-    <ScalarVariable name="derived.inertia[5,1]" valueReference="542" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[7,1]" valueReference="542" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 571 -->
-    <ScalarVariable name="derived.inertia[5,2]" valueReference="543" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[7,2]" valueReference="543" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 572 -->
-    <ScalarVariable name="derived.inertia[5,3]" valueReference="544" description="Principal moment of inertia of link 5 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[7,3]" valueReference="544" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 573 -->
-    <ScalarVariable name="derived.inertia[6,1]" valueReference="545" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[8,1]" valueReference="545" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="derived.inertia[6,2]" valueReference="546" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[8,2]" valueReference="546" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 575 -->
-    <ScalarVariable name="derived.inertia[6,3]" valueReference="547" description="Principal moment of inertia of link 6 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.inertia[8,3]" valueReference="547" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Inertia" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 576 -->
-    <ScalarVariable name="derived.inertia[7,1]" valueReference="548" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2"/>
+    <ScalarVariable name="derived.sebs.waist_anchor[1]" valueReference="548" description="Elastic band&apos;s waist anchor in the hip base frame, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 577 -->
-    <ScalarVariable name="derived.inertia[7,2]" valueReference="549" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2"/>
+    <ScalarVariable name="derived.sebs.waist_anchor[2]" valueReference="549" description="Elastic band&apos;s waist anchor in the hip base frame, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 578 -->
-    <ScalarVariable name="derived.inertia[7,3]" valueReference="550" description="Principal moment of inertia of link 7 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2"/>
+    <ScalarVariable name="derived.sebs.waist_anchor[3]" valueReference="550" description="Elastic band&apos;s waist anchor in the hip base frame, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="derived.inertia[8,1]" valueReference="551" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame x axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2"/>
+    <ScalarVariable name="derived.sebs.thigh_guide[1]" valueReference="551" description="Elastic band&apos;s thigh guide in the frame of link 3, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 580 -->
-    <ScalarVariable name="derived.inertia[8,2]" valueReference="552" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame y axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2"/>
+    <ScalarVariable name="derived.sebs.thigh_guide[2]" valueReference="552" description="Elastic band&apos;s thigh guide in the frame of link 3, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 581 -->
-    <ScalarVariable name="derived.inertia[8,3]" valueReference="553" description="Principal moment of inertia of link 8 about its centre of gravity, link-frame z axis as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Inertia" unit="kg.m2"/>
+    <ScalarVariable name="derived.sebs.thigh_guide[3]" valueReference="553" description="Elastic band&apos;s thigh guide in the frame of link 3, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 582 -->
-    <ScalarVariable name="derived.sebs.waist_anchor[1]" valueReference="554" description="Elastic band&apos;s waist anchor in the hip base frame, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.sebs.shank_guide[1]" valueReference="554" description="Elastic band&apos;s shank guide in the frame of link 4, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 583 -->
-    <ScalarVariable name="derived.sebs.waist_anchor[2]" valueReference="555" description="Elastic band&apos;s waist anchor in the hip base frame, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.sebs.shank_guide[2]" valueReference="555" description="Elastic band&apos;s shank guide in the frame of link 4, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="derived.sebs.waist_anchor[3]" valueReference="556" description="Elastic band&apos;s waist anchor in the hip base frame, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.sebs.shank_guide[3]" valueReference="556" description="Elastic band&apos;s shank guide in the frame of link 4, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 585 -->
-    <ScalarVariable name="derived.sebs.thigh_guide[1]" valueReference="557" description="Elastic band&apos;s thigh guide in the frame of link 3, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.sebs.foot_anchor[1]" valueReference="557" description="Elastic band&apos;s foot anchor in the frame of link sebs.foot_link, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 586 -->
-    <ScalarVariable name="derived.sebs.thigh_guide[2]" valueReference="558" description="Elastic band&apos;s thigh guide in the frame of link 3, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.sebs.foot_anchor[2]" valueReference="558" description="Elastic band&apos;s foot anchor in the frame of link sebs.foot_link, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 587 -->
-    <ScalarVariable name="derived.sebs.thigh_guide[3]" valueReference="559" description="Elastic band&apos;s thigh guide in the frame of link 3, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.sebs.foot_anchor[3]" valueReference="559" description="Elastic band&apos;s foot anchor in the frame of link sebs.foot_link, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 588 -->
-    <ScalarVariable name="derived.sebs.shank_guide[1]" valueReference="560" description="Elastic band&apos;s shank guide in the frame of link 4, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="derived.sebs.rest_length" valueReference="560" description="Elastic band&apos;s rest length as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="derived.sebs.shank_guide[2]" valueReference="561" description="Elastic band&apos;s shank guide in the frame of link 4, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
+    <ScalarVariable name="derived.sebs.full_length" valueReference="561" description="Elastic band&apos;s path length at full extension as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 590 -->
-    <ScalarVariable name="derived.sebs.shank_guide[3]" valueReference="562" description="Elastic band&apos;s shank guide in the frame of link 4, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.eapb.thigh_anchor[1]" valueReference="562" description="EAP band&apos;s proximal anchor in the frame of link eapb.thigh_link, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 591 -->
-    <ScalarVariable name="derived.sebs.foot_anchor[1]" valueReference="563" description="Elastic band&apos;s foot anchor in the frame of link sebs.foot_link, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.eapb.thigh_anchor[2]" valueReference="563" description="EAP band&apos;s proximal anchor in the frame of link eapb.thigh_link, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 592 -->
-    <ScalarVariable name="derived.sebs.foot_anchor[2]" valueReference="564" description="Elastic band&apos;s foot anchor in the frame of link sebs.foot_link, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.eapb.thigh_anchor[3]" valueReference="564" description="EAP band&apos;s proximal anchor in the frame of link eapb.thigh_link, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 593 -->
-    <ScalarVariable name="derived.sebs.foot_anchor[3]" valueReference="565" description="Elastic band&apos;s foot anchor in the frame of link sebs.foot_link, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.eapb.shank_anchor[1]" valueReference="565" description="EAP band&apos;s distal anchor in the frame of link eapb.shank_link, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="derived.sebs.rest_length" valueReference="566" description="Elastic band&apos;s rest length as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.eapb.shank_anchor[2]" valueReference="566" description="EAP band&apos;s distal anchor in the frame of link eapb.shank_link, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 595 -->
-    <ScalarVariable name="derived.sebs.full_length" valueReference="567" description="Elastic band&apos;s path length at full extension as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Length" unit="m"/>
+    <ScalarVariable name="derived.eapb.shank_anchor[3]" valueReference="567" description="EAP band&apos;s distal anchor in the frame of link eapb.shank_link, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+      <Real declaredType="Position" unit="m"/>
     </ScalarVariable>
     <!-- index 596 -->
-    <ScalarVariable name="derived.eapb.thigh_anchor[1]" valueReference="568" description="EAP band&apos;s proximal anchor in the frame of link eapb.thigh_link, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 597 -->
-    <ScalarVariable name="derived.eapb.thigh_anchor[2]" valueReference="569" description="EAP band&apos;s proximal anchor in the frame of link eapb.thigh_link, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 598 -->
-    <ScalarVariable name="derived.eapb.thigh_anchor[3]" valueReference="570" description="EAP band&apos;s proximal anchor in the frame of link eapb.thigh_link, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 599 -->
-    <ScalarVariable name="derived.eapb.shank_anchor[1]" valueReference="571" description="EAP band&apos;s distal anchor in the frame of link eapb.shank_link, x as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 600 -->
-    <ScalarVariable name="derived.eapb.shank_anchor[2]" valueReference="572" description="EAP band&apos;s distal anchor in the frame of link eapb.shank_link, y as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 601 -->
-    <ScalarVariable name="derived.eapb.shank_anchor[3]" valueReference="573" description="EAP band&apos;s distal anchor in the frame of link eapb.shank_link, z as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
-      <Real declaredType="Position" unit="m"/>
-    </ScalarVariable>
-    <!-- index 602 -->
-    <ScalarVariable name="derived.eapb.rest_length" valueReference="574" description="EAP band&apos;s rest length as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="derived.eapb.rest_length" valueReference="568" description="EAP band&apos;s rest length as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <!-- index 603 -->
-    <ScalarVariable name="derived.alas.lever_arm" valueReference="575" description="ALAS cuffs&apos; lever arm as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
+    <!-- index 597 -->
+    <ScalarVariable name="derived.alas.lever_arm" valueReference="569" description="ALAS cuffs&apos; lever arm as the model uses it: the parameter with scaling = explicit, from body_height and body_mass with from_body" causality="calculatedParameter" variability="fixed">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2641,14 +2617,14 @@
       <Unknown index="228" dependencies="228" dependenciesKind="dependent"/>
       <Unknown index="229" dependencies="229" dependenciesKind="dependent"/>
       <Unknown index="230" dependencies="230" dependenciesKind="dependent"/>
-      <Unknown index="231" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="232" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="233" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="234" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="235" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="236" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="237" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="238" dependencies="215 216 217 218 219 220 221 222 283 285 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="231" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="232" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="233" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="234" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="235" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="236" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="237" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="238" dependencies="215 216 217 218 219 220 221 222 283 285 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="239" dependencies="215 223" dependenciesKind="dependent dependent"/>
       <Unknown index="240" dependencies="216 224" dependenciesKind="dependent dependent"/>
       <Unknown index="241" dependencies="217 225" dependenciesKind="dependent dependent"/>
@@ -2673,18 +2649,18 @@
       <Unknown index="260" dependencies="220" dependenciesKind="dependent"/>
       <Unknown index="261" dependencies="221" dependenciesKind="dependent"/>
       <Unknown index="262" dependencies="222" dependenciesKind="dependent"/>
-      <Unknown index="263" dependencies="209 210 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="264" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="265" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="266" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="267" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="268" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="269" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="270" dependencies="209 210 211 212 213 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="263" dependencies="209 210 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="264" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="265" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="266" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="267" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="268" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="269" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="270" dependencies="209 210 211 212 213 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="279" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="280" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="281" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="282" dependencies="418" dependenciesKind="dependent"/>
+      <Unknown index="281" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="282" dependencies="412" dependenciesKind="dependent"/>
       <Unknown index="283" dependencies="283" dependenciesKind="dependent"/>
       <Unknown index="284" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="285" dependencies="285" dependenciesKind="dependent"/>
@@ -2756,100 +2732,94 @@
       <Unknown index="351" dependencies="215 216 217 218" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="352" dependencies="215 216 217 218" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="353" dependencies="216 217 218" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="354" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="355" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="356" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="354" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="355" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="356" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="357" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="358" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="359" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="360" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="361" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="362" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="363" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="360" dependencies="212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="361" dependencies="212 213 214 215 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="362" dependencies="212 213 214 216 217 218 219 220 221 222 369" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="363" dependencies="216 217 218 219 220 221 222 223 224 225 226 227 228 229 230" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="364" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="365" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="366" dependencies="212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="367" dependencies="212 213 214 215 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="368" dependencies="212 213 214 216 217 218 219 220 221 222 375" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="369" dependencies="216 217 218 219 220 221 222 223 224 225 226 227 228 229 230" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="370" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="377" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="378" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="379" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="380" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="381" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="382" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="383" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="384" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="385" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="386" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="387" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="388" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="389" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="390" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="391" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="392" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 418 283 285"/>
-      <Unknown index="406" dependencies="418" dependenciesKind="dependent"/>
-      <Unknown index="407" dependencies="418" dependenciesKind="dependent"/>
-      <Unknown index="408" dependencies="206 418" dependenciesKind="dependent dependent"/>
+      <Unknown index="371" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="372" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="373" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="374" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="375" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="376" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="377" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="378" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="379" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="380" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="381" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="382" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="383" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="384" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="385" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="386" dependencies="215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 412 283 285"/>
+      <Unknown index="400" dependencies="412" dependenciesKind="dependent"/>
+      <Unknown index="401" dependencies="412" dependenciesKind="dependent"/>
+      <Unknown index="402" dependencies="206 412" dependenciesKind="dependent dependent"/>
+      <Unknown index="448" dependencies="" dependenciesKind=""/>
+      <Unknown index="449" dependencies="" dependenciesKind=""/>
+      <Unknown index="450" dependencies="" dependenciesKind=""/>
+      <Unknown index="451" dependencies="" dependenciesKind=""/>
+      <Unknown index="452" dependencies="" dependenciesKind=""/>
+      <Unknown index="453" dependencies="" dependenciesKind=""/>
       <Unknown index="454" dependencies="" dependenciesKind=""/>
       <Unknown index="455" dependencies="" dependenciesKind=""/>
-      <Unknown index="456" dependencies="" dependenciesKind=""/>
-      <Unknown index="457" dependencies="" dependenciesKind=""/>
-      <Unknown index="458" dependencies="" dependenciesKind=""/>
-      <Unknown index="459" dependencies="" dependenciesKind=""/>
-      <Unknown index="460" dependencies="" dependenciesKind=""/>
-      <Unknown index="461" dependencies="" dependenciesKind=""/>
-      <Unknown index="464" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="465" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="466" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="467" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="468" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="469" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="470" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="471" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="472" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="473" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="474" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="475" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="476" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="477" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="478" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="479" dependencies="215 216 217 218 219 220 221 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="480" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="481" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="482" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="483" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="484" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="485" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="486" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="487" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="488" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="489" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="490" dependencies="216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="491" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="492" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="493" dependencies="216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="494" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="495" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="496" dependencies="216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="497" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="498" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="499" dependencies="216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="500" dependencies="283" dependenciesKind="dependent"/>
-      <Unknown index="501" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="502" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="503" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="504" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="505" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="506" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="507" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="508" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="509" dependencies="216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="510" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="511" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="512" dependencies="216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="513" dependencies="283" dependenciesKind="dependent"/>
+      <Unknown index="458" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="459" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="460" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="461" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="462" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="463" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="464" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="465" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="466" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="467" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="468" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="469" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="470" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="471" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="472" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="473" dependencies="215 216 217 218 219 220 221 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="474" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="475" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="476" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="477" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="478" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="479" dependencies="215 216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="480" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="481" dependencies="216 217 218 219 220 221 222 285" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="482" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="483" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="484" dependencies="216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="485" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="486" dependencies="215 216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="487" dependencies="216 217 218 219 220 221" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="488" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="489" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="490" dependencies="216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="491" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="492" dependencies="215 216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="493" dependencies="216 217 218 219 220 283" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="494" dependencies="283" dependenciesKind="dependent"/>
+      <Unknown index="495" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="496" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="497" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="498" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="499" dependencies="215 216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="500" dependencies="216 217 218 219 220 221 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="501" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="502" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="503" dependencies="216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="504" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="505" dependencies="215 216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="506" dependencies="216 217 218 219 220 221 222 283" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="507" dependencies="283" dependenciesKind="dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="223" dependencies="223" dependenciesKind="dependent"/>
@@ -2860,17 +2830,17 @@
       <Unknown index="228" dependencies="228" dependenciesKind="dependent"/>
       <Unknown index="229" dependencies="229" dependenciesKind="dependent"/>
       <Unknown index="230" dependencies="230" dependenciesKind="dependent"/>
-      <Unknown index="410" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="411" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="412" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="413" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="414" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="415" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="416" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="417" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 375 418" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="419" dependencies="206 418" dependenciesKind="dependent dependent"/>
-      <Unknown index="420" dependencies="207 283" dependenciesKind="dependent dependent"/>
-      <Unknown index="421" dependencies="208 285" dependenciesKind="dependent dependent"/>
+      <Unknown index="404" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="405" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="406" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="407" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="408" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="409" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="410" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="411" dependencies="198 199 200 201 202 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 283 285 369 412" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="413" dependencies="206 412" dependenciesKind="dependent dependent"/>
+      <Unknown index="414" dependencies="207 283" dependenciesKind="dependent dependent"/>
+      <Unknown index="415" dependencies="208 285" dependenciesKind="dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="215"/>
@@ -3023,12 +2993,12 @@
       <Unknown index="362"/>
       <Unknown index="363"/>
       <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="366"/>
-      <Unknown index="367"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
       <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
@@ -3039,35 +3009,35 @@
       <Unknown index="384"/>
       <Unknown index="385"/>
       <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
       <Unknown index="406"/>
       <Unknown index="407"/>
       <Unknown index="408"/>
+      <Unknown index="409"/>
       <Unknown index="410"/>
       <Unknown index="411"/>
       <Unknown index="412"/>
       <Unknown index="413"/>
       <Unknown index="414"/>
       <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="417"/>
-      <Unknown index="418"/>
-      <Unknown index="419"/>
-      <Unknown index="420"/>
-      <Unknown index="421"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
       <Unknown index="454"/>
       <Unknown index="455"/>
-      <Unknown index="456"/>
-      <Unknown index="457"/>
       <Unknown index="458"/>
       <Unknown index="459"/>
       <Unknown index="460"/>
       <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
       <Unknown index="464"/>
       <Unknown index="465"/>
       <Unknown index="466"/>
@@ -3112,12 +3082,12 @@
       <Unknown index="505"/>
       <Unknown index="506"/>
       <Unknown index="507"/>
-      <Unknown index="508"/>
-      <Unknown index="509"/>
-      <Unknown index="510"/>
-      <Unknown index="511"/>
       <Unknown index="512"/>
       <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
       <Unknown index="518"/>
       <Unknown index="519"/>
       <Unknown index="520"/>
@@ -3198,12 +3168,6 @@
       <Unknown index="595"/>
       <Unknown index="596"/>
       <Unknown index="597"/>
-      <Unknown index="598"/>
-      <Unknown index="599"/>
-      <Unknown index="600"/>
-      <Unknown index="601"/>
-      <Unknown index="602"/>
-      <Unknown index="603"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

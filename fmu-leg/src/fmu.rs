@@ -455,13 +455,6 @@ fmi_core::variables! {
                 XYZ[k - 1]
             ))
         }),
-        sebs_force_vector: RealArray<3> = t.real_array("sebs_force_vector", |k| {
-            Decl::output().typ("Force").desc(format!(
-                "Band force on the foot attachment point, {} in the hip base frame (an alias of \
-                 sebs_foot_anchor_force[{k}]: the same values)",
-                XYZ[k - 1]
-            ))
-        }),
         eapb_thigh: RealArray<3> = t.real_array("eapb_thigh", |k| {
             Decl::output().typ("Position").desc(format!(
                 "EAP band proximal attachment point, {} in the hip base frame",
@@ -471,13 +464,6 @@ fmi_core::variables! {
         eapb_shank: RealArray<3> = t.real_array("eapb_shank", |k| {
             Decl::output().typ("Position").desc(format!(
                 "EAP band distal attachment point, {} in the hip base frame",
-                XYZ[k - 1]
-            ))
-        }),
-        eapb_force_vector: RealArray<3> = t.real_array("eapb_force_vector", |k| {
-            Decl::output().typ("Force").desc(format!(
-                "EAP band force on the distal attachment point, {} in the hip base frame (an alias \
-                 of eapb_shank_anchor_force[{k}]: the same values)",
                 XYZ[k - 1]
             ))
         }),
@@ -1052,10 +1038,8 @@ fn jacobian_references(r: &Vars) -> (Vec<u32>, Vec<u32>) {
         refs(&r.sebs_foot),
         refs(&r.sebs_thigh),
         refs(&r.sebs_shank),
-        refs(&r.sebs_force_vector),
         refs(&r.eapb_thigh),
         refs(&r.eapb_shank),
-        refs(&r.eapb_force_vector),
         refs(&r.f_ext_position),
         refs(&r.e_kin),
         refs(&r.e_pot),
@@ -1411,10 +1395,8 @@ impl Leg {
         r.sebs_foot.set(v, parts.band.foot);
         r.sebs_thigh.set(v, parts.band.thigh);
         r.sebs_shank.set(v, parts.band.shank);
-        r.sebs_force_vector.set(v, parts.band.vector);
         r.eapb_thigh.set(v, parts.eap.thigh);
         r.eapb_shank.set(v, parts.eap.shank);
-        r.eapb_force_vector.set(v, parts.eap.vector);
         r.f_ext_position.set(v, parts.ext_point);
 
         r.interface.write(v, &self.model.interface(&parts));

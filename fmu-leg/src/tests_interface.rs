@@ -298,41 +298,73 @@ fn the_band_pulls_its_anchors_along_the_band() {
     assert!(sum.norm() < 1e-12 * ft.force.norm(), "{sum}");
 }
 
-/// `sebs_force_vector` is the force on the foot anchor and `eapb_force_vector` the one on the
-/// EAP band's distal anchor, by definition: the same bits as `sebs_foot_anchor_force` and
-/// `eapb_shank_anchor_force` at every step, with every device pulling, on both solvers.
+/// One name for one thing: with every device pulling (band, ALAS, EAP band), an external
+/// force on the shank and gravity, no two Real outputs (arrays compared whole, element by
+/// element) carry the same bits at every one of 300 steps, on both solvers. Outputs constant
+/// over the run (a force never applied) are left out: equal zeros say nothing. The EAP band's
+/// anchors are moved off the SEBS's guides, where the shipped parameters put them. Equal by
+/// physics, not by name: the straight EAP band pulls its two anchors with one tension, so
+/// their force magnitudes agree.
 #[test]
-fn the_force_vectors_are_the_anchor_forces() {
+fn no_two_outputs_are_one_thing() {
+    use fmi_core::Causality;
+    use std::collections::BTreeMap;
     for solver in [1, 2] {
         let (t, mut v) = acting();
         v.integer[vr(&t, "solver")] = solver;
         v.real[vr(&t, "gravity[2]")] = -9.81;
         v.real[vr(&t, "band_force_command")] = 60.0;
+        v.real[vr(&t, "alas_command")] = 0.5;
         v.real[vr(&t, "eapb_voltage")] = 1000.0;
         v.real[vr(&t, "q_start[4]")] = -1.0;
+        v.integer[vr(&t, "f_ext_link")] = 4;
+        v.real[vr(&t, "f_ext[1]")] = 5.0;
+        v.real[vr(&t, "eapb.shank_anchor[2]")] += 0.01;
+        v.real[vr(&t, "eapb.thigh_anchor[2]")] += 0.01;
         let (mut leg, mut ctx) = start(&mut v);
-        let r = *leg.vars();
-        let f = r.interface;
+        // Each output group (`name` of `name[k]` / `name[i,k]`) and its references.
+        let mut groups: BTreeMap<String, Vec<usize>> = BTreeMap::new();
+        for var in t
+            .vars
+            .iter()
+            .filter(|x| x.decl.causality == Causality::Output)
+        {
+            if var.vtype == fmi_core::VarType::Real {
+                let name = var.name.split('[').next().unwrap().to_string();
+                groups.entry(name).or_default().push(var.vr as usize);
+            }
+        }
+        let mut series: BTreeMap<&String, Vec<u64>> = BTreeMap::new();
         for k in 0..300 {
             leg.do_step(&mut v, k as f64 * 0.001, 0.001, &mut ctx)
                 .unwrap();
-            let bits = |x: [f64; 3]| x.map(f64::to_bits);
-            let (band, foot) = (
-                r.sebs_force_vector.get(&v),
-                f.sebs_foot_anchor.force.get(&v),
-            );
-            let (eap, shank) = (
-                r.eapb_force_vector.get(&v),
-                f.eapb_shank_anchor.force.get(&v),
-            );
-            assert_eq!(bits(band), bits(foot), "solver {solver}, step {k}");
-            assert_eq!(bits(eap), bits(shank), "solver {solver}, step {k}");
+            for (name, refs) in &groups {
+                let s = series.entry(name).or_default();
+                s.extend(refs.iter().map(|&r| v.real[r].to_bits()));
+            }
         }
-        let norm = |x: [f64; 3]| Vector3::from(x).norm();
-        assert!(norm(r.sebs_force_vector.get(&v)) > 1.0, "the band pulls");
+        let moving: Vec<_> = series
+            .iter()
+            .filter(|(name, s)| {
+                let n = groups[name.as_str()].len();
+                s.chunks(n).any(|c| c != &s[..n])
+            })
+            .collect();
+        const BY_PHYSICS: &str =
+            "eapb_shank_anchor_force_magnitude = eapb_thigh_anchor_force_magnitude";
+        let mut same = Vec::new();
+        for (a, (na, sa)) in moving.iter().enumerate() {
+            for (nb, sb) in &moving[a + 1..] {
+                let pair = format!("{na} = {nb}");
+                if sa == sb && pair != BY_PHYSICS {
+                    same.push(pair);
+                }
+            }
+        }
         assert!(
-            norm(r.eapb_force_vector.get(&v)) > 1.0,
-            "the EAP band pulls"
+            same.is_empty(),
+            "solver {solver}: the same values: {same:?}"
         );
+        assert!(moving.len() > 40, "{} outputs move", moving.len());
     }
 }

@@ -135,7 +135,10 @@ def viewer_record(record: list[tuple[str, str]], inst: str = "leg") -> list[tupl
     for i in range(1, N + 1):
         extra += [(inst, f"limit_active[{i}]"), (inst, f"broken[{i}]")]
         extra += [(inst, f"tau_{s}[{i}]") for s in ("device", "passive", "wall")]
-    for group in ("sebs_waist", "sebs_thigh", "sebs_shank", "sebs_foot", "sebs_force_vector", "eapb_thigh", "eapb_shank", "eapb_force_vector"):
+    points = ("sebs_waist", "sebs_thigh", "sebs_shank", "sebs_foot", "eapb_thigh", "eapb_shank")
+    forces = ("sebs_waist_anchor_force", "sebs_thigh_guide_force", "sebs_shank_guide_force",
+              "sebs_foot_anchor_force", "eapb_thigh_anchor_force", "eapb_shank_anchor_force")
+    for group in points + forces:
         extra += [(inst, f"{group}[{k}]") for k in range(1, 4)]
     out, seen = [], set()
     for r in record + extra:

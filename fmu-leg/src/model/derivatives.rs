@@ -48,7 +48,7 @@ use nalgebra::{SMatrix, Vector3};
 pub const NU: usize = 17;
 
 /// Number of differentiated Real outputs ([`output_names`]).
-pub const NY: usize = 199;
+pub const NY: usize = 193;
 
 /// The states in [`State`] order, by their FMU variable names.
 pub const STATE_NAMES: [&str; S] = [
@@ -97,7 +97,7 @@ pub const INPUT_NAMES: [&str; NU] = [
 /// The output groups in the order of the rows of `C` and `D`: name, rows, columns (1 for a
 /// vector, 0 for a scalar). The derivative outputs `der(qd[i])`, `der(sebs_actuator_state)`,
 /// `der(alas_torque)`, `der(eapb_electrostatic_force)` are rows of `A` and `B`.
-const OUTPUT_GROUPS: [(&str, usize, usize); 48] = [
+const OUTPUT_GROUPS: [(&str, usize, usize); 46] = [
     ("q", N, 1),
     ("qd", N, 1),
     ("tau_device", N, 1),
@@ -121,10 +121,8 @@ const OUTPUT_GROUPS: [(&str, usize, usize); 48] = [
     ("sebs_foot", 3, 1),
     ("sebs_thigh", 3, 1),
     ("sebs_shank", 3, 1),
-    ("sebs_force_vector", 3, 1),
     ("eapb_thigh", 3, 1),
     ("eapb_shank", 3, 1),
-    ("eapb_force_vector", 3, 1),
     ("f_ext_position", 3, 1),
     ("E_kin", 1, 0),
     ("E_pot", 1, 0),
@@ -520,16 +518,7 @@ impl LegModel {
         put(x[I_ALAS]);
         put(tension);
         put(x[I_EAP]);
-        for v in [
-            foot,
-            thigh,
-            shank,
-            foot_vector,
-            e_thigh,
-            e_shank,
-            eap_vector,
-            ext_point,
-        ] {
+        for v in [foot, thigh, shank, e_thigh, e_shank, ext_point] {
             v.iter().for_each(|&e| put(e));
         }
         // E_kin = 1/2 qd^T M qd (with the armature), E_pot (`LegModel::energies_at_poses`).
