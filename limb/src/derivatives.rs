@@ -218,7 +218,11 @@ pub struct Force<T> {
 /// `(m, h, I_O)` with the centre of mass `c = R c_b + o`, `h = m c` and
 /// `I_O = R I_c R^T + m (|c|^2 1 - c c^T)` (the parallel-axis theorem).
 #[inline(always)]
-fn spatial_inertia<T: Real>(b: &crate::chain::Body, r: &M3<T>, o: &V3<T>) -> (f64, V3<T>, M3<T>) {
+pub(crate) fn spatial_inertia<T: Real>(
+    b: &crate::chain::Body,
+    r: &M3<T>,
+    o: &V3<T>,
+) -> (f64, V3<T>, M3<T>) {
     let m = b.mass;
     let c = add(&mul_cv_left(r, &b.com), o);
     // R I_c R^T

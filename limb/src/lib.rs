@@ -52,6 +52,7 @@ pub mod integrators;
 pub mod joint_models;
 pub mod kinematics;
 pub mod leg;
+pub mod rnea_derivatives;
 pub mod sma;
 pub mod spatial;
 mod workspace;
