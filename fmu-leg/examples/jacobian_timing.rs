@@ -1,11 +1,14 @@
 //! Times the Leg's exact derivatives in-process and prints the medians as one JSON line (for
 //! scripts/bench-derivatives, which times Pinocchio and MuJoCo on the same leg beside them):
 //!
-//! * `rigid_body`: `d qdd / d(q, qd, tau)` of the Table I/II chain alone, by
-//!   `limb::derivatives::forward_dynamics` in `Dual<24>` (one pass, the 8 x 24 matrix Pinocchio's
-//!   `computeABADerivatives` gives);
+//! * `rigid_body_analytic`: `d qdd / d(q, qd, tau)` of the Table I/II chain alone (the 8 x 24
+//!   matrix Pinocchio's `computeABADerivatives` gives), by the analytic derivatives
+//!   (`limb::rnea_derivatives::forward_dynamics_derivatives`);
+//! * `rigid_body`: the same by `limb::derivatives::forward_dynamics` in `Dual<24>` (one
+//!   forward-mode pass);
 //! * `state_jacobians`: the Leg's `A` (19 x 19) and `B` (19 x 17) with its walls, band, SMA
-//!   wire, EAPB and lags (`LegModel::state_jacobians`);
+//!   wire, EAPB and lags (`LegModel::state_jacobians`, analytic);
+//! * `state_jacobians_ad`: the same by forward-mode AD alone (`LegModel::state_jacobians_ad`);
 //! * `jacobians`: `A`, `B`, `C`, `D` (`LegModel::jacobians`, 199 outputs);
 //! * `directional`: one directional derivative of the state derivatives and the outputs;
 //! * `derivative`: one evaluation of the right-hand side (the step's `f64` code), for scale.
@@ -83,8 +86,24 @@ fn main() {
     let rigid_body = per_call_ns(calls, || {
         black_box(rigid());
     });
+    let rigid_body_analytic = per_call_ns(calls, || {
+        black_box(
+            limb::rnea_derivatives::forward_dynamics_derivatives(
+                &chain,
+                black_box(&q),
+                &qd,
+                &tau,
+                &[],
+                &g,
+            )
+            .unwrap(),
+        );
+    });
     let state_jacobians = per_call_ns(calls, || {
         black_box(model.state_jacobians(black_box(&u)).unwrap());
+    });
+    let state_jacobians_ad = per_call_ns(calls, || {
+        black_box(model.state_jacobians_ad(black_box(&u)).unwrap());
     });
     let jacobians = per_call_ns(calls, || {
         black_box(model.jacobians(black_box(&u)).unwrap());
@@ -108,7 +127,9 @@ fn main() {
     };
     println!(
         "{{\"calls\": {calls}, \"q\": [{}], \"qd\": [{}], \"tau\": [{}], \"gravity\": [0.0, 0.0, -9.81], \
-         \"rigid_body_ns\": {rigid_body:.0}, \"state_jacobians_ns\": {state_jacobians:.0}, \
+         \"rigid_body_ns\": {rigid_body:.0}, \"rigid_body_analytic_ns\": {rigid_body_analytic:.0}, \
+         \"state_jacobians_ns\": {state_jacobians:.0}, \
+         \"state_jacobians_ad_ns\": {state_jacobians_ad:.0}, \
          \"jacobians_ns\": {jacobians:.0}, \"directional_ns\": {directional:.0}, \
          \"derivative_ns\": {derivative:.0}}}",
         list(&q),

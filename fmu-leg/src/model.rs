@@ -13,7 +13,9 @@ use limb::{
 use nalgebra::{SVector, Vector3};
 
 mod derivatives;
-pub use derivatives::{input_vector, output_names, Jacobians, INPUT_NAMES, NU, NY, STATE_NAMES};
+pub use derivatives::{
+    input_vector, output_names, Jacobians, StateJacobians, INPUT_NAMES, NU, NY, STATE_NAMES,
+};
 
 /// Number of joints.
 pub const N: usize = limb::leg::JOINTS;

@@ -573,6 +573,16 @@ pub fn forward_dynamics_at<T: Real, const N: usize>(
     Some((core::array::from_fn(|i| qdd[i] + r[i]), e))
 }
 
+/// The lower Cholesky factor of `M(q)` at `poses` (real parts, [`bias_and_mass`]'s CRBA);
+/// `None` if `M` is not positive-definite.
+pub fn mass_cholesky<T: Real, const N: usize>(
+    chain: &Chain<N>,
+    poses: &Poses<T, N>,
+) -> Option<[[f64; N]; N]> {
+    let (_, m) = bias_and_mass(chain, &poses_re(poses), &[0.0; N], &[], &Vector3::zeros())?;
+    cholesky(&m)
+}
+
 /// Effective inertia `1 / (M^-1)_ii` of joint `i` at `poses`, with its derivative when `T`
 /// carries one, from the Cholesky factor `l` of `M(q)` (real parts): with `y = M^-1 e_i`,
 /// `d (M^-1)_ii = -y^T dM y`, and `y^T M(q) y` is the inverse dynamics at zero speed and

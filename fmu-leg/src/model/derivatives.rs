@@ -179,6 +179,16 @@ pub struct Jacobians {
     pub d: SMatrix<f64, NY, NU>,
 }
 
+/// The linearisation of the state derivatives alone, `A = df/dx` and `B = df/du`
+/// ([`LegModel::state_jacobians`]).
+#[derive(Clone, Debug)]
+pub struct StateJacobians {
+    /// `d(dx/dt)/dx`.
+    pub a: SMatrix<f64, S, S>,
+    /// `d(dx/dt)/du`.
+    pub b: SMatrix<f64, S, NU>,
+}
+
 /// The Real inputs of `u` in [`INPUT_NAMES`] order.
 pub fn input_vector(u: &Inputs) -> [f64; NU] {
     let mut v = [0.0; NU];
@@ -194,10 +204,14 @@ pub fn input_vector(u: &Inputs) -> [f64; NU] {
 /// Tangents per pass of [`LegModel::jacobians`]: the 36 states and inputs in three passes.
 const K: usize = 12;
 
-/// How many of the outputs a pass computes.
+/// What a pass computes.
 #[derive(Clone, Copy, PartialEq)]
 enum Want {
+    /// The state derivatives only.
     Derivative,
+    /// The outputs only (the state derivatives' accelerations left at zero).
+    Outputs,
+    /// Both.
     All,
 }
 
@@ -285,7 +299,140 @@ fn quaternion<T: Real>(r: &M3<T>) -> [T; 4] {
     }
 }
 
+/// The SEBS and EAPB bands at their anchor points ([`LegModel::bands`]).
+pub(crate) struct Bands<T> {
+    /// The SMA's force (N).
+    pub f_sma: T,
+    /// The unit vector from the waist anchor to the thigh guide.
+    pub u1: V3<T>,
+    /// The band's path length (m).
+    pub length: T,
+    /// The clamped extension (1).
+    pub extension: T,
+    /// The band force (N).
+    pub band_force: T,
+    /// The forces on the thigh guide, the shank guide and the foot anchor (N).
+    pub thigh_vector: V3<T>,
+    /// See `thigh_vector`.
+    pub shank_vector: V3<T>,
+    /// See `thigh_vector`.
+    pub foot_vector: V3<T>,
+    /// The EAPB tension (N).
+    pub tension: T,
+    /// The EAPB force on its shank anchor (N).
+    pub eap_vector: V3<T>,
+}
+
+/// Wall `w`'s elastic torque and its torque (`None` where the clip leaves it at zero) at
+/// `q`, `qd`, damped against `inertia()` (`JointWall::torque`); `None` inside the limits.
+/// The branches are taken on the real parts (the kinks of the module docs).
+pub(crate) fn wall_torque<T: Real>(
+    w: &limb::JointWall,
+    q: T,
+    qd: T,
+    inertia: impl FnOnce() -> T,
+) -> Option<(T, Option<T>)> {
+    let (lower, upper) = w.limits();
+    let pen = if q.re() > upper {
+        q - upper
+    } else if q.re() < lower {
+        q - lower
+    } else {
+        return None;
+    };
+    let elastic = -pen * w.stiffness;
+    let inertia = inertia();
+    let damping = if inertia.re() > 0.0 {
+        (inertia * w.stiffness).sqrt() * (2.0 * w.damping_ratio)
+    } else {
+        T::cst(0.0)
+    };
+    let t = elastic - damping * qd;
+    let pushes = if pen.re() > 0.0 {
+        t.re() <= 0.0
+    } else {
+        t.re() >= 0.0
+    };
+    Some((elastic, pushes.then_some(t)))
+}
+
 impl LegModel {
+    /// The SEBS band (`Sebs::line`) and the EAPB band (`Eapb::line`) in any [`Real`], at the
+    /// wire state (or lag force) `x_sebs`, the EAP force `x_eap` and the anchor points (base
+    /// frame) `[thigh guide, shank guide, foot anchor, EAPB thigh, EAPB shank]`.
+    pub(crate) fn bands<T: Real>(&self, x_sebs: T, x_eap: T, points: [V3<T>; 5]) -> Bands<T> {
+        let c = |v: f64| T::cst(v);
+        let [thigh, shank, foot, e_thigh, e_shank] = points;
+        let sebs = &self.p.sebs;
+        let f_sma = match &sebs.wire {
+            Some(w) => w.force_ad(x_sebs, &self.sma),
+            None => x_sebs,
+        };
+        let (l1, u1) = unit(&sub(&thigh, &ad::v3(&sebs.waist)));
+        let (l2, u2) = unit(&sub(&shank, &thigh));
+        let (l3, u3) = unit(&sub(&foot, &shank));
+        let length = l1 + l2 + l3;
+        let e = (length - sebs.rest_length) / (sebs.full_length - sebs.rest_length);
+        let extension = if e.re() < 0.0 {
+            c(0.0)
+        } else if e.re() > 1.0 {
+            c(1.0)
+        } else {
+            e
+        };
+        let band_force = f_sma * extension;
+        let eapb = &self.p.eapb;
+        let ev = sub(&e_shank, &e_thigh);
+        let e_length = norm(&ev);
+        let pull = (e_length - eapb.rest_length) * eapb.stiffness - x_eap;
+        let tension = if pull.re() < 0.0 { c(0.0) } else { pull };
+        let eap_vector = if e_length.re() > 0.0 {
+            scale(&ev, -tension / e_length)
+        } else {
+            [T::zero(); 3]
+        };
+        Bands {
+            f_sma,
+            u1,
+            length,
+            extension,
+            band_force,
+            thigh_vector: scale(&sub(&u2, &u1), band_force),
+            shank_vector: scale(&sub(&u3, &u2), band_force),
+            foot_vector: scale(&u3, -band_force),
+            tension,
+            eap_vector,
+        }
+    }
+
+    /// The rates of the device states `[sebs_actuator_state, alas_torque,
+    /// eapb_electrostatic_force]` at those states and the commands `[band_force_command,
+    /// alas_command, eapb_voltage]`, in any [`Real`]: the SMA wire's temperature rate (or the
+    /// SEBS lag), the ALAS lag on the torque magnitude (`Alas::rate`) and the EAP lag.
+    pub(crate) fn device_rates<T: Real>(&self, x: [T; 3], cmd: [T; 3]) -> Result<[T; 3], String> {
+        let [x_sebs, x_alas, x_eap] = x;
+        let [band_cmd, alas_cmd, volts] = cmd;
+        let sebs = &self.p.sebs;
+        let sebs_rate = match &sebs.wire {
+            Some(w) => w
+                .temperature_rate_ad(x_sebs, &self.sma, band_cmd)
+                .ok_or("SMA wire temperature rate not finite")?,
+            None => sebs.sma.derivative_at_ad(band_cmd, x_sebs),
+        };
+        let lag = &self.p.alas.lag;
+        let target = lag.target_ad(alas_cmd);
+        let alas_rate = if target.re() < 0.0 || (target.re() == 0.0 && x_alas.re() < 0.0) {
+            -lag.derivative_at_ad(-target, -x_alas)
+        } else {
+            lag.derivative_at_ad(target, x_alas)
+        };
+        Ok([
+            sebs_rate,
+            alas_rate,
+            self.p.eapb.eap.derivative_at_ad(volts, x_eap),
+        ])
+    }
+
     /// `f(x, u)` and (with `Want::All`) `y(x, u)` in any [`Real`]: the same equations as
     /// [`LegModel::derivative`] and the FMU's outputs, at state `x`, Real inputs `u`
     /// ([`INPUT_NAMES`] order) and the external force's link `link`, the walls and the SMA
@@ -304,44 +451,24 @@ impl LegModel {
         let qd: [T; N] = core::array::from_fn(|i| x[N + i]);
         let poses: Poses<T, N> = ad::kinematics(&self.chain, &q);
         let at = |l: usize, pt: &V3<T>| poses.point(l, pt).unwrap_or([T::zero(); 3]);
-        // SEBS band (`Sebs::line`).
-        let sebs = &p.sebs;
-        let f_sma = match &sebs.wire {
-            Some(w) => w.force_ad(x[I_SEBS], &self.sma),
-            None => x[I_SEBS],
-        };
-        let thigh = at(THIGH, &ad::v3(&sebs.thigh_guide));
-        let shank = at(SHANK, &ad::v3(&sebs.shank_guide));
-        let foot = at(sebs.foot_link, &ad::v3(&sebs.foot_anchor));
-        let (l1, u1) = unit(&sub(&thigh, &ad::v3(&sebs.waist)));
-        let (l2, u2) = unit(&sub(&shank, &thigh));
-        let (l3, u3) = unit(&sub(&foot, &shank));
-        let length = l1 + l2 + l3;
-        let e = (length - sebs.rest_length) / (sebs.full_length - sebs.rest_length);
-        let extension = if e.re() < 0.0 {
-            c(0.0)
-        } else if e.re() > 1.0 {
-            c(1.0)
-        } else {
-            e
-        };
-        let band_force = f_sma * extension;
-        let thigh_vector = scale(&sub(&u2, &u1), band_force);
-        let shank_vector = scale(&sub(&u3, &u2), band_force);
-        let foot_vector = scale(&u3, -band_force);
-        // EAPB band (`Eapb::line`).
-        let eapb = &p.eapb;
-        let e_thigh = at(eapb.thigh_link, &ad::v3(&eapb.thigh_anchor));
-        let e_shank = at(eapb.shank_link, &ad::v3(&eapb.shank_anchor));
-        let ev = sub(&e_shank, &e_thigh);
-        let e_length = norm(&ev);
-        let pull = (e_length - eapb.rest_length) * eapb.stiffness - x[I_EAP];
-        let tension = if pull.re() < 0.0 { c(0.0) } else { pull };
-        let eap_vector = if e_length.re() > 0.0 {
-            scale(&ev, -tension / e_length)
-        } else {
-            [T::zero(); 3]
-        };
+        let thigh = at(THIGH, &ad::v3(&p.sebs.thigh_guide));
+        let shank = at(SHANK, &ad::v3(&p.sebs.shank_guide));
+        let foot = at(p.sebs.foot_link, &ad::v3(&p.sebs.foot_anchor));
+        let e_thigh = at(p.eapb.thigh_link, &ad::v3(&p.eapb.thigh_anchor));
+        let e_shank = at(p.eapb.shank_link, &ad::v3(&p.eapb.shank_anchor));
+        let Bands {
+            f_sma,
+            u1,
+            length,
+            extension,
+            band_force,
+            thigh_vector,
+            shank_vector,
+            foot_vector,
+            tension,
+            eap_vector,
+        } = self.bands(x[I_SEBS], x[I_EAP], [thigh, shank, foot, e_thigh, e_shank]);
+        let (sebs, eapb) = (&p.sebs, &p.eapb);
         // External force.
         let f_ext: V3<T> = [u[N + 3], u[N + 4], u[N + 5]];
         let f_point: V3<T> = [u[N + 6], u[N + 7], u[N + 8]];
@@ -397,69 +524,48 @@ impl LegModel {
         // Walls (`Rhs::wall_torques`, `JointWall::torque`), damped against the effective
         // inertia at the pose, formed once `M` is factorised.
         let mut elastic = [T::zero(); N];
-        let walls = |l: &[[f64; N]; N]| {
+        let mut walls = |l: &[[f64; N]; N]| {
             let mut wall = [T::zero(); N];
             if !p.limits_enabled {
                 return wall;
             }
             for i in 0..N {
-                let w = &self.walls[i];
-                let (lower, upper) = w.limits();
-                let pen = if q[i].re() > upper {
-                    q[i] - upper
-                } else if q[i].re() < lower {
-                    q[i] - lower
-                } else {
-                    continue;
-                };
-                elastic[i] = -pen * w.stiffness;
-                let inertia = ad::effective_inertia_at(&self.chain, &poses, l, i);
-                let damping = if inertia.re() > 0.0 {
-                    (inertia * w.stiffness).sqrt() * (2.0 * w.damping_ratio)
-                } else {
-                    c(0.0)
-                };
-                let t = elastic[i] - damping * qd[i];
-                let pushes = if pen.re() > 0.0 {
-                    t.re() <= 0.0
-                } else {
-                    t.re() >= 0.0
-                };
-                if pushes {
-                    wall[i] = t;
+                let inertia = || ad::effective_inertia_at(&self.chain, &poses, l, i);
+                if let Some((e, t)) = wall_torque(&self.walls[i], q[i], qd[i], inertia) {
+                    elastic[i] = e;
+                    if let Some(t) = t {
+                        wall[i] = t;
+                    }
                 }
             }
             wall
         };
-        let (qdd, wall) = ad::forward_dynamics_at(
-            &self.chain,
-            &poses,
-            &qd,
-            &tau,
-            &forces[..count],
-            &p.gravity,
-            walls,
-        )
-        .ok_or("mass matrix not positive-definite")?;
+        let not_pd = "mass matrix not positive-definite";
         let mut dx = [T::zero(); S];
-        dx[..N].copy_from_slice(&qd);
-        dx[N..2 * N].copy_from_slice(&qdd);
-        let (band_cmd, alas_cmd, volts) = (u[N], u[N + 1], u[N + 2]);
-        dx[I_SEBS] = match &sebs.wire {
-            Some(w) => w
-                .temperature_rate_ad(x[I_SEBS], &self.sma, band_cmd)
-                .ok_or("SMA wire temperature rate not finite")?,
-            None => sebs.sma.derivative_at_ad(band_cmd, x[I_SEBS]),
-        };
-        // ALAS (`Alas::rate`): the lag on the torque magnitude.
-        let lag = &p.alas.lag;
-        let target = lag.target_ad(alas_cmd);
-        dx[I_ALAS] = if target.re() < 0.0 || (target.re() == 0.0 && x[I_ALAS].re() < 0.0) {
-            -lag.derivative_at_ad(-target, -x[I_ALAS])
+        let wall = if want == Want::Outputs {
+            // The outputs need the walls (and so the factor of M) but not the accelerations.
+            walls(&ad::mass_cholesky(&self.chain, &poses).ok_or(not_pd)?)
         } else {
-            lag.derivative_at_ad(target, x[I_ALAS])
+            let (qdd, wall) = ad::forward_dynamics_at(
+                &self.chain,
+                &poses,
+                &qd,
+                &tau,
+                &forces[..count],
+                &p.gravity,
+                walls,
+            )
+            .ok_or(not_pd)?;
+            dx[N..2 * N].copy_from_slice(&qdd);
+            wall
         };
-        dx[I_EAP] = eapb.eap.derivative_at_ad(volts, x[I_EAP]);
+        dx[..N].copy_from_slice(&qd);
+        let (band_cmd, alas_cmd, volts) = (u[N], u[N + 1], u[N + 2]);
+        let rates = self.device_rates(
+            [x[I_SEBS], x[I_ALAS], x[I_EAP]],
+            [band_cmd, alas_cmd, volts],
+        )?;
+        dx[I_SEBS..].copy_from_slice(&rates);
         if want == Want::Derivative {
             return Ok(dx);
         }
@@ -628,22 +734,27 @@ impl LegModel {
         let us: [Dual<K>; NU] = core::array::from_fn(|i| seed(uv[i], S + i));
         let mut y = [Dual::<K>::constant(0.0); NY];
         let dx = self.evaluate(&xs, &us, u.f_ext_link, want, &mut y)?;
+        let (states, outputs) = (want != Want::Outputs, want != Want::Derivative);
         for t in 0..K {
             let col = first + t;
             if col < S {
-                for r in 0..S {
-                    jac.a[(r, col)] = dx[r].eps[t];
+                if states {
+                    for r in 0..S {
+                        jac.a[(r, col)] = dx[r].eps[t];
+                    }
                 }
-                if want == Want::All {
+                if outputs {
                     for r in 0..NY {
                         jac.c[(r, col)] = y[r].eps[t];
                     }
                 }
             } else if col < S + NU {
-                for r in 0..S {
-                    jac.b[(r, col - S)] = dx[r].eps[t];
+                if states {
+                    for r in 0..S {
+                        jac.b[(r, col - S)] = dx[r].eps[t];
+                    }
                 }
-                if want == Want::All {
+                if outputs {
                     for r in 0..NY {
                         jac.d[(r, col - S)] = y[r].eps[t];
                     }
@@ -653,31 +764,43 @@ impl LegModel {
         Ok(())
     }
 
-    fn jacobians_of(&self, u: &Inputs, want: Want) -> Result<Box<Jacobians>, String> {
+    /// The passes over all states and inputs, 12 at a time, into `jac`.
+    fn passes(&self, u: &Inputs, want: Want, jac: &mut Jacobians) -> Result<(), String> {
+        for first in (0..S + NU).step_by(K) {
+            self.pass(u, first, want, jac)
+                .map_err(|e| format!("derivatives: {e}"))?;
+        }
+        Ok(())
+    }
+
+    /// The exact Jacobians `A`, `B`, `C`, `D` at the current state with the inputs `u`: `A`
+    /// and `B` by [`LegModel::state_jacobians`], `C` and `D` by three forward-mode passes of
+    /// 12 tangents through the outputs; `Err` where the right-hand side fails (a mass matrix
+    /// not positive-definite, a non-finite SMA rate).
+    pub fn jacobians(&self, u: &Inputs) -> Result<Box<Jacobians>, String> {
+        let s = self.state_jacobians(u)?;
+        let mut jac = Box::new(Jacobians {
+            a: s.a,
+            b: s.b,
+            c: SMatrix::zeros(),
+            d: SMatrix::zeros(),
+        });
+        self.passes(u, Want::Outputs, &mut jac)?;
+        Ok(jac)
+    }
+
+    /// `A` and `B` by forward-mode AD alone: three passes of 12 tangents through the whole
+    /// right-hand side. The same derivatives as [`LegModel::state_jacobians`] by another
+    /// route, which the tests hold the analytic one to.
+    pub fn state_jacobians_ad(&self, u: &Inputs) -> Result<StateJacobians, String> {
         let mut jac = Box::new(Jacobians {
             a: SMatrix::zeros(),
             b: SMatrix::zeros(),
             c: SMatrix::zeros(),
             d: SMatrix::zeros(),
         });
-        for first in (0..S + NU).step_by(K) {
-            self.pass(u, first, want, &mut jac)
-                .map_err(|e| format!("derivatives: {e}"))?;
-        }
-        Ok(jac)
-    }
-
-    /// The exact Jacobians `A`, `B`, `C`, `D` at the current state with the inputs `u`
-    /// (three forward-mode passes of 12 tangents); `Err` where the right-hand side fails (a
-    /// mass matrix not positive-definite, a non-finite SMA rate).
-    pub fn jacobians(&self, u: &Inputs) -> Result<Box<Jacobians>, String> {
-        self.jacobians_of(u, Want::All)
-    }
-
-    /// [`LegModel::jacobians`] without the outputs: `A` and `B` only (`C` and `D` zero), the
-    /// linearisation a controller design or an implicit integrator needs.
-    pub fn state_jacobians(&self, u: &Inputs) -> Result<Box<Jacobians>, String> {
-        self.jacobians_of(u, Want::Derivative)
+        self.passes(u, Want::Derivative, &mut jac)?;
+        Ok(StateJacobians { a: jac.a, b: jac.b })
     }
 
     /// The directional derivative at the current state with the inputs `u`: `(A dx + B du,
@@ -718,5 +841,6 @@ impl LegModel {
     }
 }
 
+mod analytic;
 #[cfg(test)]
 mod tests;

@@ -406,3 +406,64 @@ fn directional_derivatives_are_the_jacobians_times_the_seeds() {
         assert_eq!(s.b, j.b);
     }
 }
+
+/// The largest difference between the analytic `A`, `B` and the forward-mode ones, relative
+/// to the largest entry of the same row (the rows' scales differ by orders of magnitude).
+fn analytic_vs_ad(b: &Bench, u: &Inputs) -> f64 {
+    let fast = b.leg.model.state_jacobians(u).unwrap();
+    let ad = b.leg.model.state_jacobians_ad(u).unwrap();
+    let mut worst = 0.0f64;
+    for r in 0..S {
+        let scale = ad.a.row(r).amax().max(ad.b.row(r).amax()).max(1e-300);
+        let d = (fast.a.row(r) - ad.a.row(r))
+            .amax()
+            .max((fast.b.row(r) - ad.b.row(r)).amax());
+        worst = worst.max(d / scale);
+    }
+    worst
+}
+
+#[test]
+fn analytic_state_jacobians_agree_with_forward_mode_at_random_states() {
+    let mut b = bench();
+    let mut r = Rng(0x5eed_0008);
+    let mut worst = 0.0f64;
+    for _ in 0..1000 {
+        let (x, u) = (random_state(&mut r), random_inputs(&mut r));
+        b.leg.model.set_state(x).unwrap();
+        worst = worst.max(analytic_vs_ad(&b, &u));
+    }
+    eprintln!("largest relative difference {worst:e}");
+    assert!(worst < 1e-12, "{worst:e}");
+}
+
+#[test]
+fn analytic_state_jacobians_agree_with_forward_mode_in_wall_contact_and_broken() {
+    let mut b = bench();
+    let mut r = Rng(0x5eed_0009);
+    let mut worst = 0.0f64;
+    let mut pushing = 0;
+    for k in 0..400 {
+        let (mut x, u) = (random_state(&mut r), random_inputs(&mut r));
+        // Two joints beyond a wall by up to 3 degrees, moving in or out; every fourth state
+        // with a third joint broken (its residual damping).
+        for i in [k % N, (k + 3) % N] {
+            let over = r.uniform(1e-3, 0.05);
+            x[i] = if k % 2 == 0 {
+                RANGE_OF_MOTION_UPPER[i] + over
+            } else {
+                RANGE_OF_MOTION_LOWER[i] - over
+            };
+        }
+        b.leg.model.set_state(x).unwrap();
+        for (i, w) in b.leg.model.walls.iter_mut().enumerate() {
+            w.set_broken(k % 4 == 3 && i == (k + 5) % N);
+        }
+        let parts = b.leg.model.parts(&u);
+        pushing += parts.wall.iter().filter(|t| **t != 0.0).count();
+        worst = worst.max(analytic_vs_ad(&b, &u));
+    }
+    eprintln!("largest relative difference {worst:e}, {pushing} walls pushing");
+    assert!(pushing > 200, "{pushing}");
+    assert!(worst < 1e-12, "{worst:e}");
+}
