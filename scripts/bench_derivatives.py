@@ -2,8 +2,9 @@
 scripts/bench-derivatives.
 
 * ours: fmu-leg's `jacobian_timing` example (Rust, in-process): the rigid body's
-  `d qdd / d(q, qd, tau)` by forward-mode AD, the full Leg's `A` (19 x 19) and `B` (19 x 17)
-  with its devices and walls, `A, B, C, D`, one directional derivative, one right-hand side;
+  `d qdd / d(q, qd, tau)` by the analytic derivatives and by forward-mode AD, the full Leg's
+  `A` (19 x 19) and `B` (19 x 17) with its devices and walls (analytic, and by forward-mode AD
+  alone), `A, B, C, D`, one directional derivative, one right-hand side;
 * Pinocchio: `computeABADerivatives` (analytic, Carpentier and Mansard 2018) of the same
   chain, built from the paper's Table I/II (`stamas.leg_tables`, as the oracle tests);
 * MuJoCo: `mjd_transitionFD` (finite differences of one discrete-time step, centred and
@@ -128,6 +129,10 @@ def main():
     m_pin = np.triu(m_pin) + np.triu(m_pin, 1).T
     assert np.abs(m_pin - m_limb).max() < 1e-12, "Pinocchio's leg is not limb's"
     pin.computeABADerivatives(model, data, q, qd, tau)
+    for ours_key, theirs in (("ddq_dq", data.ddq_dq), ("ddq_dv", data.ddq_dv), ("minv", data.Minv)):
+        theirs = np.triu(theirs) + np.triu(theirs, 1).T if ours_key == "minv" else theirs
+        d = np.abs(np.array(ours[ours_key]) - theirs).max() / np.abs(theirs).max()
+        assert d < 1e-9, f"our analytic {ours_key} differs from Pinocchio's by {d:e} (relative)"
 
     spec = mjcf(g)
     if args.write_mjcf:
@@ -164,8 +169,10 @@ def main():
 
     calls = args.calls
     res = {
+        "ours: rigid body d qdd/d(q, qd, tau) (Rust, analytic)": ours["rigid_body_analytic_ns"],
         "ours: rigid body d qdd/d(q, qd, tau) (Rust, dual numbers)": ours["rigid_body_ns"],
         "ours: Leg A (19x19) and B (19x17), devices and walls": ours["state_jacobians_ns"],
+        "ours: Leg A and B by forward-mode AD alone": ours["state_jacobians_ad_ns"],
         "ours: Leg A, B, C, D (199 outputs)": ours["jacobians_ns"],
         "ours: one directional derivative (19 + 199 values)": ours["directional_ns"],
         "ours: one right-hand side (f64, the step's)": ours["derivative_ns"],

@@ -119,6 +119,20 @@ fn main() {
         m.derivative(&u, 0.0, &mut d).unwrap();
         black_box(&d);
     });
+    // The analytic rigid-body derivatives themselves, for the script to check against
+    // Pinocchio's before it trusts the timings.
+    let fd = limb::rnea_derivatives::forward_dynamics_derivatives(&chain, &q, &qd, &tau, &[], &g)
+        .unwrap();
+    let rows = |m: &[[f64; N]; N]| {
+        let r: Vec<String> = m
+            .iter()
+            .map(|row| {
+                let v: Vec<String> = row.iter().map(|v| format!("{v:?}")).collect();
+                format!("[{}]", v.join(", "))
+            })
+            .collect();
+        format!("[{}]", r.join(", "))
+    };
     let list = |a: &[f64]| {
         a.iter()
             .map(|v| format!("{v:?}"))
@@ -131,9 +145,12 @@ fn main() {
          \"state_jacobians_ns\": {state_jacobians:.0}, \
          \"state_jacobians_ad_ns\": {state_jacobians_ad:.0}, \
          \"jacobians_ns\": {jacobians:.0}, \"directional_ns\": {directional:.0}, \
-         \"derivative_ns\": {derivative:.0}}}",
+         \"derivative_ns\": {derivative:.0}, \"ddq_dq\": {}, \"ddq_dv\": {}, \"minv\": {}}}",
         list(&q),
         list(&qd),
-        list(&tau)
+        list(&tau),
+        rows(&fd.d_q),
+        rows(&fd.d_qd),
+        rows(&fd.m_inv)
     );
 }
