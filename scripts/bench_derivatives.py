@@ -129,10 +129,12 @@ def main():
     m_pin = np.triu(m_pin) + np.triu(m_pin, 1).T
     assert np.abs(m_pin - m_limb).max() < 1e-12, "Pinocchio's leg is not limb's"
     pin.computeABADerivatives(model, data, q, qd, tau)
+    d_pin = 0.0
     for ours_key, theirs in (("ddq_dq", data.ddq_dq), ("ddq_dv", data.ddq_dv), ("minv", data.Minv)):
         theirs = np.triu(theirs) + np.triu(theirs, 1).T if ours_key == "minv" else theirs
         d = np.abs(np.array(ours[ours_key]) - theirs).max() / np.abs(theirs).max()
         assert d < 1e-9, f"our analytic {ours_key} differs from Pinocchio's by {d:e} (relative)"
+        d_pin = max(d_pin, d)
 
     spec = mjcf(g)
     if args.write_mjcf:
@@ -186,7 +188,8 @@ def main():
     print(f"Leg derivatives, {calls} calls per sample, median of 7 samples (us per call):")
     for k, v in res.items():
         print(f"  {k:<{width}}  {v / 1000:9.2f}")
-    print(f"  (MuJoCo {mujoco.__version__}, Pinocchio {pin.__version__}; MJCF M equals limb's to {dm:.1e})")
+    print(f"  (MuJoCo {mujoco.__version__}, Pinocchio {pin.__version__}; MJCF M equals limb's to {dm:.1e};"
+          f" our analytic d qdd/d(q, qd, tau) equals Pinocchio's to {d_pin:.1e} relative)")
     return 0
 
 

@@ -1,22 +1,26 @@
 //! The chain's kinematics and forward dynamics generic over the scalar ([`Real`]), for exact
 //! derivatives by forward-mode automatic differentiation with [`crate::dual::Dual`].
 //!
-//! # Why forward-mode AD and not the analytic ABA derivatives
+//! # Forward-mode AD beside the analytic derivatives
 //!
-//! Carpentier and Mansard's analytic derivatives of the articulated-body algorithm (RSS 2018,
-//! "Analytical derivatives of rigid body dynamics algorithms") give `d qdd / d(q, qd, tau)`
-//! of the rigid body alone. The leg's right-hand side is more than that: the SEBS band's
-//! path and clamp, the EAPB band, the walls damped against the pose-dependent effective
-//! inertia `1 / (M^-1)_ii`, the SMA wire's phase kinetics and the lags all depend on the
-//! state, and each would need its own hand-derived derivative chained into the analytic
-//! ones. Dual numbers differentiate all of it with one rule, exactly (no step size), and
-//! the derivative code is the right-hand side itself evaluated in another scalar, so a
-//! new device term gets its derivative by being written once. The rigid body borrows the
-//! identity those analytic derivatives rest on: at the solution of the forward dynamics,
-//! `d qdd = M^-1 (d tau - d ID)` with the inverse dynamics `ID` differentiated at `qdd` held
-//! ([`forward_dynamics_at`]), so the tangents pass through one RNEA and never through `M` or
-//! its factorisation, which are formed in `f64`. With `K` tangents a pass costs about `K`
-//! times the inverse dynamics' arithmetic (docs/derivatives.md has the figures).
+//! Carpentier and Mansard's analytic derivatives of the rigid body (RSS 2018, "Analytical
+//! derivatives of rigid body dynamics algorithms"; [`crate::rnea_derivatives`]) give
+//! `d qdd / d(q, qd, tau)` of the rigid body alone, sharing the work between the columns:
+//! they are what the leg's `A` and `B` are built on. The leg's right-hand side and outputs
+//! are more than that: the SEBS band's path and clamp, the EAPB band, the walls damped
+//! against the pose-dependent effective inertia `1 / (M^-1)_ii`, the SMA wire's phase
+//! kinetics, the lags, the device points and forces and the energies all depend on the
+//! state. This module differentiates any of it with one rule, exactly (no step size): the
+//! derivative code is the equations themselves evaluated in another scalar, so a new term
+//! gets its derivative by being written once. The leg uses it for the outputs (`C`, `D`),
+//! for the directional derivatives, for the device terms the analytic path chains in (each
+//! in dual numbers over only the tangents it needs), and as the reference the analytic path
+//! is tested against. The rigid body here borrows the identity the analytic derivatives
+//! rest on: at the solution of the forward dynamics, `d qdd = M^-1 (d tau - d ID)` with the
+//! inverse dynamics `ID` differentiated at `qdd` held ([`forward_dynamics_at`]), so the
+//! tangents pass through one RNEA and never through `M` or its factorisation, which are
+//! formed in `f64`. With `K` tangents a pass costs about `K` times the inverse dynamics'
+//! arithmetic (docs/derivatives.md has the figures of both routes).
 //!
 //! # Why a second implementation beside the `f64` one
 //!

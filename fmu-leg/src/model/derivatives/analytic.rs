@@ -71,9 +71,9 @@ impl LegModel {
     }
 
     /// The exact `A = df/dx` and `B = df/du` at the current state with the inputs `u`, by the
-    /// analytic derivatives of the rigid body with the device terms chained in
-    /// ([`self`](self)'s formulas); `Err` where the right-hand side fails (a mass matrix not
-    /// positive-definite, a non-finite SMA rate).
+    /// analytic derivatives of the rigid body with the device terms chained in (the formulas
+    /// of the `analytic` submodule's docs); `Err` where the right-hand side fails (a mass
+    /// matrix not positive-definite, a non-finite SMA rate).
     pub fn state_jacobians(&self, u: &Inputs) -> Result<StateJacobians, String> {
         self.analytic(u).map_err(|e| format!("derivatives: {e}"))
     }
