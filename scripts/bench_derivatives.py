@@ -4,7 +4,8 @@ scripts/bench-derivatives.
 * ours: fmu-leg's `jacobian_timing` example (Rust, in-process): the rigid body's
   `d qdd / d(q, qd, tau)` by the analytic derivatives and by forward-mode AD, the full Leg's
   `A` (19 x 19) and `B` (19 x 17) with its devices and walls (analytic, and by forward-mode AD
-  alone), `A, B, C, D`, one directional derivative, one right-hand side;
+  alone; analytic with the knee in wall contact), `A, B, C, D`, one directional derivative,
+  one right-hand side;
 * Pinocchio: `computeABADerivatives` (analytic, Carpentier and Mansard 2018) of the same
   chain, built from the paper's Table I/II (`stamas.leg_tables`, as the oracle tests);
 * MuJoCo: `mjd_transitionFD` (finite differences of one discrete-time step, centred and
@@ -175,6 +176,7 @@ def main():
         "ours: rigid body d qdd/d(q, qd, tau) (Rust, dual numbers)": ours["rigid_body_ns"],
         "ours: Leg A (19x19) and B (19x17), devices and walls": ours["state_jacobians_ns"],
         "ours: Leg A and B by forward-mode AD alone": ours["state_jacobians_ad_ns"],
+        "ours: Leg A and B, the knee pushed by its wall": ours["state_jacobians_wall_ns"],
         "ours: Leg A, B, C, D (199 outputs)": ours["jacobians_ns"],
         "ours: one directional derivative (19 + 199 values)": ours["directional_ns"],
         "ours: one right-hand side (f64, the step's)": ours["derivative_ns"],

@@ -9,6 +9,8 @@
 //! * `state_jacobians`: the Leg's `A` (19 x 19) and `B` (19 x 17) with its walls, band, SMA
 //!   wire, EAPB and lags (`LegModel::state_jacobians`, analytic);
 //! * `state_jacobians_ad`: the same by forward-mode AD alone (`LegModel::state_jacobians_ad`);
+//! * `state_jacobians_wall`: `state_jacobians` with the knee 0.02 rad beyond its upper wall and
+//!   moving into it (the wall pushing: its damping's effective inertia differentiated too);
 //! * `jacobians`: `A`, `B`, `C`, `D` (`LegModel::jacobians`, 199 outputs);
 //! * `directional`: one directional derivative of the state derivatives and the outputs;
 //! * `derivative`: one evaluation of the right-hand side (the step's `f64` code), for scale.
@@ -105,6 +107,17 @@ fn main() {
     let state_jacobians_ad = per_call_ns(calls, || {
         black_box(model.state_jacobians_ad(black_box(&u)).unwrap());
     });
+    let mut walled = leg.model().clone();
+    let mut xw = x;
+    xw[3] = walled.walls()[3].limits().1 + 0.02;
+    walled.set_state(xw).unwrap();
+    assert!(
+        walled.parts(&u).wall[3] < 0.0,
+        "the knee's wall does not push"
+    );
+    let state_jacobians_wall = per_call_ns(calls, || {
+        black_box(walled.state_jacobians(black_box(&u)).unwrap());
+    });
     let jacobians = per_call_ns(calls, || {
         black_box(model.jacobians(black_box(&u)).unwrap());
     });
@@ -144,6 +157,7 @@ fn main() {
          \"rigid_body_ns\": {rigid_body:.0}, \"rigid_body_analytic_ns\": {rigid_body_analytic:.0}, \
          \"state_jacobians_ns\": {state_jacobians:.0}, \
          \"state_jacobians_ad_ns\": {state_jacobians_ad:.0}, \
+         \"state_jacobians_wall_ns\": {state_jacobians_wall:.0}, \
          \"jacobians_ns\": {jacobians:.0}, \"directional_ns\": {directional:.0}, \
          \"derivative_ns\": {derivative:.0}, \"ddq_dq\": {}, \"ddq_dv\": {}, \"minv\": {}}}",
         list(&q),

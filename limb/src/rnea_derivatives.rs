@@ -329,6 +329,63 @@ fn s_dot(f: &Wrench, m: &Motion) -> f64 {
     m.dot(f)
 }
 
+/// The gradient along `q` of the quadratic form `y^T M(q) y` at `poses` (of `q`), `y` held:
+/// twice the pose derivative of the kinetic energy at joint speeds `y`. With the body
+/// speeds `u_i = u_p + S_i y_i` and the subtree sums `H_k` of the momenta `I_i u_i`, turning
+/// the subtree of `k` gives `d (y^T M y) / d q_k = 2 (u_p x S_k) . H_k` (`p` the parent of
+/// `k`, `u_p = 0` at the base): one pass out and one back, where the full
+/// [`rnea_derivatives`] at zero speed and gravity with accelerations `y` gives the same as
+/// `y^T d ID / d q` for a pass over every pair of joints. The armature adds `a_i y_i^2`,
+/// which does not depend on `q`.
+pub fn mass_quadratic_gradient<const N: usize>(
+    chain: &Chain<N>,
+    poses: &Poses<f64, N>,
+    y: &[f64; N],
+) -> [f64; N] {
+    let mut s = [Motion::ZERO; N];
+    let mut vel = [Motion::ZERO; N];
+    let mut mom = [Wrench::ZERO; N];
+    for i in 0..N {
+        let b = &chain.bodies[i];
+        let r = &poses.joint_rot[i];
+        let z = V::new(r[0][2], r[1][2], r[2][2]);
+        let o = V::from(poses.joint_pos[i]);
+        s[i] = Motion {
+            w: z,
+            v: o.cross(&z),
+        };
+        let vp = if b.parent == NO_PARENT {
+            Motion::ZERO
+        } else {
+            vel[b.parent]
+        };
+        vel[i] = vp.axpy(y[i], &s[i]);
+        if b.mass != 0.0 {
+            let (m, c, j) = crate::derivatives::spatial_inertia(b, r, &poses.joint_pos[i]);
+            let inertia = Inertia {
+                m,
+                c: V::from(c),
+                j: M::from_fn(|k, l| j[k][l]),
+            };
+            mom[i] = inertia.mul(&vel[i]);
+        }
+    }
+    for i in (0..N).rev() {
+        let k = chain.bodies[i].parent;
+        if k != NO_PARENT {
+            mom[k] = mom[k].add(&mom[i]);
+        }
+    }
+    core::array::from_fn(|k| {
+        let p = chain.bodies[k].parent;
+        if p == NO_PARENT {
+            0.0
+        } else {
+            2.0 * vel[p].cross(&s[k]).dot(&mom[k])
+        }
+    })
+}
+
 /// The forward dynamics with their derivatives ([`forward_dynamics_derivatives`]).
 #[derive(Clone, Copy, Debug)]
 pub struct ForwardDynamicsDerivatives<const N: usize> {
@@ -564,6 +621,31 @@ mod tests {
             assert_eq!(d.d_q[2][4], 0.0);
             assert_eq!(d.d_qd[4][1], 0.0);
             assert!(d.d_q[0][4] != 0.0 && d.d_q[4][0] != 0.0);
+        }
+    }
+
+    #[test]
+    fn the_mass_quadratic_gradient_is_y_times_the_zero_speed_derivative() {
+        let chain = leg::table_i_leg().unwrap();
+        for k in 0..20 {
+            let (q, _, y) = sample(k);
+            let poses = kinematics(&chain, &q);
+            let got = mass_quadratic_gradient(&chain, &poses, &y);
+            let d =
+                rnea_derivatives(&chain, &poses, &[0.0; 8], &y, &[], &Vector3::zeros()).unwrap();
+            let scale = got.iter().fold(1e-300f64, |a, g| a.max(g.abs()));
+            for c in 0..8 {
+                let want: f64 = (0..8).map(|r| y[r] * d.d_q[r][c]).sum();
+                assert!(
+                    (got[c] - want).abs() <= 1e-12 * scale,
+                    "{k} {c}: {} vs {want}",
+                    got[c]
+                );
+            }
+            assert_eq!(
+                got[0], 0.0,
+                "the first joint turns the whole leg: M does not change"
+            );
         }
     }
 

@@ -19,9 +19,9 @@
 //!   Jacobians, `z_k x (p - o_k)`) and with the wire and EAP states, then `J_m^T d f_m`;
 //! * a wall in contact ([`wall_torque`] in `Dual<3>` over its joint's angle, speed and the
 //!   effective inertia `1 / (M^-1)_ii`), with `d (1 / (M^-1)_ii) / d q_k = (y^T (dM/dq_k) y) /
-//!   (M^-1)_ii^2`, `y = M^-1 e_i`, and `y^T (dM/dq_k) y` the `q`-derivative of the inverse
-//!   dynamics at zero speed and gravity with accelerations `y`, dotted with `y` (one more
-//!   [`limb::rnea_derivatives::rnea_derivatives`], only while a wall is in contact);
+//!   (M^-1)_ii^2`, `y = M^-1 e_i`, and `y^T (dM/dq_k) y` twice the pose derivative of the
+//!   kinetic energy at joint speeds `y` ([`limb::rnea_derivatives::mass_quadratic_gradient`],
+//!   one pass out and back, only while a wall is in contact);
 //! * the device states' rates ([`LegModel::device_rates`]) in `Dual<6>` over the three
 //!   states and their three commands.
 //!
@@ -35,7 +35,7 @@ use crate::devices::{SHANK, THIGH};
 use crate::model::{Inputs, I_ALAS, I_EAP, I_SEBS, N, S};
 use limb::derivatives::{self as ad, bias_and_mass, cholesky, cholesky_solve, Force, Poses, V3};
 use limb::dual::Dual;
-use limb::rnea_derivatives::{inverse_from_cholesky, rnea_derivatives};
+use limb::rnea_derivatives::{inverse_from_cholesky, mass_quadratic_gradient, rnea_derivatives};
 use nalgebra::{SMatrix, Vector3};
 
 /// Tangents of the band forces: the 8 joint angles, then the wire state and the EAP force.
@@ -189,11 +189,9 @@ impl LegModel {
                 dwall_dq[i][i] += t.eps[0];
                 dwall_dqd[i] = t.eps[1];
                 if t.eps[2] != 0.0 {
-                    let d = rnea_derivatives(chain, &poses, &[0.0; N], &y, &[], &Vector3::zeros())
-                        .ok_or("force beyond the chain")?;
+                    let g = mass_quadratic_gradient(chain, &poses, &y);
                     for k in 0..N {
-                        let ymy: f64 = (0..N).map(|r| y[r] * d.d_q[r][k]).sum();
-                        dwall_dq[i][k] += t.eps[2] * ymy / (s2 * s2);
+                        dwall_dq[i][k] += t.eps[2] * g[k] / (s2 * s2);
                     }
                 }
             }
