@@ -5,27 +5,28 @@
 //!
 //! **Method.** `A` and `B` ([`LegModel::state_jacobians`], the `analytic` submodule): the
 //! analytic derivatives of the rigid body's inverse dynamics ([`limb::rnea_derivatives`],
-//! Carpentier and Mansard 2018) at the forward-dynamics solution, `d qdd = M^-1 (d tau + d w
-//! + sum J^T d f - d ID)`, with every other term's exact derivative chained in: closed form
-//! where the term is affine (the human torques, the ALAS torque, the joint springs and
-//! dampers, a broken joint's residual damping, the external force), dual numbers over only
-//! the tangents a term needs elsewhere (the SEBS and EAPB bands over the joint angles and
-//! their two states, a wall in contact over its joint and the effective inertia `1 /
-//! (M^-1)_ii`, whose pose derivative comes from the analytic derivatives at zero speed; the
-//! device states' rates over the states and the commands). `C` and `D` (in
-//! [`LegModel::jacobians`]) and the directional derivatives: forward-mode automatic
-//! differentiation, the outputs written once more here in a generic scalar
-//! ([`limb::dual::Real`]) on limb's generic kinematics and dynamics ([`limb::derivatives`])
-//! and evaluated in [`limb::dual::Dual`] numbers seeded with the states and inputs; the
-//! same route gives `A` and `B` too ([`LegModel::state_jacobians_ad`]), which the tests
-//! hold the analytic ones to (1e-12 of each row's scale). Both are exact to rounding:
-//! nothing is differenced. Every term of the model contributes its own derivative: the
-//! rigid body with its armature, the joint springs and dampers, the walls (their
-//! stiffness, and their damping through the derivative of the effective inertia with the
-//! pose, [`limb::derivatives::effective_inertia_at`]), a broken joint's residual damping,
-//! the SEBS band (path, clamp, SMA force of the wire's phase fraction or of the lag), the
-//! EAPB band, the ALAS, SEBS and EAP lags and the external force. The `f64` step is
-//! untouched: these functions are called only by a master that asks for derivatives.
+//! Carpentier and Mansard 2018) at the forward-dynamics solution,
+//! `d qdd = M^-1 (d tau + d w + sum J^T d f - d ID)`, with every other term's exact
+//! derivative chained in: closed form where the term is affine (the human torques, the ALAS
+//! torque, the joint springs and dampers, a broken joint's residual damping, the external
+//! force), dual numbers over only the tangents a term needs elsewhere (the SEBS and EAPB
+//! bands over the joint angles and their two states; a wall in contact over its joint and
+//! the effective inertia `1 / (M^-1)_ii`, whose pose derivative is the kinetic energy's,
+//! [`limb::rnea_derivatives::mass_quadratic_gradient`]; the device states' rates over the
+//! states and the commands). `C` and `D` (in [`LegModel::jacobians`]) and the directional
+//! derivatives: forward-mode automatic differentiation, the outputs written once more here
+//! in a generic scalar ([`limb::dual::Real`]) on limb's generic kinematics and dynamics
+//! ([`limb::derivatives`]) and evaluated in [`limb::dual::Dual`] numbers seeded with the
+//! states and inputs; the same route gives `A` and `B` too
+//! ([`LegModel::state_jacobians_ad`]), which the tests hold the analytic ones to (1e-12 of
+//! each row's scale). Both are exact to rounding: nothing is differenced. Every term of the
+//! model contributes its own derivative: the rigid body with its armature, the joint
+//! springs and dampers, the walls (their stiffness, and their damping through the
+//! derivative of the effective inertia with the pose,
+//! [`limb::derivatives::effective_inertia_at`] on this route), a broken joint's residual
+//! damping, the SEBS band (path, clamp, SMA force of the wire's phase fraction or of the
+//! lag), the EAPB band, the ALAS, SEBS and EAP lags and the external force. The `f64` step
+//! is untouched: these functions are called only by a master that asks for derivatives.
 //!
 //! **Kinks.** Where the model switches branch the derivative is one-sided, that of the branch
 //! the `f64` code takes at the state given:
