@@ -1,10 +1,12 @@
 """The rigid-body part of the Leg's exact Jacobians against Pinocchio's analytic derivatives.
 
 `limb-oracle` returns, per configuration, `d qdd / d(q, qd, tau)` of the forward dynamics at
-`q`, `qd` and the torques `rnea(q, qd, qdd)`, computed by forward-mode automatic
-differentiation (limb's `derivatives` module, on which `LegModel::jacobians` is built).
-Pinocchio's `computeABADerivatives` (Carpentier and Mansard 2018, analytic derivatives of the
-articulated-body algorithm) must give the same three matrices to 1e-9, relative to the
+`q`, `qd` and the torques `rnea(q, qd, qdd)`, computed twice: by forward-mode automatic
+differentiation (limb's `derivatives` module, on which the Leg's `C` and `D` and its
+directional derivatives are built) and by the analytic recursion (limb's `rnea_derivatives`,
+the rigid-body part of the Leg's `A` and `B`, `LegModel::state_jacobians`). Each must give the three matrices of Pinocchio's
+`computeABADerivatives` (Carpentier and Mansard 2018, analytic derivatives of the
+articulated-body algorithm) to 1e-9, relative to the
 largest entry of each matrix, on the Table I/II leg (built in Pinocchio from the paper's
 tables, as in test_limb_oracle.py) at 100 random configurations within the ranges of motion
 and 100 anywhere on the circle.
@@ -36,8 +38,9 @@ def configurations(seed, within_range):
     return out
 
 
+@pytest.mark.parametrize("path", ["aba_derivatives", "analytic_derivatives"], ids=["dual-numbers", "analytic"])
 @pytest.mark.parametrize("within_range", [True, False], ids=["range-of-motion", "full-circle"])
-def test_aba_derivatives_match_pinocchio(within_range):
+def test_aba_derivatives_match_pinocchio(within_range, path):
     configs = configurations(2718 if within_range else 3141, within_range)
     results = limb_results(configs)
     model, data = pinocchio_leg()
@@ -46,14 +49,14 @@ def test_aba_derivatives_match_pinocchio(within_range):
         tau = np.array(res["rnea"])
         pin.computeABADerivatives(model, data, q, qd, tau)
         minv = np.triu(data.Minv) + np.triu(data.Minv, 1).T
-        ours = res["aba_derivatives"]
+        ours = res[path]
         for key, theirs in (("dqdd_dq", data.ddq_dq), ("dqdd_dqd", data.ddq_dv), ("dqdd_dtau", minv)):
             mine = np.array(ours[key])
             rel = np.abs(mine - theirs).max() / np.abs(theirs).max()
             worst[key] = max(worst[key], rel)
-    print("worst relative differences from Pinocchio:", worst)
+    print(f"{path}: worst relative differences from Pinocchio:", worst)
     for key, v in worst.items():
-        assert v < TOL, f"{key} differs from Pinocchio's computeABADerivatives by {v:e}"
+        assert v < TOL, f"{path} {key} differs from Pinocchio's computeABADerivatives by {v:e}"
 
 
 def test_the_comparison_can_fail():

@@ -1559,8 +1559,8 @@ impl Model for Leg {
     /// Jacobians takes too long for every loaded library.
     const DEPENDENCIES: &'static str = include_str!("dependencies.txt");
 
-    /// [`LegModel::jacobians`] (forward-mode automatic differentiation, exact) by value
-    /// reference: rows the state derivatives in [`State`] order and the outputs in
+    /// [`LegModel::jacobians`] (exact: `A` and `B` by the analytic rigid-body derivatives,
+    /// `C` and `D` by forward-mode automatic differentiation) by value reference: rows the state derivatives in [`State`] order and the outputs in
     /// [`crate::model::output_names`] order, then the outputs whose derivatives are zero
     /// (the waist anchor, fixed to the hip base; the break times, which change only at a
     /// break); columns the states and the Real inputs in [`crate::model::INPUT_NAMES`] order.

@@ -20,9 +20,11 @@
 //! Response: `{"n": N, "joints": [description], "results": [ {"poses": [4x4 row-major per
 //! link], "joint_poses": [4x4 per joint frame], "mass_matrix": NxN, "rnea": [N],
 //! "kinetic_energy": T, "potential_energy": V, "aba_derivatives": {"dqdd_dq": NxN,
-//! "dqdd_dqd": NxN, "dqdd_dtau": NxN}} ]}`, the derivatives of the forward dynamics at `q`,
-//! `qd` and the torques `rnea` (so at `qdd`) by forward-mode AD ([`limb::derivatives`], the
-//! Leg's Jacobians' rigid-body part). The description of joint `i` gives
+//! "dqdd_dqd": NxN, "dqdd_dtau": NxN}, "analytic_derivatives": {the same three}} ]}`, the
+//! derivatives of the forward dynamics at `q`, `qd` and the torques `rnea` (so at `qdd`) by
+//! forward-mode AD ([`limb::derivatives`]) and by the analytic recursion
+//! ([`limb::rnea_derivatives::forward_dynamics_derivatives`], the rigid-body part of the Leg's
+//! `A` and `B`). The description of joint `i` gives
 //! `parent` (-1 for the base), `placement` (4x4: parent joint frame to joint frame at q = 0,
 //! offsets included), `mass`, `com` and `inertia` (about the centre of mass) in the joint frame:
 //! enough to rebuild the chain in another library. On bad input: a message on stderr naming
@@ -234,8 +236,24 @@ fn run<const N: usize>(chain: &Chain<N>, req: &Value) -> Result<Value, String> {
         let t = kinetic_energy(chain, &mut ws, &q, &qd);
         let v = potential_energy(chain, &mut ws, &q, &g);
         let derivatives = aba_derivatives(chain, &q, &qd, &tau, &g)?;
+        let arr = |v: &SVector<f64, N>| -> [f64; N] { core::array::from_fn(|i| v[i]) };
+        let analytic = limb::rnea_derivatives::forward_dynamics_derivatives(
+            chain,
+            &arr(&q),
+            &arr(&qd),
+            &arr(&tau),
+            &[],
+            &g,
+        )
+        .ok_or("analytic derivatives: mass matrix not positive-definite")?;
+        let rows = |m: &[[f64; N]; N]| m.iter().map(|r| r.to_vec()).collect::<Vec<_>>();
         results.push(json!({
             "aba_derivatives": derivatives,
+            "analytic_derivatives": {
+                "dqdd_dq": rows(&analytic.d_q),
+                "dqdd_dqd": rows(&analytic.d_qd),
+                "dqdd_dtau": rows(&analytic.m_inv),
+            },
             "poses": poses,
             "joint_poses": joint_poses,
             "mass_matrix": (0..N).map(|r| (0..N).map(|c| m[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
