@@ -170,6 +170,23 @@ fn per_step_calls_do_not_allocate() {
         let tt = [limb::dual::Dual::constant(1.0); 8];
         let a = limb::derivatives::forward_dynamics(&chain, &qq, &vv, &tt, &[], &g).unwrap();
         sink += a[3].eps[2];
+        // The analytic derivatives (limb::rnea_derivatives), as the Leg's A and B use them.
+        let (qf, vf): ([f64; 8], [f64; 8]) = (
+            core::array::from_fn(|i| x[i]),
+            core::array::from_fn(|i| x[8 + i]),
+        );
+        let d = limb::rnea_derivatives::forward_dynamics_derivatives(
+            &chain,
+            &qf,
+            &vf,
+            &[1.0; 8],
+            &[],
+            &g,
+        )
+        .unwrap();
+        let poses = limb::derivatives::kinematics(&chain, &qf);
+        let grad = limb::rnea_derivatives::mass_quadratic_gradient(&chain, &poses, &vf);
+        sink += d.d_q[3][2] + d.d_qd[1][1] + d.m_inv[0][0] + grad[2];
     }
     let after = allocations();
     assert!(sink.is_finite());
