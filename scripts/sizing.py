@@ -26,6 +26,7 @@ import os
 import shutil
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -310,25 +311,43 @@ def _plot_leg(ok: pd.DataFrame, path: Path) -> Path:
     return path
 
 
-def page(plots: bool = True) -> tuple[str, str]:
-    """(docs/sizing.md, headline line); with ``plots``, also writes the page's two plots."""
-    hdf, hidx, hrun = _load("hand_sensitivity")
-    ldf, lidx, lrun = _load("leg_sensitivity")
-    hok, lok = hdf[hdf["status"] == "ok"], ldf[ldf["status"] == "ok"]
-    if plots:
-        _plot_hand(hok, RESULTS / "hand_forces.png")
-        _plot_leg(lok, RESULTS / "leg_forces.png")
-    hs = [stats(hok[f"required_force[{i + 1}]"]) for i in range(5)]
-    ls = [stats(lok[f"force_needed[{k + 1}]"]) for k in range(3)]
-    c180 = [stats(hok[f"closure_180[{i + 1}]"], no_answer_as=np.nan) for i in range(5)]
-    rise = [stats(lok[f"torque_rms_rise[{k + 1}]"], no_answer_as=np.nan) for k in range(3)]
-    extra = [int(pd.to_numeric(lok[f"force_extrapolated[{k + 1}]"].replace({"True": 1, "False": 0}), errors="coerce").fillna(0).sum())
-             for k in range(3)]
-    runs = {n: json.loads((RESULTS / n / "run.json").read_text()) for n in STUDY_CASES if (RESULTS / n / "run.json").is_file()}
-    answer_runs = {
-        n: json.loads((RESULTS / n / "answer_run.json").read_text()) for n in ANSWER_CASES if (RESULTS / n / "answer_run.json").is_file()
-    }
+@dataclass(frozen=True)
+class _Study:
+    """One study's committed results as the page reads them (:func:`_load`)."""
 
+    df: pd.DataFrame  # every case of the answers' table
+    ok: pd.DataFrame  # the cases with status ok (the others are no answers)
+    idx: pd.DataFrame  # the Morris indices
+    run: dict  # the run's record (design, cases, time)
+
+
+def _study(name: str) -> _Study:
+    """The study's answers' table, its ok cases, its indices and its run record."""
+    df, idx, run = _load(name)
+    return _Study(df, df[df["status"] == "ok"], idx, run)
+
+
+def _counts(st: _Study) -> str:
+    """The cases behind a study's answers: its design, how many, how many failed."""
+    df, run = st.df, st.run
+    ok = int((df["status"] == "ok").sum())
+    what = "the answers from a Latin hypercube of its factors" if run.get("design") == "lhs" else "the answers from its Morris design"
+    return f"{what}, {len(df)} cases, {ok} ok, {len(df) - ok} failed (solver or FMU errors, left out)"
+
+
+def _hand_forces(hok: pd.DataFrame) -> list[dict]:
+    """Each finger's tendon force for 90 % closure (median, interval; no answer above the ramp)."""
+    return [stats(hok[f"required_force[{i + 1}]"]) for i in range(5)]
+
+
+def _leg_forces(lok: pd.DataFrame) -> list[dict]:
+    """The band force each of the paper's resistance factors needs (median, interval)."""
+    return [stats(lok[f"force_needed[{k + 1}]"]) for k in range(3)]
+
+
+def _findings(hok: pd.DataFrame, lok: pd.DataFrame, hs: list[dict], ls: list[dict]) -> list[str]:
+    """The page's "What follows" paragraph: what the answers say against the paper's numbers,
+    with Fig. 8's knee change when the leg extension study is committed."""
     mid180 = stats(hok["closure_180[3]"], np.nan)
     long180 = max(float(pd.to_numeric(hok[f"closure_180[{i}]"], errors="coerce").max()) for i in (2, 3, 4, 5))
     findings = [
@@ -351,7 +370,12 @@ def page(plots: bool = True) -> tuple[str, str]:
             f"[{kc['lo']:+.1f}, {kc['hi']:+.1f}] over the placeholders; the guides' distance behind the knee decides "
             "whether the band can pull the knee off its extension wall (below)."
         )
-    headline = (
+    return findings
+
+
+def _headline(hs: list[dict], ls: list[dict]) -> str:
+    """The one line `scripts/sizing.py` prints: every finger's force and every factor's."""
+    return (
         "Sizing (median [90 % interval] over the placeholders' ranges): tendon force for 90 % closure "
         + ", ".join(f"{f} {_n(s['median'], HAND_RAMP_END)} [{_n(s['lo'], HAND_RAMP_END)}, {_n(s['hi'], HAND_RAMP_END)}] N" for f, s in zip(FINGERS, hs))
         + f" (paper: up to {PAPER_HAND:.0f} N); band force for walking resistance "
@@ -359,12 +383,10 @@ def page(plots: bool = True) -> tuple[str, str]:
         + " (paper: 40 / 50 / 60 N)"
     )
 
-    def counts(df, run):
-        ok = int((df["status"] == "ok").sum())
-        what = "the answers from a Latin hypercube of its factors" if run.get("design") == "lhs" else "the answers from its Morris design"
-        return f"{what}, {len(df)} cases, {ok} ok, {len(df) - ok} failed (solver or FMU errors, left out)"
 
-    lines = [
+def _intro_lines(headline: str, findings: list[str]) -> list[str]:
+    """The page's title, what it answers and how, its headline and findings."""
+    return [
         "# Sizing: the forces each device needs, with their uncertainty",
         "",
         PAPER_LINE,
@@ -390,9 +412,18 @@ def page(plots: bool = True) -> tuple[str, str]:
         "",
         *findings,
         "",
+    ]
+
+
+def _hand_lines(hand: _Study, hs: list[dict]) -> list[str]:
+    """The hand's section: each finger's force for 90 % closure, its closure at 180 N and at the
+    ramp's end, where the cases without an answer lie, by stature, the PIP fall, the plots."""
+    hdf, hok, hidx = hand.df, hand.ok, hand.idx
+    c180 = [stats(hok[f"closure_180[{i + 1}]"], no_answer_as=np.nan) for i in range(5)]
+    lines = [
         "## Hand: tendon force for 90 % closure",
         "",
-        f"`scripts/studies/hand_sensitivity.toml`: {counts(hdf, hrun)}. The passive astronaut (no finger",
+        f"`scripts/studies/hand_sensitivity.toml`: {_counts(hand)}. The passive astronaut (no finger",
         "torque, the worst case for the actuator) in the EVA glove at 29.6 kPa, every tendon ramped from 0",
         f"at 60 N/s to {HAND_RAMP_END:.0f} N; the force is the tendon's when the finger's flexion joints",
         "have travelled 90 % of the way from the relaxed pose to Table IV's limits. "
@@ -420,7 +451,7 @@ def page(plots: bool = True) -> tuple[str, str]:
             causes.append(f"{f} {s['no_answer']} ({cause})")
     if causes:
         lines += ["", "Cases that never reach 90 % closure: " + "; ".join(causes) + "."]
-    lines += [
+    return lines + [
         "",
         *by_stature_lines("hand_sensitivity", hdf, {f"required_force[{i + 1}]": "max" for i in range(5)},
                           {f"required_force[{i + 1}]": f"{f} (N)" for i, f in enumerate(FINGERS)}, "tendon force for 90 % closure",
@@ -437,9 +468,20 @@ def page(plots: bool = True) -> tuple[str, str]:
         "",
         "![Hand: weight of each placeholder on each outcome](sizing/hand_sensitivity/sensitivity.png)",
         "",
+    ]
+
+
+def _leg_lines(leg: _Study, ls: list[dict]) -> list[str]:
+    """The leg's section: the band force for each of the paper's resistance factors, by stature,
+    the rise of the human's knee torque, the plots."""
+    ldf, lok, lidx = leg.df, leg.ok, leg.idx
+    rise = [stats(lok[f"torque_rms_rise[{k + 1}]"], no_answer_as=np.nan) for k in range(3)]
+    extra = [int(pd.to_numeric(lok[f"force_extrapolated[{k + 1}]"].replace({"True": 1, "False": 0}), errors="coerce").fillna(0).sum())
+             for k in range(3)]
+    lines = [
         "## Leg: band force for the paper's resistance factors",
         "",
-        f"`scripts/studies/leg_sensitivity.toml`: {counts(ldf, lrun)}. The paper's walk (Fig. 9/10):",
+        f"`scripts/studies/leg_sensitivity.toml`: {_counts(leg)}. The paper's walk (Fig. 9/10):",
         "the compliant walker (Astronaut.fmu mode 3: the device-off walk's feed-forward torques plus",
         "`compliant_gain` of the PD gains) in microgravity, the band command stepped at heel strikes",
         "from device off to 40, 50, 60 and 120 N. The resistance factor is",
@@ -456,7 +498,7 @@ def page(plots: bool = True) -> tuple[str, str]:
             f"| x{p:g} | {PAPER_LEVELS[k]:.0f} N | {_n(s['median'])} | {_n(s['lo'])} to {_n(s['hi'])} | {extra[k]} of {s['n']} | "
             f"{rests_on(lidx, f'force_needed[{k + 1}]')} |"
         )
-    lines += [
+    return lines + [
         "",
         *by_stature_lines("leg_sensitivity", ldf, {f"force_needed[{k + 1}]": "max" for k in range(3)},
                           {f"force_needed[{k + 1}]": f"x{p:g} (N)" for k, p in enumerate(FACTORS)}, "band force for the factor",
@@ -478,44 +520,50 @@ def page(plots: bool = True) -> tuple[str, str]:
         "![Leg: weight of each placeholder on each outcome](sizing/leg_sensitivity/sensitivity.png)",
         "",
     ]
-    studies = [("hand_sensitivity", hidx), ("leg_sensitivity", lidx)]
-    if (RESULTS / "leg_extension_sensitivity" / "results.csv").is_file():
-        edf, eidx, erun = _load("leg_extension_sensitivity")
-        studies.append(("leg_extension_sensitivity", eidx))
-        eok = edf[edf["status"] == "ok"]
-        rows = [
-            ("steady state, hip flexion (deg)", "steady_state[1]", "47"),
-            ("steady state, knee (deg)", "steady_state[2]", "-38"),
-            ("steady state, ankle flexion (deg)", "steady_state[3]", "-27"),
-            ("steady state, toes (deg)", "steady_state[4]", "0"),
-            ("knee at 40 N, human 14 N.m (deg)", "knee_angle[1]", "leg almost fully extended (Fig. 7 right)"),
-            ("knee at 80 N (deg)", "knee_angle[3]", "lower than at 40 N"),
-            ("knee change 40 -> 80 N (deg)", "knee_change", "negative (\"an angle decrease\")"),
-            ("band force at 40 N (N)", "band_force[1]", "about the command, almost fully extended"),
-            ("band force at 80 N (N)", "band_force[3]", "about the command"),
-            ("device knee torque at 40 N (N.m)", "device_knee_torque[1]", "not given"),
-            ("device knee torque at 80 N (N.m)", "device_knee_torque[3]", "higher than at 40 N"),
-        ]
-        lines += [
-            "## Leg: the paper's leg extension (Fig. 8) over the placeholders",
-            "",
-            f"`scripts/studies/leg_extension_sensitivity.toml`: {counts(edf, erun)}. The run of",
-            "`scripts/experiments/leg_extension.py`, compressed (steady state at 20 s under 50 N.m at the hip in",
-            "earth gravity, then 40 N with the human's knee torque ramped to 14 N.m, 60 N, 80 N; no cooling",
-            "tail). Not a sizing answer: how much of Fig. 8 the placeholders can move.",
-            "",
-            "| outcome | median [90 % interval] | the paper | rests on (Morris weight) |",
-            "|---|---|---|---|",
-        ]
-        for label, col, paper in rows:
-            st = stats(eok[col], np.nan)
-            lines.append(f"| {label} | {st['median']:.2f} [{st['lo']:.2f}, {st['hi']:.2f}] | {paper} | {rests_on(eidx, col)} |")
-        lines += [
-            "",
-            "![Leg extension: weight of each placeholder on each outcome](sizing/leg_extension_sensitivity/sensitivity.png)",
-            "",
-        ]
-    lines += [
+
+
+#: The Fig. 8 study's table: label, outcome column, what the paper says.
+_EXTENSION_ROWS = [
+    ("steady state, hip flexion (deg)", "steady_state[1]", "47"),
+    ("steady state, knee (deg)", "steady_state[2]", "-38"),
+    ("steady state, ankle flexion (deg)", "steady_state[3]", "-27"),
+    ("steady state, toes (deg)", "steady_state[4]", "0"),
+    ("knee at 40 N, human 14 N.m (deg)", "knee_angle[1]", "leg almost fully extended (Fig. 7 right)"),
+    ("knee at 80 N (deg)", "knee_angle[3]", "lower than at 40 N"),
+    ("knee change 40 -> 80 N (deg)", "knee_change", "negative (\"an angle decrease\")"),
+    ("band force at 40 N (N)", "band_force[1]", "about the command, almost fully extended"),
+    ("band force at 80 N (N)", "band_force[3]", "about the command"),
+    ("device knee torque at 40 N (N.m)", "device_knee_torque[1]", "not given"),
+    ("device knee torque at 80 N (N.m)", "device_knee_torque[3]", "higher than at 40 N"),
+]
+
+
+def _extension_lines(ext: _Study) -> list[str]:
+    """The leg extension study's section: how far the placeholders move Fig. 8's outcomes."""
+    lines = [
+        "## Leg: the paper's leg extension (Fig. 8) over the placeholders",
+        "",
+        f"`scripts/studies/leg_extension_sensitivity.toml`: {_counts(ext)}. The run of",
+        "`scripts/experiments/leg_extension.py`, compressed (steady state at 20 s under 50 N.m at the hip in",
+        "earth gravity, then 40 N with the human's knee torque ramped to 14 N.m, 60 N, 80 N; no cooling",
+        "tail). Not a sizing answer: how much of Fig. 8 the placeholders can move.",
+        "",
+        "| outcome | median [90 % interval] | the paper | rests on (Morris weight) |",
+        "|---|---|---|---|",
+    ]
+    for label, col, paper in _EXTENSION_ROWS:
+        st = stats(ext.ok[col], np.nan)
+        lines.append(f"| {label} | {st['median']:.2f} [{st['lo']:.2f}, {st['hi']:.2f}] | {paper} | {rests_on(ext.idx, col)} |")
+    return lines + [
+        "",
+        "![Leg extension: weight of each placeholder on each outcome](sizing/leg_extension_sensitivity/sensitivity.png)",
+        "",
+    ]
+
+
+def _rests_on_lines(studies: list[tuple[str, pd.DataFrame]]) -> list[str]:
+    """The placeholders each study's answers rest on, ranked by their largest Morris weight."""
+    lines = [
         "## What the answers rest on",
         "",
     ]
@@ -535,12 +583,22 @@ def page(plots: bool = True) -> tuple[str, str]:
             + ", ".join(f"`{f}` {w:.2f}" for f, w in top.items() if np.isfinite(w))
             + "."
         )
-    lines += [
+    return lines + [
         "",
         "A placeholder with a large weight decides the answer as much as anything the paper gives: it",
         "is where a source (a measurement of the HEMS or the SEBS, a glove test) would narrow the",
         "interval most. [placeholders.md](placeholders.md) lists for each what was searched for.",
         "",
+    ]
+
+
+def _reproduce_lines() -> list[str]:
+    """The commands that rebuild the page and its studies, and what the committed runs took."""
+    runs = {n: json.loads((RESULTS / n / "run.json").read_text()) for n in STUDY_CASES if (RESULTS / n / "run.json").is_file()}
+    answer_runs = {
+        n: json.loads((RESULTS / n / "answer_run.json").read_text()) for n in ANSWER_CASES if (RESULTS / n / "answer_run.json").is_file()
+    }
+    return [
         "## How to reproduce",
         "",
         "```sh",
@@ -563,33 +621,53 @@ def page(plots: bool = True) -> tuple[str, str]:
         ],
         "",
     ]
+
+
+def _population_lines(hdf: pd.DataFrame, ldf: pd.DataFrame) -> list[str]:
+    """Which studies draw their astronauts from ANSUR II's population, and what that covers."""
     drawn = [n for n, d in (("hand", hdf), ("leg", ldf)) if "body_height" in d.columns]
-    if drawn:
-        lines += [
-            "**The astronaut population.** "
-            + (
-                "Both studies draw"
-                if len(drawn) == 2
-                else f"The {drawn[0]} study draws"
-            )
-            + " one person per case from ANSUR II's women and men, half of each",
-            "(`[population]`; docs/sweep.md, \"Populations\": body height and mass jointly), and the FMUs",
-            "scale themselves from them (`scaling` = `from_body`: the Hand its hand length, the Leg its",
-            "segments and the band's attachment points). In the Morris designs the person's three uniform",
-            "numbers are factors (`population_sex`, `population_stature`, `population_mass`, with weights of",
-            "their own above), in the answers' Latin hypercubes three more strata: the intervals cover the",
-            "population as well as the placeholders."
-            + ("" if len(drawn) == 2 else (
-                " The hand's answers are still for the median male hand (0.193 m)." if drawn == ["leg"]
-                else " The leg's answers are still for Table I/II's leg.")),
-            "",
-        ]
-    else:
-        lines += [
+    if not drawn:
+        return [
             "**The astronaut population (to come).** These answers are for the median male hand (0.193 m)",
             "and Table I/II's leg.",
             "",
         ]
+    return [
+        "**The astronaut population.** "
+        + (
+            "Both studies draw"
+            if len(drawn) == 2
+            else f"The {drawn[0]} study draws"
+        )
+        + " one person per case from ANSUR II's women and men, half of each",
+        "(`[population]`; docs/sweep.md, \"Populations\": body height and mass jointly), and the FMUs",
+        "scale themselves from them (`scaling` = `from_body`: the Hand its hand length, the Leg its",
+        "segments and the band's attachment points). In the Morris designs the person's three uniform",
+        "numbers are factors (`population_sex`, `population_stature`, `population_mass`, with weights of",
+        "their own above), in the answers' Latin hypercubes three more strata: the intervals cover the",
+        "population as well as the placeholders."
+        + ("" if len(drawn) == 2 else (
+            " The hand's answers are still for the median male hand (0.193 m)." if drawn == ["leg"]
+            else " The leg's answers are still for Table I/II's leg.")),
+        "",
+    ]
+
+
+def page(plots: bool = True) -> tuple[str, str]:
+    """(docs/sizing.md, headline line); with ``plots``, also writes the page's two plots."""
+    hand, leg = _study("hand_sensitivity"), _study("leg_sensitivity")
+    if plots:
+        _plot_hand(hand.ok, RESULTS / "hand_forces.png")
+        _plot_leg(leg.ok, RESULTS / "leg_forces.png")
+    hs, ls = _hand_forces(hand.ok), _leg_forces(leg.ok)
+    headline = _headline(hs, ls)
+    lines = _intro_lines(headline, _findings(hand.ok, leg.ok, hs, ls)) + _hand_lines(hand, hs) + _leg_lines(leg, ls)
+    studies = [("hand_sensitivity", hand.idx), ("leg_sensitivity", leg.idx)]
+    if (RESULTS / "leg_extension_sensitivity" / "results.csv").is_file():
+        ext = _study("leg_extension_sensitivity")
+        studies.append(("leg_extension_sensitivity", ext.idx))
+        lines += _extension_lines(ext)
+    lines += _rests_on_lines(studies) + _reproduce_lines() + _population_lines(hand.df, leg.df)
     return "\n".join(lines), headline
 
 
