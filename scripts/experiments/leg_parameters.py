@@ -10,6 +10,7 @@ summary.md.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 
 from stamas import fidelity
@@ -45,6 +46,9 @@ RANGES = [
     (7, "ankle rotation", 10, 10),
 ]
 
+#: A start value of Leg.fmu as a float, by the variable's name.
+Number = Callable[[str], float]
+
 
 def start_values() -> dict[str, str]:
     from fmpy import read_model_description
@@ -53,8 +57,13 @@ def start_values() -> dict[str, str]:
     return {v.name: v.start for v in md.modelVariables if v.start is not None}
 
 
-def rows(sv: dict[str, str]) -> list[dict]:
-    f = lambda name: float(sv[name])  # noqa: E731
+def _number(sv: dict[str, str]) -> Number:
+    """The start value of a variable as a float, by name."""
+    return lambda name: float(sv[name])
+
+
+def _table1_rows(f: Number) -> list[dict]:
+    """Table I, row by row: the DH parameters (alpha, a, theta, d) against the FMU's."""
     out = []
     for i, (al, a, th, d) in enumerate(TABLE_I, start=1):
         m = (math.degrees(f(f"dh_alpha[{i}]")), f(f"dh_a[{i}]"), math.degrees(f(f"dh_theta[{i}]")), f(f"dh_d[{i}]"))
@@ -70,6 +79,12 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 kind="input",
             )
         )
+    return out
+
+
+def _length_rows(f: Number) -> list[dict]:
+    """Table II's segment lengths against Table I's DH lengths (the ankle's has none)."""
+    out = []
     a4, a5, a8 = f("dh_a[4]"), f("dh_a[5]"), abs(f("dh_a[8]"))
     for name, dh, what in (("thigh", a4, "a of row 4"), ("lower leg", a5, "a of row 5"), ("foot", a8, "|a| of row 8")):
         p = LENGTHS[name]
@@ -98,6 +113,12 @@ def rows(sv: dict[str, str]) -> list[dict]:
             kind="input",
         )
     )
+    return out
+
+
+def _mass_rows(f: Number) -> list[dict]:
+    """Table II's segment masses against the links' masses."""
+    out = []
     for name, (link, p) in MASSES.items():
         m = f(f"mass[{link}]")
         out.append(
@@ -111,6 +132,12 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 kind="input",
             )
         )
+    return out
+
+
+def _inertia_rows(f: Number) -> list[dict]:
+    """Table II's moments of inertia against the links', on Table II's axes."""
+    out = []
     for name, (link, (x, y, z)) in INERTIA.items():
         m = [f(f"inertia[{link},{k}]") for k in (1, 2, 3)]
         # Thigh and lower leg: Table II's (X, Y, Z) are the link's (y, z, x); the foot's (x, y, z).
@@ -127,6 +154,12 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 kind="input",
             )
         )
+    return out
+
+
+def _cog_rows(f: Number) -> list[dict]:
+    """Table II's centres of gravity (distance from the proximal joint) against the links'."""
+    out = []
     for name, (link, p) in COG.items():
         c = [f(f"com[{link},{k}]") for k in (1, 2, 3)]
         dist = math.sqrt(sum(x * x for x in c))
@@ -141,6 +174,12 @@ def rows(sv: dict[str, str]) -> list[dict]:
                 kind="input",
             )
         )
+    return out
+
+
+def _range_rows(f: Number) -> list[dict]:
+    """Table II's ranges of motion against the joints' walls (the toe's: no paper value)."""
+    out = []
     for j, name, pos, neg in RANGES:
         lo, hi = math.degrees(f(f"q_lower[{j}]")), math.degrees(f(f"q_upper[{j}]"))
         ok = abs(hi - pos) < 1e-6 and abs(lo + neg) < 1e-6
@@ -175,6 +214,13 @@ def rows(sv: dict[str, str]) -> list[dict]:
         )
     )
     return out
+
+
+def rows(sv: dict[str, str]) -> list[dict]:
+    """Every row of docs/fidelity.md from Leg.fmu's start values ``sv``: all inputs, in the
+    order of the paper's Table I, then Table II's lengths, masses, inertias, centres, ranges."""
+    f = _number(sv)
+    return _table1_rows(f) + _length_rows(f) + _mass_rows(f) + _inertia_rows(f) + _cog_rows(f) + _range_rows(f)
 
 
 def main() -> None:
