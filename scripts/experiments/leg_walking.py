@@ -307,22 +307,25 @@ def plot(res, rows, ledger: list[dict], cycles: int = CYCLES_PER_BLOCK) -> None:
 VISIBLE_SHIFT = 0.01  # of the gait cycle: the smallest displacement read as visible in Fig. 10
 
 
-def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict]:
-    """The rows of docs/fidelity.md: outcomes (judged on their values), computations."""
-    out: list[dict] = []
+def _outcome(id, statement, paper, model, explanation, reading, values) -> dict:
+    """An outcome row of docs/fidelity.md, its verdict computed from its values."""
+    return fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
+                        kind="outcome", reading=reading, values=values)
+
+
+def _computation(id, statement, paper, model, explanation) -> dict:
+    """A computation row of docs/fidelity.md (no verdict)."""
+    return fidelity.row(id, statement, paper, model, None, explanation, kind="computation")
+
+
+def _shift_row(rows) -> dict:
+    """fig10-shift: how far each level's knee curve lies along the time axis from the device-off
+    one, against the smallest shift a plot of the gait shows."""
     dev = rows[1:]
     V = fidelity.value
-
-    def outcome(id, statement, paper, model, explanation, reading, values):
-        out.append(fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
-                                kind="outcome", reading=reading, values=values))
-
-    def computation(id, statement, paper, model, explanation):
-        out.append(fidelity.row(id, statement, paper, model, None, explanation, kind="computation"))
-
     visible_ms = VISIBLE_SHIFT * PERIOD * 1000.0
     shifts = [r["shift_ms"] for r in dev]
-    outcome(
+    return _outcome(
         "fig10-shift",
         "Fig. 10: \"the curves exhibit a relative displacement in the x-axis depending on the "
         "actuator force\" (device off, 40, 50, 60 N)",
@@ -344,8 +347,16 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         [V(f"shift at {f:.0f} N", "ms", None, x, visible_ms, None) for f, x in zip(LEVEL_FORCE, shifts)]
         + [V("shift at 60 N minus at 40 N", "ms", None, shifts[-1] - shifts[0], 1e-3, None)],
     )
+
+
+def _resistance_rows(rows) -> list[dict]:
+    """fig10-resistance-<force>N: each level's resistance factor (work against the knee's motion)
+    against the paper's factor."""
+    out: list[dict] = []
+    dev = rows[1:]
+    V = fidelity.value
     for r, p, f in zip(dev, PAPER_FACTOR, LEVEL_FORCE):
-        outcome(
+        out.append(_outcome(
             f"fig10-resistance-{f:.0f}N",
             f"Section IV-A: level {r['level']} ({f:.0f} N) increases the resistance for walking by a factor of {p:g}",
             f"x{p:g}",
@@ -373,9 +384,15 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
             "property of the device and the leg, not of how the walker drives its muscles. Within 10 % of the "
             "paper's factor.",
             [V("resistance factor", "", p, r["resistance_factor"], 0.9 * p, 1.1 * p)],
-        )
+        ))
+    return out
+
+
+def _higher_torque_row(rows) -> dict:
+    """fig10-higher-torque: the human's knee torque RMS must rise from each level to the next."""
+    V = fidelity.value
     rms = [r["tau_knee_rms_Nm"] for r in rows]
-    outcome(
+    return _outcome(
         "fig10-higher-torque",
         "Section IV-A: \"as the exercise level increases the astronaut is impelled to apply "
         "higher torque to the knee joint to reach the same position\"",
@@ -390,7 +407,12 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         [V(f"RMS rise {a} -> {b}", "N.m", None, rms[k + 1] - rms[k], 1e-3, None)
          for k, (a, b) in enumerate((("off", "40 N"), ("40", "50 N"), ("50", "60 N")))],
     )
-    computation(
+
+
+def _shift_swing_row(rows) -> dict:
+    """fig10-shift-swing: the local delay where the swing extends through 30 deg of flexion."""
+    dev = rows[1:]
+    return _computation(
         "fig10-shift-swing",
         "Fig. 10: displacement of the knee curve in the x-axis, at the swing's extension",
         "displacement grows with the force (no number in the text)",
@@ -400,22 +422,30 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         "resists the extension most) against the device-off cycles: a local delay where the curves also "
         "differ in height (fig10-peak), not a displacement of the whole curve (outcome fig10-shift).",
     )
-    if stiff_rows:
-        sd = stiff_rows[1:]
-        computation(
-            "fig10-stiff-walker",
-            "Fig. 10 with a stiff walker: does the commanded walking pattern let the device move the leg?",
-            "displaced curves",
-            "stiff PD walker (Astronaut mode 1, knee 200 N.m/rad), same run: shift "
-            + " / ".join(f"{r['shift_ms']:.1f}" for r in sd) + " ms (correlation), "
-            + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in sd) + " ms (swing), peak flexion "
-            + " / ".join(f"{r['peak_change_deg']:+.1f}" for r in sd) + " deg, human torque RMS x"
-            + " / x".join(f"{r['torque_factor']:.2f}" for r in sd),
-            "The stiff tracker absorbs the band's few N.m in its torque, so the angle barely moves; "
-            "the compliant walker (outcome fig10-shift) lets the band move the knee more. The paper does not "
-            "say how its pattern was commanded.",
-        )
-    computation(
+
+
+def _stiff_walker_row(stiff_rows) -> dict:
+    """fig10-stiff-walker: the same run with the stiff PD walker, for comparison."""
+    sd = stiff_rows[1:]
+    return _computation(
+        "fig10-stiff-walker",
+        "Fig. 10 with a stiff walker: does the commanded walking pattern let the device move the leg?",
+        "displaced curves",
+        "stiff PD walker (Astronaut mode 1, knee 200 N.m/rad), same run: shift "
+        + " / ".join(f"{r['shift_ms']:.1f}" for r in sd) + " ms (correlation), "
+        + " / ".join(f"{r['extension_shift_ms']:.1f}" for r in sd) + " ms (swing), peak flexion "
+        + " / ".join(f"{r['peak_change_deg']:+.1f}" for r in sd) + " deg, human torque RMS x"
+        + " / x".join(f"{r['torque_factor']:.2f}" for r in sd),
+        "The stiff tracker absorbs the band's few N.m in its torque, so the angle barely moves; "
+        "the compliant walker (outcome fig10-shift) lets the band move the knee more. The paper does not "
+        "say how its pattern was commanded.",
+    )
+
+
+def _peak_row(rows) -> dict:
+    """fig10-peak: the change of the knee's peak flexion with the force."""
+    dev = rows[1:]
+    return _computation(
         "fig10-peak",
         "Fig. 10: knee angle while walking with the device (peak flexion)",
         "curves differ with the force (no number in the text)",
@@ -425,8 +455,13 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         + " N.m) pulls the knee into flexion while the compliant tracker lets it: a change of height, "
         "not of time.",
     )
+
+
+def _resistance_law_row(rows) -> dict:
+    """fig10-resistance-law: the paper's factors against a resistance linear in the force."""
+    dev = rows[1:]
     lin = [1 + (f / LEVEL_FORCE[0]) * (PAPER_FACTOR[0] - 1) for f in LEVEL_FORCE]
-    computation(
+    return _computation(
         "fig10-resistance-law",
         "Section IV-A: factors 2, 2.5, 3 for 40, 50, 60 N",
         "2 : 2.5 : 3 = 40 : 50 : 60",
@@ -438,7 +473,11 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         + " at 40 / 50 / 60 N; 2.5 and 3 need the resistance proportional to the force alone, "
         "i.e. the device-off walk counted as a 20 N band.",
     )
-    computation(
+
+
+def _stances_row(rows, fit_rms, off_match) -> dict:
+    """fig9-stances: the gait pattern walked and how well the torque pattern reproduces it."""
+    return _computation(
         "fig9-stances",
         "Fig. 9: three stances while walking (\"an oscillating pattern similar to the one joints "
         "would perform while walking\")",
@@ -450,14 +489,25 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
         f"(fit residual RMS hip / knee / ankle {fit_rms[0]:.2f} / {fit_rms[1]:.2f} / {fit_rms[2]:.2f} N.m) "
         f"reproduces the stiff walker's device-off knee curve to {off_match:.2f} deg RMS.",
     )
-    computation(
+
+
+def _masters_row(qdiff) -> dict:
+    """fig10-masters: the largest knee-angle difference between fmpy's loop and libcosim."""
+    return _computation(
         "fig10-masters",
         "Co-simulation: fmpy master loop and libcosimpy (SSP) give the same run",
         "n/a (Simulink)",
         f"largest knee-angle difference {qdiff:.2g} rad",
         "Both masters delay every connection by one 1 ms communication step.",
     )
-    return out
+
+
+def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict]:
+    """The rows of docs/fidelity.md: outcomes (judged on their values), computations."""
+    out = [_shift_row(rows), *_resistance_rows(rows), _higher_torque_row(rows), _shift_swing_row(rows)]
+    if stiff_rows:
+        out.append(_stiff_walker_row(stiff_rows))
+    return out + [_peak_row(rows), _resistance_law_row(rows), _stances_row(rows, fit_rms, off_match), _masters_row(qdiff)]
 
 
 def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool = True) -> None:
