@@ -520,30 +520,30 @@ def fig7_study(leg: StaticLeg) -> dict:
     }
 
 
-def fidelity_rows(
-    r: dict, grav: dict, study: dict, qdiff: float, tm: Timing = FULL, masses: dict | None = None,
-    fig7: dict | None = None,
-) -> list[dict]:
-    """The rows of docs/fidelity.md: outcomes (judged on their values), computations, inputs."""
-    rows = []
-    s = r["steady"]
-    k = grav["required"]
-    g = grav["g"]
+def _outcome(id, statement, paper, model, explanation, reading, values, agrees="values") -> dict:
+    """An outcome row of docs/fidelity.md, its verdict computed from its values unless ``agrees``
+    is given (None: a statement compared with nothing)."""
+    return fidelity.row(id, statement, paper, model, fidelity.within(values) if agrees == "values" else agrees,
+                        explanation, kind="outcome", reading=reading, values=values)
+
+
+def _computation(id, statement, paper, model, explanation) -> dict:
+    """A computation row of docs/fidelity.md (no verdict)."""
+    return fidelity.row(id, statement, paper, model, None, explanation, kind="computation")
+
+
+def _input(id, statement, paper, model, agrees, explanation) -> dict:
+    """An input row of docs/fidelity.md: a setup statement of the paper against what the run sets."""
+    return fidelity.row(id, statement, paper, model, agrees, explanation, kind="input")
+
+
+def _steady_state_row(s: list[float], g: list[float], k: list[float]) -> dict:
+    """fig8-steady-state: the pose before the device is on against the paper's, joint by joint."""
     k_used = run_stiffness()
     V = fidelity.value
-
-    def outcome(id, statement, paper, model, explanation, reading, values, agrees="values"):
-        rows.append(
-            fidelity.row(id, statement, paper, model, fidelity.within(values) if agrees == "values" else agrees,
-                         explanation, kind="outcome", reading=reading, values=values)
-        )
-
-    def computation(id, statement, paper, model, explanation):
-        rows.append(fidelity.row(id, statement, paper, model, None, explanation, kind="computation"))
-
     tol = 2.0
     rest4 = [0, 1, 4, 6]
-    outcome(
+    return _outcome(
         "fig8-steady-state",
         "Steady state under 50 N.m on hip flexion (section IV-A): [0, 0, 47, -38, 0, -27, 0, 0] deg",
         "[0, 0, 47, -38, 0, -27, 0, 0] deg",
@@ -564,8 +564,15 @@ def fidelity_rows(
          V("toes q8", "deg", PAPER[7], s[7], PAPER[7] - tol, PAPER[7] + tol),
          V("largest of q1, q2, q5, q7", "deg", 0.0, max((s[i] for i in rest4), key=abs), -tol, tol)],
     )
+
+
+def _steady_joint_rows(s: list[float], g: list[float], k: list[float]) -> list[dict]:
+    """fig8-steady-*: why each joint of the steady state lands where it does (gravity torque,
+    stiffness, the stiffness that would hold the paper's angle)."""
+    k_used = run_stiffness()
+    out = []
     for i, name in ((2, "hip flexion"), (3, "knee"), (5, "ankle flexion")):
-        computation(
+        out.append(_computation(
             f"fig8-steady-q{i + 1}",
             f"Steady state, {name} (joint {i + 1})",
             f"{PAPER[i]} deg",
@@ -573,8 +580,8 @@ def fidelity_rows(
             f"The model's gravity torque at the paper's pose is g{i + 1} = {g[i]:.3f} N.m; with the "
             f"stated {k_used[i]:g} N.m/rad the balance lands at {s[i]:.1f} deg; {k[i]:.2f} N.m/rad "
             "would hold the paper's angle.",
-        )
-    computation(
+        ))
+    out.append(_computation(
         "fig8-steady-toe",
         "Steady state, toes (joint 8)",
         "0 deg",
@@ -584,8 +591,8 @@ def fidelity_rows(
         f"is g8 = {g[7]:.3f} N.m at the paper's pose (0.2166 kg, the OpenSim gait2392 toes), so they hang "
         f"by about {math.degrees(abs(g[7]) / k_used[7]) if k_used[7] > 0 else float('inf'):.2f} deg "
         "(small-angle estimate). Table II has no toe segment.",
-    )
-    computation(
+    ))
+    out.append(_computation(
         "fig8-steady-q5-q7",
         "Steady state, joints 1, 2, 5, 7 at 0 (joint 7 starting from the relaxed -18 deg)",
         "0, 0, 0, 0 deg",
@@ -594,8 +601,13 @@ def fidelity_rows(
         "from -18 deg to 0 (no torque acts there); joints 1 and 2 are held by the astronaut "
         "(the planar pose is a saddle of gravity for them beyond about 35 deg of hip flexion, "
         "fmu-leg/README.md).",
-    )
-    computation(
+    ))
+    return out
+
+
+def _required_stiffness_row(k: list[float], g: list[float]) -> dict:
+    """fig8-required-stiffness: the stiffnesses that would hold the paper's steady pose."""
+    return _computation(
         "fig8-required-stiffness",
         "Joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad (section IV-A) and the steady state",
         "hip 15, knee 9.5, ankle flexion 15 N.m/rad",
@@ -606,10 +618,15 @@ def fidelity_rows(
         "masses and centres). The paper states none of these stiffnesses; no gravity direction, "
         "spring rest or band pre-tension gives its pose with the stated ones.",
     )
+
+
+def _required_gravity_row(g: list[float], masses: dict | None) -> dict:
+    """fig8-required-gravity: the gravity torques the paper's pose needs with its stated
+    stiffnesses, against the model's, and what heavier distal segments do."""
     qs_ = np.radians(PAPER)
     need = [HIP_TORQUE - PAPER_STIFFNESS[2] * qs_[2], -PAPER_STIFFNESS[3] * qs_[3], -PAPER_STIFFNESS[5] * qs_[5]]
     have = [g[2], g[3], g[5]]
-    computation(
+    return _computation(
         "fig8-required-gravity",
         "The paper's steady state with its stated stiffnesses: the gravity it needs",
         "[0, 0, 47, -38, 0, -27, 0, 0] deg with k = 15, 9.5, 15 N.m/rad",
@@ -629,8 +646,12 @@ def fidelity_rows(
             else ""
         ),
     )
+
+
+def _required_check_row(study: dict, tm: Timing) -> dict:
+    """fig8-required-stiffness-check: the pose a run with the required stiffnesses gives."""
     q = study["q_deg"]
-    computation(
+    return _computation(
         "fig8-required-stiffness-check",
         "The stiffnesses of fig8-required-stiffness, run: the pose they give",
         "[0, 0, 47, -38, 0, -27, 0, 0] deg",
@@ -641,13 +662,17 @@ def fidelity_rows(
         "stiffnesses were fitted to this pose), not a result to compare with the paper.",
     )
 
+
+def _knee_ramp_row(r: dict, tm: Timing) -> dict:
+    """fig8-knee-ramp: the knee and the device's knee torque under the human's torque ramp at 40 N."""
+    V = fidelity.value
     kr = r["knee_ramp"]
     d_knee = kr["knee_after_deg"] - kr["knee_before_deg"]
     d_band = kr["band_force_after_N"] - kr["band_force_before_N"]
     d_tau = abs(kr["tau_dev_knee_after"]) - abs(kr["tau_dev_knee_before"])
     arm_before = 100 * abs(kr["tau_dev_knee_before"]) / max(kr["band_force_before_N"], 1e-9)
     arm_after = 100 * abs(kr["tau_dev_knee_after"]) / max(kr["band_force_after_N"], 1e-9)
-    outcome(
+    return _outcome(
         "fig8-knee-ramp",
         "Fig. 7 caption: \"as the human applies a higher torque, the knee angle increases (the leg "
         "stretches) and with it the torque produced by the exercising device\"; Fig. 8: \"the device "
@@ -676,11 +701,16 @@ def fidelity_rows(
          V("band force change", "N", None, d_band, 0.1, None),
          V("device knee torque, change of its size", "N.m", None, d_tau, 0.1, None)],
     )
+
+
+def _levels_row(r: dict) -> dict:
+    """fig8-levels: the device's knee torque and the knee angle from level to level (40, 60, 80 N)."""
+    V = fidelity.value
     lv = r["levels"]
     knees = [x["q_deg"][3] for x in lv]
     d_knee_lv = knees[-1] - knees[0]
     d_tau_lv = abs(lv[-1]["tau_dev_knee"]) - abs(lv[0]["tau_dev_knee"])
-    outcome(
+    return _outcome(
         "fig8-levels",
         "Fig. 8: \"once the commanded force is increased, the device applies a higher torque on "
         "the knee joint producing an angle decrease\" (40, 60, 80 N)",
@@ -715,10 +745,15 @@ def fidelity_rows(
         [V("device knee torque 40 -> 80 N, change of its size", "N.m", None, d_tau_lv, 0.1, None),
          V("knee angle change 40 -> 80 N", "deg", None, d_knee_lv, None, -1.0)],
     )
+
+
+def _cooling_row(r: dict, tm: Timing) -> dict:
+    """fig8-cooling: the SMA force's decay after the device is turned off."""
+    V = fidelity.value
     c = r["cooling"]
     t_end_after = tm.t_end - tm.phases[-1][0]
     left = c["sma_end_N"] / c["sma_at_off_N"] if c["sma_at_off_N"] > 0 else float("nan")
-    outcome(
+    return _outcome(
         "fig8-cooling",
         "Fig. 8 / section IV-A: \"the actuators need a certain time to cool down and to return to their "
         "original form\"; \"the SMA actuators start to cool down and gradually decrease the applied force\"",
@@ -736,62 +771,77 @@ def fidelity_rows(
         [V("time to half force after switch-off", "s", None, c["t_half_s"], 0.5, None),
          V("force left at the end / at switch-off", "", None, left, None, 0.1)],
     )
-    if "fig7" in r:
-        f7 = r["fig7"]
-        computation(
-            "fig7-band-law",
-            "Fig. 7: the band's force is a share of the commanded force that depends on the leg's pose",
-            "force / command depends on the extension",
-            f"band force / SMA force equals the band's extension to {f7['ratio_minus_ext_max']:.1e} in every "
-            f"sample; the run spans extensions {f7['ext_min']:.2f} .. {f7['ext_max']:.2f}",
-            "The model's band law F = F_sma clamp((L - L_rest) / (L_full - L_rest), 0, 1): the extension is "
-            "the model's own variable (rest length 0.50 m, our routing), so this checks the model, not the paper.",
-        )
-    if fig7 is not None:
-        lo, hi = fig7["knee_range_deg"]
-        half = fig7["knee_at_half_deg"]
-        outcome(
-            "fig7-half-force",
-            "Fig. 7: \"in the left figure, the leg is approximately 50 % of the full extension ... the applied "
-            "force by the device is about half of the force\"",
-            "about half the commanded force at 50 % of the full extension",
-            f"band force / command {fig7['ratio_mid']:.2f} with the knee at {fig7['mid_knee_deg']:.0f} deg "
-            "(hip 47, ankle -27 deg); "
-            + (f"one half needs the knee at {half:.0f} deg" if half is not None else "never one half")
-            + f"; over the paper's extension (knee -38 deg to straight) at least {fig7['ratio_min_paper_run']:.2f}",
-            "The band's path shortens only by its moment arm times the knee angle, so with the paper's "
-            f"{fig7['rest_length_m']:.2f} m rest length on our {fig7['full_length_m']:.3f} m path (the straight "
-            "leg's) most of the stretch remains at any flexion the paper's run reaches. The paper gives no band "
-            "routing (ours: fmu-leg/README.md, The device).",
-            f"\"50 % of the full extension\" read as the leg's extension, i.e. the knee half way through its "
-            f"range of motion ({lo:.0f} to {hi:+.0f} deg: {fig7['mid_knee_deg']:.0f} deg), on the paper's steady "
-            "pose; \"about half\" as 0.4-0.6 of the command. Not the model's band extension: that is our "
-            "variable (our routing and the 0.50 m rest length), not the paper's words. No other reading helps: "
-            "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run, whose knee lies between the "
-            "steady state's -38 deg and straight, and there the ratio never falls near one half.",
-            [V(f"force / command, knee at {fig7['mid_knee_deg']:.0f} deg", "", 0.5, fig7["ratio_mid"], 0.4, 0.6)],
-        )
-        kr7 = r["knee_ramp"]
-        straight = float(np.clip(kr7["ext_after"], 0.0, 1.0))
-        outcome(
-            "fig7-full-force",
-            "Fig. 7: \"on the right, the leg is almost fully extended ... [the applied force] reaches the "
-            "complete commanded force\"",
-            "the complete commanded force almost fully extended",
-            f"band force / command {straight:.3f} at the end of the knee-torque ramp (knee "
-            f"{kr7['knee_after_deg']:.1f} deg, hip {r['levels'][0]['q_deg'][2]:.1f} deg, 40 N); on the paper's steady "
-            f"pose with the knee at {fig7['almost_straight_deg']:.0f} deg: {fig7['ratio_almost_straight']:.3f}",
-            "At the straight knee the band reaches nearly its full-extension length; the hip's flexion shortens "
-            "the path a little, so the share stays just below 1.",
-            "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run: \"almost fully extended\" "
-            "read as the run's straightest pose, the end of the knee-torque ramp (the knee at its extension "
-            "limit), \"the complete commanded force\" as at least 95 % of it. The share a little short of straight "
-            f"(knee {fig7['almost_straight_deg']:.0f} deg on the paper's pose) is given beside it"
-            + (": it is close to the 95 % line, so this verdict rests on the reading of \"almost\"."
-               if abs(fig7["ratio_almost_straight"] - 0.95) < 0.02 else "."),
-            [V("force / command at the end of the knee ramp", "", 1.0, straight, 0.95, 1.0)],
-        )
-    outcome(
+
+
+def _band_law_row(f7: dict) -> dict:
+    """fig7-band-law: the band force over the SMA force equals the band's extension in the run."""
+    return _computation(
+        "fig7-band-law",
+        "Fig. 7: the band's force is a share of the commanded force that depends on the leg's pose",
+        "force / command depends on the extension",
+        f"band force / SMA force equals the band's extension to {f7['ratio_minus_ext_max']:.1e} in every "
+        f"sample; the run spans extensions {f7['ext_min']:.2f} .. {f7['ext_max']:.2f}",
+        "The model's band law F = F_sma clamp((L - L_rest) / (L_full - L_rest), 0, 1): the extension is "
+        "the model's own variable (rest length 0.50 m, our routing), so this checks the model, not the paper.",
+    )
+
+
+def _half_force_row(fig7: dict) -> dict:
+    """fig7-half-force: the band force over the command at half the knee's range of motion."""
+    V = fidelity.value
+    lo, hi = fig7["knee_range_deg"]
+    half = fig7["knee_at_half_deg"]
+    return _outcome(
+        "fig7-half-force",
+        "Fig. 7: \"in the left figure, the leg is approximately 50 % of the full extension ... the applied "
+        "force by the device is about half of the force\"",
+        "about half the commanded force at 50 % of the full extension",
+        f"band force / command {fig7['ratio_mid']:.2f} with the knee at {fig7['mid_knee_deg']:.0f} deg "
+        "(hip 47, ankle -27 deg); "
+        + (f"one half needs the knee at {half:.0f} deg" if half is not None else "never one half")
+        + f"; over the paper's extension (knee -38 deg to straight) at least {fig7['ratio_min_paper_run']:.2f}",
+        "The band's path shortens only by its moment arm times the knee angle, so with the paper's "
+        f"{fig7['rest_length_m']:.2f} m rest length on our {fig7['full_length_m']:.3f} m path (the straight "
+        "leg's) most of the stretch remains at any flexion the paper's run reaches. The paper gives no band "
+        "routing (ours: fmu-leg/README.md, The device).",
+        f"\"50 % of the full extension\" read as the leg's extension, i.e. the knee half way through its "
+        f"range of motion ({lo:.0f} to {hi:+.0f} deg: {fig7['mid_knee_deg']:.0f} deg), on the paper's steady "
+        "pose; \"about half\" as 0.4-0.6 of the command. Not the model's band extension: that is our "
+        "variable (our routing and the 0.50 m rest length), not the paper's words. No other reading helps: "
+        "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run, whose knee lies between the "
+        "steady state's -38 deg and straight, and there the ratio never falls near one half.",
+        [V(f"force / command, knee at {fig7['mid_knee_deg']:.0f} deg", "", 0.5, fig7["ratio_mid"], 0.4, 0.6)],
+    )
+
+
+def _full_force_row(r: dict, fig7: dict) -> dict:
+    """fig7-full-force: the band force over the command with the leg almost fully extended."""
+    V = fidelity.value
+    kr7 = r["knee_ramp"]
+    straight = float(np.clip(kr7["ext_after"], 0.0, 1.0))
+    return _outcome(
+        "fig7-full-force",
+        "Fig. 7: \"on the right, the leg is almost fully extended ... [the applied force] reaches the "
+        "complete commanded force\"",
+        "the complete commanded force almost fully extended",
+        f"band force / command {straight:.3f} at the end of the knee-torque ramp (knee "
+        f"{kr7['knee_after_deg']:.1f} deg, hip {r['levels'][0]['q_deg'][2]:.1f} deg, 40 N); on the paper's steady "
+        f"pose with the knee at {fig7['almost_straight_deg']:.0f} deg: {fig7['ratio_almost_straight']:.3f}",
+        "At the straight knee the band reaches nearly its full-extension length; the hip's flexion shortens "
+        "the path a little, so the share stays just below 1.",
+        "Fig. 7 shows \"two stages during the leg extension\" of the Fig. 8 run: \"almost fully extended\" "
+        "read as the run's straightest pose, the end of the knee-torque ramp (the knee at its extension "
+        "limit), \"the complete commanded force\" as at least 95 % of it. The share a little short of straight "
+        f"(knee {fig7['almost_straight_deg']:.0f} deg on the paper's pose) is given beside it"
+        + (": it is close to the 95 % line, so this verdict rests on the reading of \"almost\"."
+           if abs(fig7["ratio_almost_straight"] - 0.95) < 0.02 else "."),
+        [V("force / command at the end of the knee ramp", "", 1.0, straight, 0.95, 1.0)],
+    )
+
+
+def _sizing_row(r: dict) -> dict:
+    """leg-150N: the paper's 150 N for the leg device, beside the run's largest band force (not judged)."""
+    return _outcome(
         "leg-150N",
         "Section V: the simulations determined forces of up to 150 N for the leg exercising "
         "device, \"which would be needed for perfectly executing the planned tasks\"",
@@ -805,62 +855,90 @@ def fidelity_rows(
         [],
         agrees=None,
     )
-    computation(
+
+
+def _masters_row(qdiff: float) -> dict:
+    """fig8-masters: the largest joint-angle difference between fmpy's loop and libcosim."""
+    return _computation(
         "fig8-masters",
         "Co-simulation: fmpy master loop and libcosimpy (SSP) give the same run",
         "n/a (Simulink)",
         f"largest joint-angle difference {qdiff:.2g} rad",
         "Both masters delay every connection by one 1 ms communication step.",
     )
-    # Setup statements of section IV-A: Leg.fmu's start values and what the run sets.
+
+
+def _setup_rows() -> list[dict]:
+    """setup-*: the setup statements of section IV-A against Leg.fmu's start values and what the run sets."""
+    k_used = run_stiffness()
     sv = leg_start_values()
     default = lc_default_stiffness()
     zeta = [float(sv[f"damping_ratio[{i}]"]) for i in range(1, 9)]
     rest = float(sv["sebs.rest_length"])
     qs = [math.degrees(float(sv[f"q_start[{i}]"])) for i in range(1, 9)]
     qr = [math.degrees(float(sv[f"q_relaxed[{i}]"])) for i in range(1, 9)]
+    return [
+        _input(
+            "setup-stiffness",
+            "Section IV-A: joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad",
+            "[15, 15, 15, 9.5, 11, 15, 15] N.m/rad (seven values for eight joints)",
+            f"run: {fmt_vec(k_used, 1)} N.m/rad (joints 1-7 Leg.fmu's defaults, the toe set by the experiment; "
+            f"Leg.fmu's default toe stiffness {default[7]:g} N.m/rad)",
+            k_used[:7] == PAPER_STIFFNESS,
+            "Joints 1-7 as the paper; the paper's list stops at seven, all within 9.5-15 N.m/rad, so the run "
+            f"gives the toe {TOE_STIFFNESS:g} N.m/rad, like the ankle joints next to it (the toes weigh 0.2166 kg, "
+            "the OpenSim gait2392 toes).",
+        ),
+        _input(
+            "setup-damping",
+            "Section IV-A: damping 6 % of the critical damping",
+            "6 %",
+            "damping_ratio " + ", ".join(f"{z * 100:g} %" for z in zeta) + ", d_i = zeta 2 sqrt(k_i M_ii(q_start))",
+            all(abs(z - 0.06) < 1e-12 for z in zeta),
+            "M_ii is taken at the start pose (the paper does not say at which pose).",
+        ),
+        _input(
+            "setup-band-length",
+            "Section IV-A: the initial elastic band length has been set to 0.50 m",
+            "0.50 m",
+            f"sebs.rest_length {rest:.2f} m (slack below it)",
+            abs(rest - 0.5) < 1e-12,
+            "Read as the band's rest length.",
+        ),
+        _input(
+            "setup-relaxed-pose",
+            "Section IV-A: leg joint angles start in the relaxed configuration [0, 0, 0, 0, 0, 0, -18, 0] deg",
+            "[0, 0, 0, 0, 0, 0, -18, 0] deg",
+            f"Leg.fmu defaults: q_start {fmt_vec(qs, 0)}, q_relaxed (spring rest) {fmt_vec(qr, 0)} deg; "
+            "the Fig. 8 run starts there with the springs resting at 0",
+            [round(x) for x in qs] == RELAXED,
+            "As a spring rest the -18 deg on joint 7 contradicts the paper's steady state (0 there, "
+            "no torque on that joint), so the Fig. 8 run rests the springs at 0.",
+        ),
+    ]
 
-    def inp(id, statement, paper, model, agrees, explanation):
-        rows.append(fidelity.row(id, statement, paper, model, agrees, explanation, kind="input"))
 
-    inp(
-        "setup-stiffness",
-        "Section IV-A: joint stiffnesses [15, 15, 15, 9.5, 11, 15, 15] N.m/rad",
-        "[15, 15, 15, 9.5, 11, 15, 15] N.m/rad (seven values for eight joints)",
-        f"run: {fmt_vec(k_used, 1)} N.m/rad (joints 1-7 Leg.fmu's defaults, the toe set by the experiment; "
-        f"Leg.fmu's default toe stiffness {default[7]:g} N.m/rad)",
-        k_used[:7] == PAPER_STIFFNESS,
-        "Joints 1-7 as the paper; the paper's list stops at seven, all within 9.5-15 N.m/rad, so the run "
-        f"gives the toe {TOE_STIFFNESS:g} N.m/rad, like the ankle joints next to it (the toes weigh 0.2166 kg, "
-        "the OpenSim gait2392 toes).",
-    )
-    inp(
-        "setup-damping",
-        "Section IV-A: damping 6 % of the critical damping",
-        "6 %",
-        "damping_ratio " + ", ".join(f"{z * 100:g} %" for z in zeta) + ", d_i = zeta 2 sqrt(k_i M_ii(q_start))",
-        all(abs(z - 0.06) < 1e-12 for z in zeta),
-        "M_ii is taken at the start pose (the paper does not say at which pose).",
-    )
-    inp(
-        "setup-band-length",
-        "Section IV-A: the initial elastic band length has been set to 0.50 m",
-        "0.50 m",
-        f"sebs.rest_length {rest:.2f} m (slack below it)",
-        abs(rest - 0.5) < 1e-12,
-        "Read as the band's rest length.",
-    )
-    inp(
-        "setup-relaxed-pose",
-        "Section IV-A: leg joint angles start in the relaxed configuration [0, 0, 0, 0, 0, 0, -18, 0] deg",
-        "[0, 0, 0, 0, 0, 0, -18, 0] deg",
-        f"Leg.fmu defaults: q_start {fmt_vec(qs, 0)}, q_relaxed (spring rest) {fmt_vec(qr, 0)} deg; "
-        "the Fig. 8 run starts there with the springs resting at 0",
-        [round(x) for x in qs] == RELAXED,
-        "As a spring rest the -18 deg on joint 7 contradicts the paper's steady state (0 there, "
-        "no torque on that joint), so the Fig. 8 run rests the springs at 0.",
-    )
-    return rows
+def fidelity_rows(
+    r: dict, grav: dict, study: dict, qdiff: float, tm: Timing = FULL, masses: dict | None = None,
+    fig7: dict | None = None,
+) -> list[dict]:
+    """The rows of docs/fidelity.md: outcomes (judged on their values), computations, inputs."""
+    s, k, g = r["steady"], grav["required"], grav["g"]
+    rows = [
+        _steady_state_row(s, g, k),
+        *_steady_joint_rows(s, g, k),
+        _required_stiffness_row(k, g),
+        _required_gravity_row(g, masses),
+        _required_check_row(study, tm),
+        _knee_ramp_row(r, tm),
+        _levels_row(r),
+        _cooling_row(r, tm),
+    ]
+    if "fig7" in r:
+        rows.append(_band_law_row(r["fig7"]))
+    if fig7 is not None:
+        rows += [_half_force_row(fig7), _full_force_row(r, fig7)]
+    return rows + [_sizing_row(r), _masters_row(qdiff), *_setup_rows()]
 
 
 def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
