@@ -477,8 +477,8 @@ def scaling(study, root: Path, cases: int, repeat: int) -> list[dict]:
 
 
 def _parser() -> argparse.ArgumentParser:
-    """The command line of ``python -m stamas.sweeplib.bench``."""
-    p = argparse.ArgumentParser(prog="python -m stamas.sweeplib.bench", description=__doc__.split("\n\n")[0])
+    """The command line of `"$(scripts/lib/venv-python)" -m stamas.sweeplib.bench`."""
+    p = argparse.ArgumentParser(prog="stamas.sweeplib.bench", description=__doc__.split("\n\n")[0])
     p.add_argument("study", nargs="?", type=Path, default=REPO_ROOT / "scripts" / "studies" / "leg_safety.toml")
     p.add_argument("--cases", type=int, default=8, help="cases of the overhead measurement (serial)")
     p.add_argument("--scaling-cases", type=int, default=24, help="cases of each scaling run (0: skip)")
