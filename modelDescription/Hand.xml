@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{d11fddb9-2185-bf95-aa7b-3a9f8ef95227}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.1.0" generationTool="stamas-fmu fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Hand" guid="{9627fd29-145c-c3a8-cae0-88aa49879176}" description="Astronaut right hand (22 joints, Stillfried structure, Table IV) in the pressurised EVA glove with the HEMS tendon exoskeleton; quasi-static joint-torque balance integrated by RK4" author="stamas-fmu developers" version="0.2.0" generationTool="stamas-fmu fmi2 0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Hand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
