@@ -11,7 +11,7 @@
 //! * `state_jacobians_ad`: the same by forward-mode AD alone (`LegModel::state_jacobians_ad`);
 //! * `state_jacobians_wall`: `state_jacobians` with the knee 0.02 rad beyond its upper wall and
 //!   moving into it (the wall pushing: its damping's effective inertia differentiated too);
-//! * `jacobians`: `A`, `B`, `C`, `D` (`LegModel::jacobians`, 199 outputs);
+//! * `jacobians`: `A`, `B`, `C`, `D` (`LegModel::jacobians`, `NY` outputs);
 //! * `directional`: one directional derivative of the state derivatives and the outputs;
 //! * `derivative`: one evaluation of the right-hand side (the step's `f64` code), for scale.
 //!
@@ -43,6 +43,7 @@ fn per_call_ns(calls: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn main() {
+    let outputs = leg::model::NY;
     let calls: usize = std::env::args()
         .nth(1)
         .map(|s| s.parse().expect("CALLS must be a number"))
@@ -153,7 +154,7 @@ fn main() {
             .join(", ")
     };
     println!(
-        "{{\"calls\": {calls}, \"q\": [{}], \"qd\": [{}], \"tau\": [{}], \"gravity\": [0.0, 0.0, -9.81], \
+        "{{\"calls\": {calls}, \"outputs\": {outputs}, \"q\": [{}], \"qd\": [{}], \"tau\": [{}], \"gravity\": [0.0, 0.0, -9.81], \
          \"rigid_body_ns\": {rigid_body:.0}, \"rigid_body_analytic_ns\": {rigid_body_analytic:.0}, \
          \"state_jacobians_ns\": {state_jacobians:.0}, \
          \"state_jacobians_ad_ns\": {state_jacobians_ad:.0}, \
