@@ -657,13 +657,15 @@ pub fn mul_const<T: Real>(m: &Matrix3<f64>, v: &V3<T>) -> V3<T> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::dual::Dual;
     use crate::{forward_dynamics_at_poses, forward_kinematics, leg, LinkForce, Workspace};
     use nalgebra::SVector;
 
-    fn sample(k: usize) -> ([f64; 8], [f64; 8], [f64; 8]) {
+    /// A deterministic sample `(q, qd, tau)` of the leg, number `k` (shared with the
+    /// analytic derivatives' tests).
+    pub(crate) fn sample(k: usize) -> ([f64; 8], [f64; 8], [f64; 8]) {
         let f = |i: usize, a: f64| ((i * 7 + k * 13) as f64 * a).sin();
         (
             core::array::from_fn(|i| 0.8 * f(i, 0.37)),

@@ -457,19 +457,11 @@ pub fn forward_dynamics_derivatives<const N: usize>(
 mod tests {
     use super::*;
     use crate::chain::{DhRow, JointSpec, LinkInertia};
+    use crate::derivatives::tests::sample;
     use crate::derivatives::{forward_dynamics, inverse_dynamics};
     use crate::dual::Dual;
     use crate::leg;
     use nalgebra::Matrix3;
-
-    fn sample(k: usize) -> ([f64; 8], [f64; 8], [f64; 8]) {
-        let f = |i: usize, a: f64| ((i * 7 + k * 13) as f64 * a).sin();
-        (
-            core::array::from_fn(|i| 0.8 * f(i, 0.37)),
-            core::array::from_fn(|i| 2.0 * f(i, 0.91)),
-            core::array::from_fn(|i| 5.0 * f(i, 1.3)),
-        )
-    }
 
     fn forces(k: usize) -> [Force<f64>; 3] {
         let f = |i: usize| ((i * 5 + k * 11) as f64 * 0.71).sin();
