@@ -75,3 +75,52 @@ fn every_fmu_crate_has_lib_model_fmu_and_a_golden_run_and_its_model_names_no_fmi
     }
     assert!(problems.is_empty(), "{problems:#?}");
 }
+
+/// One way to declare: every FMU face declares its variables in one `fmi_core::variables!`
+/// struct `Vars` (the model's `type Vars = Vars`), and reads and writes values through the
+/// handles, never by indexing a value store with a reference.
+#[test]
+fn every_fmu_face_declares_one_vars_and_indexes_no_store() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut problems = Vec::new();
+    let mut faces = 0;
+    for e in std::fs::read_dir(&root).unwrap() {
+        let dir = e.unwrap().path();
+        let name = dir.file_name().unwrap().to_string_lossy().into_owned();
+        if !name.starts_with("fmu-") {
+            continue;
+        }
+        faces += 1;
+        let face = std::fs::read_to_string(dir.join("src/fmu.rs")).unwrap();
+        if face.matches("pub struct Vars;").count() != 1 || !face.contains("type Vars = Vars;") {
+            problems.push(format!(
+                "{name}: src/fmu.rs declares no one variables! struct Vars"
+            ));
+        }
+        // The face, and every source file of the crate but the model's (which names no FMI).
+        let mut files = module_files(&dir.join("src/fmu.rs"));
+        for f in std::fs::read_dir(dir.join("src")).unwrap() {
+            let f = f.unwrap().path();
+            let stem = f.file_stem().unwrap().to_string_lossy().into_owned();
+            let rust = f.extension().is_some_and(|x| x == "rs");
+            if rust && !stem.starts_with("tests") && !["fmu", "model"].contains(&stem.as_str()) {
+                files.push(f);
+            }
+        }
+        for file in files {
+            let text = std::fs::read_to_string(&file).unwrap();
+            let code = text.split("#[cfg(test)]").next().unwrap_or("");
+            for (n, line) in code.lines().enumerate() {
+                let code = line.split("//").next().unwrap_or("");
+                let indexes = [".real[", ".integer[", ".boolean[", ".string["]
+                    .iter()
+                    .any(|w| code.contains(w));
+                if indexes || code.contains("_vr(") {
+                    problems.push(format!("{}:{}: {}", file.display(), n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert_eq!(faces, 6);
+    assert!(problems.is_empty(), "{problems:#?}");
+}
