@@ -525,11 +525,9 @@ def reproduced(o: dict) -> bool:
     return o["residual"] == 0.0
 
 
-def page(result: dict) -> str:
-    """docs/paper_fit.md from the fit's result."""
-    leg, hand = result.get("leg"), result.get("hand")
-    f3 = lambda x: f"{x:.3f}"  # noqa: E731
-    L = [
+def _intro_lines() -> list[str]:
+    """docs/paper_fit.md's head: what the fit is, how to select the set, the command."""
+    return [
         "# The fit to the paper: the `paper_fit` parameter set",
         "",
         PAPER_LINE,
@@ -569,15 +567,22 @@ def page(result: dict) -> str:
         "rebuild, and `tests/test_paper_fit.py` then checks that the built FMUs reproduce the committed residuals).",
         "Deterministic: fixed starts, no random numbers.",
     ]
-    if leg:
-        L += [f"Measured: the leg part took {leg['seconds']:.0f} s ({leg['runs']['toe']} steady-state balances, "
-              f"{leg['runs']['walking']} walking runs of {4 * leg['walking_cycles_per_level']} gait cycles)"
-              + (f", the hand part {hand['seconds']:.0f} s ({hand['runs']} closing runs)" if hand else "")
-              + " on the project's 2-core machine, shared with other builds at the time."]
-    L += ["", "## The fitted values", "",
-          "Source of every value: this fit. Ranges: the register (`scripts/studies/placeholders.toml`, by id).",
-          "", "| FMU | parameter | anatomical | paper_fit | plausible range | register id | at a bound |",
-          "|---|---|---|---|---|---|---|"]
+
+
+def _measured_lines(leg: dict, hand: dict | None) -> list[str]:
+    """The time the recorded fit took, part by part."""
+    return [f"Measured: the leg part took {leg['seconds']:.0f} s ({leg['runs']['toe']} steady-state balances, "
+            f"{leg['runs']['walking']} walking runs of {4 * leg['walking_cycles_per_level']} gait cycles)"
+            + (f", the hand part {hand['seconds']:.0f} s ({hand['runs']} closing runs)" if hand else "")
+            + " on the project's 2-core machine, shared with other builds at the time."]
+
+
+def _values_lines(leg: dict | None, hand: dict | None) -> list[str]:
+    """"The fitted values": each FMU's fitted parameters against their anatomical values and ranges."""
+    L = ["", "## The fitted values", "",
+         "Source of every value: this fit. Ranges: the register (`scripts/studies/placeholders.toml`, by id).",
+         "", "| FMU | parameter | anatomical | paper_fit | plausible range | register id | at a bound |",
+         "|---|---|---|---|---|---|---|"]
     for model, part in (("Leg", leg), ("Hand", hand)):
         if not part:
             continue
@@ -588,14 +593,19 @@ def page(result: dict) -> str:
                          f"`{r['register']}` | {'yes' if n in part['at_bound'] else 'no'} |")
             else:
                 L.append(f"| {model} | `{n}` | (follows) | {v:g} | derived: {part['derived'][n]} | | |")
-    L += ["", "## The outcomes and their residuals", "",
-          "Residual: model minus paper in degrees for angles; for the walking resistance the factor over the",
-          "paper's minus 1; for the hand the shortfall from the reading of the statement given (0: reproduced),",
-          f"in degrees of the middle finger's flexion. Reproduced: within {STEADY_TOL_DEG:g} deg (the paper's angles",
-          f"are whole degrees), within {FACTOR_TOL:.0%} of the factor (leg_walking.py's criterion), or a",
-          "zero shortfall.", "",
-          "| outcome | the paper | anatomical | residual | paper_fit | residual | reproduced with paper_fit |",
-          "|---|---|---|---|---|---|---|"]
+    return L
+
+
+def _outcomes_lines(leg: dict | None, hand: dict | None) -> list[str]:
+    """"The outcomes and their residuals": every outcome with the anatomical set and with the fit."""
+    L = ["", "## The outcomes and their residuals", "",
+         "Residual: model minus paper in degrees for angles; for the walking resistance the factor over the",
+         "paper's minus 1; for the hand the shortfall from the reading of the statement given (0: reproduced),",
+         f"in degrees of the middle finger's flexion. Reproduced: within {STEADY_TOL_DEG:g} deg (the paper's angles",
+         f"are whole degrees), within {FACTOR_TOL:.0%} of the factor (leg_walking.py's criterion), or a",
+         "zero shortfall.", "",
+         "| outcome | the paper | anatomical | residual | paper_fit | residual | reproduced with paper_fit |",
+         "|---|---|---|---|---|---|---|"]
     for part in (leg, hand):
         if not part:
             continue
@@ -603,84 +613,111 @@ def page(result: dict) -> str:
             L.append(f"| {f['id']} | {f['paper']}{' deg' if f['id'].startswith('fig8') else ''} | "
                      f"{a['value']:.3f} | {a['residual']:+.3f} | {f['value']:.3f} | {f['residual']:+.3f} | "
                      f"{'yes' if reproduced(f) else '**no**'} |")
+    return L
+
+
+def _steady_lines(leg: dict) -> list[str]:
+    """"What the fit finds" on Fig. 8's steady state: the gravity torques and the stiffnesses the
+    paper's pose would need; the toe, the one placeholder in the balance."""
+    g = leg["gravity_torques_at_paper_pose_Nm"]
+    q = {o["id"]: o["value"] for o in leg["outcomes"]["paper_fit"]}
+    qa = {o["id"]: o["value"] for o in leg["outcomes"]["anatomical"]}
+    k_req = [(HIP_TORQUE - g[2]) / math.radians(47), -g[3] / math.radians(-38), -g[5] / math.radians(-27)]
+    routing_effect = max(abs(a - b) for a, b in zip(leg["steady_toe_only_deg"],
+                                                     [q[f"fig8-steady-q{i}"] for i in range(1, 9)], strict=True))
+    return ["", "## What the fit finds", "", "### Fig. 8's steady state: no placeholder moves the hip, knee or ankle", "",
+            "Before the device is turned on the band pulls nothing (the SMA force is zero at zero command), so",
+            "the steady state is the balance of equation (1) at rest, tau = g(q) + k q, with tau = 50 N.m on hip",
+            "flexion, the paper's stiffnesses k = [15, 15, 15, 9.5, 11, 15, 15] N.m/rad (inputs, not",
+            "placeholders), the springs at rest at 0 and g from Table II's masses and centres of gravity (Leg.fmu's",
+            "gradient of `E_pot`). The band routing does not enter it: the whole set and the toe's value alone give",
+            f"the same angles (largest difference {routing_effect:.1e} deg); anatomical / paper_fit: "
+            + ", ".join(f"q{i} {qa[f'fig8-steady-q{i}']:.2f} / {q[f'fig8-steady-q{i}']:.2f}" for i in (3, 4, 6))
+            + " deg. At the paper's pose the gravity torques are "
+            f"g3 = {g[2]:.2f}, g4 = {g[3]:.2f}, g6 = {g[5]:.3f} N.m, so holding [47, -38, -27] deg would need",
+            f"k3 = (50 - g3) / 47 deg = {k_req[0]:.1f}, k4 = -g4 / (-38 deg) = {k_req[1]:.2f} and",
+            f"k6 = -g6 / (-27 deg) = {k_req[2]:.2f} N.m/rad, against the stated 15, 9.5 and 15. No value without a",
+            "source stands between the paper's inputs and this outcome: the difference is between the paper's",
+            "stated inputs (stiffnesses, Table II) and its stated result, a finding about the paper (or about an",
+            "unstated detail of its run: spring rest angles, gravity direction). The one placeholder in the balance,",
+            (f"the toe's stiffness, goes to {leg['values']['stiffness[8]']:g} N.m/rad and brings the toe from "
+             f"{qa['fig8-steady-q8']:.2f} to {q['fig8-steady-q8']:.2f} deg (the paper: 0)."
+             if leg["values"]["stiffness[8]"] != leg["ranges"]["stiffness[8]"]["default"] else
+             f"the toe's stiffness, fits to {leg['values']['stiffness[8]']:g} N.m/rad, its anatomical value "
+             f"already, which holds the toe at {q['fig8-steady-q8']:.2f} deg (the paper: 0).")]
+
+
+def _walking_lines(leg: dict) -> list[str]:
+    """"What the fit finds" on the walking resistance: the factors the routing reaches, and why
+    the paper's proportional factors are out of reach."""
+    reach = leg["reach"]
+    return ["", "### Walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N", "",
+            f"The fit moved the routing to the values above ({', '.join(f'`{n}`' for n in leg['at_bound'] if n != 'stiffness[8]') or 'none'} at a bound of "
+            "the range). Over every routing the optimizer tried, the largest factors reached were "
+            + ", ".join(f"x{reach[k]['largest']:.2f} at {k.split('-')[-1]}" for k in reach)
+            + " (paper x2 / x2.5 / x3)"
+            + (": every routing coordinate ends at the bound that lengthens the band's lever arm about the knee or"
+               " its path outside the knee, and the optimizer's steps inward from there (" + str(leg["neighbours"]["runs"]) + " runs) lower all three factors,"
+               " so within the ranges the routing cannot resist more. "
+               if len([n for n in leg["at_bound"] if n.startswith("sebs.")]) == len(LEG_ROUTING)
+               and leg.get("neighbours", {}).get("all_lower") else ". ")
+            + "".join(f"{o['id'].split('-')[-1]}: x{o['value']:.2f} against x{o['paper']:g}, "
+                      f"{'reproduced' if reproduced(o) else 'not reproduced'} ({o['residual']:+.0%}). "
+                      for o in leg["outcomes"]["paper_fit"] if o["id"].startswith("fig10"))
+            + "The band's knee torque is the commanded force times the band's extension times its moment arm",
+            "about the knee; the guides' offsets behind the knee bound the arm, and the walker's own resistance",
+            "(the joint's spring, damper and walls, device off) is what the factor divides by.",
+            "The paper's factors are also proportional to the force (2 : 2.5 : 3 = 40 : 50 : 60), which a device",
+            "whose part of the resistance grows in proportion to the force, added to the leg's own, cannot give: a",
+            "factor 1 + c F that is 2 at 40 N is 2.25 at 50 N and 2.5 at 60 N; the least-squares fit balances the",
+            "three (the fitted factors: "
+            + " / ".join(f"x{o['value']:.2f}" for o in leg["outcomes"]["paper_fit"] if o["id"].startswith("fig10"))
+            + ")."]
+
+
+def _hand_lines(hand: dict) -> list[str]:
+    """"What the fit finds" on the hand at 180 N: the best each reading reaches over the geometries
+    tried, and the fitted set."""
+    reach = hand["reach"]
+    hv = hand["values"]
+    still = [o for o in hand["outcomes"]["paper_fit"] if o["id"] == "no-change-above-180N"][0]
+    fit_moves, fit_limits = still["moves_deg"], still["at_limit_300N"]
+    return ["", "### The hand at 180 N (section IV-B, Fig. 12)", "",
+            f"Read as: the middle finger's closure (the flexion of MCP3.2, PIP3, DIP3 from the relaxed pose over their",
+            f"Table IV range) at 180 N at least {CLOSURE_TARGET:g} (\"nearly completely closed\"); no flexion joint moving",
+            f"by more than {STILL_DEG:g} deg from 180 to 300 N (\"a further increase in the force does not lead to a",
+            f"further change of position\"); PIP3 falling back by at least {PIP_FALL_DEG:g} deg after its peak (Fig. 12:",
+            "\"for the case of the PIP angle it will decrease\"). Over every geometry the fit tried (a 3x3x3 grid of",
+            f"the ranges and the Nelder-Mead runs, {hand['runs'] - 2} in all):",
+            f"- the largest closure at 180 N is {reach['nearly-closed-180N']['best']:.3f} (at bearing height, tip height,",
+            f"  metacarpal fraction {reach['nearly-closed-180N']['at']});",
+            f"- the smallest movement from 180 to 300 N is {reach['no-change-above-180N']['best']:.2f} deg (at",
+            f"  {reach['no-change-above-180N']['at']}); with the fitted set the joints move by "
+            + ", ".join(f"{n} {x:+.2f}" for n, x in fit_moves.items())
+            + f" deg from 180 to 300 N; at their Table IV limits at 300 N: {', '.join(fit_limits) or 'none'}. A joint",
+            "  below its limit balances the tendon's torque against Table V's linear glove stiffness, so it keeps",
+            "  flexing while the force rises: the finger stops only where its joints are held by their walls, and",
+            "  none of the geometries tried gets there by 180 N;",
+            f"- the largest fall of PIP3 after its peak is {reach['pip-falls-fig12']['best']:.2f} deg: with bearings at a",
+            "  fixed height the tendon's torque on the PIP stays positive as the force rises (hand_closing.py's",
+            "  summary: it ends positive at 300 N), so the PIP does not fall back; a fall would need a routing that",
+            "  pulls the middle phalanx back across the blocked DIP, which the paper does not describe.",
+            f"The fitted set (bearing height {hv['tendon.bearing_height'] * 1e3:g} mm, tip height "
+            f"{hv['tendon.tip_height'] * 1e3:g} mm, metacarpal fraction {hv['tendon.metacarpal_fraction']:g}) "
+            "is the one nearest to all three (the sum of squared residuals in deg^2)."]
+
+
+def page(result: dict) -> str:
+    """docs/paper_fit.md from the fit's result (its leg part, its hand part or both)."""
+    leg, hand = result.get("leg"), result.get("hand")
+    L = _intro_lines()
     if leg:
-        g = leg["gravity_torques_at_paper_pose_Nm"]
-        q = {o["id"]: o["value"] for o in leg["outcomes"]["paper_fit"]}
-        qa = {o["id"]: o["value"] for o in leg["outcomes"]["anatomical"]}
-        k_req = [(HIP_TORQUE - g[2]) / math.radians(47), -g[3] / math.radians(-38), -g[5] / math.radians(-27)]
-        routing_effect = max(abs(a - b) for a, b in zip(leg["steady_toe_only_deg"],
-                                                         [q[f"fig8-steady-q{i}"] for i in range(1, 9)], strict=True))
-        reach = leg["reach"]
-        L += ["", "## What the fit finds", "", "### Fig. 8's steady state: no placeholder moves the hip, knee or ankle", "",
-              "Before the device is turned on the band pulls nothing (the SMA force is zero at zero command), so",
-              "the steady state is the balance of equation (1) at rest, tau = g(q) + k q, with tau = 50 N.m on hip",
-              "flexion, the paper's stiffnesses k = [15, 15, 15, 9.5, 11, 15, 15] N.m/rad (inputs, not",
-              "placeholders), the springs at rest at 0 and g from Table II's masses and centres of gravity (Leg.fmu's",
-              "gradient of `E_pot`). The band routing does not enter it: the whole set and the toe's value alone give",
-              f"the same angles (largest difference {routing_effect:.1e} deg); anatomical / paper_fit: "
-              + ", ".join(f"q{i} {qa[f'fig8-steady-q{i}']:.2f} / {q[f'fig8-steady-q{i}']:.2f}" for i in (3, 4, 6))
-              + " deg. At the paper's pose the gravity torques are "
-              f"g3 = {g[2]:.2f}, g4 = {g[3]:.2f}, g6 = {g[5]:.3f} N.m, so holding [47, -38, -27] deg would need",
-              f"k3 = (50 - g3) / 47 deg = {k_req[0]:.1f}, k4 = -g4 / (-38 deg) = {k_req[1]:.2f} and",
-              f"k6 = -g6 / (-27 deg) = {k_req[2]:.2f} N.m/rad, against the stated 15, 9.5 and 15. No value without a",
-              "source stands between the paper's inputs and this outcome: the difference is between the paper's",
-              "stated inputs (stiffnesses, Table II) and its stated result, a finding about the paper (or about an",
-              "unstated detail of its run: spring rest angles, gravity direction). The one placeholder in the balance,",
-              (f"the toe's stiffness, goes to {leg['values']['stiffness[8]']:g} N.m/rad and brings the toe from "
-               f"{qa['fig8-steady-q8']:.2f} to {q['fig8-steady-q8']:.2f} deg (the paper: 0)."
-               if leg["values"]["stiffness[8]"] != leg["ranges"]["stiffness[8]"]["default"] else
-               f"the toe's stiffness, fits to {leg['values']['stiffness[8]']:g} N.m/rad, its anatomical value "
-               f"already, which holds the toe at {q['fig8-steady-q8']:.2f} deg (the paper: 0)."),
-              "", "### Walking resistance x2 / x2.5 / x3 at 40 / 50 / 60 N", "",
-              f"The fit moved the routing to the values above ({', '.join(f'`{n}`' for n in leg['at_bound'] if n != 'stiffness[8]') or 'none'} at a bound of "
-              "the range). Over every routing the optimizer tried, the largest factors reached were "
-              + ", ".join(f"x{reach[k]['largest']:.2f} at {k.split('-')[-1]}" for k in reach)
-              + " (paper x2 / x2.5 / x3)"
-              + (": every routing coordinate ends at the bound that lengthens the band's lever arm about the knee or"
-                 " its path outside the knee, and the optimizer's steps inward from there (" + str(leg["neighbours"]["runs"]) + " runs) lower all three factors,"
-                 " so within the ranges the routing cannot resist more. "
-                 if len([n for n in leg["at_bound"] if n.startswith("sebs.")]) == len(LEG_ROUTING)
-                 and leg.get("neighbours", {}).get("all_lower") else ". ")
-              + "".join(f"{o['id'].split('-')[-1]}: x{o['value']:.2f} against x{o['paper']:g}, "
-                        f"{'reproduced' if reproduced(o) else 'not reproduced'} ({o['residual']:+.0%}). "
-                        for o in leg["outcomes"]["paper_fit"] if o["id"].startswith("fig10"))
-              + "The band's knee torque is the commanded force times the band's extension times its moment arm",
-              "about the knee; the guides' offsets behind the knee bound the arm, and the walker's own resistance",
-              "(the joint's spring, damper and walls, device off) is what the factor divides by.",
-              "The paper's factors are also proportional to the force (2 : 2.5 : 3 = 40 : 50 : 60), which a device",
-              "whose part of the resistance grows in proportion to the force, added to the leg's own, cannot give: a",
-              "factor 1 + c F that is 2 at 40 N is 2.25 at 50 N and 2.5 at 60 N; the least-squares fit balances the",
-              "three (the fitted factors: "
-              + " / ".join(f"x{o['value']:.2f}" for o in leg["outcomes"]["paper_fit"] if o["id"].startswith("fig10"))
-              + ")."]
+        L += _measured_lines(leg, hand)
+    L += _values_lines(leg, hand) + _outcomes_lines(leg, hand)
+    if leg:
+        L += _steady_lines(leg) + _walking_lines(leg)
     if hand:
-        reach = hand["reach"]
-        hv = hand["values"]
-        still = [o for o in hand["outcomes"]["paper_fit"] if o["id"] == "no-change-above-180N"][0]
-        fit_moves, fit_limits = still["moves_deg"], still["at_limit_300N"]
-        L += ["", "### The hand at 180 N (section IV-B, Fig. 12)", "",
-              f"Read as: the middle finger's closure (the flexion of MCP3.2, PIP3, DIP3 from the relaxed pose over their",
-              f"Table IV range) at 180 N at least {CLOSURE_TARGET:g} (\"nearly completely closed\"); no flexion joint moving",
-              f"by more than {STILL_DEG:g} deg from 180 to 300 N (\"a further increase in the force does not lead to a",
-              f"further change of position\"); PIP3 falling back by at least {PIP_FALL_DEG:g} deg after its peak (Fig. 12:",
-              "\"for the case of the PIP angle it will decrease\"). Over every geometry the fit tried (a 3x3x3 grid of",
-              f"the ranges and the Nelder-Mead runs, {hand['runs'] - 2} in all):",
-              f"- the largest closure at 180 N is {reach['nearly-closed-180N']['best']:.3f} (at bearing height, tip height,",
-              f"  metacarpal fraction {reach['nearly-closed-180N']['at']});",
-              f"- the smallest movement from 180 to 300 N is {reach['no-change-above-180N']['best']:.2f} deg (at",
-              f"  {reach['no-change-above-180N']['at']}); with the fitted set the joints move by "
-              + ", ".join(f"{n} {x:+.2f}" for n, x in fit_moves.items())
-              + f" deg from 180 to 300 N; at their Table IV limits at 300 N: {', '.join(fit_limits) or 'none'}. A joint",
-              "  below its limit balances the tendon's torque against Table V's linear glove stiffness, so it keeps",
-              "  flexing while the force rises: the finger stops only where its joints are held by their walls, and",
-              "  none of the geometries tried gets there by 180 N;",
-              f"- the largest fall of PIP3 after its peak is {reach['pip-falls-fig12']['best']:.2f} deg: with bearings at a",
-              "  fixed height the tendon's torque on the PIP stays positive as the force rises (hand_closing.py's",
-              "  summary: it ends positive at 300 N), so the PIP does not fall back; a fall would need a routing that",
-              "  pulls the middle phalanx back across the blocked DIP, which the paper does not describe.",
-              f"The fitted set (bearing height {hv['tendon.bearing_height'] * 1e3:g} mm, tip height "
-              f"{hv['tendon.tip_height'] * 1e3:g} mm, metacarpal fraction {hv['tendon.metacarpal_fraction']:g}) "
-              "is the one nearest to all three (the sum of squared residuals in deg^2)."]
+        L += _hand_lines(hand)
     L += ["", "Raw numbers: docs/paper_fit.json.", ""]
     return "\n".join(L)
 
