@@ -31,10 +31,12 @@ import csv
 import math
 import shutil
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from stamas import fidelity
 from stamas.masters.fmpy_driver import Slave
 from stamas.masters.libcosim_driver import Execution
 
@@ -305,8 +307,6 @@ def plots(r, rows: list[dict]) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from stamas import fidelity
-
     t = r["time"]
     fig = plt.figure(figsize=(12, 8.5))
     ax = fig.add_subplot(2, 1, 1)
@@ -359,14 +359,35 @@ def plots(r, rows: list[dict]) -> None:
     plt.close(fig)
 
 
-def main() -> int:
-    for p in (FMU, CCU):
-        if not p.is_file():
-            print(f"{p.relative_to(REPO)} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
-            return 1
-    OUT.mkdir(parents=True, exist_ok=True)
-    r = run_fmpy()
-    c = run_cosim()
+@dataclass(frozen=True)
+class _Closing:
+    """The closing run's numbers that the summary and the ledger read."""
+
+    q: dict[str, np.ndarray]  # the middle finger's angles by joint name (deg)
+    i0: int  # the sample where the settling ends
+    i180: int  # the first sample with the tendon force at 180 N
+    iend: int  # the last sample (300 N, held)
+    par: dict[str, float]  # Hand.fmu's start values read (SI units)
+    hi: dict[str, float]  # each joint's upper limit by name (rad)
+    closure_180: float  # the middle finger's closure at 180 N (0 relaxed, 1 at its limits)
+    closure_end: float  # and at the end
+    i90: int | None  # the first sample at 90 % closure, None if never
+    force_90: float  # the tendon force there (N; nan if never)
+    frac: dict[str, float]  # each flexion joint's share of its range at 180 N
+    lock: dict[str, float | bool]  # where PIP3 stops (pip_lock)
+    limits: list[str]  # the joints that touched a limit during the run
+    first_limit: dict[str, float]  # the tendon force where each of them first did (N)
+    change: dict[str, float]  # each flexion joint's move from 180 to 300 N (deg)
+
+
+def _missing_fmu() -> Path | None:
+    """The first of Hand.fmu and HandCCU.fmu that dist/ lacks, None if both are built."""
+    return next((p for p in (FMU, CCU) if not p.is_file()), None)
+
+
+def _write_run(r: dict[str, np.ndarray], c: dict[str, np.ndarray]) -> dict[str, float]:
+    """closing.csv and closing.viewer.json from the fmpy run ``r``, and masters.csv: the largest
+    difference of each compared variable between it and the libcosim run ``c`` (returned)."""
     names = ["time"] + RECORD + RECORD_BOOL
     write_csv(OUT / "closing.csv", r, names)
     # the viewer page opens its plot strip on PIP3, the joint Fig. 12 follows
@@ -376,7 +397,12 @@ def main() -> int:
         w = csv.writer(f)
         w.writerow(["variable", "max_abs_difference_fmpy_vs_libcosim"])
         w.writerows(diff.items())
+    return diff
 
+
+def _closing_numbers(r: dict[str, np.ndarray]) -> _Closing:
+    """The closing run's numbers: the middle finger at the end of settling, at 180 N and at the
+    end, its closure and the force for 90 %, where PIP3 locks and which joints reach a limit."""
     q = {n: deg(r[f"q[{j}]"]) for j, n in zip(MIDDLE, NAMES, strict=True)}
     f = r["tendon_force[3]"]
     i180 = int(np.argmax(f >= 180.0))
@@ -390,32 +416,44 @@ def main() -> int:
     rest = {k: v for k, v in par.items() if k.startswith("q_relaxed")}
     qmax = {k: v for k, v in par.items() if k.startswith("q_upper")}
     c_mid = closure(r, rest, qmax, FLEX["middle"])
-    closure_180, closure_end = float(c_mid[i180]), float(c_mid[iend])
     i90 = int(np.argmax(c_mid >= 0.9)) if (c_mid >= 0.9).any() else None
-    force_90 = float(f[i90]) if i90 is not None else float("nan")
     ranges = {n: hi[n] for n in NAMES[1:]}
-    frac = {n: float(np.radians(q[n][i180]) / ranges[n]) for n in ranges}
-    lock = pip_lock(f, r["q[12]"], hi["PIP3"])
-    limits = [n for j, n in zip(MIDDLE, NAMES, strict=True) if r[f"limit_active[{j}]"].any()]
-    first_limit = {
-        n: float(f[int(np.argmax(r[f"limit_active[{j}]"]))])
-        for j, n in zip(MIDDLE, NAMES, strict=True)
-        if r[f"limit_active[{j}]"].any()
-    }
-    change = {n: float(q[n][iend] - q[n][i180]) for n in NAMES[1:]}
+    return _Closing(
+        q=q, i0=i0, i180=i180, iend=iend, par=par, hi=hi,
+        closure_180=float(c_mid[i180]), closure_end=float(c_mid[iend]),
+        i90=i90, force_90=float(f[i90]) if i90 is not None else float("nan"),
+        frac={n: float(np.radians(q[n][i180]) / ranges[n]) for n in ranges},
+        lock=pip_lock(f, r["q[12]"], hi["PIP3"]),
+        limits=[n for j, n in zip(MIDDLE, NAMES, strict=True) if r[f"limit_active[{j}]"].any()],
+        first_limit={
+            n: float(f[int(np.argmax(r[f"limit_active[{j}]"]))])
+            for j, n in zip(MIDDLE, NAMES, strict=True)
+            if r[f"limit_active[{j}]"].any()
+        },
+        change={n: float(q[n][iend] - q[n][i180]) for n in NAMES[1:]},
+    )
 
-    bearings = run_bearings()
+
+def _write_bearings(bearings: list[dict]) -> None:
+    """bearings.csv: one row per bearing height (the series behind bearings.png left out)."""
     with (OUT / "bearings.csv").open("w", newline="") as fh:
         keys = [k for k in bearings[0] if not k.startswith("_")]
         w = csv.DictWriter(fh, fieldnames=keys)
         w.writeheader()
         w.writerows({k: b[k] for k in keys} for b in bearings)
-    passive = run_passive()
+
+
+def _write_passive(passive: dict[str, float]) -> None:
+    """passive.csv: each finger's tendon force for 90 % closure of the passive hand."""
     with (OUT / "passive.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["finger", "tendon_force_for_90pct_closure_N"])
         w.writerows(passive.items())
 
+
+def _setup_lines(n: _Closing) -> list[str]:
+    """summary.md's head: the run's setup and the middle finger's angles, joint by joint."""
+    par, q = n.par, n.q
     lines = [
         "# Hand experiment 1: closing the middle finger (paper Fig. 11-12)",
         "",
@@ -432,16 +470,21 @@ def main() -> int:
         "| joint | start (deg) | at 180 N (deg) | at 300 N (deg) | range max (deg) |",
         "|---|---|---|---|---|",
     ]
-    for n in NAMES:
-        lines.append(f"| {n} | {q[n][i0]:.1f} | {q[n][i180]:.1f} | {q[n][iend]:.1f} | {np.degrees(hi[n]):.1f} |")
+    for name in NAMES:
+        lines.append(f"| {name} | {q[name][n.i0]:.1f} | {q[name][n.i180]:.1f} | {q[name][n.iend]:.1f} | "
+                     f"{np.degrees(n.hi[name]):.1f} |")
+    return lines
+
+
+def _paper_lines(n: _Closing, bearings: list[dict], passive: dict[str, float]) -> list[str]:
+    """summary.md's "Beside the paper's statements": the model's numbers for each statement."""
+    first_limit, lock = n.first_limit, n.lock
     limit_text = (
         "joints at a limit by then: "
-        + ", ".join(f"{n} (from {first_limit[n]:.0f} N)" for n in first_limit if first_limit[n] <= 180.0)
+        + ", ".join(f"{j} (from {first_limit[j]:.0f} N)" for j in first_limit if first_limit[j] <= 180.0)
         if any(v <= 180.0 for v in first_limit.values())
         else "no joint at a limit yet"
     )
-    b_lock = [b for b in bearings if b["pip3_locks_before_limit"]]
-    b_wall = [b for b in bearings if not b["pip3_locks_before_limit"]]
     bearing_text = (
         "; ".join(
             f"{b['bearing_height_mm']:.0f} mm: PIP3 stops at {b['pip3_max_deg']:.1f} deg from {b['pip3_lock_force_N']:.0f} N"
@@ -449,39 +492,54 @@ def main() -> int:
             for b in bearings
         )
     )
-    lines += [
+    return [
         "",
         "## Beside the paper's statements",
         "",
-        f"- *Nearly closed at 180 N.* Model: closure {closure_180:.2f} at 180 N (flexion joints "
-        + ", ".join(f"{n} {100 * v:.0f} %" for n, v in frac.items())
+        f"- *Nearly closed at 180 N.* Model: closure {n.closure_180:.2f} at 180 N (flexion joints "
+        + ", ".join(f"{j} {100 * v:.0f} %" for j, v in n.frac.items())
         + f" of their Table IV range; {limit_text}); 90 % closure at "
-        + (f"{force_90:.0f} N." if i90 is not None else f"more than {F_TOP:g} N (closure {closure_end:.2f} at 300 N)."),
+        + (f"{n.force_90:.0f} N." if n.i90 is not None
+           else f"more than {F_TOP:g} N (closure {n.closure_end:.2f} at 300 N)."),
         "- *No further change above 180 N.* Model: from 180 to 300 N "
-        + ", ".join(f"{n} {v:+.1f} deg" for n, v in change.items())
+        + ", ".join(f"{j} {v:+.1f} deg" for j, v in n.change.items())
         + ".",
         f"- *The PIP angle falls at some point.* Model: PIP3 stops at {lock['pip_max_deg']:.1f} deg from "
         f"{lock['lock_force']:.0f} N ({'below' if lock['before_limit'] else 'at'} its limit of "
-        f"{np.degrees(hi['PIP3']):.1f} deg) and falls back by {lock['fall_deg']:.2f} deg by 300 N.",
+        f"{np.degrees(n.hi['PIP3']):.1f} deg) and falls back by {lock['fall_deg']:.2f} deg by 300 N.",
         f"- *Because of the given distance of the bearings to the finger* (`bearings.png`): {bearing_text}.",
         "- *The devices need up to about 180 N* (conclusions). Passive hand (no astronaut torque, every "
         "tendon ramped at 30 N/s, settings of the hand sizing study), force for 90 % closure: "
         + ", ".join(f"{k} {v:.0f} N" for k, v in passive.items())
         + ".",
+    ]
+
+
+def _why_lines(r: dict[str, np.ndarray], n: _Closing, bearings: list[dict]) -> list[str]:
+    """summary.md's "Why the model differs": the placeholders, the limits and the bearings."""
+    b_lock = [b for b in bearings if b["pip3_locks_before_limit"]]
+    b_wall = [b for b in bearings if not b["pip3_locks_before_limit"]]
+    return [
         "",
         "## Why the model differs",
         "",
         "The bearing geometry (heights, the palm bearings, the anchors), the glove's pressure torque and the "
         "metacarpal placement are placeholders (fmu-hand/README.md): the paper gives none of them; Table IV's "
         "lengths are used as the bearings' positions along the bones. The closing stops where the joints reach "
-        f"their Table IV limits (joints that touched a limit: {', '.join(limits) or 'none'}) and where the "
+        f"their Table IV limits (joints that touched a limit: {', '.join(n.limits) or 'none'}) and where the "
         "tendon's lever arms shrink: with the bearings a fixed distance from the bones, the tendon segment across "
         "a strongly flexed joint cuts the corner, so its moment arm about that joint falls as the joint closes. "
         "The further the bearings stand from the bone, the earlier that happens at the PIP "
         f"({len(b_lock)} of {len(bearings)} bearing heights stop PIP3 below its limit, {len(b_wall)} drive it into "
         "the limit). The force rise then goes into the MCP, which still has room, so the finger as a whole keeps "
         "closing above 180 N, and the PIP does not fall: with Table V's linear glove stiffness the tendon's torque "
-        f"on PIP3 stays positive (it ends at {r['tau_device[12]'][iend]:.2f} N.m).",
+        f"on PIP3 stays positive (it ends at {r['tau_device[12]'][n.iend]:.2f} N.m).",
+    ]
+
+
+def _masters_lines(r: dict[str, np.ndarray], diff: dict[str, float]) -> list[str]:
+    """summary.md's "Two masters" (fmpy against libcosim) and the balance check."""
+    return [
         "",
         "## Two masters",
         "",
@@ -493,12 +551,29 @@ def main() -> int:
         "",
         f"Balance check: max torque_residual over the run {float(np.max(r['torque_residual'])):.1e} N.m.",
     ]
+
+
+def main() -> int:
+    """The experiment: the closing with both masters, the bearing heights and the passive hand;
+    writes out/hand_closing/ and prints the summary. 1 if dist/ lacks an FMU."""
+    missing = _missing_fmu()
+    if missing is not None:
+        print(f"{missing.relative_to(REPO)} not found: run `cargo xtask dist` first (scripts/demo does)", file=sys.stderr)
+        return 1
+    OUT.mkdir(parents=True, exist_ok=True)
+    r = run_fmpy()
+    c = run_cosim()
+    diff = _write_run(r, c)
+    n = _closing_numbers(r)
+    bearings = run_bearings()
+    _write_bearings(bearings)
+    passive = run_passive()
+    _write_passive(passive)
+    lines = _setup_lines(n) + _paper_lines(n, bearings, passive) + _why_lines(r, n, bearings) + _masters_lines(r, diff)
     (OUT / "summary.md").write_text("\n".join(lines) + "\n")
     rows = fidelity_rows(
-        closure_180, closure_end, force_90, frac, change, lock, bearings, passive, par, first_limit
+        n.closure_180, n.closure_end, n.force_90, n.frac, n.change, n.lock, bearings, passive, n.par, n.first_limit
     )
-    from stamas import fidelity
-
     fidelity.write(OUT, "hand_closing", "Fig. 12", rows)
     plots(r, rows)
     bearing_plot(bearings, rows)
@@ -521,7 +596,6 @@ def bearing_plot(bearings: list[dict], rows: list[dict]) -> None:
     ax.axvline(180.0, color="k", ls="--", lw=0.8)
     ax.set_xlabel("tendon force [N]")
     ax.set_ylabel("PIP3 angle [deg]")
-    from stamas import fidelity
 
     ax.set_title("Where the PIP locks against the distance of the bearings (dots: within 1 deg of its top)\n"
                  + fidelity.verdict(rows, ["bearing-distance-locks-pip"], 90), fontsize=9, loc="left")
@@ -531,28 +605,19 @@ def bearing_plot(bearings: list[dict], rows: list[dict]) -> None:
     plt.close(fig)
 
 
-def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearings, passive, par, first_limit):
-    """The paper's statements on the hand (section IV-B, Fig. 12, Table V, conclusions) beside ours:
-    outcomes judged on their values (the middle finger under the paper's conditions), inputs
-    (Table V, the start), and the passive hand's forces as a computation (not the paper's
-    conditions)."""
-    from stamas import fidelity
+TABLE_V = [6.4, 5.2, 3.2, 2.8]  # Table V's glove stiffness, MCP1, MCP2, PIP, DIP (N.m/rad)
 
+
+def _outcome(id, statement, paper, model, explanation, reading, values) -> dict:
+    """An outcome row of docs/fidelity.md, its verdict computed from its values."""
+    return fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
+                        kind="outcome", reading=reading, values=values)
+
+
+def _nearly_closed_row(closure_180, force_90, frac, par, first_limit) -> dict:
+    """nearly-closed-180N: the middle finger's closure at 180 N and the force for 90 %."""
     V = fidelity.value
-    table_v = [6.4, 5.2, 3.2, 2.8]
-    ours_k = [par[f"glove_stiffness[{j}]"] for j in MIDDLE]
-    ours_rest = [par[f"q_relaxed[{j}]"] for j in MIDDLE]
-    moves = {n: v for n, v in change.items() if abs(v) >= 3.0}
-    b_lock = [b for b in bearings if b["pip3_locks_before_limit"]]
-    pip_limit = float(np.degrees(par["q_upper[12]"]))
-    bh = par["tendon.bearing_height"] * 1e3
-    rows = []
-
-    def outcome(id, statement, paper, model, explanation, reading, values):
-        rows.append(fidelity.row(id, statement, paper, model, fidelity.within(values), explanation,
-                                 kind="outcome", reading=reading, values=values))
-
-    outcome(
+    return _outcome(
         "nearly-closed-180N",
         "Section IV-B: \"for a tendon force of 180 N, the hand is nearly completely closed\" (the middle "
         "finger; section V: \"forces of up to 180 N for the hand exoskeleton\")",
@@ -571,8 +636,14 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         [V("closure at 180 N", "", None, closure_180, 0.85, None),
          V("force for 90 % closure", "N", 180.0, force_90 if force_90 == force_90 else None, 162.0, 198.0)],
     )
+
+
+def _no_change_row(change, lock) -> dict:
+    """no-change-above-180N: how far each flexion joint still moves from 180 to 300 N."""
+    V = fidelity.value
+    moves = {n: v for n, v in change.items() if abs(v) >= 3.0}
     largest = max(change.values(), key=abs)
-    outcome(
+    return _outcome(
         "no-change-above-180N",
         "Section IV-B: \"a further increase in the force does not lead to a further change of position, "
         "because of the given distance of the bearings to the finger\"",
@@ -589,7 +660,12 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         "more from 180 to 300 N (our ramp's top).",
         [V("largest joint change 180 -> 300 N", "deg", 0.0, largest, -3.0, 3.0)],
     )
-    outcome(
+
+
+def _pip_falls_row(lock) -> dict:
+    """pip-falls-fig12: how far PIP3 falls back after its peak."""
+    V = fidelity.value
+    return _outcome(
         "pip-falls-fig12",
         "Fig. 12: \"there is a point where even though the force is increase[d] the joint angles will not "
         "increase and for the case of the PIP angle it will decrease\"",
@@ -603,7 +679,16 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         "rises (to 300 N).",
         [V("PIP3 fall after its peak", "deg", None, lock["fall_deg"], 0.5, None)],
     )
-    outcome(
+
+
+def _bearing_distance_row(lock, bearings, par) -> dict:
+    """bearing-distance-locks-pip: whether the bearings' geometry, not PIP3's limit, stops the
+    closing at the default bearing height; the other heights reported."""
+    V = fidelity.value
+    b_lock = [b for b in bearings if b["pip3_locks_before_limit"]]
+    pip_limit = float(np.degrees(par["q_upper[12]"]))
+    bh = par["tendon.bearing_height"] * 1e3
+    return _outcome(
         "bearing-distance-locks-pip",
         "Section IV-B: no further change of position \"because of the given distance of the bearings to the "
         "finger\"",
@@ -624,9 +709,14 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         "stops it). The other heights are reported, not judged: the paper's bearings are at one distance.",
         [V(f"PIP3 limit minus its peak, {bh:.0f} mm bearings", "deg", None, pip_limit - lock["pip_max_deg"], 0.5, None)],
     )
+
+
+def _fingers_similar_row(passive) -> dict:
+    """fingers-similar: the spread of the passive hand's forces for 90 % closure over the fingers."""
+    V = fidelity.value
     forces = [x for x in passive.values() if x == x]
     spread = max(forces) / min(forces) if len(forces) == len(passive) else None
-    outcome(
+    return _outcome(
         "fingers-similar",
         "Section IV-B: \"as the results are similar for each finger, this section only presents the "
         "simulation for the middle finger\"",
@@ -641,17 +731,27 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         "read as the largest force for 90 % closure at most 1.5 times the smallest.",
         [V("largest / smallest force for 90 % closure", "", 1.0, spread, None, 1.5)],
     )
-    rows.append(fidelity.row(
+
+
+def _table_v_row(par) -> dict:
+    """table-v-stiffness (input): the glove stiffness the run uses against Table V's."""
+    ours_k = [par[f"glove_stiffness[{j}]"] for j in MIDDLE]
+    return fidelity.row(
         "table-v-stiffness",
         "Table V: stiffness MCP1 6.4, MCP2 5.2, PIP 3.2, DIP 2.8 Nm/rad (adapted from Favetto).",
         "6.4, 5.2, 3.2, 2.8 N.m/rad",
         "MCP3.1, MCP3.2, PIP3, DIP3: " + ", ".join(f"{k:g}" for k in ours_k) + " N.m/rad",
-        bool(np.allclose(ours_k, table_v)),
+        bool(np.allclose(ours_k, TABLE_V)),
         "Table V's rows MCP1 and MCP2 are the MCP ab/adduction and flexion of a long finger "
         "(the experiment's joint list is [MCP3.1, MCP3.2, PIP3, DIP3]); used as printed.",
         kind="input",
-    ))
-    rows.append(fidelity.row(
+    )
+
+
+def _setup_start_row(par) -> dict:
+    """setup-start (input): the human torques and the start pose against the paper's."""
+    ours_rest = [par[f"q_relaxed[{j}]"] for j in MIDDLE]
+    return fidelity.row(
         "setup-start",
         "Section IV-B: the user applies a small torque in the joints [0, 1.5, 1, 0.8] Nm; the "
         "joint angles correspond to the relaxed hand position [0, 14, 20, 20] deg.",
@@ -665,8 +765,13 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         "are held from the start, and the relaxed pose is the glove's rest pose and the start pose; the run "
         "settles for 2 s before the tendon force rises.",
         kind="input",
-    ))
-    rows.append(fidelity.row(
+    )
+
+
+def _passive_row(passive, par) -> dict:
+    """force-90-passive (computation): each finger's force for 90 % closure of the passive hand."""
+    bh = par["tendon.bearing_height"] * 1e3
+    return fidelity.row(
         "force-90-passive",
         "Forces for 90 % closure of each finger of the passive hand (no astronaut torque)",
         "not in the paper (its 180 N is the middle finger with the astronaut's torques: nearly-closed-180N)",
@@ -677,8 +782,24 @@ def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearin
         f"moment arms, i.e. by the placeholder bearing geometry ({bh:.0f} mm) and the anatomical lengths. Not the "
         "paper's conditions, so not compared with its 180 N.",
         kind="computation",
-    ))
-    return rows
+    )
+
+
+def fidelity_rows(closure_180, closure_end, force_90, frac, change, lock, bearings, passive, par, first_limit):
+    """The paper's statements on the hand (section IV-B, Fig. 12, Table V, conclusions) beside ours:
+    outcomes judged on their values (the middle finger under the paper's conditions), inputs
+    (Table V, the start), and the passive hand's forces as a computation (not the paper's
+    conditions). ``closure_end`` is not read: the summary reports it."""
+    return [
+        _nearly_closed_row(closure_180, force_90, frac, par, first_limit),
+        _no_change_row(change, lock),
+        _pip_falls_row(lock),
+        _bearing_distance_row(lock, bearings, par),
+        _fingers_similar_row(passive),
+        _table_v_row(par),
+        _setup_start_row(par),
+        _passive_row(passive, par),
+    ]
 
 
 if __name__ == "__main__":
