@@ -203,6 +203,8 @@ def stats(v: pd.Series, no_answer_as: float = np.inf) -> dict:
 
 
 def _n(v: float, above: float | None = None) -> str:
+    """A value for the page, to whole units (the page's forces: N); no answer (not finite) as
+    "> above" when ``above`` (where the search stopped) is given, else "n/a"."""
     if not np.isfinite(v):
         return f"> {above:.0f}" if above is not None else "n/a"
     return f"{v:.0f}"
@@ -246,6 +248,8 @@ def no_answer_cause(df: pd.DataFrame, col: str, factors: list[str]) -> str:
 
 
 def _plot_hand(ok: pd.DataFrame, path: Path) -> Path:
+    """The hand's plot: the tendon force for 90 % closure per finger over the cases ``ok`` (box and
+    every case; no answer drawn on the ramp's end), the paper's 180 N marked. Returns ``path``."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -274,6 +278,9 @@ def _plot_hand(ok: pd.DataFrame, path: Path) -> Path:
 
 
 def _plot_leg(ok: pd.DataFrame, path: Path) -> Path:
+    """The leg's plot: the band force each of the paper's resistance factors needs over the cases
+    ``ok`` (left; the paper's levels and the device's rating marked), and every case's resistance
+    factor against the force with the median and the paper's points (right). Returns ``path``."""
     import matplotlib
 
     matplotlib.use("Agg")
