@@ -97,6 +97,9 @@ def scenario(
     every: int = 1,
     viewer: bool = True,
 ) -> lc.Scenario:
+    """The walking run: ``cycles`` gait cycles per entry of ``levels`` (exercise levels, 0 off),
+    the Astronaut in ``mode`` (3 compliant, 1 stiff), every ``every``-th 1 ms sample recorded
+    (with the viewer's columns if ``viewer``)."""
     rec = [("leg", f"q[{i}]") for i in (3, 4, 6)] + [("leg", "qd[4]")]
     rec += [("astronaut", f"q_ref[{i}]") for i in (3, 4, 6)]
     rec += [("astronaut", f"tau_human[{i}]") for i in (3, 4, 6)]
@@ -167,6 +170,9 @@ def crossing_shift_ms(knee: np.ndarray, knee_off: np.ndarray, dt: float, level: 
 
 
 def blocks(res, cycles: int = CYCLES_PER_BLOCK, labels=None) -> list[dict]:
+    """One row per condition (``labels``: (level, label) of each block, LEVELS by default) over
+    its last two cycles: knee range, shift and peak change against the first block, the human's
+    and the device's knee torques, the opposing work and the factors against the first block."""
     t = res["time"]
     dt = float(t[1] - t[0])
     off = last_cycles(res, 0, cycles)
@@ -256,11 +262,11 @@ def fit_main() -> None:
     print("# fit residual RMS (N.m): " + ", ".join(f"joint {j} {coef[-j]:.3f}" for j in GAIT_JOINTS))
 
 
-def plot(res, rows, ledger: list[dict], cycles: int = CYCLES_PER_BLOCK) -> None:
+def plot(res, ledger: list[dict], cycles: int = CYCLES_PER_BLOCK) -> None:
     """fig10.png (the paper's Fig. 10, titled with the verdicts of ``ledger``, the rows of
     fidelity.json) and run.png (the whole run over time)."""
     fig, ax = plt.subplots(2, 1, figsize=(11, 9), sharex=True)
-    for b, ((level, label), c) in enumerate(zip(LEVELS, COLORS)):
+    for b, ((_, label), c) in enumerate(zip(LEVELS, COLORS)):
         m = last_cycles(res, b, cycles)
         ph = (res["time"][m] - (block_start(b + 1, cycles) - 2 * PERIOD)) / PERIOD
         ax[0].plot(ph, np.degrees(res["leg.q[4]"][m]), color=c, label=label)
@@ -510,22 +516,19 @@ def fidelity_rows(rows, fit_rms, off_match, qdiff, stiff_rows=None) -> list[dict
     return out + [_peak_row(rows), _resistance_law_row(rows), _stances_row(rows, fit_rms, off_match), _masters_row(qdiff)]
 
 
-def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool = True) -> None:
-    """The experiment; ``cycles = 2, masters = False`` is the tests' short version (fmpy only)."""
-    global OUT
-    OUT = out or OUT
-    OUT.mkdir(parents=True, exist_ok=True)
-    sc = scenario(cycles=cycles)
-    a = lc.run_fmpy(sc)
-    b = lc.run_libcosim(sc) if masters else a
+def _masters_difference(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> tuple[float, int]:
+    """The largest knee-angle difference (rad) between two runs over their common samples, and
+    how many samples they share."""
     ta, tb = np.round(a["time"], 9), np.round(b["time"], 9)
     common = np.intersect1d(ta, tb)
     ia, ib = np.searchsorted(ta, common), np.searchsorted(tb, common)
-    qdiff = float(np.max(np.abs(a["leg.q[4]"][ia] - b["leg.q[4]"][ib])))
-    rows = blocks(a, cycles)
+    return float(np.max(np.abs(a["leg.q[4]"][ia] - b["leg.q[4]"][ib]))), len(common)
 
-    # The torque pattern's source run: the stiff walker, device off. Its fit residual, and how
-    # well the compliant walker reproduces its knee curve with the device off.
+
+def _torque_pattern_check(a: dict[str, np.ndarray], cycles: int) -> tuple[list[float], float, float]:
+    """The torque pattern's source run (the stiff walker, device off): its fit residual RMS per
+    gait joint (N.m), how far the compliant walker's device-off knee curve in ``a`` lies from its
+    knee curve (deg RMS), and its knee torque RMS (N.m)."""
     stiff = device_off_stiff_walk()
     coef = fit_torque_pattern(stiff, 6.0 - 2 * PERIOD, 6.0 - 1e-9)
     fit_rms = [coef[-j] for j in GAIT_JOINTS]
@@ -537,9 +540,12 @@ def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool 
     n = min(len(k_stiff), len(k_comp))
     off_match = float(np.sqrt(np.mean((k_stiff[:n] - k_comp[:n]) ** 2)))
     stiff_tau_rms = float(np.sqrt(np.mean(stiff["astronaut.tau_human[4]"][ms] ** 2)))
-    # The same run with the stiff walker (mode 1), for comparison (fmpy only).
-    stiff_rows = blocks(lc.run_fmpy(scenario(cycles=cycles, mode=1, viewer=False)), cycles)
-    # How the 60 N result depends on compliant_gain (device off, then 60 N, fmpy only).
+    return fit_rms, off_match, stiff_tau_rms
+
+
+def _gain_study(cycles: int) -> list[dict]:
+    """How the 60 N result depends on compliant_gain: device off, then 60 N, one fmpy run per
+    value of GAIN_STUDY."""
     gain_rows = []
     for gain in GAIN_STUDY:
         sc_g = scenario(cycles=cycles, levels=[0, 3], viewer=False)
@@ -547,24 +553,28 @@ def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool 
         bg = blocks(lc.run_fmpy(sc_g), cycles, labels=[LEVELS[0], LEVELS[3]])
         gain_rows.append({"gain": gain, **{k: bg[1][k] for k in (
             "shift_ms", "extension_shift_ms", "peak_change_deg", "torque_factor", "resistance_factor")}})
+    return gain_rows
 
-    ledger = fidelity_rows(rows, fit_rms, off_match, qdiff if masters else float("nan"), stiff_rows)
-    fidelity.write(OUT, "leg_walking", "Fig. 10", ledger)
-    plot(a, rows, ledger, cycles)
+
+def _write_blocks(rows: list[dict]) -> None:
+    """blocks.csv: one row per condition (floats to 4 decimals, commas in text dropped)."""
     keys = list(rows[0])
     with open(OUT / "blocks.csv", "w") as fh:
         fh.write(",".join(keys) + "\n")
         for r in rows:
             fh.write(",".join(f"{r[k]:.4f}" if isinstance(r.get(k), float) else str(r.get(k, "")).replace(",", " ") for k in keys) + "\n")
-    (OUT / "numbers.json").write_text(
-        json.dumps({"blocks": rows, "stiff_blocks": stiff_rows, "gain_study": gain_rows, "fit_rms_Nm": fit_rms, "off_match_deg": off_match,
-                    "stiff_off_tau_knee_rms_Nm": stiff_tau_rms, "masters_max_diff_rad": qdiff}, indent=1)
-    )
+
+
+def _write_timeseries(a: dict[str, np.ndarray]) -> None:
+    """timeseries.csv (the fmpy run, every 5th sample: 5 ms) and the viewer's settings for it."""
     five = {k: v[::5] for k, v in a.items()}
     lc.write_csv(OUT / "timeseries.csv", five)
     # the viewer page opens its plot strip on the knee (Fig. 10's curves)
     (OUT / "timeseries.viewer.json").write_text('{"main_joint": 4}\n')
 
+
+def _compliant_lines(rows: list[dict], cycles: int) -> list[str]:
+    """summary.md's head: the run, and the compliant walker's table, condition by condition."""
     lines = [
         "# Walking with the leg device as the paper ran it (Figs. 9, 10)",
         "",
@@ -585,7 +595,12 @@ def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool 
             f"{r['tau_device_knee_rms_Nm']:.2f} | "
             f"{r['band_force_peak_N']:.1f} | x{p:g} |"
         )
-    lines += [
+    return lines
+
+
+def _stiff_lines(stiff_rows: list[dict]) -> list[str]:
+    """summary.md's table of the same run with the stiff walker."""
+    return [
         "",
         "The same run with the stiff walker (mode 1, knee kp 200 N.m/rad):",
         "",
@@ -596,7 +611,11 @@ def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool 
         f"{r['tau_knee_rms_Nm']:.2f} | x{r['torque_factor']:.2f} | x{r['resistance_factor']:.2f} |"
         for r in stiff_rows
     ]
-    lines += [
+
+
+def _gain_lines(gain_rows: list[dict]) -> list[str]:
+    """summary.md's table of the compliant_gain study."""
+    return [
         "",
         "60 N against device off for other compliant_gain values (separate runs, same schedule):",
         "",
@@ -607,7 +626,13 @@ def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool 
         f"x{g['torque_factor']:.2f} | x{g['resistance_factor']:.2f} |"
         for g in gain_rows
     ]
-    lines += [
+
+
+def _closing_lines(rows: list[dict], pattern: tuple[list[float], float, float], qdiff: float, n_common: int,
+                   masters: bool) -> list[str]:
+    """summary.md's end: the torque pattern's fit, the CCU's safety stop, the two masters, the files."""
+    fit_rms, off_match, stiff_tau_rms = pattern
+    return [
         "",
         f"Torque pattern: fit to the stiff walker's device-off human torques (residual RMS hip / knee / "
         f"ankle {fit_rms[0]:.2f} / {fit_rms[1]:.2f} / {fit_rms[2]:.2f} N.m); the compliant walker's device-off knee "
@@ -616,13 +641,43 @@ def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool 
         "",
         f"CCU safety stop: {'yes' if rows[0]['safety_stop'] else 'no'}; broken joints: "
         f"{rows[0]['broken'] or 'none'}. "
-        + (f"fmpy vs libcosim: largest knee-angle difference {qdiff:.3g} rad over {len(common)} samples."
+        + (f"fmpy vs libcosim: largest knee-angle difference {qdiff:.3g} rad over {n_common} samples."
            if masters else "libcosim not run (short version)."),
         "",
         "Every comparison with the paper: `fidelity.json` (folded into docs/fidelity.md).",
         "",
         "Files: `fig10.png`, `run.png`, `blocks.csv`, `timeseries.csv` (every 5 ms), `numbers.json`, `fidelity.json`.",
     ]
+
+
+def main(out: Path | None = None, cycles: int = CYCLES_PER_BLOCK, masters: bool = True) -> None:
+    """The experiment; ``cycles = 2, masters = False`` is the tests' short version (fmpy only)."""
+    global OUT
+    OUT = out or OUT
+    OUT.mkdir(parents=True, exist_ok=True)
+    sc = scenario(cycles=cycles)
+    a = lc.run_fmpy(sc)
+    b = lc.run_libcosim(sc) if masters else a
+    qdiff, n_common = _masters_difference(a, b)
+    rows = blocks(a, cycles)
+    pattern = _torque_pattern_check(a, cycles)
+    fit_rms, off_match, stiff_tau_rms = pattern
+    # The same run with the stiff walker (mode 1), for comparison (fmpy only).
+    stiff_rows = blocks(lc.run_fmpy(scenario(cycles=cycles, mode=1, viewer=False)), cycles)
+    gain_rows = _gain_study(cycles)
+
+    ledger = fidelity_rows(rows, fit_rms, off_match, qdiff if masters else float("nan"), stiff_rows)
+    fidelity.write(OUT, "leg_walking", "Fig. 10", ledger)
+    plot(a, ledger, cycles)
+    _write_blocks(rows)
+    (OUT / "numbers.json").write_text(
+        json.dumps({"blocks": rows, "stiff_blocks": stiff_rows, "gain_study": gain_rows, "fit_rms_Nm": fit_rms, "off_match_deg": off_match,
+                    "stiff_off_tau_knee_rms_Nm": stiff_tau_rms, "masters_max_diff_rad": qdiff}, indent=1)
+    )
+    _write_timeseries(a)
+
+    lines = (_compliant_lines(rows, cycles) + _stiff_lines(stiff_rows) + _gain_lines(gain_rows)
+             + _closing_lines(rows, pattern, qdiff, n_common, masters))
     (OUT / "summary.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
