@@ -139,6 +139,10 @@ def scenario(
     stiffness: list[float] | None = None,
     hip_ramp: float = FULL.hip_ramp,
 ) -> lc.Scenario:
+    """The extension run (leg_params: earth gravity, springs resting at 0, the stiffnesses of
+    run_stiffness(``stiffness``)): the hip torque ramped in over ``hip_ramp`` s, the knee torque
+    ramp ``knee_ramp`` (start, duration; s), the exercise levels at ``phases`` ((time, level),
+    those before ``t_end``), every ``every``-th 1 ms sample recorded."""
     rec = []
     for i in range(1, 9):
         rec += [("leg", f"q[{i}]"), ("leg", f"tau_device[{i}]"), ("leg", f"tau_passive[{i}]")]
@@ -267,7 +271,7 @@ def analyse(a: dict[str, np.ndarray], tm: Timing = FULL) -> dict:
     r = {}
     T_STEADY, KNEE_RAMP, PHASES, T_END = tm.t_steady, tm.knee_ramp, list(tm.phases), tm.t_end
     r["steady"] = [float(deg(window_mean(a, f"leg.q[{i}]", T_STEADY - 1.0, T_STEADY))) for i in range(1, 9)]
-    ramp0, ramp1 = KNEE_RAMP[0], KNEE_RAMP[0] + KNEE_RAMP[1]
+    ramp0 = KNEE_RAMP[0]
     r["knee_ramp"] = {
         "knee_before_deg": float(deg(window_mean(a, "leg.q[4]", ramp0 - 1.0, ramp0))),
         "knee_after_deg": float(deg(window_mean(a, "leg.q[4]", PHASES[1][0] - 1.0, PHASES[1][0]))),
@@ -284,9 +288,9 @@ def analyse(a: dict[str, np.ndarray], tm: Timing = FULL) -> dict:
     near = np.nonzero((t >= ramp0) & (np.degrees(a["leg.q[4]"]) >= 1.0))[0]
     r["knee_ramp"]["straight_at_s"] = float(t[near[0]]) if len(near) else None
     r["knee_ramp"]["straight_at_Nm"] = float(a["astronaut.tau_human[4]"][near[0]]) if len(near) else None
-    ends = [(PHASES[k][0], PHASES[k + 1][0]) for k in range(len(PHASES) - 1)]
+    # Each level's numbers over the last second before the next phase starts.
     lv = []
-    for (t0, t1), f in zip(ends, LEVEL_FORCE):
+    for t1, f in zip([p[0] for p in PHASES[1:]], LEVEL_FORCE):
         lv.append(
             {
                 "command_N": f,
@@ -941,24 +945,20 @@ def fidelity_rows(
     return rows + [_sizing_row(r), _masters_row(qdiff), *_setup_rows()]
 
 
-def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
-    """The experiment; ``tm = QUICK, masters = False`` is the tests' short version (fmpy only)."""
-    global OUT
-    OUT = out
-    T_STEADY, KNEE_RAMP, PHASES, T_END = tm.t_steady, tm.knee_ramp, list(tm.phases), tm.t_end
-    OUT.mkdir(parents=True, exist_ok=True)
-    sc = scenario(t_end=tm.t_end, knee_ramp=tm.knee_ramp, phases=list(tm.phases), hip_ramp=tm.hip_ramp)
-    a = lc.run_fmpy(sc)
-    b = lc.run_libcosim(sc) if masters else a
-    lc.write_csv(OUT / "timeseries.csv", a)
-    # the viewer page (zz_viewer_pages) opens its plot strip on the knee, the joint extended
-    (OUT / "timeseries.viewer.json").write_text('{"main_joint": 4}\n')
+def _masters_difference(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> tuple[float, int]:
+    """The largest joint-angle difference (rad, over the eight joints) between two runs over
+    their common samples, and how many samples they share."""
     ta, tb = np.round(a["time"], 9), np.round(b["time"], 9)
     common = np.intersect1d(ta, tb)
     ia, ib = np.searchsorted(ta, common), np.searchsorted(tb, common)
     qdiff = max(float(np.max(np.abs(a[f"leg.q[{i}]"][ia] - b[f"leg.q[{i}]"][ib]))) for i in range(1, 9))
-    r = analyse(a, tm)
+    return qdiff, len(common)
 
+
+def _gravity_studies(r: dict, tm: Timing) -> tuple[dict, dict, dict, dict]:
+    """What the paper's steady pose needs: the model's gravity torques at it and at the run's
+    steady pose, the stiffnesses that would hold it and their run (``study``), the run with the
+    lower leg and foot heavier (``masses``), and Fig. 7's force shares on it (``fig7``)."""
     leg = StaticLeg()
     try:
         q_star = np.radians(PAPER).astype(float)
@@ -974,11 +974,11 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
     study = stiffness_study(k_req, tm)
     qs_ = np.radians(PAPER)
     masses = mass_study(-PAPER_STIFFNESS[3] * qs_[3] / g[3], tm)
+    return grav, study, masses, fig7
 
-    rows = fidelity_rows(r, grav, study, qdiff if masters else float("nan"), tm, masses, fig7)
-    fidelity.write(OUT, "leg_extension", "Fig. 8", rows)
-    plot(a, rows, r, fig7, tm)
 
+def _write_phases(r: dict) -> None:
+    """phases.csv: the pose, the band and the device's knee torque at the end of each phase."""
     with open(OUT / "phases.csv", "w") as fh:
         fh.write("phase," + ",".join(f"q{i}_deg" for i in range(1, 9)) + ",band_force_N,extension,tau_device_knee_Nm\n")
         fh.write("steady (device off)," + ",".join(f"{x:.3f}" for x in r["steady"]) + ",0,0,0\n")
@@ -988,8 +988,11 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
                 + f",{x['band_force_N']:.3f},{x['extension']:.4f},{x['tau_dev_knee']:.3f}\n"
             )
         fh.write("off (end)," + ",".join(f"{v:.3f}" for v in r["cooling"]["q_end_deg"]) + ",,,\n")
-    (OUT / "numbers.json").write_text(json.dumps({"run": r, "gravity": grav, "stiffness_study": study, "mass_study": masses, "fig7": fig7}, indent=1))
 
+
+def _phase_lines(r: dict, tm: Timing) -> list[str]:
+    """summary.md's head: the schedule, and the table of the phases."""
+    T_STEADY, KNEE_RAMP, PHASES, T_END = tm.t_steady, tm.knee_ramp, list(tm.phases), tm.t_end
     s = r["steady"]
     lines = [
         "# Leg extension as the paper ran it (Figs. 7, 8)",
@@ -1020,7 +1023,14 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
         )
     qe = r["cooling"]["q_end_deg"]
     lines.append(f"| off, {T_END - PHASES[-1][0]:.0f} s later | {qe[2]:.1f} | {qe[3]:.1f} | {qe[5]:.1f} | | | |")
-    lines += [
+    return lines
+
+
+def _stiffness_lines(r: dict, grav: dict, study: dict, qdiff: float, n_common: int, masters: bool) -> list[str]:
+    """summary.md's end: the steady state against the paper's, the stiffnesses that would hold
+    the paper's pose, the CCU's safety stop and the two masters, the files."""
+    s, g, k_req = r["steady"], grav["g"], grav["required"]
+    return [
         "",
         "Steady state, all joints (deg): model " + fmt_vec(s) + ", paper " + str(PAPER) + ".",
         "",
@@ -1033,13 +1043,37 @@ def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
         "",
         f"CCU safety stop during the run: {'yes' if r['safety_stop'] else 'no'}; broken joints: "
         f"{[i + 1 for i, x in enumerate(r['broken']) if x] or 'none'}. "
-        + (f"fmpy vs libcosim: largest joint-angle difference {qdiff:.3g} rad over {len(common)} samples."
+        + (f"fmpy vs libcosim: largest joint-angle difference {qdiff:.3g} rad over {n_common} samples."
            if masters else "libcosim not run (short version)."),
         "",
         "Every comparison with the paper: `fidelity.json` (folded into docs/fidelity.md).",
         "",
         "Files: `fig8.png`, `band.png`, `timeseries.csv`, `phases.csv`, `numbers.json`, `fidelity.json`.",
     ]
+
+
+def main(out: Path = OUT, tm: Timing = FULL, masters: bool = True) -> None:
+    """The experiment; ``tm = QUICK, masters = False`` is the tests' short version (fmpy only)."""
+    global OUT
+    OUT = out
+    OUT.mkdir(parents=True, exist_ok=True)
+    sc = scenario(t_end=tm.t_end, knee_ramp=tm.knee_ramp, phases=list(tm.phases), hip_ramp=tm.hip_ramp)
+    a = lc.run_fmpy(sc)
+    b = lc.run_libcosim(sc) if masters else a
+    lc.write_csv(OUT / "timeseries.csv", a)
+    # the viewer page (zz_viewer_pages) opens its plot strip on the knee, the joint extended
+    (OUT / "timeseries.viewer.json").write_text('{"main_joint": 4}\n')
+    qdiff, n_common = _masters_difference(a, b)
+    r = analyse(a, tm)
+    grav, study, masses, fig7 = _gravity_studies(r, tm)
+
+    rows = fidelity_rows(r, grav, study, qdiff if masters else float("nan"), tm, masses, fig7)
+    fidelity.write(OUT, "leg_extension", "Fig. 8", rows)
+    plot(a, rows, r, fig7, tm)
+    _write_phases(r)
+    (OUT / "numbers.json").write_text(json.dumps({"run": r, "gravity": grav, "stiffness_study": study, "mass_study": masses, "fig7": fig7}, indent=1))
+
+    lines = _phase_lines(r, tm) + _stiffness_lines(r, grav, study, qdiff, n_common, masters)
     (OUT / "summary.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
