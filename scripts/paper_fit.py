@@ -377,6 +377,9 @@ def hand_cost(out: list[dict]) -> float:
 
 
 def fit_hand(dist: Path, max_runs: int) -> dict:
+    """The hand's fit: the 3x3x3 grid over the ranges of HAND_VARS, then Nelder-Mead (bounded, at
+    most ``max_runs`` runs) from the grid's best; the best set, the runs made and what the sets
+    tried reach, outcome by outcome."""
     from scipy.optimize import minimize
 
     lo = np.array([r[2] for r in HAND])
@@ -449,6 +452,8 @@ def start_values(dist: Path, model: str) -> dict[str, float]:
 
 
 def leg_part(dist: Path, cycles: int, max_runs: int) -> dict:
+    """The leg's part of docs/paper_fit.json: the toe's and the routing's fits, the outcomes with
+    the anatomical values and with the fitted set (rounded as shipped), the ranges, the runs."""
     t0 = time.monotonic()
     print("leg: Fig. 8's steady state", flush=True)
     toe = fit_toe(dist)
@@ -492,6 +497,8 @@ def leg_part(dist: Path, cycles: int, max_runs: int) -> dict:
 
 
 def hand_part(dist: Path, max_runs: int) -> dict:
+    """The hand's part of docs/paper_fit.json: the fitted set (rounded as shipped), the outcomes
+    with the anatomical values and with it, the ranges, the runs."""
     t0 = time.monotonic()
     print("hand: Fig. 12", flush=True)
     anat = hand_outcomes(dist, {})
@@ -518,6 +525,8 @@ FACTOR_TOL = 0.1  # leg_walking.py's row: within 10 % of the paper's factor
 
 
 def reproduced(o: dict) -> bool:
+    """Whether an outcome is reproduced: within STEADY_TOL_DEG for a steady-state angle, within
+    FACTOR_TOL for a resistance factor, else a zero shortfall."""
     if o["id"].startswith("fig8-steady"):
         return abs(o["residual"]) <= STEADY_TOL_DEG
     if o["id"].startswith("fig10-resistance"):
@@ -723,6 +732,8 @@ def page(result: dict) -> str:
 
 
 def main() -> int:
+    """The command line: fits the parts asked for and writes their set files, docs/paper_fit.json
+    and the page (--docs-only: the page from the recorded JSON). 1 if dist/ lacks an FMU."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--part", choices=["leg", "hand", "all"], default="all")
     ap.add_argument("--dist", type=Path, default=REPO / "dist")
