@@ -430,6 +430,32 @@ mod tests {
     use crate::model::{Ctx, ModelInfo, StateReader, StateWriter, StepError};
     use crate::Decl;
 
+    /// The `Model` methods of a test model without state: `do_step`, `save` and `load` that
+    /// do nothing (and `initialize`, with `initialize`).
+    macro_rules! stateless {
+        (initialize) => {
+            fn initialize(&mut self, _: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
+                Ok(())
+            }
+            stateless!();
+        };
+        () => {
+            fn do_step(
+                &mut self,
+                _: &mut Values,
+                _: f64,
+                _: f64,
+                _: &mut dyn Ctx,
+            ) -> Result<(), StepError> {
+                Ok(())
+            }
+            fn save(&self, _: &mut StateWriter) {}
+            fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
+                Ok(())
+            }
+        };
+    }
+
     #[test]
     fn dependencies_text_reads_back_and_refuses_unknown_names() {
         let mut t = Table::new();
@@ -486,22 +512,7 @@ mod tests {
                 vec![("y", vec![vars.1.vr()])]
             }
         }
-        fn initialize(&mut self, _: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
-            Ok(())
-        }
-        fn do_step(
-            &mut self,
-            _: &mut Values,
-            _: f64,
-            _: f64,
-            _: &mut dyn Ctx,
-        ) -> Result<(), StepError> {
-            Ok(())
-        }
-        fn save(&self, _: &mut StateWriter) {}
-        fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
-            Ok(())
-        }
+        stateless!(initialize);
     }
 
     #[test]
@@ -563,19 +574,7 @@ mod tests {
             self.0.y.set(v, self.0.k.get(v));
             Ok(())
         }
-        fn do_step(
-            &mut self,
-            _: &mut Values,
-            _: f64,
-            _: f64,
-            _: &mut dyn Ctx,
-        ) -> Result<(), StepError> {
-            Ok(())
-        }
-        fn save(&self, _: &mut StateWriter) {}
-        fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
-            Ok(())
-        }
+        stateless!();
     }
 
     /// A model that declares `x` and `stray` and keeps a handle on `x` only.
@@ -602,22 +601,7 @@ mod tests {
         fn new(_: &Real, _: &Values) -> Result<Self, String> {
             Ok(Stray)
         }
-        fn initialize(&mut self, _: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
-            Ok(())
-        }
-        fn do_step(
-            &mut self,
-            _: &mut Values,
-            _: f64,
-            _: f64,
-            _: &mut dyn Ctx,
-        ) -> Result<(), StepError> {
-            Ok(())
-        }
-        fn save(&self, _: &mut StateWriter) {}
-        fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
-            Ok(())
-        }
+        stateless!(initialize);
     }
 
     #[test]
@@ -722,22 +706,7 @@ mod tests {
         fn new(_: &(), _: &Values) -> Result<Self, String> {
             Ok(Q)
         }
-        fn initialize(&mut self, _: &mut Values, _: &mut dyn Ctx) -> Result<(), String> {
-            Ok(())
-        }
-        fn do_step(
-            &mut self,
-            _: &mut Values,
-            _: f64,
-            _: f64,
-            _: &mut dyn Ctx,
-        ) -> Result<(), StepError> {
-            Ok(())
-        }
-        fn save(&self, _: &mut StateWriter) {}
-        fn load(&mut self, _: &mut StateReader<'_>) -> Result<(), String> {
-            Ok(())
-        }
+        stateless!(initialize);
     }
 
     #[test]
