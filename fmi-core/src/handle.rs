@@ -65,7 +65,7 @@ impl Handles for () {
     fn spans(&self, _: &str, _: &mut Vec<(String, Span)>) {}
 }
 
-impl<H: Handles, const N: usize> Handles for [H; N] {
+impl<H: Handles> Handles for [H] {
     fn spans(&self, path: &str, out: &mut Vec<(String, Span)>) {
         for (i, h) in self.iter().enumerate() {
             h.spans(&format!("{path}[{i}]"), out);
@@ -73,11 +73,15 @@ impl<H: Handles, const N: usize> Handles for [H; N] {
     }
 }
 
+impl<H: Handles, const N: usize> Handles for [H; N] {
+    fn spans(&self, path: &str, out: &mut Vec<(String, Span)>) {
+        self.as_slice().spans(path, out);
+    }
+}
+
 impl<H: Handles> Handles for Vec<H> {
     fn spans(&self, path: &str, out: &mut Vec<(String, Span)>) {
-        self.as_slice().iter().enumerate().for_each(|(i, h)| {
-            h.spans(&format!("{path}[{i}]"), out);
-        });
+        self.as_slice().spans(path, out);
     }
 }
 
